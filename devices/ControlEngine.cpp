@@ -70,6 +70,8 @@ struct ControlEngine::Timing {
     MicrosecondHistogram compute;
     std::atomic<std::uint64_t> overruns{0};
     std::atomic<std::uint64_t> missedDeadlines{0};
+    std::atomic<std::uint64_t> readErrors{0};
+    std::atomic<std::uint64_t> writeErrors{0};
     std::atomic<int> consecutiveOverruns{0};
     std::atomic<bool> realtimeScheduling{false};
     std::atomic<std::uint64_t> heartbeatTick{0};
@@ -97,6 +99,7 @@ ControlEngine::ControlEngine(JointDevice& device, Controller& controller, CpmSes
       m_guiRing(config.ringCapacity),
       m_loggerRing(config.ringCapacity),
       m_eventRing(1024),
+      m_guiEventRing(1024),
       m_commandRing(64),
       m_parameterRing(64),
       m_timing(std::make_unique<Timing>()) {
@@ -154,7 +157,10 @@ double ControlEngine::timeS() const noexcept {
     return static_cast<double>(m_tickCount.load(std::memory_order_relaxed)) * m_config.periodS;
 }
 
-void ControlEngine::publishEvent(const SessionEvent& event) noexcept { m_eventRing.tryPush(event); }
+void ControlEngine::publishEvent(const SessionEvent& event) noexcept {
+    m_eventRing.tryPush(event);
+    m_guiEventRing.tryPush(event);
+}
 
 void ControlEngine::tick(double wakeLatencyUs) noexcept {
     const Clock::time_point tickStart = Clock::now();
@@ -198,6 +204,9 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     JointReading reading;
     const Clock::time_point readStart = Clock::now();
     const bool readOk = m_device.read(reading);
+    if (!readOk) {
+        tm.readErrors.fetch_add(1, std::memory_order_relaxed);
+    }
     const double readS = microsecondsBetween(readStart, Clock::now()) * 1e-6;
     if (readOk && std::isfinite(reading.angleDeg)) {
         if (!tm.velocityInitialised) {
@@ -301,6 +310,9 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
 
     // 6. Actuators.
     tm.lastWriteOk = m_device.write({valves.pressureABar, valves.pressureBBar});
+    if (!tm.lastWriteOk) {
+        tm.writeErrors.fetch_add(1, std::memory_order_relaxed);
+    }
     tm.commandsKnown = true;
     tm.lastCommandABar = valves.pressureABar;
     tm.lastCommandBBar = valves.pressureBBar;
@@ -330,6 +342,15 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
         s.fHat = d.fHat;
         s.fuzzyTerm = d.fuzzyTerm;
         s.saturated = d.saturated;
+        ControllerInternals& ci = sample.internals;
+        ci.boundaryLayer = d.boundaryLayer;
+        ci.robustTerm = d.robustTerm;
+        for (int i = 0; i < kFuzzySetCount; ++i) {
+            ci.activations[static_cast<std::size_t>(i)] =
+                static_cast<float>(d.activations[static_cast<std::size_t>(i)]);
+            ci.consequents[static_cast<std::size_t>(i)] =
+                static_cast<float>(d.consequents[static_cast<std::size_t>(i)]);
+        }
     }
     s.disturbanceNm = reading.disturbanceNm;
     sample.state = out.state;
@@ -467,6 +488,8 @@ EngineStats ControlEngine::stats() const noexcept {
     s.guiDropped = m_guiRing.dropped();
     s.loggerDropped = m_loggerRing.dropped();
     s.eventsDropped = m_eventRing.dropped();
+    s.readErrors = m_timing->readErrors.load(std::memory_order_relaxed);
+    s.writeErrors = m_timing->writeErrors.load(std::memory_order_relaxed);
     s.realtimeScheduling = m_timing->realtimeScheduling.load(std::memory_order_relaxed);
     return s;
 }

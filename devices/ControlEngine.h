@@ -7,6 +7,7 @@
 /// real time). The tick never allocates, locks, logs or waits: samples and events leave through
 /// lock-free SPSC rings, commands arrive through one.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -25,6 +26,15 @@
 
 namespace softcpm {
 
+/// Controller internals of one tick, for the engineer's live view (zero while the controller is
+/// not active). Floats: the GUI draws them, nothing computes with them.
+struct ControllerInternals {
+    double boundaryLayer = 0.0;  ///< phi, same unit as s
+    double robustTerm = 0.0;     ///< eta*sat(s/phi), deg/s^2
+    std::array<float, kFuzzySetCount> activations{};  ///< xi(s)
+    std::array<float, kFuzzySetCount> consequents{};  ///< C
+};
+
 /// One published tick. The sequence number lets every consumer count what it missed.
 struct EngineSample {
     std::uint64_t sequence = 0;
@@ -35,6 +45,7 @@ struct EngineSample {
     double wakeLatencyUs = 0.0;  ///< how late the tick started after its deadline
     double computeUs = 0.0;      ///< time from wake-up to the end of the tick's work
     int cyclesDone = 0;
+    ControllerInternals internals;
 };
 
 /// A controller gain change queued for the control thread (index into parameterSpecs()).
@@ -68,6 +79,8 @@ struct EngineStats {
     std::uint64_t guiDropped = 0;  ///< samples not published because the ring was full
     std::uint64_t loggerDropped = 0;
     std::uint64_t eventsDropped = 0;
+    std::uint64_t readErrors = 0;   ///< device reads that failed, whole session
+    std::uint64_t writeErrors = 0;  ///< device writes that failed, whole session
     bool realtimeScheduling = false;  ///< SCHED_FIFO obtained
 };
 
@@ -103,10 +116,12 @@ public:
     /// why not. One producer thread (the GUI).
     std::string requestParameterChange(std::string_view name, double value);
 
-    /// The consumers' rings. Each has exactly one consumer thread.
+    /// The consumers' rings. Each has exactly one consumer thread. Every event goes to both
+    /// event rings: eventRing() is the logger's (the records), guiEventRing() the display's.
     SpscRing<EngineSample>& guiRing() noexcept { return m_guiRing; }
     SpscRing<EngineSample>& loggerRing() noexcept { return m_loggerRing; }
     SpscRing<SessionEvent>& eventRing() noexcept { return m_eventRing; }
+    SpscRing<SessionEvent>& guiEventRing() noexcept { return m_guiEventRing; }
 
     EngineStats stats() const noexcept;
     double timeS() const noexcept;  ///< engine time of the next tick
@@ -128,6 +143,7 @@ private:
     SpscRing<EngineSample> m_guiRing;
     SpscRing<EngineSample> m_loggerRing;
     SpscRing<SessionEvent> m_eventRing;
+    SpscRing<SessionEvent> m_guiEventRing;
     SpscRing<SessionCommand> m_commandRing;
     SpscRing<ControllerParameterChange> m_parameterRing;
     VelocityEstimator m_velocity;

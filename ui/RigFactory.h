@@ -1,0 +1,89 @@
+#pragma once
+/// @file RigFactory.h
+/// What the GUI asks the app for: the concrete device, controller and load estimator of a
+/// session. The app (app/AppRigFactory) is the only place that knows the concrete types; the
+/// ui sees this interface.
+
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/Controller.h"
+#include "core/CpmSession.h"
+#include "core/SafetySupervisor.h"
+#include "devices/Calibration.h"
+#include "devices/JointDevice.h"
+#include "devices/LoadEstimator.h"
+
+namespace softcpm {
+
+/// Simulated patients a trainee can choose (ids; the ui translates their labels).
+///   "typical"   the reference limb
+///   "light"     a light limb (60 % of the reference mass and inertia)
+///   "heavy"     a heavy limb (160 %)
+///   "stiff"     stiff joint: passive stiffness and damping raised
+///   "spastic"   bursts of resisting torque that come and go
+///   "resisting" the patient resists the motion steadily (reverse-on-load reacts)
+inline const QStringList kSimulatedPatients = {"typical", "light", "heavy",
+                                               "stiff",   "spastic", "resisting"};
+
+/// One session as the GUI asks for it. Values validated by the setup page already (the engine
+/// validates again).
+struct SessionRequest {
+    CpmSessionConfig session;
+    QString controllerKind = QStringLiteral("ASTFC");
+    /// Parameters that differ from the controller's defaults, by name.
+    std::vector<std::pair<std::string, double>> gains;
+    QString gainSetName;                          ///< empty unless loaded from a named set
+    QString simulatedPatient = QStringLiteral("typical");  ///< one of kSimulatedPatients
+    std::uint64_t seed = 1;
+};
+
+/// The concrete parts of one session. The host owns them for the session's lifetime.
+struct SessionRig {
+    std::unique_ptr<JointDevice> device;       ///< not yet configured or activated
+    std::unique_ptr<Controller> controller;    ///< gains applied, not yet configured
+    std::unique_ptr<LoadEstimator> load;
+    SupervisorLimits limits;                   ///< from the session's prescription and machine
+    QJsonObject calibration;                   ///< the calibration in use ({} in simulation)
+};
+
+/// Thread: the GUI thread, except makeRig(), which SessionHost may call on a worker thread.
+class RigFactory {
+public:
+    virtual ~RigFactory() = default;
+
+    /// "SIMULATION" or the DAQ's name, e.g. "Comedi /dev/comedi0", "Modbus 10.0.0.5:502".
+    virtual QString deviceName() const = 0;
+    virtual bool isSimulation() const = 0;
+    /// The device as given on the command line or in the settings ("sim",
+    /// "modbus://HOST:PORT", "comedi:/dev/comediN").
+    virtual QString deviceSpec() const = 0;
+    /// Switches device (no session may be running). Empty when done, else why not.
+    virtual QString setDeviceSpec(const QString& spec) = 0;
+
+    /// "ASTFC", "FSMC", "PID".
+    virtual QStringList controllerKinds() const = 0;
+    /// A controller of @p kind with default gains (for the tuning panel's specs and defaults).
+    virtual std::unique_ptr<Controller> makeController(const QString& kind) const = 0;
+
+    /// Everything a session needs. Throws std::exception with a message for the user.
+    virtual SessionRig makeRig(const SessionRequest& request) const = 0;
+
+    /// A device for the calibration wizard (not configured). Throws std::exception.
+    virtual std::unique_ptr<JointDevice> makeCalibrationDevice() const = 0;
+    /// The calibration the next session will use, and where it is stored.
+    virtual JointCalibration calibration() const = 0;
+    virtual QString calibrationPath() const = 0;
+    /// Stores the calibration in the device config file (atomically). Empty, else why not.
+    virtual QString saveCalibration(const JointCalibration& calibration) = 0;
+
+    /// The machine's range is +/- this (deg); the setup page validates against it.
+    virtual double machineLimitDeg() const { return 40.0; }
+};
+
+}  // namespace softcpm

@@ -1,0 +1,99 @@
+#pragma once
+/// @file SessionHost.h
+/// Runs the GUI's sessions on the ControlEngine: builds the rig through the RigFactory,
+/// configures and activates the device off the GUI thread, starts the engine's real-time
+/// thread (or lock-step virtual time for tests and screenshots), records the session through a
+/// SessionRecorder when a database is given, and feeds the GUI from the engine's GUI rings
+/// with a 30 Hz timer. Commands (pause, resume, stop, emergency stop, acknowledge), live gain
+/// changes and training faults are queued to the engine and applied at its next tick.
+///
+/// GUI thread only.
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/SafetyTypes.h"
+#include "devices/ControlEngine.h"
+#include "devices/FaultInjectingDevice.h"
+#include "ui/RigFactory.h"
+#include "ui/records/Database.h"
+#include "ui/records/RecordTypes.h"
+#include "ui/records/SessionRecorder.h"
+
+namespace softcpm {
+
+class RecordStore;
+
+struct SessionHostOptions {
+    bool lockStep = false;     ///< virtual time driven by the refresh timer (tests, screenshots)
+    double lockStepSpeed = 1;  ///< lock-step: simulated seconds per wall second
+    int refreshHz = 30;
+};
+
+/// What the host is doing, as the status bar shows it.
+enum class HostPhase { Idle, Preparing, Running, Ended };
+
+class SessionHost final : public QObject {
+    Q_OBJECT
+
+public:
+    SessionHost(RigFactory& factory, SessionHostOptions options = {}, QObject* parent = nullptr);
+    ~SessionHost() override;  ///< stops a running session safely (emergency stop, then stop)
+
+    /// Records every session into @p store / @p location (nullptr: not recorded). GUI thread.
+    void setRecords(RecordStore* store, std::optional<DatabaseLocation> location);
+
+    /// Starts a session: returns at once; preparing() then started() or startFailed(reason).
+    /// @p user and @p patientId go into the session record. False when one is running.
+    bool start(const SessionRequest& request, const User& user, qint64 patientId);
+
+    /// Queue a command for the engine's next tick. False when nothing runs or the queue is full.
+    bool pause();
+    bool resume();
+    bool stop();
+    bool emergencyStop();
+    bool acknowledge();
+
+    /// Changes a gain live (validated; applied at a tick boundary; audited with who and when).
+    /// Empty when queued, else why not.
+    QString applyLiveGain(const QString& name, double value, const User& user);
+    /// Training: injects a device fault (simulation only). False on a real device.
+    bool injectFault(InjectedFault fault, double parameter = 0.0);
+
+    HostPhase phase() const;
+    SessionState state() const;      ///< of the newest sample seen
+    bool isSimulation() const;
+    QString deviceName() const;
+    EngineStats stats() const;       ///< zeros when no engine
+    qint64 sessionId() const;        ///< 0 when not recorded
+    const SessionRequest& request() const;
+    const Controller* controller() const;  ///< the running one, for the tuning panel
+    double elapsedS() const;         ///< engine time
+    int cyclesDone() const;
+    double rangeReachedLowDeg() const;   ///< smallest angle while Running
+    double rangeReachedHighDeg() const;  ///< largest angle while Running
+    std::optional<RecorderStats> recorderStats() const;
+    QString lastError() const;
+
+signals:
+    void preparing();
+    void started();
+    void startFailed(const QString& reason);
+    /// New samples since the last frame, oldest first (at 30 Hz). Connect plots here.
+    void samplesArrived(const std::vector<softcpm::EngineSample>& samples);
+    /// Every engine event (state changes, faults, pauses, patient stops, parameter changes).
+    void eventArrived(const softcpm::SessionEvent& event);
+    void stateChanged(softcpm::SessionState state);
+    /// Recording failed (disk full, database locked): the session was put in its safe state.
+    void recordingFailed(const QString& cause);
+    /// The engine stopped and the record was closed.
+    void ended(softcpm::SessionStatus status);
+    /// Once per frame after samples and events: status widgets refresh.
+    void frame();
+};
+
+}  // namespace softcpm

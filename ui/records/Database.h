@@ -1,0 +1,79 @@
+#pragma once
+/// @file Database.h
+/// One connection to the records database (Qt SQL): an embedded SQLite file by default, or a
+/// PostgreSQL server shared by several stations, with the same schema. Opening checks that the
+/// database is ours, applies forward migrations in one transaction, and refuses a newer
+/// schema or a foreign/damaged file with a clear message, leaving it untouched.
+
+#include <QSqlDatabase>
+#include <QString>
+#include <memory>
+
+#include "ui/records/RecordTypes.h"
+
+namespace softcpm {
+
+/// Where the records live.
+///   "PATH" or "sqlite:PATH"              an SQLite file (created 0600 on first open)
+///   "postgresql://USER:PASS@HOST:PORT/DB" a PostgreSQL database (schema created on first open)
+struct DatabaseLocation {
+    enum class Kind { Sqlite, Postgres };
+    Kind kind = Kind::Sqlite;
+    QString sqlitePath;
+    QString host, user, password, databaseName;
+    int port = 5432;
+
+    /// Parses a location; throws InvalidRecord naming the problem. Any thread.
+    static DatabaseLocation parse(const QString& text);
+    /// The default SQLite file: QStandardPaths::AppDataLocation/softcpm.sqlite. Any thread
+    /// after QCoreApplication exists.
+    static DatabaseLocation defaultLocation();
+    /// Printable, without the password. Any thread.
+    QString displayName() const;
+};
+
+/// A connection, bound to the thread that opened it (Qt SQL's rule). The writer thread opens
+/// its own with openAnother() on that thread.
+class Database {
+public:
+    static constexpr int kSchemaVersion = 1;  ///< the schema this program writes
+
+    /// Opens (creates on first use), verifies and migrates. SQLite: WAL, foreign_keys=ON,
+    /// synchronous=FULL, busy_timeout; the file and its -wal/-shm are mode 0600.
+    /// Throws RecordsError: cannot open, not a SoftCPM database, damaged, schema newer than
+    /// kSchemaVersion ("was written by a newer SoftCPM (schema N); this program knows M").
+    /// The thread that calls it owns the connection.
+    static std::unique_ptr<Database> open(const DatabaseLocation& location);
+
+    /// A new connection to the same database for the calling thread (no migration).
+    std::unique_ptr<Database> openAnother() const;
+
+    ~Database();
+    Database(const Database&) = delete;
+    Database& operator=(const Database&) = delete;
+
+    QSqlDatabase& sql() { return m_db; }
+    const DatabaseLocation& location() const { return m_location; }
+    bool isPostgres() const { return m_location.kind == DatabaseLocation::Kind::Postgres; }
+    int schemaVersion() const { return m_schemaVersion; }
+
+    /// Marks every session of this station still "running" as "interrupted" (the program died
+    /// while recording it) and sets its end to its last committed sample. Returns how many.
+    /// Called once at start by the GUI and the CLI. Owner thread.
+    int markInterruptedSessions();
+
+    /// SQLite: PRAGMA integrity_check == "ok"; PostgreSQL: true. Owner thread.
+    bool integrityOk(QString* detail = nullptr);
+
+    /// This machine's station name (host name). Any thread.
+    static QString stationName();
+
+private:
+    Database() = default;
+    QSqlDatabase m_db;
+    QString m_connectionName;
+    DatabaseLocation m_location;
+    int m_schemaVersion = 0;
+};
+
+}  // namespace softcpm

@@ -1,0 +1,112 @@
+#pragma once
+/// @file RecordStore.h
+/// Everything that reads and changes the clinic's records except the 1 kHz samples (those go
+/// through SessionRecorder). Every change is checked against the acting user's role here, in
+/// the code that changes data, and every change to patients, prescriptions, presets, gains,
+/// calibration and users is written to the append-only audit log in the same transaction.
+/// All SQL uses bound parameters.
+///
+/// Thread: the thread that owns the Database.
+
+#include <QJsonObject>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "ui/records/Database.h"
+#include "ui/records/RecordTypes.h"
+
+namespace softcpm {
+
+class RecordStore {
+public:
+    explicit RecordStore(Database& db);
+
+    // --- users and login ----------------------------------------------------------------
+    /// True once any user exists (the first start asks for an administrator). Owner thread.
+    bool hasUsers();
+    /// Creates the first administrator; refused (PermissionDenied) once any user exists.
+    /// Password: at least 8 characters. Owner thread.
+    User createFirstAdministrator(const QString& login, const QString& fullName,
+                                  const QString& password);
+    /// The active user with these credentials, or nullopt (wrong login, wrong password or
+    /// inactive: the same answer for all three). PBKDF2-HMAC-SHA256, per-user random salt,
+    /// >= 100000 iterations. Owner thread.
+    std::optional<User> authenticate(const QString& login, const QString& password);
+    /// Administrator only. Throws InvalidRecord (duplicate login, bad field), PermissionDenied.
+    User createUser(const User& actor, const QString& login, const QString& fullName, Role role,
+                    const QString& password);
+    /// Administrator only; an administrator cannot demote or deactivate the last active
+    /// administrator. Audited.
+    void setUserRole(const User& actor, qint64 userId, Role role);
+    void setUserActive(const User& actor, qint64 userId, bool active);
+    /// Administrator for anyone, or the user for themself. Audited (values not stored).
+    void setPassword(const User& actor, qint64 userId, const QString& newPassword);
+    std::vector<User> users();
+    std::optional<User> user(qint64 id);
+
+    // --- patients and prescriptions (therapist and up) -------------------------------------
+    /// Returns the new id. Throws InvalidRecord (field and range named), PermissionDenied.
+    qint64 addPatient(const User& actor, const Patient& patient);
+    /// Audits each changed field with old and new value.
+    void updatePatient(const User& actor, const Patient& patient);
+    /// Patients whose record number or name contains @p filter (case-insensitive), by name.
+    std::vector<Patient> patients(const QString& filter = QString());
+    std::optional<Patient> patient(qint64 id);
+    std::optional<Patient> patientByRecordNumber(const QString& recordNumber);
+
+    qint64 addPrescription(const User& actor, const Prescription& prescription);
+    /// The newest prescription valid today, or nullopt.
+    std::optional<Prescription> currentPrescription(qint64 patientId);
+    /// Newest first.
+    std::vector<Prescription> prescriptions(qint64 patientId);
+
+    /// Saves (or replaces by name) a CPM preset of a patient. Audited.
+    qint64 savePreset(const User& actor, const CpmPreset& preset);
+    void deletePreset(const User& actor, qint64 presetId);
+    std::vector<CpmPreset> presets(qint64 patientId);
+
+    // --- engineering (engineer and up) ------------------------------------------------------
+    /// Saves (or replaces by name and kind) a named gain set. Audited per parameter.
+    qint64 saveGainSet(const User& actor, const GainSet& gains);
+    std::vector<GainSet> gainSets(const QString& controllerKind = QString());
+    /// A gain changed live or for the next session: who, when, old and new (audit log;
+    /// entity "gains", field = parameter name, entityId = the session id or 0).
+    void recordGainChange(const User& actor, qint64 sessionId, const QString& controllerKind,
+                          const QString& parameter, double oldValue, double newValue, bool live);
+    /// A calibration change of one channel ("angle", "pressure_a", ...): old and new
+    /// {"gain":..,"offset":..} as JSON text. Audited.
+    void recordCalibrationChange(const User& actor, const QString& channel,
+                                 const QJsonObject& oldValue, const QJsonObject& newValue);
+
+    // --- sessions -------------------------------------------------------------------------
+    /// Inserts a session with status Running and startedAt now; returns its id. Therapist and
+    /// up; a simulation with patientId 0 (training) is allowed for any role... except that
+    /// a session on a real device needs a patient. Throws InvalidRecord, PermissionDenied.
+    qint64 beginSession(const User& actor, const SessionRecord& session);
+    /// Sets the end time (now), final status and metrics. Owner thread.
+    void finishSession(qint64 sessionId, SessionStatus status, const QJsonObject& metrics);
+    /// Adds an event that does not come from the engine (e.g. "recording failed: disk full",
+    /// "parameter sigma 60 -> 80 by anna"), at session time @p timeS.
+    void addSessionNote(qint64 sessionId, double timeS, const QString& kind,
+                        const QString& detail);
+    std::optional<SessionRecord> session(qint64 id);
+    /// A patient's sessions, oldest first (the progress view); patientId 0: training sessions.
+    std::vector<SessionRecord> sessions(qint64 patientId);
+    /// Every session, newest first, at most @p limit.
+    std::vector<SessionRecord> recentSessions(int limit = 200);
+
+    // --- audit ----------------------------------------------------------------------------
+    /// Newest first; administrator and engineer may read all, a therapist the entries of
+    /// patients/prescriptions/presets. Throws PermissionDenied.
+    std::vector<AuditEntry> auditLog(const User& actor, int limit = 1000);
+
+private:
+    Database& m_db;
+};
+
+/// Throws PermissionDenied unless @p actor is active and has at least @p needed; @p what names
+/// the action for the message ("changing gains needs the engineer role"). Any thread.
+void requireRole(const User& actor, Role needed, const QString& what);
+
+}  // namespace softcpm

@@ -1,0 +1,135 @@
+#pragma once
+/// @file RecordTypes.h
+/// Plain data of the clinic's records: users, patients, prescriptions, presets, gain sets,
+/// sessions and the audit trail. Any thread (values only).
+
+#include <QDate>
+#include <QDateTime>
+#include <QJsonObject>
+#include <QString>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace softcpm {
+
+/// What a user may do. Each role includes the one before it.
+/// Therapist: patients, prescriptions, presets, sessions. Engineer: also tuning, gain sets,
+/// calibration, devices, simulation. Administrator: also users.
+enum class Role { Therapist = 0, Engineer = 1, Administrator = 2 };
+
+/// "therapist", "engineer", "administrator". Any thread.
+QString roleName(Role role);
+/// Inverse of roleName(); nullopt for anything else. Any thread.
+std::optional<Role> roleFromName(const QString& name);
+
+/// A records failure the user must see: the message names what and why (no SQL).
+class RecordsError : public std::runtime_error {
+public:
+    explicit RecordsError(const QString& message) : std::runtime_error(message.toStdString()) {}
+    QString message() const { return QString::fromStdString(what()); }
+};
+
+/// The acting user's role does not allow the change. The message says which role is needed.
+class PermissionDenied : public RecordsError {
+public:
+    using RecordsError::RecordsError;
+};
+
+/// A value failed validation; the message names the field and the allowed range.
+class InvalidRecord : public RecordsError {
+public:
+    using RecordsError::RecordsError;
+};
+
+struct User {
+    qint64 id = 0;
+    QString login;     ///< unique, 1..64 characters [A-Za-z0-9._-]
+    QString fullName;  ///< 1..200 characters
+    Role role = Role::Therapist;
+    bool active = true;
+};
+
+struct Patient {
+    qint64 id = 0;
+    QString recordNumber;  ///< unique, 1..64 characters
+    QString name;          ///< 1..200 characters
+    QDate dateOfBirth;     ///< valid, not in the future
+    QString joint;         ///< "knee", "elbow", "ankle", "wrist", "shoulder", "hip"
+    QString side;          ///< "left" or "right"
+    QString notes;         ///< free text, up to 10000 characters
+};
+
+/// The range and speed a clinician prescribed, valid from a date; the newest one whose
+/// validFrom is not in the future applies.
+struct Prescription {
+    qint64 id = 0;
+    qint64 patientId = 0;
+    double lowerDeg = -30.0;           ///< -40..40
+    double upperDeg = 30.0;            ///< -40..40, at least 5 above lowerDeg
+    double maxSpeedDegPerS = 10.0;     ///< 0.5..60
+    double sessionMinutes = 30.0;      ///< prescribed time per session, 1..600
+    QDate validFrom;                   ///< valid date
+    QString notes;
+    qint64 createdBy = 0;  ///< user id (set by the store)
+    QDateTime createdAt;   ///< UTC (set by the store)
+};
+
+/// Named CPM settings of one patient (lower/upper angle, speed, pauses, cycles or duration,
+/// warm-up...), as a JSON object the session setup page writes and reads.
+struct CpmPreset {
+    qint64 id = 0;
+    qint64 patientId = 0;
+    QString name;  ///< 1..100 characters, unique per patient (saving again replaces it)
+    QJsonObject settings;
+};
+
+/// Named controller gains: {"sigma": 60, "eta": 800, ...} for one controller kind.
+struct GainSet {
+    qint64 id = 0;
+    QString name;            ///< 1..100 characters, unique per controller kind
+    QString controllerKind;  ///< "ASTFC", "FSMC", "PID"
+    QJsonObject parameters;
+    qint64 createdBy = 0;
+    QDateTime createdAt;
+};
+
+/// How a session ended. Running while it is recorded; Interrupted when the program died.
+enum class SessionStatus { Running, Completed, Stopped, Aborted, Interrupted };
+/// "running", "completed", "stopped", "aborted", "interrupted". Any thread.
+QString sessionStatusName(SessionStatus status);
+std::optional<SessionStatus> sessionStatusFromName(const QString& name);
+
+struct SessionRecord {
+    qint64 id = 0;
+    qint64 patientId = 0;       ///< 0: no patient (simulation training)
+    qint64 userId = 0;
+    QString device;             ///< JointDevice::name(), e.g. "SIMULATION"
+    bool simulation = false;
+    QString station;            ///< host name of the machine that ran it
+    QJsonObject cpmSettings;    ///< the CpmSessionConfig, every field
+    QString controllerKind;
+    QJsonObject gains;          ///< every controller parameter at the start
+    QString gainSetName;        ///< empty when not from a named set
+    QJsonObject calibration;    ///< the device calibration used ({} for a simulation)
+    QString programVersion;
+    QDateTime startedAt;        ///< UTC
+    QDateTime endedAt;          ///< UTC; invalid while running
+    SessionStatus status = SessionStatus::Running;
+    QJsonObject metrics;        ///< see SessionMetrics::toJson()
+    qint64 sampleCount = 0;     ///< samples committed
+};
+
+struct AuditEntry {
+    qint64 id = 0;
+    QDateTime at;      ///< UTC
+    qint64 userId = 0;
+    QString login;
+    QString entity;    ///< "patient", "prescription", "gains", "calibration", "user", "preset"
+    qint64 entityId = 0;
+    QString field;     ///< which field, e.g. "name", "sigma"
+    QString oldValue;  ///< empty for a creation
+    QString newValue;
+};
+
+}  // namespace softcpm
