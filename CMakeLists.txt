@@ -20,7 +20,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(SOFTCPM_WITH_QT)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg LinguistTools Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Sql Network LinguistTools Test)
   find_package(Qwt 6.2 REQUIRED)
   qt_standard_project_setup()
 endif()

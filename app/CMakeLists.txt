@@ -9,6 +9,9 @@ add_library(softcpm_app STATIC
   CliCommands.h CliCommands.cpp
   DeviceConfigFile.h DeviceConfigFile.cpp
   SessionCommandLine.h SessionCommandLine.cpp
+  SimulatedPatients.h SimulatedPatients.cpp
+  AppRigFactory.h AppRigFactory.cpp
+  RecordsCommands.h RecordsCommands.cpp
 )
 target_link_libraries(softcpm_app PUBLIC softcpm_ui softcpm_devices softcpm_sim softcpm_core Qt6::Core)
 

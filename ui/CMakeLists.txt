@@ -1,11 +1,35 @@
-# softcpm_ui: Qt Widgets and Qwt views. Knows interfaces, not concrete devices.
+add_subdirectory(records)
+
+# softcpm_ui: Qt Widgets and Qwt views. Knows interfaces (RigFactory, JointDevice, Controller),
+# not concrete devices.
 add_library(softcpm_ui STATIC
   TrackingPlotRenderer.h TrackingPlotRenderer.cpp
   RingSeriesData.h RingSeriesData.cpp
   LivePlot.h LivePlot.cpp
+  PlotPanel.h PlotPanel.cpp
+  SessionReport.h SessionReport.cpp
+  RigFactory.h
+  LanguageManager.h LanguageManager.cpp
+  AppContext.h AppContext.cpp
+  SessionHost.h SessionHost.cpp
+  InactivityWatcher.h InactivityWatcher.cpp
+  LoginDialog.h LoginDialog.cpp
+  MotionPreview.h MotionPreview.cpp
+  SessionSetupPage.h SessionSetupPage.cpp
+  SessionProgressPanel.h SessionProgressPanel.cpp
+  TuningPanel.h TuningPanel.cpp
+  ControllerInternalsView.h ControllerInternalsView.cpp
+  CalibrationWizard.h CalibrationWizard.cpp
+  TrainingPanel.h TrainingPanel.cpp
+  PatientsPage.h PatientsPage.cpp
+  SessionsPage.h SessionsPage.cpp
+  ProgressView.h ProgressView.cpp
+  UsersPage.h UsersPage.cpp
+  AuditPage.h AuditPage.cpp
+  SettingsDialog.h SettingsDialog.cpp
   SessionRunner.h SessionRunner.cpp
   MainWindow.h MainWindow.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(softcpm_ui PUBLIC softcpm_devices softcpm_core Qt6::Widgets Qt6::Svg Qwt::Qwt
-  Threads::Threads)
+target_link_libraries(softcpm_ui PUBLIC softcpm_records softcpm_devices softcpm_core Qt6::Widgets
+  Qt6::Svg Qwt::Qwt Threads::Threads)

@@ -1,0 +1,3 @@
+// (in progress)
+#include <benchmark/benchmark.h>
+BENCHMARK_MAIN();

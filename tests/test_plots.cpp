@@ -1,0 +1,7 @@
+// (in progress)
+#include <QtTest>
+class Placeholder : public QObject {
+    Q_OBJECT
+};
+QTEST_MAIN(Placeholder)
+#include "test_plots.moc"

@@ -1,0 +1,5 @@
+// (in progress)
+#include "ui/SessionHost.h"
+namespace softcpm {
+SessionHost::~SessionHost() = default;
+}

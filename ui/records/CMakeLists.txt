@@ -1,0 +1,17 @@
+# softcpm_records: the clinic's records through Qt SQL (SQLite by default, PostgreSQL for a
+# shared record): schema and migrations, users, roles and audit, patients, prescriptions,
+# sessions, and the writer thread that stores the engine's 1 kHz samples. No widgets.
+add_library(softcpm_records STATIC
+  RecordTypes.h RecordTypes.cpp
+  PasswordHasher.h PasswordHasher.cpp
+  Schema.h Schema.cpp
+  Database.h Database.cpp
+  RecordStore.h RecordStore.cpp
+  SessionMetrics.h SessionMetrics.cpp
+  SessionRecorder.h SessionRecorder.cpp
+  SessionExport.h SessionExport.cpp
+)
+find_package(Threads REQUIRED)
+target_include_directories(softcpm_records PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(softcpm_records PUBLIC softcpm_devices softcpm_core Qt6::Core Qt6::Sql
+  Qt6::Network Threads::Threads)

@@ -1,0 +1,5 @@
+// (in progress)
+#include "ui/records/Database.h"
+namespace softcpm {
+Database::~Database() = default;
+}
