@@ -1,1 +1,1083 @@
-// (in progress)
+// Records storage: Database (open, refuse, migrate), PasswordHasher, RecordStore (roles,
+// validation, audit). Every test runs on SQLite; the parameterised ones also on PostgreSQL
+// when SOFTCPM_TEST_POSTGRES_URL is set (.ci/run sets it after starting a local server).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QRandomGenerator>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QUuid>
+#include <functional>
+#include <memory>
+
+#include "ui/records/Database.h"
+#include "ui/records/PasswordHasher.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/RecordTypes.h"
+#include "ui/records/Schema.h"
+
+using namespace softcpm;
+
+namespace {
+
+void ensureApp() {
+    static int argc = 1;
+    static char name[] = "test_records";
+    static char* argv[] = {name, nullptr};
+    static QCoreApplication* app =
+        QCoreApplication::instance() ? nullptr : new QCoreApplication(argc, argv);
+    (void)app;
+}
+
+QByteArray fileBytes(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    return file.readAll();
+}
+
+mode_t fileMode(const QString& path) {
+    struct stat st {};
+    if (::stat(QFile::encodeName(path).constData(), &st) != 0) return 0;
+    return st.st_mode & 0777;
+}
+
+/// Runs @p body on a raw Qt SQL connection to an SQLite file (no SoftCPM checks).
+void withRawSqlite(const QString& path, const std::function<void(QSqlDatabase&)>& body) {
+    const QString name = QUuid::createUuid().toString();
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        db.setDatabaseName(path);
+        ASSERT_TRUE(db.open()) << db.lastError().text().toStdString();
+        body(db);
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(name);
+}
+
+/// Runs @p body on a raw connection to the PostgreSQL test database.
+void withRawPostgres(const DatabaseLocation& location,
+                     const std::function<void(QSqlDatabase&)>& body) {
+    const QString name = QUuid::createUuid().toString();
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name);
+        db.setHostName(location.host);
+        db.setPort(location.port);
+        db.setUserName(location.user);
+        db.setPassword(location.password);
+        db.setDatabaseName(location.databaseName);
+        ASSERT_TRUE(db.open()) << db.lastError().text().toStdString();
+        body(db);
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(name);
+}
+
+bool rawExec(QSqlDatabase& db, const QString& sql, QString* error = nullptr) {
+    QSqlQuery query(db);
+    const bool ok = query.exec(sql);
+    if (error) *error = query.lastError().text();
+    return ok;
+}
+
+}  // namespace
+
+// --- locations ----------------------------------------------------------------------------------
+
+TEST(DatabaseLocation, ParsesPathsAndSqliteUrls) {
+    ensureApp();
+    auto plain = DatabaseLocation::parse(QStringLiteral("/tmp/x/records.sqlite"));
+    EXPECT_EQ(plain.kind, DatabaseLocation::Kind::Sqlite);
+    EXPECT_EQ(plain.sqlitePath, QStringLiteral("/tmp/x/records.sqlite"));
+    auto prefixed = DatabaseLocation::parse(QStringLiteral("sqlite:/tmp/y.sqlite"));
+    EXPECT_EQ(prefixed.sqlitePath, QStringLiteral("/tmp/y.sqlite"));
+    auto relative = DatabaseLocation::parse(QStringLiteral("rel.sqlite"));
+    EXPECT_EQ(relative.sqlitePath, QDir::current().absoluteFilePath(QStringLiteral("rel.sqlite")));
+}
+
+TEST(DatabaseLocation, ParsesPostgresUrlWithPercentDecoding) {
+    auto pg = DatabaseLocation::parse(QStringLiteral(
+        "postgresql://clinic%20user:p%40ss%3Aw%2Frd@db.example.org:6543/cpm_records"));
+    EXPECT_EQ(pg.kind, DatabaseLocation::Kind::Postgres);
+    EXPECT_EQ(pg.user, QStringLiteral("clinic user"));
+    EXPECT_EQ(pg.password, QStringLiteral("p@ss:w/rd"));
+    EXPECT_EQ(pg.host, QStringLiteral("db.example.org"));
+    EXPECT_EQ(pg.port, 6543);
+    EXPECT_EQ(pg.databaseName, QStringLiteral("cpm_records"));
+    EXPECT_FALSE(pg.displayName().contains(QStringLiteral("p@ss")));
+    auto defaultPort = DatabaseLocation::parse(QStringLiteral("postgresql://u:p@host/db"));
+    EXPECT_EQ(defaultPort.port, 5432);
+}
+
+TEST(DatabaseLocation, RejectsMalformedLocationsNamingTheProblem) {
+    auto message = [](const char* text) {
+        try {
+            DatabaseLocation::parse(QString::fromUtf8(text));
+        } catch (const InvalidRecord& e) {
+            return e.message();
+        }
+        return QStringLiteral("(accepted)");
+    };
+    EXPECT_TRUE(message("").contains(QStringLiteral("empty")));
+    EXPECT_TRUE(message("sqlite:").contains(QStringLiteral("no file path")));
+    EXPECT_TRUE(message("mysql://u:p@h/db").contains(QStringLiteral("mysql")));
+    EXPECT_TRUE(message("postgresql://u:p@:5432/db").contains(QStringLiteral("host")));
+    EXPECT_TRUE(message("postgresql://h:5432/db").contains(QStringLiteral("user")));
+    EXPECT_TRUE(message("postgresql://u:p@h:5432/").contains(QStringLiteral("database name")));
+    EXPECT_TRUE(message("postgresql://u:p@h:99999/db").contains(QStringLiteral("port")));
+    EXPECT_FALSE(
+        message("postgresql://u:secretpw@h:99999/db").contains(QStringLiteral("secretpw")));
+}
+
+TEST(DatabaseLocation, DefaultIsUnderAppData) {
+    ensureApp();
+    QTemporaryDir home;
+    qputenv("XDG_DATA_HOME", home.path().toUtf8());
+    const auto location = DatabaseLocation::defaultLocation();
+    qunsetenv("XDG_DATA_HOME");
+    EXPECT_EQ(location.kind, DatabaseLocation::Kind::Sqlite);
+    EXPECT_TRUE(location.sqlitePath.startsWith(home.path())) << location.sqlitePath.toStdString();
+    EXPECT_TRUE(location.sqlitePath.endsWith(QStringLiteral("/softcpm.sqlite")));
+    EXPECT_TRUE(QFileInfo(location.sqlitePath).absoluteDir().exists());
+}
+
+// --- SQLite files
+// ---------------------------------------------------------------------------------
+
+class SqliteFileTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ensureApp();
+        ASSERT_TRUE(m_dir.isValid());
+        m_path = m_dir.filePath(QStringLiteral("sub/records.sqlite"));
+    }
+    DatabaseLocation location() const {
+        return DatabaseLocation::parse(QStringLiteral("sqlite:") + m_path);
+    }
+    /// The message of the RecordsError Database::open throws, or "(opened)".
+    QString openError(const QString& path) {
+        try {
+            Database::open(DatabaseLocation::parse(path));
+        } catch (const RecordsError& e) {
+            return e.message();
+        }
+        return QStringLiteral("(opened)");
+    }
+    QTemporaryDir m_dir;
+    QString m_path;
+};
+
+TEST_F(SqliteFileTest, CreatesOnFirstOpenOwnerOnlyAndReopens) {
+    {
+        auto db = Database::open(location());
+        EXPECT_EQ(db->schemaVersion(), Database::kSchemaVersion);
+        EXPECT_EQ(fileMode(m_path), 0600u);
+        if (QFile::exists(m_path + "-wal")) EXPECT_EQ(fileMode(m_path + "-wal"), 0600u);
+        if (QFile::exists(m_path + "-shm")) EXPECT_EQ(fileMode(m_path + "-shm"), 0600u);
+        QSqlQuery pragma(db->sql());
+        ASSERT_TRUE(pragma.exec("PRAGMA journal_mode"));
+        ASSERT_TRUE(pragma.next());
+        EXPECT_EQ(pragma.value(0).toString(), QStringLiteral("wal"));
+        ASSERT_TRUE(pragma.exec("PRAGMA synchronous"));
+        ASSERT_TRUE(pragma.next());
+        EXPECT_EQ(pragma.value(0).toInt(), 2);  // FULL
+        ASSERT_TRUE(pragma.exec("PRAGMA foreign_keys"));
+        ASSERT_TRUE(pragma.next());
+        EXPECT_EQ(pragma.value(0).toInt(), 1);
+        pragma.finish();
+        QString detail;
+        EXPECT_TRUE(db->integrityOk(&detail)) << detail.toStdString();
+        RecordStore store(*db);
+        store.createFirstAdministrator("admin", "Ada Admin", "correct horse");
+    }
+    auto again = Database::open(location());
+    EXPECT_EQ(again->schemaVersion(), Database::kSchemaVersion);
+    RecordStore store(*again);
+    EXPECT_TRUE(store.hasUsers());
+    EXPECT_EQ(fileMode(m_path), 0600u);
+    auto other = again->openAnother();
+    EXPECT_TRUE(RecordStore(*other).hasUsers());
+}
+
+TEST_F(SqliteFileTest, OpensAfterAWriterDiedLeavingItsWal) {
+    { Database::open(location()); }
+    // A child process commits a row and dies without closing: the -wal and -shm stay behind,
+    // as after SIGKILL. The read-only inspection and the reopen must see the committed row.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        int code = 1;
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), "child");
+            db.setDatabaseName(m_path);
+            if (db.open() && rawExec(db, "PRAGMA synchronous=FULL") &&
+                rawExec(db, "INSERT INTO schema_info (key, value) VALUES ('note', 'from child')")) {
+                code = 0;
+            }
+        }
+        ::_exit(code);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    ASSERT_TRUE(QFile::exists(m_path + "-wal"));
+    auto db = Database::open(location());
+    QSqlQuery q(db->sql());
+    ASSERT_TRUE(q.exec("SELECT value FROM schema_info WHERE key = 'note'"));
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toString(), QStringLiteral("from child"));
+    q.finish();
+    EXPECT_TRUE(db->integrityOk());
+}
+
+TEST_F(SqliteFileTest, BigFilesAreCheckedTableByTable) {
+    { Database::open(location()); }
+    Database::setQuickCheckLimitBytes(0);
+    EXPECT_EQ(openError(m_path), QStringLiteral("(opened)"));
+    Database::setQuickCheckLimitBytes(Database::kDefaultQuickCheckLimitBytes);
+}
+
+TEST_F(SqliteFileTest, RefusesRandomBytesUntouched) {
+    QDir().mkpath(QFileInfo(m_path).absolutePath());
+    QByteArray bytes(8192, Qt::Uninitialized);
+    QRandomGenerator(42).generate(bytes.begin(), bytes.end());
+    {
+        QFile file(m_path);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write(bytes);
+    }
+    const QString message = openError(m_path);
+    EXPECT_TRUE(message.contains(QStringLiteral("not an SQLite file"))) << message.toStdString();
+    EXPECT_TRUE(message.contains(m_path));
+    EXPECT_EQ(fileBytes(m_path), bytes);
+    EXPECT_FALSE(QFile::exists(m_path + "-wal"));
+}
+
+TEST_F(SqliteFileTest, RefusesForeignSqliteDatabaseUntouched) {
+    QDir().mkpath(QFileInfo(m_path).absolutePath());
+    withRawSqlite(m_path, [](QSqlDatabase& db) {
+        ASSERT_TRUE(rawExec(db, "CREATE TABLE invoices (id INTEGER PRIMARY KEY, amount REAL)"));
+        ASSERT_TRUE(rawExec(db, "INSERT INTO invoices (amount) VALUES (12.5)"));
+    });
+    const QByteArray before = fileBytes(m_path);
+    ASSERT_FALSE(before.isEmpty());
+    const QString message = openError(m_path);
+    EXPECT_TRUE(message.contains(QStringLiteral("not a SoftCPM records database")))
+        << message.toStdString();
+    EXPECT_EQ(fileBytes(m_path), before);
+}
+
+TEST_F(SqliteFileTest, RefusesDamagedDatabaseUntouched) {
+    {
+        auto db = Database::open(location());
+        RecordStore store(*db);
+        auto admin = store.createFirstAdministrator("admin", "Ada Admin", "correct horse");
+        for (int i = 0; i < 60; ++i) {
+            Patient p;
+            p.recordNumber = QStringLiteral("R%1").arg(i);
+            p.name = QStringLiteral("Patient number %1 with a long enough name").arg(i);
+            p.dateOfBirth = QDate(1970, 1, 1).addDays(i);
+            p.joint = "knee";
+            p.side = "left";
+            p.notes = QString(200, QChar('n'));
+            store.addPatient(admin, p);
+        }
+    }
+    QByteArray bytes = fileBytes(m_path);
+    ASSERT_GT(bytes.size(), 4096 * 4);
+    // Scribble over the b-tree page headers past the first two pages: the header and page 1
+    // stay valid (so it still looks like SQLite), the tables do not.
+    for (qsizetype page = 2 * 4096; page + 64 <= bytes.size(); page += 4096) {
+        for (int i = 0; i < 64; ++i) bytes[page + i] = static_cast<char>(0xA5);
+    }
+    {
+        QFile file(m_path);
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write(bytes);
+    }
+    const QString message = openError(m_path);
+    EXPECT_TRUE(message.contains(QStringLiteral("damaged"))) << message.toStdString();
+    EXPECT_EQ(fileBytes(m_path), bytes);
+    // A file too big for a whole-file check is checked table by table: still refused.
+    Database::setQuickCheckLimitBytes(0);
+    const QString perTable = openError(m_path);
+    Database::setQuickCheckLimitBytes(Database::kDefaultQuickCheckLimitBytes);
+    EXPECT_TRUE(perTable.contains(QStringLiteral("damaged"))) << perTable.toStdString();
+    EXPECT_EQ(fileBytes(m_path), bytes);
+}
+
+TEST_F(SqliteFileTest, RefusesNewerSchemaUntouched) {
+    { Database::open(location()); }
+    withRawSqlite(m_path, [](QSqlDatabase& db) {
+        ASSERT_TRUE(
+            rawExec(db, "UPDATE schema_info SET value = '99' WHERE key = 'schema_version'"));
+    });
+    const QByteArray before = fileBytes(m_path);
+    const QString message = openError(m_path);
+    EXPECT_TRUE(message.contains(
+        QStringLiteral("was written by a newer SoftCPM (schema 99); this program knows schema %1")
+            .arg(Database::kSchemaVersion)))
+        << message.toStdString();
+    EXPECT_TRUE(message.contains(QStringLiteral("It was not changed.")));
+    EXPECT_EQ(fileBytes(m_path), before);
+}
+
+TEST_F(SqliteFileTest, MigratesVersion1KeepingData) {
+    QDir().mkpath(QFileInfo(m_path).absolutePath());
+    withRawSqlite(m_path, [](QSqlDatabase& db) {
+        migrateSchema(db, false, 0, 1);
+        EXPECT_EQ(readSchemaVersion(db, false), 1);
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO users (login, full_name, role, password_hash, created_at)"
+                            " VALUES ('old', 'Old Admin', 'administrator', 'x', "
+                            "'2025-01-01T00:00:00.000Z')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO patients (record_number, name, date_of_birth, joint,"
+                            " side, created_by, created_at) VALUES ('P-1', 'Ola Nordmann',"
+                            " '1960-05-04', 'knee', 'right', 1, '2025-01-01T00:00:00.000Z')"));
+        QString error;
+        EXPECT_FALSE(rawExec(db, "SELECT count(*) FROM cpm_presets", &error));
+    });
+    auto db = Database::open(location());
+    EXPECT_EQ(db->schemaVersion(), 2);
+    RecordStore store(*db);
+    auto patient = store.patientByRecordNumber("P-1");
+    ASSERT_TRUE(patient.has_value());
+    EXPECT_EQ(patient->name, QStringLiteral("Ola Nordmann"));
+    EXPECT_EQ(patient->dateOfBirth, QDate(1960, 5, 4));
+    // The version-2 parts work on the migrated data.
+    User admin;
+    admin.id = 1;
+    admin.login = "old";
+    admin.role = Role::Administrator;
+    CpmPreset preset;
+    preset.patientId = patient->id;
+    preset.name = "gentle";
+    preset.settings = QJsonObject{{"lower_deg", -10}, {"upper_deg", 20}};
+    store.savePreset(admin, preset);
+    auto presets = store.presets(patient->id);
+    ASSERT_EQ(presets.size(), 1u);
+    EXPECT_EQ(presets[0].settings.value("upper_deg").toInt(), 20);
+    QSqlQuery query(db->sql());
+    ASSERT_TRUE(query.exec("SELECT last_sample_time_s FROM sessions"));
+}
+
+// --- password hashes
+// ------------------------------------------------------------------------------
+
+TEST(PasswordHasher, SaltedSlowAndVerifiable) {
+    ensureApp();
+    QElapsedTimer timer;
+    timer.start();
+    const QString a = PasswordHasher::hash("correct horse battery");
+    const qint64 hashMs = timer.elapsed();
+    const QString b = PasswordHasher::hash("correct horse battery");
+    RecordProperty("hash_ms", static_cast<int>(hashMs));
+    std::printf("PBKDF2-HMAC-SHA256 x %d: %lld ms per hash\n", PasswordHasher::kIterations,
+                static_cast<long long>(hashMs));
+    EXPECT_NE(a, b);  // a fresh salt each time
+    const QStringList parts = a.split('$');
+    ASSERT_EQ(parts.size(), 4);
+    EXPECT_EQ(parts[0], QStringLiteral("pbkdf2-sha256"));
+    EXPECT_GE(parts[1].toInt(), 120000);
+    EXPECT_EQ(QByteArray::fromBase64(parts[2].toLatin1()).size(), 16);
+    EXPECT_EQ(QByteArray::fromBase64(parts[3].toLatin1()).size(), 32);
+    EXPECT_TRUE(PasswordHasher::verify("correct horse battery", a));
+    EXPECT_TRUE(PasswordHasher::verify("correct horse battery", b));
+    EXPECT_FALSE(PasswordHasher::verify("correct horse batterY", a));
+    EXPECT_FALSE(PasswordHasher::verify("", a));
+    // A tampered or weakened stored hash never verifies.
+    QStringList weak = parts;
+    weak[1] = QStringLiteral("1000");
+    EXPECT_FALSE(PasswordHasher::verify("correct horse battery", weak.join('$')));
+    EXPECT_FALSE(PasswordHasher::verify("correct horse battery", "plain-text"));
+    QStringList otherHash = parts;
+    otherHash[3] = QString::fromLatin1(QByteArray(32, 'x').toBase64());
+    EXPECT_FALSE(PasswordHasher::verify("correct horse battery", otherHash.join('$')));
+}
+
+// --- both engines -------------------------------------------------------------------------------
+
+namespace {
+
+const QString kPassword = QStringLiteral("s3cret-passw0rd");
+
+/// A fresh, empty database of one engine for one test: an SQLite file in a temporary folder, or
+/// a new PostgreSQL database created and dropped around the test (ctest runs tests in parallel
+/// processes; a database each keeps them apart).
+class BackendTest : public ::testing::TestWithParam<const char*> {
+protected:
+    void SetUp() override {
+        ensureApp();
+        if (postgres()) {
+            const QByteArray url = qgetenv("SOFTCPM_TEST_POSTGRES_URL");
+            if (url.isEmpty()) {
+                GTEST_SKIP() << "SOFTCPM_TEST_POSTGRES_URL is not set: PostgreSQL tests skipped "
+                                "(.ci/run starts a local server and sets it)";
+            }
+            m_server = DatabaseLocation::parse(QString::fromUtf8(url));
+            m_location = m_server;
+            m_location.databaseName =
+                QStringLiteral("softcpm_t_%1_%2")
+                    .arg(QCoreApplication::applicationPid())
+                    .arg(QRandomGenerator::system()->generate64() % 1000000000ULL);
+            QString error;
+            bool created = false;
+            withRawPostgres(m_server, [&](QSqlDatabase& db) {
+                created = rawExec(db, "CREATE DATABASE " + m_location.databaseName, &error);
+            });
+            ASSERT_TRUE(created) << "CREATE DATABASE (the test role needs CREATEDB): "
+                                 << error.toStdString();
+            m_createdDatabase = true;
+        } else {
+            ASSERT_TRUE(m_dir.isValid());
+            m_location = DatabaseLocation::parse("sqlite:" + m_dir.filePath("records.sqlite"));
+        }
+    }
+    void TearDown() override {
+        m_store.reset();
+        m_db.reset();
+        if (m_createdDatabase) {
+            // Not WITH (FORCE): that fails when autovacuum happens to be connected (the test
+            // role may not terminate it); a plain DROP waits up to 5 s for such visitors.
+            withRawPostgres(m_server, [&](QSqlDatabase& db) {
+                QString error;
+                bool dropped = false;
+                for (int attempt = 0; attempt < 5 && !dropped; ++attempt) {
+                    dropped =
+                        rawExec(db, "DROP DATABASE IF EXISTS " + m_location.databaseName, &error);
+                }
+                EXPECT_TRUE(dropped) << error.toStdString();
+            });
+        }
+    }
+    bool postgres() const { return std::string(GetParam()) == "postgres"; }
+    void withRaw(const std::function<void(QSqlDatabase&)>& body) {
+        if (postgres()) {
+            withRawPostgres(m_location, body);
+        } else {
+            withRawSqlite(m_location.sqlitePath, body);
+        }
+    }
+    QString openError() {
+        try {
+            Database::open(m_location);
+        } catch (const RecordsError& e) {
+            return e.message();
+        }
+        return QStringLiteral("(opened)");
+    }
+    qint64 countRows(const QString& sql) {
+        QSqlQuery query(m_db->sql());
+        EXPECT_TRUE(query.exec(sql)) << query.lastError().text().toStdString();
+        return query.next() ? query.value(0).toLongLong() : -1;
+    }
+
+    QTemporaryDir m_dir;
+    DatabaseLocation m_server, m_location;
+    bool m_createdDatabase = false;
+    std::unique_ptr<Database> m_db;
+    std::unique_ptr<RecordStore> m_store;
+};
+
+std::string backendName(const ::testing::TestParamInfo<const char*>& info) { return info.param; }
+
+/// An open store with an administrator, a therapist and an engineer. They share one password
+/// hash, computed once per process: a slow hash per user would make the suite crawl.
+class StoreTest : public BackendTest {
+protected:
+    void SetUp() override {
+        BackendTest::SetUp();
+        if (IsSkipped() || HasFatalFailure()) return;
+        m_db = Database::open(m_location);
+        m_store = std::make_unique<RecordStore>(*m_db);
+        m_admin = addUser("admin", Role::Administrator);
+        m_therapist = addUser("thea", Role::Therapist);
+        m_engineer = addUser("enzo", Role::Engineer);
+    }
+    User addUser(const QString& login, Role role) {
+        static const QString hash = PasswordHasher::hash(kPassword);
+        QSqlQuery query(m_db->sql());
+        EXPECT_TRUE(
+            query.prepare("INSERT INTO users (login, full_name, role, password_hash, active,"
+                          " created_at) VALUES (?, ?, ?, ?, 1, '2026-01-01T00:00:00.000Z')"));
+        query.addBindValue(login);
+        query.addBindValue(login.toUpper());
+        query.addBindValue(roleName(role));
+        query.addBindValue(hash);
+        EXPECT_TRUE(query.exec()) << query.lastError().text().toStdString();
+        query.finish();
+        for (const User& u : m_store->users()) {
+            if (u.login == login) return u;
+        }
+        ADD_FAILURE() << "user not stored";
+        return {};
+    }
+    Patient samplePatient(const QString& recordNumber = QStringLiteral("P-100")) {
+        Patient p;
+        p.recordNumber = recordNumber;
+        p.name = QStringLiteral("Kari Nordmann");
+        p.dateOfBirth = QDate(1958, 3, 14);
+        p.joint = QStringLiteral("knee");
+        p.side = QStringLiteral("left");
+        return p;
+    }
+    qint64 auditCount() { return countRows("SELECT count(*) FROM audit_log"); }
+
+    User m_admin, m_therapist, m_engineer;
+};
+
+template <typename E, typename F>
+QString thrownMessage(F&& f) {
+    try {
+        f();
+    } catch (const E& e) {
+        return e.message();
+    } catch (const std::exception& e) {
+        return QStringLiteral("(other exception: %1)").arg(e.what());
+    }
+    return QStringLiteral("(no exception)");
+}
+
+}  // namespace
+
+TEST_P(BackendTest, CreatesThenReopensAndRefusesNewerSchemaUntouched) {
+    {
+        auto db = Database::open(m_location);
+        EXPECT_EQ(db->schemaVersion(), Database::kSchemaVersion);
+        EXPECT_TRUE(db->integrityOk());
+    }
+    { EXPECT_EQ(Database::open(m_location)->schemaVersion(), Database::kSchemaVersion); }
+    withRaw([](QSqlDatabase& db) {
+        ASSERT_TRUE(rawExec(db, "UPDATE schema_info SET value = '7' WHERE key = 'schema_version'"));
+    });
+    const QString message = openError();
+    EXPECT_TRUE(message.contains(
+        QStringLiteral("was written by a newer SoftCPM (schema 7); this program knows schema %1")
+            .arg(Database::kSchemaVersion)))
+        << message.toStdString();
+    withRaw([](QSqlDatabase& db) {
+        QSqlQuery q(db);
+        ASSERT_TRUE(q.exec("SELECT value FROM schema_info WHERE key = 'schema_version'"));
+        ASSERT_TRUE(q.next());
+        EXPECT_EQ(q.value(0).toString(), QStringLiteral("7"));
+        // Still version 2's tables only: nothing was migrated or dropped.
+        EXPECT_TRUE(q.exec("SELECT count(*) FROM cpm_presets"));
+    });
+}
+
+TEST_P(BackendTest, RefusesForeignDatabase) {
+    withRaw([](QSqlDatabase& db) {
+        ASSERT_TRUE(rawExec(db, "CREATE TABLE invoices (id INTEGER PRIMARY KEY, amount REAL)"));
+        ASSERT_TRUE(rawExec(db, "INSERT INTO invoices (id, amount) VALUES (1, 12.5)"));
+    });
+    const QString message = openError();
+    EXPECT_TRUE(message.contains(QStringLiteral("not a SoftCPM records database")))
+        << message.toStdString();
+    withRaw([](QSqlDatabase& db) {
+        QSqlQuery q(db);
+        ASSERT_TRUE(q.exec("SELECT amount FROM invoices"));
+        ASSERT_TRUE(q.next());
+        EXPECT_DOUBLE_EQ(q.value(0).toDouble(), 12.5);
+        QString error;
+        EXPECT_FALSE(rawExec(db, "SELECT count(*) FROM schema_info", &error));
+    });
+}
+
+TEST_P(BackendTest, MigratesVersion1ToCurrentKeepingData) {
+    const bool pg = postgres();
+    withRaw([pg](QSqlDatabase& db) {
+        migrateSchema(db, pg, 0, 1);
+        EXPECT_EQ(readSchemaVersion(db, pg), 1);
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO users (login, full_name, role, password_hash, created_at)"
+                            " VALUES ('old', 'Old Admin', 'administrator', 'x', "
+                            "'2025-01-01T00:00:00.000Z')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO patients (record_number, name, date_of_birth, joint,"
+                            " side, created_by, created_at) VALUES ('P-1', 'Ola Nordmann',"
+                            " '1960-05-04', 'knee', 'right', 1, '2025-01-01T00:00:00.000Z')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO sessions (patient_id, user_id, device, simulation,"
+                            " station, cpm_settings_json, controller_kind, gains_json,"
+                            " program_version, started_at, status) VALUES (1, 1, 'SIMULATION',"
+                            " 1, 'st', '{}', 'ASTFC', '{}', '0.1', '2025-01-01T00:00:00.000Z',"
+                            " 'completed')"));
+        QString error;
+        EXPECT_FALSE(rawExec(db, "SELECT count(*) FROM cpm_presets", &error));
+    });
+    m_db = Database::open(m_location);
+    EXPECT_EQ(m_db->schemaVersion(), 2);
+    RecordStore store(*m_db);
+    auto patient = store.patientByRecordNumber("P-1");
+    ASSERT_TRUE(patient.has_value());
+    EXPECT_EQ(patient->name, QStringLiteral("Ola Nordmann"));
+    EXPECT_EQ(patient->dateOfBirth, QDate(1960, 5, 4));
+    ASSERT_EQ(store.sessions(patient->id).size(), 1u);
+    EXPECT_EQ(countRows("SELECT count(*) FROM sessions WHERE last_sample_time_s = 0"), 1);
+    User old;
+    old.id = 1;
+    old.login = "old";
+    old.role = Role::Administrator;
+    CpmPreset preset;
+    preset.patientId = patient->id;
+    preset.name = "gentle";
+    preset.settings = QJsonObject{{"lower_deg", -10}, {"upper_deg", 20}};
+    store.savePreset(old, preset);
+    auto presets = store.presets(patient->id);
+    ASSERT_EQ(presets.size(), 1u);
+    EXPECT_EQ(presets[0].settings.value("upper_deg").toInt(), 20);
+}
+
+TEST_P(StoreTest, UsersAuthenticateWithSaltedHashes) {
+    EXPECT_TRUE(m_store->hasUsers());
+    EXPECT_TRUE(thrownMessage<PermissionDenied>([&] {
+                    m_store->createFirstAdministrator("second", "Second", kPassword);
+                }).contains("exists already"));
+    auto ok = m_store->authenticate("admin", kPassword);
+    ASSERT_TRUE(ok.has_value());
+    EXPECT_EQ(ok->id, m_admin.id);
+    EXPECT_EQ(ok->role, Role::Administrator);
+    EXPECT_FALSE(m_store->authenticate("admin", kPassword + "x").has_value());
+    EXPECT_FALSE(m_store->authenticate("nobody", kPassword).has_value());
+
+    const User u1 =
+        m_store->createUser(m_admin, "u1", "User One", Role::Therapist, "same-password");
+    const User u2 = m_store->createUser(m_admin, "u2", "User Two", Role::Engineer, "same-password");
+    QStringList hashes;
+    QSqlQuery q(m_db->sql());
+    ASSERT_TRUE(q.exec("SELECT password_hash FROM users WHERE login IN ('u1', 'u2')"));
+    while (q.next()) hashes << q.value(0).toString();
+    q.finish();
+    ASSERT_EQ(hashes.size(), 2);
+    EXPECT_NE(hashes[0], hashes[1]);
+    EXPECT_FALSE(hashes[0].contains("same-password"));
+    EXPECT_TRUE(m_store->authenticate("u2", "same-password").has_value());
+
+    m_store->setUserActive(m_admin, u1.id, false);
+    EXPECT_FALSE(m_store->authenticate("u1", "same-password").has_value());
+    m_store->setPassword(u2, u2.id, "another-password");
+    EXPECT_FALSE(m_store->authenticate("u2", "same-password").has_value());
+    EXPECT_TRUE(m_store->authenticate("u2", "another-password").has_value());
+
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->createUser(m_admin, "u1", "Again", Role::Therapist, kPassword);
+                }).contains("taken"));
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->createUser(m_admin, "bad login", "X", Role::Therapist, kPassword);
+                }).contains("Login"));
+    const QString shortPassword = thrownMessage<InvalidRecord>(
+        [&] { m_store->createUser(m_admin, "u3", "X", Role::Therapist, "short"); });
+    EXPECT_TRUE(shortPassword.contains("Password") && shortPassword.contains("8"))
+        << shortPassword.toStdString();
+}
+
+TEST_P(StoreTest, RolesAreEnforcedInEveryMutatingMethod) {
+    const qint64 patientId = m_store->addPatient(m_therapist, samplePatient());
+    const qint64 before = auditCount();
+    auto denied = [](auto&& f) { return thrownMessage<PermissionDenied>(f); };
+    // Users: administrator only.
+    EXPECT_TRUE(denied([&] {
+                    m_store->createUser(m_engineer, "x1", "X", Role::Therapist, kPassword);
+                }).contains("administrator"));
+    EXPECT_TRUE(denied([&] {
+                    m_store->setUserRole(m_therapist, m_therapist.id, Role::Administrator);
+                }).contains("administrator"));
+    EXPECT_TRUE(denied([&] {
+                    m_store->setUserActive(m_engineer, m_therapist.id, false);
+                }).contains("administrator"));
+    EXPECT_TRUE(denied([&] {
+                    m_store->setPassword(m_engineer, m_therapist.id, "new-password");
+                }).contains("administrator"));
+    // Engineering: engineer and up.
+    GainSet gains;
+    gains.name = "soft";
+    gains.controllerKind = "ASTFC";
+    gains.parameters = QJsonObject{{"sigma", 60}};
+    EXPECT_TRUE(denied([&] { m_store->saveGainSet(m_therapist, gains); }).contains("engineer"));
+    EXPECT_TRUE(denied([&] {
+                    m_store->recordGainChange(m_therapist, 0, "ASTFC", "sigma", 60, 80, true);
+                }).contains("engineer"));
+    EXPECT_TRUE(denied([&] {
+                    m_store->recordCalibrationChange(m_therapist, "angle", {}, {{"gain", 1.0}});
+                }).contains("engineer"));
+    // A forged User value does not help: the stored role counts.
+    User forged = m_therapist;
+    forged.role = Role::Administrator;
+    EXPECT_TRUE(denied([&] {
+                    m_store->createUser(forged, "x2", "X", Role::Administrator, kPassword);
+                }).contains("administrator"));
+    User unknown;
+    unknown.id = 999;
+    unknown.login = "ghost";
+    unknown.role = Role::Administrator;
+    EXPECT_FALSE(denied([&] {
+                     m_store->addPatient(unknown, samplePatient("P-X"));
+                 }).startsWith("(no exception"));
+    EXPECT_EQ(auditCount(), before);  // nothing refused was written
+    EXPECT_TRUE(m_store->gainSets().empty());
+
+    // Patients, prescriptions, presets, sessions: a deactivated therapist can do none of them.
+    m_store->setUserActive(m_admin, m_therapist.id, false);
+    const qint64 afterDeactivation = auditCount();
+    Prescription rx;
+    rx.patientId = patientId;
+    rx.validFrom = QDate::currentDate();
+    CpmPreset preset;
+    preset.patientId = patientId;
+    preset.name = "p";
+    preset.settings = QJsonObject{{"lower_deg", 0}};
+    SessionRecord session;
+    session.patientId = patientId;
+    session.device = "SIMULATION";
+    session.simulation = true;
+    session.controllerKind = "ASTFC";
+    Patient changed = samplePatient();
+    changed.id = patientId;
+    changed.name = "Changed";
+    EXPECT_TRUE(
+        denied([&] { m_store->addPatient(m_therapist, samplePatient("P-2")); }).contains("active"));
+    EXPECT_TRUE(denied([&] { m_store->updatePatient(m_therapist, changed); }).contains("active"));
+    EXPECT_TRUE(denied([&] { m_store->addPrescription(m_therapist, rx); }).contains("active"));
+    EXPECT_TRUE(denied([&] { m_store->savePreset(m_therapist, preset); }).contains("active"));
+    EXPECT_TRUE(denied([&] { m_store->beginSession(m_therapist, session); }).contains("active"));
+    EXPECT_TRUE(denied([&] { m_store->auditLog(m_therapist); }).contains("active"));
+    EXPECT_EQ(auditCount(), afterDeactivation);
+    // ...while the engineer (therapist and up) can.
+    EXPECT_GT(m_store->addPrescription(m_engineer, rx), 0);
+    EXPECT_GT(m_store->savePreset(m_engineer, preset), 0);
+    EXPECT_GT(m_store->beginSession(m_engineer, session), 0);
+    EXPECT_GT(m_store->saveGainSet(m_engineer, gains), 0);
+}
+
+TEST_P(StoreTest, LastActiveAdministratorIsProtected) {
+    auto refused = [](auto&& f) { return thrownMessage<PermissionDenied>(f); };
+    EXPECT_TRUE(refused([&] {
+                    m_store->setUserRole(m_admin, m_admin.id, Role::Engineer);
+                }).contains("last active administrator"));
+    EXPECT_TRUE(refused([&] {
+                    m_store->setUserActive(m_admin, m_admin.id, false);
+                }).contains("last active administrator"));
+    EXPECT_EQ(m_store->user(m_admin.id)->role, Role::Administrator);
+    m_store->setUserRole(m_admin, m_engineer.id, Role::Administrator);
+    m_store->setUserRole(m_admin, m_admin.id, Role::Engineer);  // now allowed
+    EXPECT_EQ(m_store->user(m_admin.id)->role, Role::Engineer);
+    const User newAdmin = *m_store->user(m_engineer.id);
+    EXPECT_TRUE(refused([&] {
+                    m_store->setUserActive(newAdmin, newAdmin.id, false);
+                }).contains("last active administrator"));
+}
+
+TEST_P(StoreTest, PatientAndPrescriptionValidationNamesFieldAndRange) {
+    auto invalid = [&](const Patient& p) {
+        return thrownMessage<InvalidRecord>([&] { m_store->addPatient(m_therapist, p); });
+    };
+    Patient p = samplePatient();
+    p.recordNumber = "";
+    EXPECT_TRUE(invalid(p).contains("Record number") && invalid(p).contains("1 to 64"));
+    p = samplePatient();
+    p.name = QString(201, 'a');
+    EXPECT_TRUE(invalid(p).contains("Name") && invalid(p).contains("200"));
+    p = samplePatient();
+    p.dateOfBirth = QDate::currentDate().addDays(1);
+    EXPECT_TRUE(invalid(p).contains("Date of birth"));
+    p = samplePatient();
+    p.joint = "nose";
+    EXPECT_TRUE(invalid(p).contains("Joint") && invalid(p).contains("knee"));
+    p = samplePatient();
+    p.side = "middle";
+    EXPECT_TRUE(invalid(p).contains("Side"));
+    m_store->addPatient(m_therapist, samplePatient());
+    EXPECT_TRUE(invalid(samplePatient()).contains("P-100"));
+
+    const qint64 patientId = m_store->patientByRecordNumber("P-100")->id;
+    auto rxError = [&](const Prescription& rx) {
+        return thrownMessage<InvalidRecord>([&] { m_store->addPrescription(m_therapist, rx); });
+    };
+    Prescription rx;
+    rx.patientId = patientId;
+    rx.validFrom = QDate::currentDate();
+    rx.lowerDeg = -45;
+    EXPECT_TRUE(rxError(rx).contains("Lower limit") && rxError(rx).contains("-40"));
+    rx.lowerDeg = 10;
+    rx.upperDeg = 12;
+    EXPECT_TRUE(rxError(rx).contains("at least 5"));
+    rx.upperDeg = 30;
+    rx.maxSpeedDegPerS = 100;
+    EXPECT_TRUE(rxError(rx).contains("Maximum speed") && rxError(rx).contains("60"));
+    rx.maxSpeedDegPerS = std::nan("");
+    EXPECT_TRUE(rxError(rx).contains("Maximum speed"));
+    rx.maxSpeedDegPerS = 5;
+    rx.sessionMinutes = 0.5;
+    EXPECT_TRUE(rxError(rx).contains("Session time"));
+    rx.sessionMinutes = 20;
+    rx.patientId = 424242;
+    EXPECT_TRUE(rxError(rx).contains("no patient"));
+    EXPECT_TRUE(m_store->prescriptions(patientId).empty());
+
+    // The newest prescription whose date has come applies.
+    rx.patientId = patientId;
+    rx.validFrom = QDate::currentDate().addDays(-10);
+    rx.upperDeg = 20;
+    m_store->addPrescription(m_therapist, rx);
+    rx.validFrom = QDate::currentDate().addDays(-2);
+    rx.upperDeg = 25;
+    m_store->addPrescription(m_therapist, rx);
+    rx.validFrom = QDate::currentDate().addDays(5);
+    rx.upperDeg = 35;
+    m_store->addPrescription(m_therapist, rx);
+    auto current = m_store->currentPrescription(patientId);
+    ASSERT_TRUE(current.has_value());
+    EXPECT_DOUBLE_EQ(current->upperDeg, 25.0);
+    EXPECT_EQ(current->createdBy, m_therapist.id);
+    EXPECT_EQ(m_store->prescriptions(patientId).size(), 3u);
+    EXPECT_DOUBLE_EQ(m_store->prescriptions(patientId).front().upperDeg, 35.0);
+}
+
+TEST_P(StoreTest, AuditLogIsAppendOnly) {
+    m_store->addPatient(m_therapist, samplePatient());
+    const qint64 rows = auditCount();
+    ASSERT_GT(rows, 0);
+    QString error;
+    EXPECT_FALSE(rawExec(m_db->sql(), "UPDATE audit_log SET new_value = 'forged'", &error));
+    EXPECT_TRUE(error.contains("append-only")) << error.toStdString();
+    EXPECT_FALSE(rawExec(m_db->sql(), "DELETE FROM audit_log", &error));
+    EXPECT_TRUE(error.contains("append-only")) << error.toStdString();
+    if (postgres()) {
+        EXPECT_FALSE(rawExec(m_db->sql(), "TRUNCATE audit_log", &error));
+        EXPECT_TRUE(error.contains("append-only")) << error.toStdString();
+    }
+    EXPECT_EQ(auditCount(), rows);
+    EXPECT_EQ(countRows("SELECT count(*) FROM audit_log WHERE new_value = 'forged'"), 0);
+}
+
+TEST_P(StoreTest, PatientUpdateIsAuditedWithOldAndNewValues) {
+    const qint64 id = m_store->addPatient(m_therapist, samplePatient());
+    Patient changed = *m_store->patient(id);
+    changed.name = "Kari Hansen";
+    changed.side = "right";
+    m_store->updatePatient(m_engineer, changed);
+    EXPECT_EQ(m_store->patient(id)->name, QStringLiteral("Kari Hansen"));
+    const auto log = m_store->auditLog(m_admin);
+    std::vector<AuditEntry> updates;
+    for (const AuditEntry& e : log) {
+        if (e.entity == "patient" && e.entityId == id && !e.oldValue.isEmpty())
+            updates.push_back(e);
+    }
+    ASSERT_EQ(updates.size(), 2u);  // only the changed fields
+    for (const AuditEntry& e : updates) {
+        EXPECT_EQ(e.login, QStringLiteral("enzo"));
+        EXPECT_EQ(e.userId, m_engineer.id);
+        EXPECT_LT(std::abs(e.at.secsTo(QDateTime::currentDateTimeUtc())), 60);
+        if (e.field == "name") {
+            EXPECT_EQ(e.oldValue, QStringLiteral("Kari Nordmann"));
+            EXPECT_EQ(e.newValue, QStringLiteral("Kari Hansen"));
+        } else {
+            EXPECT_EQ(e.field, QStringLiteral("side"));
+            EXPECT_EQ(e.oldValue, QStringLiteral("left"));
+            EXPECT_EQ(e.newValue, QStringLiteral("right"));
+        }
+    }
+    // The creation is audited too (who created it, the values, no old value).
+    bool created = false;
+    for (const AuditEntry& e : log) {
+        if (e.entity == "patient" && e.field == "record_number" && e.oldValue.isEmpty()) {
+            created = e.newValue == "P-100" && e.login == "thea";
+        }
+    }
+    EXPECT_TRUE(created);
+}
+
+TEST_P(StoreTest, InjectionLookingStringsAreStoredLiterally) {
+    Patient p = samplePatient("R'; DROP TABLE patients; --");
+    p.name = "Robert'); DELETE FROM users; -- %_\\ \"quoted\"";
+    p.notes = "1' OR '1'='1";
+    const qint64 id = m_store->addPatient(m_therapist, p);
+    auto stored = m_store->patient(id);
+    ASSERT_TRUE(stored.has_value());
+    EXPECT_EQ(stored->recordNumber, p.recordNumber);
+    EXPECT_EQ(stored->name, p.name);
+    EXPECT_EQ(stored->notes, p.notes);
+    EXPECT_TRUE(m_store->patientByRecordNumber("R'; DROP TABLE patients; --").has_value());
+    EXPECT_FALSE(m_store->patientByRecordNumber("' OR '1'='1").has_value());
+    EXPECT_EQ(m_store->users().size(), 3u);
+    m_store->addPatient(m_therapist, samplePatient("P-200"));
+    EXPECT_EQ(m_store->patients("%_").size(), 1u);  // literal, not a LIKE pattern
+    EXPECT_EQ(m_store->patients("robert'").size(), 1u);
+    EXPECT_EQ(m_store->patients("NORDMANN").size(), 1u);
+    EXPECT_EQ(m_store->patients().size(), 2u);
+    EXPECT_FALSE(m_store->authenticate("admin' --", "x").has_value());
+}
+
+TEST_P(StoreTest, PresetsReplaceByNameAndAreAudited) {
+    const qint64 patientId = m_store->addPatient(m_therapist, samplePatient());
+    CpmPreset preset;
+    preset.patientId = patientId;
+    preset.name = "warm-up";
+    preset.settings = QJsonObject{{"lower_deg", -10}, {"upper_deg", 10}};
+    const qint64 id = m_store->savePreset(m_therapist, preset);
+    preset.settings["upper_deg"] = 15;
+    EXPECT_EQ(m_store->savePreset(m_therapist, preset), id);  // same name: replaced
+    auto presets = m_store->presets(patientId);
+    ASSERT_EQ(presets.size(), 1u);
+    EXPECT_EQ(presets[0].settings.value("upper_deg").toInt(), 15);
+    bool auditedChange = false;
+    for (const AuditEntry& e : m_store->auditLog(m_therapist)) {
+        if (e.entity == "preset" && e.field == "settings" && e.oldValue.contains("10") &&
+            e.newValue.contains("15")) {
+            auditedChange = true;
+        }
+    }
+    EXPECT_TRUE(auditedChange);
+    m_store->deletePreset(m_therapist, id);
+    EXPECT_TRUE(m_store->presets(patientId).empty());
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->deletePreset(m_therapist, id);
+                }).contains("no preset"));
+    preset.name = "";
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->savePreset(m_therapist, preset);
+                }).contains("Preset name"));
+}
+
+TEST_P(StoreTest, GainsAndCalibrationAreAuditedPerParameter) {
+    GainSet gains;
+    gains.name = "soft";
+    gains.controllerKind = "ASTFC";
+    gains.parameters = QJsonObject{{"sigma", 60}, {"eta", 800}};
+    const qint64 id = m_store->saveGainSet(m_engineer, gains);
+    gains.parameters["sigma"] = 80;
+    EXPECT_EQ(m_store->saveGainSet(m_engineer, gains), id);
+    ASSERT_EQ(m_store->gainSets("ASTFC").size(), 1u);
+    EXPECT_EQ(m_store->gainSets("ASTFC")[0].parameters.value("sigma").toInt(), 80);
+    EXPECT_TRUE(m_store->gainSets("PID").empty());
+    gains.controllerKind = "LQR";
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->saveGainSet(m_engineer, gains);
+                }).contains("Controller"));
+
+    m_store->recordGainChange(m_engineer, 0, "ASTFC", "eta", 800, 650.5, true);
+    m_store->recordCalibrationChange(m_engineer, "angle", {{"gain", 1.0}, {"offset", 0.0}},
+                                     {{"gain", 1.02}, {"offset", -0.5}});
+    const auto log = m_store->auditLog(m_engineer);
+    int sigmaChanges = 0;
+    bool eta = false, calibration = false;
+    for (const AuditEntry& e : log) {
+        if (e.entity == "gain_set" && e.entityId == id && e.field == "sigma" &&
+            e.oldValue == "60" && e.newValue == "80")
+            ++sigmaChanges;
+        if (e.entity == "gain_set" && e.field == "eta" && !e.oldValue.isEmpty())
+            ADD_FAILURE() << "unchanged parameter audited";
+        if (e.entity == "gains" && e.field == "eta" && e.oldValue == "800" && e.newValue == "650.5")
+            eta = true;
+        if (e.entity == "calibration" && e.field == "angle" && e.oldValue.contains("\"gain\":1") &&
+            e.newValue.contains("1.02"))
+            calibration = true;
+    }
+    EXPECT_EQ(sigmaChanges, 1);
+    EXPECT_TRUE(eta);
+    EXPECT_TRUE(calibration);
+    // A therapist sees the patient side of the log only.
+    m_store->addPatient(m_therapist, samplePatient());
+    for (const AuditEntry& e : m_store->auditLog(m_therapist)) {
+        EXPECT_TRUE(e.entity == "patient" || e.entity == "prescription" || e.entity == "preset")
+            << e.entity.toStdString();
+    }
+    EXPECT_FALSE(m_store->auditLog(m_therapist).empty());
+}
+
+TEST_P(StoreTest, SessionsAndInterruptedSessions) {
+    const qint64 patientId = m_store->addPatient(m_therapist, samplePatient());
+    SessionRecord s;
+    s.device = "COMEDI /dev/comedi0";
+    s.simulation = false;
+    s.controllerKind = "ASTFC";
+    s.cpmSettings = QJsonObject{{"lower_deg", -20}, {"upper_deg", 30}};
+    s.gains = QJsonObject{{"sigma", 60}};
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->beginSession(m_therapist, s);
+                }).contains("needs a patient"));
+    s.patientId = patientId;
+    const qint64 real = m_store->beginSession(m_therapist, s);
+    SessionRecord training = s;
+    training.patientId = 0;
+    training.simulation = true;
+    training.device = "SIMULATION";
+    const qint64 sim = m_store->beginSession(m_engineer, training);
+    SessionRecord elsewhere = s;
+    elsewhere.station = "other-station";
+    const qint64 remote = m_store->beginSession(m_therapist, elsewhere);
+    const qint64 done = m_store->beginSession(m_therapist, s);
+    m_store->finishSession(done, SessionStatus::Completed, QJsonObject{{"rms_error_deg", 0.4}});
+    m_store->addSessionNote(real, 1.5, "gain_change", "sigma 60 -> 80 by enzo");
+    EXPECT_EQ(countRows("SELECT count(*) FROM events WHERE kind = 'gain_change'"), 1);
+
+    auto stored = m_store->session(real);
+    ASSERT_TRUE(stored.has_value());
+    EXPECT_EQ(stored->status, SessionStatus::Running);
+    EXPECT_EQ(stored->userId, m_therapist.id);
+    EXPECT_EQ(stored->station, Database::stationName());
+    EXPECT_EQ(stored->cpmSettings.value("upper_deg").toInt(), 30);
+    EXPECT_FALSE(stored->endedAt.isValid());
+    ASSERT_EQ(m_store->sessions(0).size(), 1u);
+    EXPECT_EQ(m_store->sessions(0)[0].id, sim);
+    EXPECT_EQ(m_store->sessions(patientId).size(), 3u);
+    EXPECT_EQ(m_store->recentSessions(2).size(), 2u);
+    EXPECT_EQ(m_store->session(done)->metrics.value("rms_error_deg").toDouble(), 0.4);
+
+    QSqlQuery q(m_db->sql());
+    ASSERT_TRUE(
+        q.prepare("UPDATE sessions SET last_sample_time_s = ?, sample_count = ? WHERE id = ?"));
+    q.addBindValue(12.5);
+    q.addBindValue(12500);
+    q.addBindValue(real);
+    ASSERT_TRUE(q.exec());
+    q.finish();
+    EXPECT_EQ(m_db->markInterruptedSessions(), 2);  // real and sim; not the other station's
+    EXPECT_EQ(m_db->markInterruptedSessions(), 0);
+    stored = m_store->session(real);
+    EXPECT_EQ(stored->status, SessionStatus::Interrupted);
+    EXPECT_EQ(stored->sampleCount, 12500);
+    EXPECT_EQ(stored->startedAt.msecsTo(stored->endedAt), 12500);
+    EXPECT_EQ(m_store->session(sim)->status, SessionStatus::Interrupted);
+    EXPECT_EQ(m_store->session(remote)->status, SessionStatus::Running);
+    EXPECT_EQ(m_store->session(done)->status, SessionStatus::Completed);
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->finishSession(987654, SessionStatus::Stopped, {});
+                }).contains("no session"));
+}
+
+TEST_P(StoreTest, SessionsHeldByALiveRecorderAreNotInterrupted) {
+    SessionRecord s;
+    s.device = "SIMULATION";
+    s.simulation = true;
+    s.controllerKind = "ASTFC";
+    const qint64 live = m_store->beginSession(m_therapist, s);
+    const qint64 dead = m_store->beginSession(m_therapist, s);
+    auto recorder = Database::open(m_location);  // the recorder's own connection
+    recorder->holdRunningSession(live);
+    {
+        auto other = Database::open(m_location);  // e.g. the CLI started meanwhile
+        EXPECT_TRUE(thrownMessage<RecordsError>([&] {
+                        other->holdRunningSession(live);
+                    }).contains("recorded elsewhere"));
+        EXPECT_EQ(other->markInterruptedSessions(), 1);
+    }
+    EXPECT_EQ(m_store->session(live)->status, SessionStatus::Running);
+    EXPECT_EQ(m_store->session(dead)->status, SessionStatus::Interrupted);
+    recorder.reset();  // the recorder is gone: now the session is an interrupted one
+    EXPECT_EQ(m_db->markInterruptedSessions(), 1);
+    EXPECT_EQ(m_store->session(live)->status, SessionStatus::Interrupted);
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, BackendTest, ::testing::Values("sqlite", "postgres"),
+                         backendName);
+INSTANTIATE_TEST_SUITE_P(Engines, StoreTest, ::testing::Values("sqlite", "postgres"), backendName);

@@ -8,6 +8,9 @@
 #include <QSqlDatabase>
 #include <QString>
 #include <memory>
+#include <vector>
+
+class QLockFile;
 
 #include "ui/records/RecordTypes.h"
 
@@ -36,7 +39,7 @@ struct DatabaseLocation {
 /// its own with openAnother() on that thread.
 class Database {
 public:
-    static constexpr int kSchemaVersion = 1;  ///< the schema this program writes
+    static constexpr int kSchemaVersion = 2;  ///< the schema this program writes
 
     /// Opens (creates on first use), verifies and migrates. SQLite: WAL, foreign_keys=ON,
     /// synchronous=FULL, busy_timeout; the file and its -wal/-shm are mode 0600.
@@ -60,20 +63,42 @@ public:
     /// Marks every session of this station still "running" as "interrupted" (the program died
     /// while recording it) and sets its end to its last committed sample. Returns how many.
     /// Called once at start by the GUI and the CLI. Owner thread.
+    /// Sessions that some live process on this station holds with holdRunningSession() are
+    /// left alone (a CLI started while the GUI records does not close the GUI's session).
     int markInterruptedSessions();
+
+    /// Declares that this connection's process records session @p sessionId until this
+    /// Database is destroyed (or the process dies): PostgreSQL holds a session-level advisory
+    /// lock on this connection, SQLite a QLockFile next to the database file. Call it on the
+    /// recorder's connection after beginSession(). Throws RecordsError when another live
+    /// process holds it. Owner thread.
+    void holdRunningSession(qint64 sessionId);
 
     /// SQLite: PRAGMA integrity_check == "ok"; PostgreSQL: true. Owner thread.
     bool integrityOk(QString* detail = nullptr);
+
+    /// Opening an existing SQLite file runs PRAGMA quick_check on the whole file up to this
+    /// size; a larger file is checked table by table except the samples (the bulk of it),
+    /// which integrityOk() covers on demand.
+    static constexpr qint64 kDefaultQuickCheckLimitBytes = 512LL * 1024 * 1024;
+    /// Changes that limit (tools and tests). Any thread.
+    static void setQuickCheckLimitBytes(qint64 bytes);
 
     /// This machine's station name (host name). Any thread.
     static QString stationName();
 
 private:
     Database() = default;
+    /// Adds and opens the Qt SQL connection (read-write, pragmas set). Throws RecordsError.
+    void connect(bool creating);
+    /// True when another live holder has holdRunningSession(@p sessionId).
+    bool sessionIsHeldElsewhere(qint64 sessionId);
     QSqlDatabase m_db;
     QString m_connectionName;
     DatabaseLocation m_location;
     int m_schemaVersion = 0;
+    bool m_holdsPostgresSessionLocks = false;
+    std::vector<std::unique_ptr<QLockFile>> m_sessionLocks;  ///< SQLite: holdRunningSession()
 };
 
 }  // namespace softcpm

@@ -1,1 +1,1194 @@
-// (in progress)
+#include "ui/records/RecordStore.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonValue>
+#include <QRegularExpression>
+#include <QSqlQuery>
+#include <QStringList>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/records/PasswordHasher.h"
+#include "ui/records/Schema.h"
+
+namespace softcpm {
+
+namespace {
+
+QString nowText() { return toDbTimestamp(QDateTime::currentDateTimeUtc()); }
+
+QString jsonText(const QJsonObject& object) {
+    return QString::fromUtf8(QJsonDocument(object).toJson(QJsonDocument::Compact));
+}
+
+QJsonObject jsonObject(const QString& text) {
+    return QJsonDocument::fromJson(text.toUtf8()).object();
+}
+
+/// Qt binds a null QString as SQL NULL; the text columns are NOT NULL DEFAULT ''.
+QVariant text(const QString& value) {
+    return value.isNull() ? QVariant(QString("")) : QVariant(value);
+}
+
+QString numberText(double value) { return QString::number(value, 'g', 15); }
+
+QString jsonValueText(const QJsonValue& value) {
+    switch (value.type()) {
+        case QJsonValue::Double:
+            return numberText(value.toDouble());
+        case QJsonValue::Bool:
+            return value.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+        case QJsonValue::String:
+            return value.toString();
+        case QJsonValue::Null:
+        case QJsonValue::Undefined:
+            return QString();
+        case QJsonValue::Array:
+            return QString::fromUtf8(QJsonDocument(value.toArray()).toJson(QJsonDocument::Compact));
+        case QJsonValue::Object:
+            return jsonText(value.toObject());
+    }
+    return QString();
+}
+
+// --- validation ---------------------------------------------------------------------------------
+
+void requireLength(const QString& field, const QString& value, int minLength, int maxLength) {
+    const auto length = value.size();
+    if (length < minLength || length > maxLength) {
+        if (minLength > 0) {
+            throw InvalidRecord(
+                QCoreApplication::translate("softcpm::Records",
+                                            "%1 must be %2 to %3 characters long (it has %4).")
+                    .arg(field)
+                    .arg(minLength)
+                    .arg(maxLength)
+                    .arg(length));
+        }
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "%1 may have at most %2 characters (it has %3).")
+                .arg(field)
+                .arg(maxLength)
+                .arg(length));
+    }
+}
+
+void requireRange(const QString& field, double value, double low, double high,
+                  const QString& unit) {
+    if (!std::isfinite(value) || value < low || value > high) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "%1 must be between %2 and %3 %4 (got %5).")
+                .arg(field, numberText(low), numberText(high), unit, numberText(value)));
+    }
+}
+
+void validateLogin(const QString& login) {
+    static const QRegularExpression pattern(QStringLiteral("^[A-Za-z0-9._-]{1,64}$"));
+    if (!pattern.match(login).hasMatch()) {
+        throw InvalidRecord(QCoreApplication::translate(
+                                "softcpm::Records",
+                                "Login must be 1 to 64 characters of A-Z, a-z, 0-9, '.', '_' or "
+                                "'-' (got \"%1\").")
+                                .arg(login.left(80)));
+    }
+}
+
+void validatePassword(const QString& password) {
+    if (password.size() < 8 || password.size() > 1024) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Password must be 8 to 1024 characters long (it has %1).")
+                .arg(password.size()));
+    }
+}
+
+const QStringList& knownJoints() {
+    static const QStringList joints{QStringLiteral("knee"),     QStringLiteral("elbow"),
+                                    QStringLiteral("ankle"),    QStringLiteral("wrist"),
+                                    QStringLiteral("shoulder"), QStringLiteral("hip")};
+    return joints;
+}
+
+Patient normalised(const Patient& input) {
+    Patient p = input;
+    p.recordNumber = p.recordNumber.trimmed();
+    p.name = p.name.trimmed();
+    p.joint = p.joint.trimmed().toLower();
+    p.side = p.side.trimmed().toLower();
+    requireLength(QCoreApplication::translate("softcpm::Records", "Record number"), p.recordNumber,
+                  1, 64);
+    requireLength(QCoreApplication::translate("softcpm::Records", "Name"), p.name, 1, 200);
+    if (!p.dateOfBirth.isValid() || p.dateOfBirth > QDate::currentDate() ||
+        p.dateOfBirth < QDate(1900, 1, 1)) {
+        throw InvalidRecord(QCoreApplication::translate(
+                                "softcpm::Records",
+                                "Date of birth must be a valid date between 1900-01-01 and today "
+                                "(got \"%1\").")
+                                .arg(p.dateOfBirth.isValid() ? toDbDate(p.dateOfBirth)
+                                                             : QCoreApplication::translate(
+                                                                   "softcpm::Records", "invalid")));
+    }
+    if (!knownJoints().contains(p.joint)) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "Joint must be one of %1 (got \"%2\").")
+                .arg(knownJoints().join(QLatin1String(", ")), p.joint.left(40)));
+    }
+    if (p.side != QLatin1String("left") && p.side != QLatin1String("right")) {
+        throw InvalidRecord(QCoreApplication::translate("softcpm::Records",
+                                                        "Side must be left or right (got \"%1\").")
+                                .arg(p.side.left(40)));
+    }
+    requireLength(QCoreApplication::translate("softcpm::Records", "Notes"), p.notes, 0, 10000);
+    return p;
+}
+
+void validatePrescription(const Prescription& p) {
+    const QString deg = QStringLiteral("°");
+    requireRange(QCoreApplication::translate("softcpm::Records", "Lower limit"), p.lowerDeg, -40.0,
+                 40.0, deg);
+    requireRange(QCoreApplication::translate("softcpm::Records", "Upper limit"), p.upperDeg, -40.0,
+                 40.0, deg);
+    if (p.upperDeg < p.lowerDeg + 5.0) {
+        throw InvalidRecord(QCoreApplication::translate(
+                                "softcpm::Records",
+                                "Upper limit must be at least 5 ° above the lower limit (lower %1 "
+                                "°, upper %2 °).")
+                                .arg(numberText(p.lowerDeg), numberText(p.upperDeg)));
+    }
+    requireRange(QCoreApplication::translate("softcpm::Records", "Maximum speed"),
+                 p.maxSpeedDegPerS, 0.5, 60.0, QStringLiteral("°/s"));
+    requireRange(QCoreApplication::translate("softcpm::Records", "Session time"), p.sessionMinutes,
+                 1.0, 600.0, QCoreApplication::translate("softcpm::Records", "minutes"));
+    if (!p.validFrom.isValid()) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "Valid from must be a valid date."));
+    }
+    requireLength(QCoreApplication::translate("softcpm::Records", "Notes"), p.notes, 0, 10000);
+}
+
+// --- rows ---------------------------------------------------------------------------------------
+
+const char* const kUserColumns = "id, login, full_name, role, active";
+
+User userFromRow(const QSqlQuery& q) {
+    User u;
+    u.id = q.value(0).toLongLong();
+    u.login = q.value(1).toString();
+    u.fullName = q.value(2).toString();
+    u.role = roleFromName(q.value(3).toString()).value_or(Role::Therapist);
+    u.active = q.value(4).toInt() != 0;
+    return u;
+}
+
+const char* const kPatientColumns = "id, record_number, name, date_of_birth, joint, side, notes";
+
+Patient patientFromRow(const QSqlQuery& q) {
+    Patient p;
+    p.id = q.value(0).toLongLong();
+    p.recordNumber = q.value(1).toString();
+    p.name = q.value(2).toString();
+    p.dateOfBirth = fromDbDate(q.value(3).toString());
+    p.joint = q.value(4).toString();
+    p.side = q.value(5).toString();
+    p.notes = q.value(6).toString();
+    return p;
+}
+
+const char* const kPrescriptionColumns =
+    "id, patient_id, lower_deg, upper_deg, max_speed_deg_per_s, session_minutes, valid_from,"
+    " notes, created_by, created_at";
+
+Prescription prescriptionFromRow(const QSqlQuery& q) {
+    Prescription p;
+    p.id = q.value(0).toLongLong();
+    p.patientId = q.value(1).toLongLong();
+    p.lowerDeg = q.value(2).toDouble();
+    p.upperDeg = q.value(3).toDouble();
+    p.maxSpeedDegPerS = q.value(4).toDouble();
+    p.sessionMinutes = q.value(5).toDouble();
+    p.validFrom = fromDbDate(q.value(6).toString());
+    p.notes = q.value(7).toString();
+    p.createdBy = q.value(8).toLongLong();
+    p.createdAt = fromDbTimestamp(q.value(9).toString());
+    return p;
+}
+
+const char* const kSessionColumns =
+    "id, patient_id, user_id, device, simulation, station, cpm_settings_json, controller_kind,"
+    " gains_json, gain_set_name, calibration_json, program_version, started_at, ended_at, status,"
+    " metrics_json, sample_count";
+
+SessionRecord sessionFromRow(const QSqlQuery& q) {
+    SessionRecord s;
+    s.id = q.value(0).toLongLong();
+    s.patientId = q.value(1).isNull() ? 0 : q.value(1).toLongLong();
+    s.userId = q.value(2).toLongLong();
+    s.device = q.value(3).toString();
+    s.simulation = q.value(4).toInt() != 0;
+    s.station = q.value(5).toString();
+    s.cpmSettings = jsonObject(q.value(6).toString());
+    s.controllerKind = q.value(7).toString();
+    s.gains = jsonObject(q.value(8).toString());
+    s.gainSetName = q.value(9).toString();
+    s.calibration = jsonObject(q.value(10).toString());
+    s.programVersion = q.value(11).toString();
+    s.startedAt = fromDbTimestamp(q.value(12).toString());
+    s.endedAt = q.value(13).isNull() ? QDateTime() : fromDbTimestamp(q.value(13).toString());
+    s.status = sessionStatusFromName(q.value(14).toString()).value_or(SessionStatus::Running);
+    s.metrics = jsonObject(q.value(15).toString());
+    s.sampleCount = q.value(16).toLongLong();
+    return s;
+}
+
+/// Runs a prepared SELECT with @p binds and maps each row.
+template <typename T, typename Map>
+std::vector<T> selectAll(Database& db, const QString& sql, const QVariantList& binds, Map map,
+                         const QString& what) {
+    QSqlQuery query = prepareSql(db.sql(), sql, what);
+    for (const QVariant& value : binds) query.addBindValue(value);
+    execPrepared(query, what);
+    std::vector<T> rows;
+    while (query.next()) rows.push_back(map(query));
+    query.finish();
+    return rows;
+}
+
+template <typename T, typename Map>
+std::optional<T> selectOne(Database& db, const QString& sql, const QVariantList& binds, Map map,
+                           const QString& what) {
+    auto rows = selectAll<T>(db, sql, binds, map, what);
+    if (rows.empty()) return std::nullopt;
+    return rows.front();
+}
+
+void audit(Database& db, const User& actor, const QString& entity, qint64 entityId,
+           const QString& field, const QString& oldValue, const QString& newValue) {
+    const QString what = QCoreApplication::translate("softcpm::Records", "writing the audit log");
+    QSqlQuery query = prepareSql(db.sql(),
+                                 QStringLiteral("INSERT INTO audit_log (at, user_id, login, entity,"
+                                                " entity_id, field, old_value, new_value)"
+                                                " VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+                                 what);
+    query.addBindValue(nowText());
+    query.addBindValue(actor.id > 0 ? QVariant(actor.id) : sqlNull());
+    query.addBindValue(text(actor.login));
+    query.addBindValue(entity);
+    query.addBindValue(entityId);
+    query.addBindValue(text(field));
+    query.addBindValue(text(oldValue));
+    query.addBindValue(text(newValue));
+    execPrepared(query, what);
+    query.finish();
+}
+
+std::optional<User> loadUser(Database& db, qint64 id) {
+    return selectOne<User>(
+        db, QStringLiteral("SELECT %1 FROM users WHERE id = ?").arg(QLatin1String(kUserColumns)),
+        {id}, userFromRow, QCoreApplication::translate("softcpm::Records", "reading users"));
+}
+
+/// The actor as the database knows it now (role and active flag), so a stale or forged User
+/// value cannot do more than the stored account allows.
+User verifiedActor(Database& db, const User& actor, Role needed, const QString& what) {
+    std::optional<User> stored = actor.id > 0 ? loadUser(db, actor.id) : std::nullopt;
+    if (!stored || stored->login != actor.login) {
+        throw PermissionDenied(
+            QCoreApplication::translate("softcpm::Records",
+                                        "%1 needs a signed-in user (\"%2\" is not a known user).")
+                .arg(what, actor.login.left(64)));
+    }
+    requireRole(*stored, needed, what);
+    return *stored;
+}
+
+int activeAdministratorCount(Database& db) {
+    QSqlQuery query = execSql(db.sql(),
+                              QStringLiteral("SELECT count(*) FROM users WHERE role ="
+                                             " 'administrator' AND active = 1"),
+                              QCoreApplication::translate("softcpm::Records", "reading users"));
+    const int count = query.next() ? query.value(0).toInt() : 0;
+    query.finish();
+    return count;
+}
+
+bool exists(Database& db, const QString& sql, const QVariantList& binds) {
+    return selectOne<bool>(
+               db, sql, binds, [](const QSqlQuery&) { return true; },
+               QCoreApplication::translate("softcpm::Records", "reading the records"))
+        .has_value();
+}
+
+void requirePatient(Database& db, qint64 patientId) {
+    if (patientId <= 0 ||
+        !exists(db, QStringLiteral("SELECT 1 FROM patients WHERE id = ?"), {patientId})) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no patient with id %1.")
+                .arg(patientId));
+    }
+}
+
+qint64 insertUser(Database& db, const QString& login, const QString& fullName, Role role,
+                  const QString& passwordHash) {
+    const QString what = QCoreApplication::translate("softcpm::Records", "saving the user");
+    QSqlQuery query =
+        prepareSql(db.sql(),
+                   QStringLiteral("INSERT INTO users (login, full_name, role, password_hash,"
+                                  " active, created_at) VALUES (?, ?, ?, ?, 1, ?)") +
+                       returningId(db.isPostgres()),
+                   what);
+    query.addBindValue(login);
+    query.addBindValue(fullName);
+    query.addBindValue(roleName(role));
+    query.addBindValue(passwordHash);
+    query.addBindValue(nowText());
+    return execInsert(query, db.isPostgres(), what);
+}
+
+void auditNewUser(Database& db, const User& actor, const User& user) {
+    audit(db, actor, QStringLiteral("user"), user.id, QStringLiteral("login"), {}, user.login);
+    audit(db, actor, QStringLiteral("user"), user.id, QStringLiteral("full_name"), {},
+          user.fullName);
+    audit(db, actor, QStringLiteral("user"), user.id, QStringLiteral("role"), {},
+          roleName(user.role));
+    audit(db, actor, QStringLiteral("user"), user.id, QStringLiteral("active"), {},
+          QStringLiteral("true"));
+}
+
+QString boolText(bool value) { return value ? QStringLiteral("true") : QStringLiteral("false"); }
+
+}  // namespace
+
+void requireRole(const User& actor, Role needed, const QString& what) {
+    if (!actor.active) {
+        throw PermissionDenied(
+            QCoreApplication::translate("softcpm::Records",
+                                        "%1 needs an active user; %2 is deactivated.")
+                .arg(what, actor.login));
+    }
+    if (static_cast<int>(actor.role) < static_cast<int>(needed)) {
+        throw PermissionDenied(
+            QCoreApplication::translate("softcpm::Records", "%1 needs the %2 role (%3 is %4).")
+                .arg(what, roleName(needed), actor.login, roleName(actor.role)));
+    }
+}
+
+RecordStore::RecordStore(Database& db) : m_db(db) {}
+
+// --- users ------------------------------------------------------------------------------------
+
+bool RecordStore::hasUsers() {
+    return exists(m_db, QStringLiteral("SELECT 1 FROM users LIMIT 1"), {});
+}
+
+User RecordStore::createFirstAdministrator(const QString& login, const QString& fullName,
+                                           const QString& password) {
+    User user;
+    user.login = login.trimmed();
+    user.fullName = fullName.trimmed();
+    user.role = Role::Administrator;
+    validateLogin(user.login);
+    requireLength(QCoreApplication::translate("softcpm::Records", "Full name"), user.fullName, 1,
+                  200);
+    validatePassword(password);
+    const QString hash = PasswordHasher::hash(password);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "creating the administrator"));
+    if (hasUsers()) {
+        throw PermissionDenied(
+            QCoreApplication::translate("softcpm::Records",
+                                        "The first administrator exists already; further users are "
+                                        "created by an administrator."));
+    }
+    user.id = insertUser(m_db, user.login, user.fullName, user.role, hash);
+    auditNewUser(m_db, user, user);
+    transaction.commit();
+    return user;
+}
+
+std::optional<User> RecordStore::authenticate(const QString& login, const QString& password) {
+    const QString what = QCoreApplication::translate("softcpm::Records", "signing in");
+    QSqlQuery query =
+        prepareSql(m_db.sql(),
+                   QStringLiteral("SELECT %1, password_hash FROM users WHERE login = ?")
+                       .arg(QLatin1String(kUserColumns)),
+                   what);
+    query.addBindValue(login.trimmed());
+    execPrepared(query, what);
+    if (!query.next()) {
+        query.finish();
+        PasswordHasher::burnVerifyTime(password);
+        return std::nullopt;
+    }
+    const User user = userFromRow(query);
+    const QString stored = query.value(5).toString();
+    query.finish();
+    const bool matches = PasswordHasher::verify(password, stored);
+    if (!matches || !user.active) return std::nullopt;
+    return user;
+}
+
+User RecordStore::createUser(const User& actor, const QString& login, const QString& fullName,
+                             Role role, const QString& password) {
+    const User admin =
+        verifiedActor(m_db, actor, Role::Administrator,
+                      QCoreApplication::translate("softcpm::Records", "Creating users"));
+    User user;
+    user.login = login.trimmed();
+    user.fullName = fullName.trimmed();
+    user.role = role;
+    validateLogin(user.login);
+    requireLength(QCoreApplication::translate("softcpm::Records", "Full name"), user.fullName, 1,
+                  200);
+    validatePassword(password);
+    const QString hash = PasswordHasher::hash(password);  // slow: before taking the write lock
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "creating the user"));
+    if (exists(m_db, QStringLiteral("SELECT 1 FROM users WHERE login = ?"), {user.login})) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Login \"%1\" is taken already; choose another.")
+                .arg(user.login));
+    }
+    user.id = insertUser(m_db, user.login, user.fullName, user.role, hash);
+    auditNewUser(m_db, admin, user);
+    transaction.commit();
+    return user;
+}
+
+void RecordStore::setUserRole(const User& actor, qint64 userId, Role role) {
+    const User admin =
+        verifiedActor(m_db, actor, Role::Administrator,
+                      QCoreApplication::translate("softcpm::Records", "Changing user roles"));
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "changing the user's role"));
+    const std::optional<User> target = loadUser(m_db, userId);
+    if (!target)
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
+                .arg(userId));
+    if (target->role == role) {
+        transaction.commit();
+        return;
+    }
+    if (target->role == Role::Administrator && target->active &&
+        activeAdministratorCount(m_db) <= 1) {
+        throw PermissionDenied(
+            QCoreApplication::translate("softcpm::Records",
+                                        "%1 is the last active administrator; make another user "
+                                        "administrator first.")
+                .arg(target->login));
+    }
+    const QString what =
+        QCoreApplication::translate("softcpm::Records", "changing the user's role");
+    QSqlQuery query =
+        prepareSql(m_db.sql(), QStringLiteral("UPDATE users SET role = ? WHERE id = ?"), what);
+    query.addBindValue(roleName(role));
+    query.addBindValue(userId);
+    execPrepared(query, what);
+    query.finish();
+    audit(m_db, admin, QStringLiteral("user"), userId, QStringLiteral("role"),
+          roleName(target->role), roleName(role));
+    transaction.commit();
+}
+
+void RecordStore::setUserActive(const User& actor, qint64 userId, bool active) {
+    const User admin = verifiedActor(m_db, actor, Role::Administrator,
+                                     QCoreApplication::translate("softcpm::Records",
+                                                                 "Activating or "
+                                                                 "deactivating users"));
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "changing the user's state"));
+    const std::optional<User> target = loadUser(m_db, userId);
+    if (!target)
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
+                .arg(userId));
+    if (target->active == active) {
+        transaction.commit();
+        return;
+    }
+    if (!active && target->role == Role::Administrator && activeAdministratorCount(m_db) <= 1) {
+        throw PermissionDenied(
+            QCoreApplication::translate("softcpm::Records",
+                                        "%1 is the last active administrator and cannot be "
+                                        "deactivated; make another user administrator first.")
+                .arg(target->login));
+    }
+    const QString what =
+        QCoreApplication::translate("softcpm::Records", "changing the user's state");
+    QSqlQuery query =
+        prepareSql(m_db.sql(), QStringLiteral("UPDATE users SET active = ? WHERE id = ?"), what);
+    query.addBindValue(active ? 1 : 0);
+    query.addBindValue(userId);
+    execPrepared(query, what);
+    query.finish();
+    audit(m_db, admin, QStringLiteral("user"), userId, QStringLiteral("active"),
+          boolText(target->active), boolText(active));
+    transaction.commit();
+}
+
+void RecordStore::setPassword(const User& actor, qint64 userId, const QString& newPassword) {
+    const bool self = actor.id == userId;
+    const User verified = verifiedActor(
+        m_db, actor, self ? Role::Therapist : Role::Administrator,
+        self ? QCoreApplication::translate("softcpm::Records", "Changing your password")
+             : QCoreApplication::translate("softcpm::Records", "Changing another user's password"));
+    validatePassword(newPassword);
+    const QString hash = PasswordHasher::hash(newPassword);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "changing the password"));
+    if (!loadUser(m_db, userId))
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
+                .arg(userId));
+    const QString what = QCoreApplication::translate("softcpm::Records", "changing the password");
+    QSqlQuery query = prepareSql(
+        m_db.sql(), QStringLiteral("UPDATE users SET password_hash = ? WHERE id = ?"), what);
+    query.addBindValue(hash);
+    query.addBindValue(userId);
+    execPrepared(query, what);
+    query.finish();
+    // The audit says that it changed, never the value.
+    audit(m_db, verified, QStringLiteral("user"), userId, QStringLiteral("password"), {},
+          QStringLiteral("(changed)"));
+    transaction.commit();
+}
+
+std::vector<User> RecordStore::users() {
+    return selectAll<User>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM users ORDER BY login").arg(QLatin1String(kUserColumns)), {},
+        userFromRow, QCoreApplication::translate("softcpm::Records", "reading users"));
+}
+
+std::optional<User> RecordStore::user(qint64 id) { return loadUser(m_db, id); }
+
+// --- patients -----------------------------------------------------------------------------------
+
+qint64 RecordStore::addPatient(const User& actor, const Patient& input) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Adding patients"));
+    const Patient p = normalised(input);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "adding the patient"));
+    if (exists(m_db, QStringLiteral("SELECT 1 FROM patients WHERE record_number = ?"),
+               {p.recordNumber})) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Record number \"%1\" belongs to another patient already.")
+                .arg(p.recordNumber));
+    }
+    const QString what = QCoreApplication::translate("softcpm::Records", "adding the patient");
+    QSqlQuery query = prepareSql(
+        m_db.sql(),
+        QStringLiteral("INSERT INTO patients (record_number, name, date_of_birth, joint, side,"
+                       " notes, created_by, created_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?)") +
+            returningId(m_db.isPostgres()),
+        what);
+    query.addBindValue(p.recordNumber);
+    query.addBindValue(p.name);
+    query.addBindValue(toDbDate(p.dateOfBirth));
+    query.addBindValue(p.joint);
+    query.addBindValue(p.side);
+    query.addBindValue(text(p.notes));
+    query.addBindValue(verified.id);
+    query.addBindValue(nowText());
+    const qint64 id = execInsert(query, m_db.isPostgres(), what);
+    const QString entity = QStringLiteral("patient");
+    audit(m_db, verified, entity, id, QStringLiteral("record_number"), {}, p.recordNumber);
+    audit(m_db, verified, entity, id, QStringLiteral("name"), {}, p.name);
+    audit(m_db, verified, entity, id, QStringLiteral("date_of_birth"), {}, toDbDate(p.dateOfBirth));
+    audit(m_db, verified, entity, id, QStringLiteral("joint"), {}, p.joint);
+    audit(m_db, verified, entity, id, QStringLiteral("side"), {}, p.side);
+    if (!p.notes.isEmpty()) audit(m_db, verified, entity, id, QStringLiteral("notes"), {}, p.notes);
+    transaction.commit();
+    return id;
+}
+
+void RecordStore::updatePatient(const User& actor, const Patient& input) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Changing patients"));
+    const Patient p = normalised(input);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "changing the patient"));
+    const std::optional<Patient> old = patient(p.id);
+    if (!old)
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no patient with id %1.")
+                .arg(p.id));
+    if (exists(m_db, QStringLiteral("SELECT 1 FROM patients WHERE record_number = ? AND id <> ?"),
+               {p.recordNumber, p.id})) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Record number \"%1\" belongs to another patient already.")
+                .arg(p.recordNumber));
+    }
+    const QString what = QCoreApplication::translate("softcpm::Records", "changing the patient");
+    QSqlQuery query = prepareSql(
+        m_db.sql(),
+        QStringLiteral("UPDATE patients SET record_number = ?, name = ?, date_of_birth = ?,"
+                       " joint = ?, side = ?, notes = ? WHERE id = ?"),
+        what);
+    query.addBindValue(p.recordNumber);
+    query.addBindValue(p.name);
+    query.addBindValue(toDbDate(p.dateOfBirth));
+    query.addBindValue(p.joint);
+    query.addBindValue(p.side);
+    query.addBindValue(text(p.notes));
+    query.addBindValue(p.id);
+    execPrepared(query, what);
+    query.finish();
+    const QString entity = QStringLiteral("patient");
+    auto changed = [&](const char* field, const QString& before, const QString& after) {
+        if (before != after) {
+            audit(m_db, verified, entity, p.id, QLatin1String(field), before, after);
+        }
+    };
+    changed("record_number", old->recordNumber, p.recordNumber);
+    changed("name", old->name, p.name);
+    changed("date_of_birth", toDbDate(old->dateOfBirth), toDbDate(p.dateOfBirth));
+    changed("joint", old->joint, p.joint);
+    changed("side", old->side, p.side);
+    changed("notes", old->notes, p.notes);
+    transaction.commit();
+}
+
+std::vector<Patient> RecordStore::patients(const QString& filter) {
+    std::vector<Patient> all = selectAll<Patient>(
+        m_db, QStringLiteral("SELECT %1 FROM patients").arg(QLatin1String(kPatientColumns)), {},
+        patientFromRow, QCoreApplication::translate("softcpm::Records", "reading patients"));
+    // Filtered and sorted here rather than in SQL: Unicode-aware and identical on both engines.
+    const QString needle = filter.trimmed();
+    if (!needle.isEmpty()) {
+        std::erase_if(all, [&](const Patient& p) {
+            return !p.recordNumber.contains(needle, Qt::CaseInsensitive) &&
+                   !p.name.contains(needle, Qt::CaseInsensitive);
+        });
+    }
+    std::stable_sort(all.begin(), all.end(), [](const Patient& a, const Patient& b) {
+        const int byName = a.name.compare(b.name, Qt::CaseInsensitive);
+        return byName != 0 ? byName < 0 : a.id < b.id;
+    });
+    return all;
+}
+
+std::optional<Patient> RecordStore::patient(qint64 id) {
+    return selectOne<Patient>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM patients WHERE id = ?").arg(QLatin1String(kPatientColumns)),
+        {id}, patientFromRow, QCoreApplication::translate("softcpm::Records", "reading patients"));
+}
+
+std::optional<Patient> RecordStore::patientByRecordNumber(const QString& recordNumber) {
+    return selectOne<Patient>(m_db,
+                              QStringLiteral("SELECT %1 FROM patients WHERE record_number = ?")
+                                  .arg(QLatin1String(kPatientColumns)),
+                              {recordNumber.trimmed()}, patientFromRow,
+                              QCoreApplication::translate("softcpm::Records", "reading patients"));
+}
+
+// --- prescriptions ------------------------------------------------------------------------------
+
+qint64 RecordStore::addPrescription(const User& actor, const Prescription& p) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Adding prescriptions"));
+    validatePrescription(p);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "adding the prescription"));
+    requirePatient(m_db, p.patientId);
+    const QString what = QCoreApplication::translate("softcpm::Records", "adding the prescription");
+    QSqlQuery query = prepareSql(
+        m_db.sql(),
+        QStringLiteral("INSERT INTO prescriptions (patient_id, lower_deg, upper_deg,"
+                       " max_speed_deg_per_s, session_minutes, valid_from, notes, created_by,"
+                       " created_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)") +
+            returningId(m_db.isPostgres()),
+        what);
+    query.addBindValue(p.patientId);
+    query.addBindValue(p.lowerDeg);
+    query.addBindValue(p.upperDeg);
+    query.addBindValue(p.maxSpeedDegPerS);
+    query.addBindValue(p.sessionMinutes);
+    query.addBindValue(toDbDate(p.validFrom));
+    query.addBindValue(text(p.notes));
+    query.addBindValue(verified.id);
+    query.addBindValue(nowText());
+    const qint64 id = execInsert(query, m_db.isPostgres(), what);
+    const QString entity = QStringLiteral("prescription");
+    audit(m_db, verified, entity, id, QStringLiteral("patient_id"), {},
+          QString::number(p.patientId));
+    audit(m_db, verified, entity, id, QStringLiteral("lower_deg"), {}, numberText(p.lowerDeg));
+    audit(m_db, verified, entity, id, QStringLiteral("upper_deg"), {}, numberText(p.upperDeg));
+    audit(m_db, verified, entity, id, QStringLiteral("max_speed_deg_per_s"), {},
+          numberText(p.maxSpeedDegPerS));
+    audit(m_db, verified, entity, id, QStringLiteral("session_minutes"), {},
+          numberText(p.sessionMinutes));
+    audit(m_db, verified, entity, id, QStringLiteral("valid_from"), {}, toDbDate(p.validFrom));
+    if (!p.notes.isEmpty()) audit(m_db, verified, entity, id, QStringLiteral("notes"), {}, p.notes);
+    transaction.commit();
+    return id;
+}
+
+std::optional<Prescription> RecordStore::currentPrescription(qint64 patientId) {
+    return selectOne<Prescription>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM prescriptions WHERE patient_id = ? AND valid_from <= ?"
+                       " ORDER BY valid_from DESC, id DESC LIMIT 1")
+            .arg(QLatin1String(kPrescriptionColumns)),
+        {patientId, toDbDate(QDate::currentDate())}, prescriptionFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading prescriptions"));
+}
+
+std::vector<Prescription> RecordStore::prescriptions(qint64 patientId) {
+    return selectAll<Prescription>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM prescriptions WHERE patient_id = ?"
+                       " ORDER BY valid_from DESC, id DESC")
+            .arg(QLatin1String(kPrescriptionColumns)),
+        {patientId}, prescriptionFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading prescriptions"));
+}
+
+// --- presets ------------------------------------------------------------------------------------
+
+qint64 RecordStore::savePreset(const User& actor, const CpmPreset& input) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Saving CPM presets"));
+    const QString name = input.name.trimmed();
+    requireLength(QCoreApplication::translate("softcpm::Records", "Preset name"), name, 1, 100);
+    if (input.settings.isEmpty())
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "Preset settings are empty."));
+    const QString settings = jsonText(input.settings);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "saving the preset"));
+    requirePatient(m_db, input.patientId);
+    const QString what = QCoreApplication::translate("softcpm::Records", "saving the preset");
+    const QString entity = QStringLiteral("preset");
+    struct Existing {
+        qint64 id;
+        QString settings;
+    };
+    const auto existing = selectOne<Existing>(
+        m_db,
+        QStringLiteral(
+            "SELECT id, settings_json FROM cpm_presets WHERE patient_id = ? AND name = ?"),
+        {input.patientId, name},
+        [](const QSqlQuery& q) {
+            return Existing{q.value(0).toLongLong(), q.value(1).toString()};
+        },
+        what);
+    qint64 id = 0;
+    if (existing) {
+        id = existing->id;
+        QSqlQuery query = prepareSql(
+            m_db.sql(), QStringLiteral("UPDATE cpm_presets SET settings_json = ? WHERE id = ?"),
+            what);
+        query.addBindValue(settings);
+        query.addBindValue(id);
+        execPrepared(query, what);
+        query.finish();
+        if (existing->settings != settings) {
+            audit(m_db, verified, entity, id, QStringLiteral("settings"), existing->settings,
+                  settings);
+        }
+    } else {
+        QSqlQuery query =
+            prepareSql(m_db.sql(),
+                       QStringLiteral("INSERT INTO cpm_presets (patient_id, name, settings_json)"
+                                      " VALUES (?, ?, ?)") +
+                           returningId(m_db.isPostgres()),
+                       what);
+        query.addBindValue(input.patientId);
+        query.addBindValue(name);
+        query.addBindValue(settings);
+        id = execInsert(query, m_db.isPostgres(), what);
+        audit(m_db, verified, entity, id, QStringLiteral("patient_id"), {},
+              QString::number(input.patientId));
+        audit(m_db, verified, entity, id, QStringLiteral("name"), {}, name);
+        audit(m_db, verified, entity, id, QStringLiteral("settings"), {}, settings);
+    }
+    transaction.commit();
+    return id;
+}
+
+void RecordStore::deletePreset(const User& actor, qint64 presetId) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Deleting CPM presets"));
+    const QString what = QCoreApplication::translate("softcpm::Records", "deleting the preset");
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    const auto existing = selectOne<CpmPreset>(
+        m_db,
+        QStringLiteral("SELECT id, patient_id, name, settings_json FROM cpm_presets WHERE id = ?"),
+        {presetId},
+        [](const QSqlQuery& q) {
+            CpmPreset p;
+            p.id = q.value(0).toLongLong();
+            p.patientId = q.value(1).toLongLong();
+            p.name = q.value(2).toString();
+            p.settings = jsonObject(q.value(3).toString());
+            return p;
+        },
+        what);
+    if (!existing)
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no preset with id %1.")
+                .arg(presetId));
+    QSqlQuery query =
+        prepareSql(m_db.sql(), QStringLiteral("DELETE FROM cpm_presets WHERE id = ?"), what);
+    query.addBindValue(presetId);
+    execPrepared(query, what);
+    query.finish();
+    audit(m_db, verified, QStringLiteral("preset"), presetId, QStringLiteral("deleted"),
+          jsonText(QJsonObject{{QStringLiteral("name"), existing->name},
+                               {QStringLiteral("patient_id"), existing->patientId},
+                               {QStringLiteral("settings"), existing->settings}}),
+          {});
+    transaction.commit();
+}
+
+std::vector<CpmPreset> RecordStore::presets(qint64 patientId) {
+    return selectAll<CpmPreset>(
+        m_db,
+        QStringLiteral("SELECT id, patient_id, name, settings_json FROM cpm_presets"
+                       " WHERE patient_id = ? ORDER BY name, id"),
+        {patientId},
+        [](const QSqlQuery& q) {
+            CpmPreset p;
+            p.id = q.value(0).toLongLong();
+            p.patientId = q.value(1).toLongLong();
+            p.name = q.value(2).toString();
+            p.settings = jsonObject(q.value(3).toString());
+            return p;
+        },
+        QCoreApplication::translate("softcpm::Records", "reading presets"));
+}
+
+// --- engineering --------------------------------------------------------------------------------
+
+qint64 RecordStore::saveGainSet(const User& actor, const GainSet& gains) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Engineer,
+                      QCoreApplication::translate("softcpm::Records", "Saving gain sets"));
+    const QString name = gains.name.trimmed();
+    requireLength(QCoreApplication::translate("softcpm::Records", "Gain set name"), name, 1, 100);
+    static const QStringList kinds{QStringLiteral("ASTFC"), QStringLiteral("FSMC"),
+                                   QStringLiteral("PID")};
+    if (!kinds.contains(gains.controllerKind)) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Controller must be one of %1 (got \"%2\").")
+                .arg(kinds.join(QLatin1String(", ")), gains.controllerKind.left(40)));
+    }
+    if (gains.parameters.isEmpty())
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "The gain set has no parameters."));
+    const QString parameters = jsonText(gains.parameters);
+    const QString what = QCoreApplication::translate("softcpm::Records", "saving the gain set");
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    struct Existing {
+        qint64 id;
+        QJsonObject parameters;
+    };
+    const auto existing = selectOne<Existing>(
+        m_db,
+        QStringLiteral("SELECT id, parameters_json FROM gain_sets WHERE controller_kind = ? AND"
+                       " name = ?"),
+        {gains.controllerKind, name},
+        [](const QSqlQuery& q) {
+            return Existing{q.value(0).toLongLong(), jsonObject(q.value(1).toString())};
+        },
+        what);
+    const QString entity = QStringLiteral("gain_set");
+    qint64 id = 0;
+    if (existing) {
+        id = existing->id;
+        QSqlQuery query = prepareSql(
+            m_db.sql(), QStringLiteral("UPDATE gain_sets SET parameters_json = ? WHERE id = ?"),
+            what);
+        query.addBindValue(parameters);
+        query.addBindValue(id);
+        execPrepared(query, what);
+        query.finish();
+        QStringList keys = existing->parameters.keys() + gains.parameters.keys();
+        keys.removeDuplicates();
+        keys.sort();
+        for (const QString& key : keys) {
+            const QString before = jsonValueText(existing->parameters.value(key));
+            const QString after = jsonValueText(gains.parameters.value(key));
+            if (before != after) audit(m_db, verified, entity, id, key, before, after);
+        }
+    } else {
+        QSqlQuery query = prepareSql(
+            m_db.sql(),
+            QStringLiteral("INSERT INTO gain_sets (name, controller_kind, parameters_json,"
+                           " created_by, created_at) VALUES (?, ?, ?, ?, ?)") +
+                returningId(m_db.isPostgres()),
+            what);
+        query.addBindValue(name);
+        query.addBindValue(gains.controllerKind);
+        query.addBindValue(parameters);
+        query.addBindValue(verified.id);
+        query.addBindValue(nowText());
+        id = execInsert(query, m_db.isPostgres(), what);
+        audit(m_db, verified, entity, id, QStringLiteral("name"), {},
+              gains.controllerKind + QLatin1Char(' ') + name);
+        for (const QString& key : gains.parameters.keys()) {
+            audit(m_db, verified, entity, id, key, {}, jsonValueText(gains.parameters.value(key)));
+        }
+    }
+    transaction.commit();
+    return id;
+}
+
+std::vector<GainSet> RecordStore::gainSets(const QString& controllerKind) {
+    QString sql = QStringLiteral(
+        "SELECT id, name, controller_kind, parameters_json, created_by, created_at FROM gain_sets");
+    QVariantList binds;
+    if (!controllerKind.isEmpty()) {
+        sql += QStringLiteral(" WHERE controller_kind = ?");
+        binds << controllerKind;
+    }
+    sql += QStringLiteral(" ORDER BY controller_kind, name");
+    return selectAll<GainSet>(
+        m_db, sql, binds,
+        [](const QSqlQuery& q) {
+            GainSet g;
+            g.id = q.value(0).toLongLong();
+            g.name = q.value(1).toString();
+            g.controllerKind = q.value(2).toString();
+            g.parameters = jsonObject(q.value(3).toString());
+            g.createdBy = q.value(4).toLongLong();
+            g.createdAt = fromDbTimestamp(q.value(5).toString());
+            return g;
+        },
+        QCoreApplication::translate("softcpm::Records", "reading gain sets"));
+}
+
+void RecordStore::recordGainChange(const User& actor, qint64 sessionId,
+                                   const QString& controllerKind, const QString& parameter,
+                                   double oldValue, double newValue, bool live) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Engineer,
+                      QCoreApplication::translate("softcpm::Records", "Changing gains"));
+    requireLength(QCoreApplication::translate("softcpm::Records", "Parameter name"), parameter, 1,
+                  64);
+    if (!std::isfinite(oldValue) || !std::isfinite(newValue)) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "%1 must be a finite number.")
+                .arg(parameter));
+    }
+    Q_UNUSED(controllerKind);
+    Q_UNUSED(live);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "recording the gain change"));
+    audit(m_db, verified, QStringLiteral("gains"), sessionId, parameter, numberText(oldValue),
+          numberText(newValue));
+    transaction.commit();
+}
+
+void RecordStore::recordCalibrationChange(const User& actor, const QString& channel,
+                                          const QJsonObject& oldValue,
+                                          const QJsonObject& newValue) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Engineer,
+                      QCoreApplication::translate("softcpm::Records", "Changing the calibration"));
+    requireLength(QCoreApplication::translate("softcpm::Records", "Calibration channel"), channel,
+                  1, 64);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "recording the calibration"));
+    audit(m_db, verified, QStringLiteral("calibration"), 0, channel, jsonText(oldValue),
+          jsonText(newValue));
+    transaction.commit();
+}
+
+// --- sessions -----------------------------------------------------------------------------------
+
+qint64 RecordStore::beginSession(const User& actor, const SessionRecord& session) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Starting sessions"));
+    if (!session.simulation && session.patientId == 0) {
+        throw InvalidRecord(QCoreApplication::translate(
+            "softcpm::Records", "A session on a real device needs a patient; choose one first."));
+    }
+    requireLength(QCoreApplication::translate("softcpm::Records", "Device"), session.device, 1,
+                  200);
+    requireLength(QCoreApplication::translate("softcpm::Records", "Controller"),
+                  session.controllerKind, 1, 64);
+    const QString what = QCoreApplication::translate("softcpm::Records", "starting the session");
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    if (session.patientId != 0) requirePatient(m_db, session.patientId);
+    QString version = session.programVersion;
+    if (version.isEmpty()) version = QCoreApplication::applicationVersion();
+    if (version.isEmpty()) version = QStringLiteral("unknown");
+    QSqlQuery query = prepareSql(
+        m_db.sql(),
+        QStringLiteral(
+            "INSERT INTO sessions (patient_id, user_id, device, simulation, station,"
+            " cpm_settings_json, controller_kind, gains_json, gain_set_name,"
+            " calibration_json, program_version, started_at, ended_at, status,"
+            " metrics_json, sample_count, last_sample_time_s)"
+            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, NULL, 'running', '{}', 0, 0)") +
+            returningId(m_db.isPostgres()),
+        what);
+    query.addBindValue(session.patientId != 0 ? QVariant(session.patientId) : sqlNull());
+    query.addBindValue(verified.id);
+    query.addBindValue(session.device);
+    query.addBindValue(session.simulation ? 1 : 0);
+    query.addBindValue(session.station.isEmpty() ? Database::stationName() : session.station);
+    query.addBindValue(jsonText(session.cpmSettings));
+    query.addBindValue(session.controllerKind);
+    query.addBindValue(jsonText(session.gains));
+    query.addBindValue(text(session.gainSetName));
+    query.addBindValue(jsonText(session.calibration));
+    query.addBindValue(version);
+    query.addBindValue(nowText());
+    const qint64 id = execInsert(query, m_db.isPostgres(), what);
+    transaction.commit();
+    return id;
+}
+
+void RecordStore::finishSession(qint64 sessionId, SessionStatus status,
+                                const QJsonObject& metrics) {
+    if (status == SessionStatus::Running) {
+        throw InvalidRecord(QCoreApplication::translate(
+            "softcpm::Records", "A finished session needs a final status (not running)."));
+    }
+    const QString what = QCoreApplication::translate("softcpm::Records", "finishing the session");
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    QSqlQuery query = prepareSql(
+        m_db.sql(),
+        QStringLiteral(
+            "UPDATE sessions SET ended_at = ?, status = ?, metrics_json = ? WHERE id = ?"),
+        what);
+    query.addBindValue(nowText());
+    query.addBindValue(sessionStatusName(status));
+    query.addBindValue(jsonText(metrics));
+    query.addBindValue(sessionId);
+    execPrepared(query, what);
+    const int affected = query.numRowsAffected();
+    query.finish();
+    if (affected < 1)
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no session with id %1.")
+                .arg(sessionId));
+    transaction.commit();
+}
+
+void RecordStore::addSessionNote(qint64 sessionId, double timeS, const QString& kind,
+                                 const QString& detail) {
+    requireLength(QCoreApplication::translate("softcpm::Records", "Note kind"), kind, 1, 64);
+    requireLength(QCoreApplication::translate("softcpm::Records", "Note"), detail, 0, 10000);
+    if (!std::isfinite(timeS) || timeS < 0.0) {
+        throw InvalidRecord(
+            QCoreApplication::translate(
+                "softcpm::Records", "Note time must be a finite number of seconds >= 0 (got %1).")
+                .arg(numberText(timeS)));
+    }
+    const QString what = QCoreApplication::translate("softcpm::Records", "adding the session note");
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    if (!exists(m_db, QStringLiteral("SELECT 1 FROM sessions WHERE id = ?"), {sessionId})) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no session with id %1.")
+                .arg(sessionId));
+    }
+    QSqlQuery query = prepareSql(
+        m_db.sql(),
+        QStringLiteral("INSERT INTO events (session_id, time_s, kind, detail) VALUES (?, ?, ?, ?)"),
+        what);
+    query.addBindValue(sessionId);
+    query.addBindValue(timeS);
+    query.addBindValue(kind);
+    query.addBindValue(text(detail));
+    execPrepared(query, what);
+    query.finish();
+    transaction.commit();
+}
+
+std::optional<SessionRecord> RecordStore::session(qint64 id) {
+    return selectOne<SessionRecord>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM sessions WHERE id = ?").arg(QLatin1String(kSessionColumns)),
+        {id}, sessionFromRow, QCoreApplication::translate("softcpm::Records", "reading sessions"));
+}
+
+std::vector<SessionRecord> RecordStore::sessions(qint64 patientId) {
+    if (patientId == 0) {
+        return selectAll<SessionRecord>(
+            m_db,
+            QStringLiteral("SELECT %1 FROM sessions WHERE patient_id IS NULL"
+                           " ORDER BY started_at, id")
+                .arg(QLatin1String(kSessionColumns)),
+            {}, sessionFromRow,
+            QCoreApplication::translate("softcpm::Records", "reading sessions"));
+    }
+    return selectAll<SessionRecord>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM sessions WHERE patient_id = ? ORDER BY started_at, id")
+            .arg(QLatin1String(kSessionColumns)),
+        {patientId}, sessionFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading sessions"));
+}
+
+std::vector<SessionRecord> RecordStore::recentSessions(int limit) {
+    return selectAll<SessionRecord>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM sessions ORDER BY started_at DESC, id DESC LIMIT ?")
+            .arg(QLatin1String(kSessionColumns)),
+        {std::max(1, limit)}, sessionFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading sessions"));
+}
+
+// --- audit --------------------------------------------------------------------------------------
+
+std::vector<AuditEntry> RecordStore::auditLog(const User& actor, int limit) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Reading the audit log"));
+    QString sql = QStringLiteral(
+        "SELECT id, at, user_id, login, entity, entity_id, field, old_value, new_value"
+        " FROM audit_log");
+    if (verified.role == Role::Therapist) {
+        sql += QStringLiteral(" WHERE entity IN ('patient', 'prescription', 'preset')");
+    }
+    sql += QStringLiteral(" ORDER BY id DESC LIMIT ?");
+    return selectAll<AuditEntry>(
+        m_db, sql, {std::max(1, limit)},
+        [](const QSqlQuery& q) {
+            AuditEntry e;
+            e.id = q.value(0).toLongLong();
+            e.at = fromDbTimestamp(q.value(1).toString());
+            e.userId = q.value(2).isNull() ? 0 : q.value(2).toLongLong();
+            e.login = q.value(3).toString();
+            e.entity = q.value(4).toString();
+            e.entityId = q.value(5).toLongLong();
+            e.field = q.value(6).toString();
+            e.oldValue = q.value(7).toString();
+            e.newValue = q.value(8).toString();
+            return e;
+        },
+        QCoreApplication::translate("softcpm::Records", "reading the audit log"));
+}
+
+}  // namespace softcpm

@@ -23,6 +23,15 @@ QString roleName(Role role);
 /// Inverse of roleName(); nullopt for anything else. Any thread.
 std::optional<Role> roleFromName(const QString& name);
 
+/// UTC timestamp as stored in the database: ISO-8601 with milliseconds and "Z"
+/// ("2026-12-12T15:04:05.123Z"). Any thread.
+QString toDbTimestamp(const QDateTime& time);
+/// Inverse of toDbTimestamp() (UTC); invalid for an empty or malformed text. Any thread.
+QDateTime fromDbTimestamp(const QString& text);
+/// A date as stored in the database ("yyyy-MM-dd"). Any thread.
+QString toDbDate(const QDate& date);
+QDate fromDbDate(const QString& text);
+
 /// A records failure the user must see: the message names what and why (no SQL).
 class RecordsError : public std::runtime_error {
 public:
@@ -65,11 +74,11 @@ struct Patient {
 struct Prescription {
     qint64 id = 0;
     qint64 patientId = 0;
-    double lowerDeg = -30.0;           ///< -40..40
-    double upperDeg = 30.0;            ///< -40..40, at least 5 above lowerDeg
-    double maxSpeedDegPerS = 10.0;     ///< 0.5..60
-    double sessionMinutes = 30.0;      ///< prescribed time per session, 1..600
-    QDate validFrom;                   ///< valid date
+    double lowerDeg = -30.0;        ///< -40..40
+    double upperDeg = 30.0;         ///< -40..40, at least 5 above lowerDeg
+    double maxSpeedDegPerS = 10.0;  ///< 0.5..60
+    double sessionMinutes = 30.0;   ///< prescribed time per session, 1..600
+    QDate validFrom;                ///< valid date
     QString notes;
     qint64 createdBy = 0;  ///< user id (set by the store)
     QDateTime createdAt;   ///< UTC (set by the store)
@@ -102,30 +111,32 @@ std::optional<SessionStatus> sessionStatusFromName(const QString& name);
 
 struct SessionRecord {
     qint64 id = 0;
-    qint64 patientId = 0;       ///< 0: no patient (simulation training)
+    qint64 patientId = 0;  ///< 0: no patient (simulation training)
     qint64 userId = 0;
-    QString device;             ///< JointDevice::name(), e.g. "SIMULATION"
+    QString device;  ///< JointDevice::name(), e.g. "SIMULATION"
     bool simulation = false;
-    QString station;            ///< host name of the machine that ran it
-    QJsonObject cpmSettings;    ///< the CpmSessionConfig, every field
+    QString station;          ///< host name of the machine that ran it
+    QJsonObject cpmSettings;  ///< the CpmSessionConfig, every field
     QString controllerKind;
-    QJsonObject gains;          ///< every controller parameter at the start
-    QString gainSetName;        ///< empty when not from a named set
-    QJsonObject calibration;    ///< the device calibration used ({} for a simulation)
+    QJsonObject gains;        ///< every controller parameter at the start
+    QString gainSetName;      ///< empty when not from a named set
+    QJsonObject calibration;  ///< the device calibration used ({} for a simulation)
     QString programVersion;
-    QDateTime startedAt;        ///< UTC
-    QDateTime endedAt;          ///< UTC; invalid while running
+    QDateTime startedAt;  ///< UTC
+    QDateTime endedAt;    ///< UTC; invalid while running
     SessionStatus status = SessionStatus::Running;
-    QJsonObject metrics;        ///< see SessionMetrics::toJson()
-    qint64 sampleCount = 0;     ///< samples committed
+    QJsonObject metrics;     ///< see SessionMetrics::toJson()
+    qint64 sampleCount = 0;  ///< samples committed
 };
 
 struct AuditEntry {
     qint64 id = 0;
-    QDateTime at;      ///< UTC
+    QDateTime at;  ///< UTC
     qint64 userId = 0;
     QString login;
-    QString entity;    ///< "patient", "prescription", "gains", "calibration", "user", "preset"
+    /// "patient", "prescription", "preset", "gain_set" (a named set, entityId = its id),
+    /// "gains" (a single change, entityId = session or 0), "calibration", "user"
+    QString entity;
     qint64 entityId = 0;
     QString field;     ///< which field, e.g. "name", "sigma"
     QString oldValue;  ///< empty for a creation
