@@ -1,1 +1,619 @@
-// (in progress)
+// The session writer (ui/records/SessionRecorder) and the session metrics: a whole lock-step
+// session recorded through the writer thread and through drainOnce() stores every tick once
+// with its events; a full disk and a locked database stop the writing with the driver's cause
+// while both rings keep being drained, and leave an intact database.
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QFile>
+#include <QRandomGenerator>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QStringList>
+#include <QTemporaryDir>
+#include <QVariant>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "core/AstfcController.h"
+#include "core/CpmSession.h"
+#include "core/SafetySupervisor.h"
+#include "devices/ControlEngine.h"
+#include "devices/MuscleLoadEstimator.h"
+#include "devices/SimulatedJointDevice.h"
+#include "ui/records/Database.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/SessionMetrics.h"
+#include "ui/records/SessionRecorder.h"
+
+using namespace softcpm;
+
+namespace {
+
+constexpr double kPeriodS = 0.001;
+
+void ensureApplication() {
+    static int argc = 1;
+    static char name[] = "test_recorder";
+    static char* argv[] = {name, nullptr};
+    static QCoreApplication* app =
+        QCoreApplication::instance() != nullptr ? nullptr : new QCoreApplication(argc, argv);
+    (void)app;
+}
+
+/// About 33 s of simulated session: checks, approach, 3 cycles of -15..15 deg, finishing.
+CpmSessionConfig recordedSession() {
+    CpmSessionConfig c;
+    c.lowerDeg = -15.0;
+    c.upperDeg = 15.0;
+    c.speedDegPerS = 10.0;
+    c.accelerationDegPerS2 = 20.0;
+    c.pauseLowerS = 0.5;
+    c.pauseUpperS = 0.5;
+    c.cycles = 3;
+    c.prescribedLowerDeg = -25.0;
+    c.prescribedUpperDeg = 25.0;
+    c.prescribedMaxSpeedDegPerS = 30.0;
+    return c;
+}
+
+/// One simulated machine in lock-step with everything the engine borrows.
+struct Rig {
+    explicit Rig(const CpmSessionConfig& sessionConfig = recordedSession())
+        : joint(jointConfig()),
+          session(sessionConfig),
+          supervisor(limitsFor(sessionConfig)),
+          load(referencePlantParameters()) {
+        std::string error;
+        EXPECT_TRUE(joint.configure(&error) && joint.activate(&error)) << error;
+        engine = std::make_unique<ControlEngine>(joint, controller, session, supervisor, load,
+                                                 EngineConfig{});
+    }
+    static SimulatedJointConfig jointConfig() {
+        SimulatedJointConfig c;
+        c.initialAngleDeg = 0.0;
+        c.seed = 11;
+        return c;
+    }
+    static SupervisorLimits limitsFor(const CpmSessionConfig& c) {
+        SupervisorLimits l;
+        l.prescribedLowerDeg = c.prescribedLowerDeg;
+        l.prescribedUpperDeg = c.prescribedUpperDeg;
+        // Lock-step on a loaded shared machine: a read preempted for 10 ms is not a device
+        // timeout here.
+        l.deviceTimeoutS = 1.0;
+        return l;
+    }
+    bool ended() const {
+        return session.state() == SessionState::Done || session.state() == SessionState::SafeStop;
+    }
+    /// Runs in lock-step at most @p speedUp times real time (wall clock) until the session
+    /// ended, @p maxTicks ran or @p stop() says so (checked every 50 ticks).
+    template <class Stop>
+    std::uint64_t runPaced(double speedUp, std::uint64_t maxTicks, Stop stop) {
+        const auto t0 = std::chrono::steady_clock::now();
+        std::uint64_t ran = 0;
+        while (ran < maxTicks && !ended() && !stop()) {
+            ran += engine->runTicks(50, true);
+            const auto due = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(ran * kPeriodS / speedUp));
+            std::this_thread::sleep_until(due);
+        }
+        return ran;
+    }
+
+    SimulatedJointDevice joint;
+    AstfcController controller;
+    CpmSession session;
+    SafetySupervisor supervisor;
+    MuscleLoadEstimator load;
+    std::unique_ptr<ControlEngine> engine;
+};
+
+QSqlQuery mustExec(QSqlDatabase& db, const QString& sql, const QVariantList& values = {}) {
+    QSqlQuery q(db);
+    EXPECT_TRUE(q.prepare(sql)) << sql.toStdString() << ": " << q.lastError().text().toStdString();
+    for (int i = 0; i < values.size(); ++i) {
+        q.bindValue(i, values[i]);
+    }
+    EXPECT_TRUE(q.exec()) << sql.toStdString() << ": " << q.lastError().text().toStdString();
+    return q;
+}
+
+QVariant scalar(QSqlDatabase& db, const QString& sql, const QVariantList& values = {}) {
+    QSqlQuery q = mustExec(db, sql, values);
+    return q.next() ? q.value(0) : QVariant();
+}
+
+/// A user of its own (a PostgreSQL test database may hold others) and a running session.
+qint64 beginTestSession(Database& db) {
+    const QString login = QStringLiteral("recorder-%1-%2")
+                              .arg(QDateTime::currentMSecsSinceEpoch())
+                              .arg(QRandomGenerator::global()->generate());
+    QSqlQuery q =
+        mustExec(db.sql(),
+                 QStringLiteral("INSERT INTO users (login, full_name, role, password_hash, active, "
+                                "created_at) VALUES (?, ?, ?, ?, 1, ?) RETURNING id"),
+                 {login, QStringLiteral("Recorder Test"), QStringLiteral("therapist"),
+                  QStringLiteral("pbkdf2-sha256$1$AA==$AA=="),
+                  QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)});
+    EXPECT_TRUE(q.next());
+    User actor;
+    actor.id = q.value(0).toLongLong();
+    actor.login = login;
+    actor.fullName = QStringLiteral("Recorder Test");
+    actor.role = Role::Therapist;
+    q.finish();
+
+    SessionRecord r;
+    r.device = QStringLiteral("SIMULATION");
+    r.simulation = true;
+    r.station = Database::stationName();
+    r.controllerKind = QStringLiteral("ASTFC");
+    r.programVersion = QStringLiteral("test");
+    RecordStore store(db);
+    return store.beginSession(actor, r);
+}
+
+/// What a fully recorded session must look like in the database.
+void expectStoredCompletely(Database& db, qint64 sessionId, std::uint64_t ticks,
+                            const RecorderStats& stats) {
+    const QVariantList id{sessionId};
+    QSqlQuery q = mustExec(db.sql(),
+                           QStringLiteral("SELECT COUNT(*), MIN(sequence), MAX(sequence) FROM "
+                                          "samples WHERE session_id = ?"),
+                           id);
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toULongLong(), ticks) << "every tick stored once";
+    EXPECT_EQ(q.value(1).toLongLong(), 0);
+    EXPECT_EQ(q.value(2).toULongLong(), ticks - 1) << "sequences contiguous 0..N-1";
+    q.finish();
+    EXPECT_EQ(stats.samplesCommitted, ticks);
+    EXPECT_EQ(stats.sequenceGaps, 0u);
+
+    q = mustExec(
+        db.sql(),
+        QStringLiteral("SELECT sample_count, last_sample_time_s FROM sessions WHERE id = ?"), id);
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toULongLong(), ticks);
+    EXPECT_NEAR(q.value(1).toDouble(), (static_cast<double>(ticks) - 1.0) * kPeriodS, 1e-9);
+    q.finish();
+
+    // Columns in their places: error = angle - reference, the controller drives while Running.
+    EXPECT_LT(scalar(db.sql(),
+                     QStringLiteral("SELECT MAX(ABS(error_deg - (angle_deg - reference_deg))) "
+                                    "FROM samples WHERE session_id = ?"),
+                     id)
+                  .toDouble(),
+              1e-9);
+    EXPECT_EQ(scalar(db.sql(),
+                     QStringLiteral("SELECT COUNT(*) FROM samples WHERE session_id = ? AND "
+                                    "state = ? AND (flags & 1) = 0"),
+                     {sessionId, static_cast<int>(SessionState::Running)})
+                  .toInt(),
+              0);
+    EXPECT_GT(scalar(db.sql(),
+                     QStringLiteral("SELECT COUNT(*) FROM samples WHERE session_id = ? AND "
+                                    "state = ? AND (flags & 1) = 1"),
+                     {sessionId, static_cast<int>(SessionState::Running)})
+                  .toInt(),
+              20000);
+
+    // Events: the state machine's way through the session, in order.
+    q = mustExec(db.sql(),
+                 QStringLiteral("SELECT to_state FROM events WHERE session_id = ? AND kind = "
+                                "'state_changed' ORDER BY time_s, id"),
+                 id);
+    QStringList states;
+    while (q.next()) {
+        states << q.value(0).toString();
+    }
+    q.finish();
+    EXPECT_EQ(states, (QStringList{"checks", "approach", "running", "finishing", "done"}));
+    EXPECT_EQ(
+        scalar(db.sql(), QStringLiteral("SELECT COUNT(*) FROM events WHERE session_id = ?"), id)
+            .toULongLong(),
+        stats.eventsCommitted);
+}
+
+void expectSaneMetrics(const SessionMetrics& m, std::uint64_t ticks) {
+    const CpmSessionConfig planned = recordedSession();
+    EXPECT_EQ(m.samples(), ticks);
+    EXPECT_EQ(m.cyclesDone(), planned.cycles);
+    EXPECT_EQ(m.endState(), SessionState::Done);
+    EXPECT_TRUE(m.completedProfile());
+    EXPECT_EQ(sessionStatusFor(m, planned), SessionStatus::Completed);
+    const double range = planned.upperDeg - planned.lowerDeg;
+    EXPECT_NEAR(m.rangeReachedDeg(), range, 1.5) << "range reached close to the configured one";
+    EXPECT_GT(m.rmsErrorDeg(), 0.0);
+    EXPECT_LT(m.rmsErrorDeg(), 1.5);
+    EXPECT_EQ(m.faults(), 0);
+    const QJsonObject j = m.toJson();
+    EXPECT_EQ(j.value("samples").toDouble(), static_cast<double>(ticks));
+    EXPECT_EQ(j.value("final_state").toString(), QStringLiteral("done"));
+    EXPECT_NEAR(j.value("duration_s").toDouble(), (static_cast<double>(ticks) - 1) * kPeriodS,
+                1e-9);
+    EXPECT_GT(j.value("running_s").toDouble(), 3 * 4.0);
+    EXPECT_LT(j.value("running_s").toDouble(), j.value("duration_s").toDouble());
+    for (const char* key :
+         {"min_angle_deg", "max_angle_deg", "rms_error_deg", "peak_load_nm", "mean_abs_load_nm"}) {
+        EXPECT_TRUE(j.value(key).isDouble()) << key;
+    }
+}
+
+/// Records one whole session through the writer thread, the engine at most @p speedUp times
+/// real time. Returns the session id, fills @p ticks.
+qint64 recordWithThread(const DatabaseLocation& location, Database& db, double speedUp,
+                        std::uint64_t* ticks, RecorderStats* stats, SessionMetrics* metrics) {
+    const qint64 sessionId = beginTestSession(db);
+    Rig rig;
+    SessionRecorder recorder(location, sessionId, rig.engine->loggerRing(),
+                             rig.engine->eventRing());
+    QString error;
+    EXPECT_TRUE(recorder.start(&error)) << error.toStdString();
+    rig.engine->post(SessionCommand::Start);
+    *ticks = rig.runPaced(speedUp, 60000, [] { return false; });
+    EXPECT_EQ(rig.session.state(), SessionState::Done);
+    *stats = recorder.finish();
+    *metrics = recorder.metrics();
+    EXPECT_FALSE(recorder.failed()) << recorder.failure().toStdString();
+    EXPECT_EQ(rig.engine->stats().loggerDropped, 0u);
+    EXPECT_EQ(rig.engine->stats().ticks, *ticks);
+    EXPECT_GT(stats->batches, 5u) << "several 100 ms batches, not one at the end";
+    return sessionId;
+}
+
+class RecorderTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ensureApplication();
+        ASSERT_TRUE(m_dir.isValid());
+        m_location = DatabaseLocation::parse(m_dir.filePath(QStringLiteral("records.sqlite")));
+        m_db = Database::open(m_location);
+    }
+    QTemporaryDir m_dir;
+    DatabaseLocation m_location;
+    std::unique_ptr<Database> m_db;
+};
+
+}  // namespace
+
+// --- metrics and status, without a database ---------------------------------------------------
+
+namespace {
+
+/// Runs a session in lock-step straight into SessionMetrics; @p atS posts @p command once.
+SessionMetrics metricsOfRun(const CpmSessionConfig& config, double atS, SessionCommand command) {
+    Rig rig(config);
+    SessionMetrics m;
+    rig.engine->post(SessionCommand::Start);
+    bool posted = false;
+    EngineSample s;
+    SessionEvent e;
+    for (std::uint64_t k = 0; k < 80000 && !rig.ended(); k += 100) {
+        if (!posted && rig.engine->timeS() >= atS) {
+            rig.engine->post(command);
+            posted = true;
+        }
+        rig.engine->runTicks(100, true);
+        while (rig.engine->eventRing().tryPop(e)) {
+            m.addEvent(e);
+        }
+        while (rig.engine->loggerRing().tryPop(s)) {
+            m.add(s);
+        }
+    }
+    return m;
+}
+
+}  // namespace
+
+TEST(SessionMetrics, StatusTellsCompletedFromStoppedFromAborted) {
+    CpmSessionConfig c = recordedSession();
+    c.cycles = 2;
+    const SessionMetrics completed = metricsOfRun(c, 1e9, SessionCommand::Stop);
+    EXPECT_EQ(completed.endState(), SessionState::Done);
+    EXPECT_EQ(completed.cyclesDone(), 2);
+    EXPECT_EQ(sessionStatusFor(completed, c), SessionStatus::Completed);
+
+    const SessionMetrics stopped = metricsOfRun(c, 9.0, SessionCommand::Stop);
+    EXPECT_EQ(stopped.endState(), SessionState::Done);
+    EXPECT_LT(stopped.cyclesDone(), 2);
+    EXPECT_EQ(sessionStatusFor(stopped, c), SessionStatus::Stopped);
+
+    const SessionMetrics aborted = metricsOfRun(c, 9.0, SessionCommand::EmergencyStop);
+    EXPECT_EQ(aborted.endState(), SessionState::SafeStop);
+    EXPECT_EQ(aborted.faults(), 1);
+    EXPECT_EQ(sessionStatusFor(aborted, c), SessionStatus::Aborted);
+    EXPECT_EQ(aborted.toJson().value("final_state").toString(), QStringLiteral("safe_stop"));
+
+    // A timed profile: completed once the Running time reached the plan.
+    CpmSessionConfig timed = c;
+    timed.cycles = 0;
+    timed.durationS = 6.0;
+    const SessionMetrics timedRun = metricsOfRun(timed, 1e9, SessionCommand::Stop);
+    EXPECT_GE(timedRun.runningS(), 6.0);
+    EXPECT_EQ(sessionStatusFor(timedRun, timed), SessionStatus::Completed);
+    CpmSessionConfig longer = timed;
+    longer.durationS = 60.0;  // the same run judged against a longer plan
+    EXPECT_EQ(sessionStatusFor(timedRun, longer), SessionStatus::Stopped);
+}
+
+// --- a whole session, SQLite -----------------------------------------------------------------
+
+TEST_F(RecorderTest, ThreadAndDrainOnceStoreEveryTickAndEventOnce) {
+    std::uint64_t threadTicks = 0;
+    RecorderStats threadStats;
+    SessionMetrics threadMetrics;
+    const qint64 threadSession =
+        recordWithThread(m_location, *m_db, 25.0, &threadTicks, &threadStats, &threadMetrics);
+    expectStoredCompletely(*m_db, threadSession, threadTicks, threadStats);
+    expectSaneMetrics(threadMetrics, threadTicks);
+    EXPECT_GT(threadStats.ringHighWater, 0u);
+    EXPECT_LT(threadStats.ringHighWater, 16384u);
+
+    // The same session in lock-step, drained every 100 ticks like softcpm-cli does.
+    const qint64 lockStepSession = beginTestSession(*m_db);
+    std::uint64_t ticks = 0;
+    RecorderStats stats;
+    {
+        Rig rig;
+        SessionRecorder recorder(m_location, lockStepSession, rig.engine->loggerRing(),
+                                 rig.engine->eventRing());
+        rig.engine->post(SessionCommand::Start);
+        while (ticks < 60000 && !rig.ended()) {
+            ticks += rig.engine->runTicks(100, true);
+            ASSERT_TRUE(recorder.drainOnce()) << recorder.failure().toStdString();
+        }
+        stats = recorder.finish();
+        EXPECT_EQ(rig.engine->stats().loggerDropped, 0u);
+        expectSaneMetrics(recorder.metrics(), ticks);
+    }
+    expectStoredCompletely(*m_db, lockStepSession, ticks, stats);
+    EXPECT_LE(stats.ringHighWater, 100u);
+
+    // The simulation is deterministic: both recordings hold the same numbers.
+    EXPECT_EQ(ticks, threadTicks);
+    const QString sums = QStringLiteral(
+        "SELECT SUM(angle_deg), SUM(pressure_a_bar), SUM(load_nm), SUM(flags), SUM(state) "
+        "FROM samples WHERE session_id = ?");
+    QSqlQuery a = mustExec(m_db->sql(), sums, {threadSession});
+    QSqlQuery b = mustExec(m_db->sql(), sums, {lockStepSession});
+    ASSERT_TRUE(a.next() && b.next());
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_DOUBLE_EQ(a.value(i).toDouble(), b.value(i).toDouble()) << "column " << i;
+    }
+    a.finish();
+    b.finish();
+    QString detail;
+    EXPECT_TRUE(m_db->integrityOk(&detail)) << detail.toStdString();
+}
+
+// --- failures ------------------------------------------------------------------------------
+
+TEST_F(RecorderTest, DiskFullStopsWritingKeepsDrainingAndLeavesAnIntactFile) {
+    const qint64 sessionId = beginTestSession(*m_db);
+    Rig rig;
+    RecorderOptions options;
+    std::uint64_t pagesAllowed = 0;
+    options.connectionSetup = [&pagesAllowed](Database& writer) {
+        // A disk with room for a few batches: SQLite refuses to grow the file past this.
+        QSqlQuery q(writer.sql());
+        ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA page_count")) && q.next());
+        const std::uint64_t pages = q.value(0).toULongLong() + 150;
+        q.finish();
+        ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA max_page_count = %1").arg(pages)) && q.next());
+        pagesAllowed = q.value(0).toULongLong();
+        q.finish();
+        // The production settings hold on the writer's own connection.
+        ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA synchronous")) && q.next());
+        EXPECT_EQ(q.value(0).toInt(), 2) << "synchronous=FULL";
+        q.finish();
+        ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA journal_mode")) && q.next());
+        EXPECT_EQ(q.value(0).toString(), QStringLiteral("wal"));
+    };
+    SessionRecorder recorder(m_location, sessionId, rig.engine->loggerRing(),
+                             rig.engine->eventRing(), options);
+    QString error;
+    ASSERT_TRUE(recorder.start(&error)) << error.toStdString();
+    EXPECT_GT(pagesAllowed, 150u);
+    rig.engine->post(SessionCommand::Start);
+    std::uint64_t ticks = rig.runPaced(20.0, 60000, [&] { return recorder.failed(); });
+    ASSERT_TRUE(recorder.failed()) << "the tiny disk never filled";
+    EXPECT_TRUE(recorder.failure().contains(QLatin1String("full")))
+        << recorder.failure().toStdString();
+    // What the owner does: the safe state; the engine goes on and the rings never fill.
+    rig.engine->post(SessionCommand::EmergencyStop);
+    const std::uint64_t failedAt = ticks;
+    ticks += rig.runPaced(20.0, 3000, [] { return false; });
+    rig.engine->runTicks(3000);  // after the safe stop, too
+    ticks += 3000;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few drains
+    EXPECT_LT(rig.engine->loggerRing().size(), 3000u) << "drained after the failure";
+    const RecorderStats stats = recorder.finish();
+    EXPECT_EQ(rig.session.state(), SessionState::SafeStop);
+    EXPECT_EQ(rig.engine->stats().loggerDropped, 0u);
+    EXPECT_EQ(rig.engine->stats().eventsDropped, 0u);
+    EXPECT_EQ(stats.samplesDrained, ticks);
+    EXPECT_GT(stats.samplesDrained, failedAt);
+    EXPECT_GT(stats.samplesCommitted, 0u);
+    EXPECT_LT(stats.samplesCommitted, failedAt);
+    EXPECT_EQ(recorder.metrics().samples(), ticks) << "metrics still see every sample";
+
+    // Exactly the committed batches are there, counters included, and the file is intact.
+    const QVariantList id{sessionId};
+    QSqlQuery q = mustExec(m_db->sql(),
+                           QStringLiteral("SELECT COUNT(*), MAX(sequence) FROM samples WHERE "
+                                          "session_id = ?"),
+                           id);
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toULongLong(), stats.samplesCommitted);
+    EXPECT_EQ(q.value(1).toULongLong(), stats.samplesCommitted - 1);
+    q.finish();
+    EXPECT_EQ(
+        scalar(m_db->sql(), QStringLiteral("SELECT sample_count FROM sessions WHERE id = ?"), id)
+            .toULongLong(),
+        stats.samplesCommitted);
+    m_db.reset();
+    auto reopened = Database::open(m_location);
+    QString detail;
+    EXPECT_TRUE(reopened->integrityOk(&detail)) << detail.toStdString();
+}
+
+TEST_F(RecorderTest, LockedDatabaseFailsAfterTheBusyTimeoutAndKeepsDraining) {
+    const qint64 sessionId = beginTestSession(*m_db);
+    Rig rig;
+    SessionRecorder recorder(m_location, sessionId, rig.engine->loggerRing(),
+                             rig.engine->eventRing());
+    QString error;
+    ASSERT_TRUE(recorder.start(&error)) << error.toStdString();
+    rig.engine->post(SessionCommand::Start);
+    // At 4x real time the 16 s ring outlasts the 2 s busy timeout, as at 1x in the clinic.
+    std::uint64_t ticks = rig.runPaced(4.0, 1000, [] { return false; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    const std::uint64_t committedBefore = recorder.stats().samplesCommitted;
+    EXPECT_GT(committedBefore, 0u);
+
+    // Another station (or a stuck program) holds the write lock longer than busy_timeout.
+    {
+        QSqlDatabase other =
+            QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
+        other.setDatabaseName(m_location.sqlitePath);
+        ASSERT_TRUE(other.open());
+        QSqlQuery lock(other);
+        ASSERT_TRUE(lock.exec(QStringLiteral("BEGIN EXCLUSIVE")))
+            << lock.lastError().text().toStdString();
+        const auto lockedAt = std::chrono::steady_clock::now();
+        ticks += rig.runPaced(4.0, 40000, [&] { return recorder.failed(); });
+        const double waitedS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - lockedAt).count();
+        ASSERT_TRUE(recorder.failed());
+        EXPECT_TRUE(recorder.failure().contains(QLatin1String("locked")))
+            << recorder.failure().toStdString();
+        EXPECT_GE(waitedS, 1.5) << "busy_timeout (2 s) is waited for before giving up";
+        rig.engine->post(SessionCommand::EmergencyStop);
+        ticks += rig.runPaced(4.0, 2000, [] { return false; });
+        ASSERT_TRUE(lock.exec(QStringLiteral("ROLLBACK")));
+        lock.finish();
+        other.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("locker"));
+    const RecorderStats stats = recorder.finish();
+    EXPECT_EQ(rig.session.state(), SessionState::SafeStop);
+    EXPECT_EQ(rig.engine->stats().loggerDropped, 0u);
+    EXPECT_EQ(stats.samplesDrained, ticks);
+    EXPECT_EQ(stats.sequenceGaps, 0u);
+    EXPECT_GE(stats.samplesCommitted, committedBefore);
+    EXPECT_EQ(
+        scalar(m_db->sql(), QStringLiteral("SELECT COUNT(*) FROM samples WHERE session_id = ?"),
+               {sessionId})
+            .toULongLong(),
+        stats.samplesCommitted);
+    QString detail;
+    EXPECT_TRUE(m_db->integrityOk(&detail)) << detail.toStdString();
+}
+
+TEST_F(RecorderTest, ForeignFileIsRefusedAtStartAndLeftUntouched) {
+    const QString path = m_dir.filePath(QStringLiteral("foreign.sqlite"));
+    {
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("not a database, someone's notes\n");
+    }
+    Rig rig;
+    SessionRecorder recorder(DatabaseLocation::parse(path), 1, rig.engine->loggerRing(),
+                             rig.engine->eventRing());
+    QString error;
+    EXPECT_FALSE(recorder.start(&error));
+    EXPECT_FALSE(error.isEmpty());
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    EXPECT_EQ(f.readAll(), QByteArray("not a database, someone's notes\n"));
+}
+
+// --- PostgreSQL ----------------------------------------------------------------------------
+
+namespace {
+
+/// A database of its own on the test server (created here, dropped afterwards), so parallel
+/// tests never share tables.
+class PostgresScratchDatabase {
+public:
+    explicit PostgresScratchDatabase(const DatabaseLocation& server)
+        : m_server(server),
+          m_name(QStringLiteral("softcpm_recorder_%1_%2")
+                     .arg(QCoreApplication::applicationPid())
+                     .arg(QRandomGenerator::global()->generate())) {
+        QString error;
+        EXPECT_TRUE(adminExec(QStringLiteral("CREATE DATABASE ") + m_name, &error))
+            << error.toStdString();
+        location = server;
+        location.databaseName = m_name;
+    }
+    ~PostgresScratchDatabase() {
+        // An autovacuum worker may still be on it for a moment (FORCE cannot end those).
+        QString error;
+        bool dropped = false;
+        for (int attempt = 0; attempt < 20 && !dropped; ++attempt) {
+            if (attempt > 0) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(250));
+            }
+            dropped = adminExec(
+                QStringLiteral("DROP DATABASE IF EXISTS %1 WITH (FORCE)").arg(m_name), &error);
+        }
+        EXPECT_TRUE(dropped) << error.toStdString();
+    }
+    DatabaseLocation location;
+
+private:
+    bool adminExec(const QString& sql, QString* error) {
+        const QString connection = QStringLiteral("recorder-admin-") + m_name;
+        bool ok = false;
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection);
+            db.setHostName(m_server.host);
+            db.setPort(m_server.port);
+            db.setUserName(m_server.user);
+            db.setPassword(m_server.password);
+            db.setDatabaseName(m_server.databaseName);
+            QSqlQuery q(db);
+            ok = db.open() && q.exec(sql);
+            if (!ok) {
+                *error = sql + QStringLiteral(": ") +
+                         (db.isOpen() ? q.lastError().text() : db.lastError().text());
+            }
+            q.finish();
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(connection);
+        return ok;
+    }
+    DatabaseLocation m_server;
+    QString m_name;
+};
+
+}  // namespace
+
+TEST(RecorderPostgres, ThreadStoresEveryTickAndEventOnce) {
+    const QByteArray url = qgetenv("SOFTCPM_TEST_POSTGRES_URL");
+    if (url.isEmpty()) {
+        GTEST_SKIP() << "SOFTCPM_TEST_POSTGRES_URL is not set";
+    }
+    ensureApplication();
+    // 5x real time: this shared VM's PostgreSQL takes about 20 000 rows/s (docs/benchmarks.md).
+    PostgresScratchDatabase scratch(DatabaseLocation::parse(QString::fromUtf8(url)));
+    {
+        auto db = Database::open(scratch.location);
+        std::uint64_t ticks = 0;
+        RecorderStats stats;
+        SessionMetrics metrics;
+        const qint64 sessionId =
+            recordWithThread(scratch.location, *db, 5.0, &ticks, &stats, &metrics);
+        expectStoredCompletely(*db, sessionId, ticks, stats);
+        expectSaneMetrics(metrics, ticks);
+    }
+}

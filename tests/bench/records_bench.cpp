@@ -1,3 +1,367 @@
-// (in progress)
+// Records benchmarks (issue 5), run by hand or by scripts/run-benchmarks.sh; numbers, never
+// pass/fail:
+//  - BM_RecorderInsert: sustained insert rate of 1 kHz samples through SessionRecorder with the
+//    production settings (WAL, synchronous=FULL, one transaction per batch), for 100-row (the
+//    100 ms batch at 1 kHz) and 1000-row batches and several multi-row INSERT sizes.
+//  - BM_RecordedSession30Min: a 30-minute CPM session (1 800 000 ticks) in lock-step at a
+//    bounded multiple of real time with the writer thread recording concurrently: lost samples,
+//    the logger ring's high-water mark, elapsed time and speed-up over real time.
+// Both run on SQLite in /tmp; with SOFTCPM_TEST_POSTGRES_URL set, also on PostgreSQL.
 #include <benchmark/benchmark.h>
-BENCHMARK_MAIN();
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QRandomGenerator>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "core/AstfcController.h"
+#include "core/CpmSession.h"
+#include "core/SafetySupervisor.h"
+#include "devices/ControlEngine.h"
+#include "devices/MuscleLoadEstimator.h"
+#include "devices/SimulatedJointDevice.h"
+#include "ui/records/Database.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/SessionRecorder.h"
+
+using namespace softcpm;
+
+namespace {
+
+constexpr double kPeriodS = 0.001;
+
+/// Runs one statement on the PostgreSQL server of @p server (its own short connection).
+bool postgresAdmin(const DatabaseLocation& server, const QString& sql) {
+    const QString connection = QStringLiteral("bench-admin");
+    bool ok = false;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection);
+        db.setHostName(server.host);
+        db.setPort(server.port);
+        db.setUserName(server.user);
+        db.setPassword(server.password);
+        db.setDatabaseName(server.databaseName);
+        QSqlQuery q(db);
+        ok = db.open() && q.exec(sql);
+        if (!ok) {
+            std::fprintf(stderr, "%s: %s\n", qPrintable(sql),
+                         qPrintable(db.isOpen() ? q.lastError().text() : db.lastError().text()));
+        }
+        q.finish();
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(connection);
+    return ok;
+}
+
+/// A fresh records database: an SQLite file under /tmp, or a database of its own on the
+/// PostgreSQL test server (created here, dropped afterwards).
+struct BenchDatabase {
+    explicit BenchDatabase(bool postgres)
+        : dir(QStringLiteral("/tmp/softcpm-records-bench-XXXXXX")) {
+        if (postgres) {
+            server =
+                DatabaseLocation::parse(QString::fromUtf8(qgetenv("SOFTCPM_TEST_POSTGRES_URL")));
+            scratchName = QStringLiteral("softcpm_bench_%1_%2")
+                              .arg(QCoreApplication::applicationPid())
+                              .arg(QRandomGenerator::global()->generate());
+            postgresAdmin(server, QStringLiteral("CREATE DATABASE ") + scratchName);
+            location = server;
+            location.databaseName = scratchName;
+        } else {
+            location = DatabaseLocation::parse(dir.filePath(QStringLiteral("bench.sqlite")));
+        }
+        db = Database::open(location);
+        if (postgres) {
+            // Otherwise an autovacuum worker (which DROP DATABASE ... FORCE may not end) is
+            // often still busy on the samples when the benchmark drops its database.
+            QSqlQuery q(db->sql());
+            q.exec(QStringLiteral("ALTER TABLE samples SET (autovacuum_enabled = false)"));
+        }
+    }
+    ~BenchDatabase() {
+        db.reset();
+        if (!scratchName.isEmpty()) {
+            postgresAdmin(
+                server, QStringLiteral("DROP DATABASE IF EXISTS %1 WITH (FORCE)").arg(scratchName));
+        }
+    }
+    /// A user of its own and a running session to record into.
+    qint64 beginSession() {
+        QSqlQuery q(db->sql());
+        q.prepare(
+            QStringLiteral("INSERT INTO users (login, full_name, role, password_hash, "
+                           "active, created_at) VALUES (?, ?, ?, ?, 1, ?) RETURNING id"));
+        const QString login = QStringLiteral("bench-%1-%2")
+                                  .arg(QDateTime::currentMSecsSinceEpoch())
+                                  .arg(QRandomGenerator::global()->generate());
+        q.addBindValue(login);
+        q.addBindValue(QStringLiteral("Benchmark"));
+        q.addBindValue(QStringLiteral("therapist"));
+        q.addBindValue(QStringLiteral("pbkdf2-sha256$1$AA==$AA=="));
+        q.addBindValue(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
+        if (!q.exec() || !q.next()) {
+            throw RecordsError(QStringLiteral("bench user: ") + q.lastError().text());
+        }
+        User actor;
+        actor.id = q.value(0).toLongLong();
+        actor.login = login;
+        actor.fullName = QStringLiteral("Benchmark");
+        actor.role = Role::Therapist;
+        q.finish();
+        SessionRecord r;
+        r.device = QStringLiteral("SIMULATION");
+        r.simulation = true;
+        r.station = Database::stationName();
+        r.controllerKind = QStringLiteral("ASTFC");
+        r.programVersion = QStringLiteral("bench");
+        RecordStore store(*db);
+        return store.beginSession(actor, r);
+    }
+    QTemporaryDir dir;
+    DatabaseLocation server;
+    QString scratchName;
+    DatabaseLocation location;
+    std::unique_ptr<Database> db;
+};
+
+bool havePostgres() { return !qgetenv("SOFTCPM_TEST_POSTGRES_URL").isEmpty(); }
+
+CpmSessionConfig benchSession(double durationS) {
+    CpmSessionConfig c;
+    c.lowerDeg = -20.0;
+    c.upperDeg = 25.0;
+    c.speedDegPerS = 8.0;
+    c.accelerationDegPerS2 = 16.0;
+    c.pauseLowerS = 2.0;
+    c.pauseUpperS = 2.0;
+    c.cycles = 0;
+    c.durationS = durationS;
+    c.prescribedLowerDeg = -30.0;
+    c.prescribedUpperDeg = 30.0;
+    c.prescribedMaxSpeedDegPerS = 15.0;
+    return c;
+}
+
+/// The simulated machine of softcpm-cli session --device sim.
+struct Rig {
+    explicit Rig(const CpmSessionConfig& config)
+        : joint(SimulatedJointConfig{}),
+          session(config),
+          supervisor(limits(config)),
+          load(referencePlantParameters()) {
+        std::string error;
+        if (!joint.configure(&error) || !joint.activate(&error)) {
+            throw std::runtime_error(error);
+        }
+        engine = std::make_unique<ControlEngine>(joint, controller, session, supervisor, load,
+                                                 EngineConfig{});
+    }
+    static SupervisorLimits limits(const CpmSessionConfig& c) {
+        SupervisorLimits l;
+        l.prescribedLowerDeg = c.prescribedLowerDeg;
+        l.prescribedUpperDeg = c.prescribedUpperDeg;
+        l.maxConsecutiveOverruns = 1000000;
+        // Lock-step on a loaded shared machine: a read preempted for 10 ms is not a device
+        // timeout here.
+        l.deviceTimeoutS = 1.0;
+        return l;
+    }
+    SimulatedJointDevice joint;
+    AstfcController controller;
+    CpmSession session;
+    SafetySupervisor supervisor;
+    MuscleLoadEstimator load;
+    std::unique_ptr<ControlEngine> engine;
+};
+
+/// Realistic samples (a running session) to replay with fresh sequence numbers.
+const std::vector<EngineSample>& recordedSamples() {
+    static const std::vector<EngineSample> samples = [] {
+        Rig rig(benchSession(600.0));
+        rig.engine->post(SessionCommand::Start);
+        std::vector<EngineSample> out;
+        EngineSample s;
+        while (out.size() < 20000) {
+            rig.engine->runTicks(1000);
+            while (rig.engine->loggerRing().tryPop(s)) {
+                out.push_back(s);
+            }
+            SessionEvent e;
+            while (rig.engine->eventRing().tryPop(e)) {
+            }
+        }
+        return out;
+    }();
+    return samples;
+}
+
+// --- (a) sustained insert rate ---------------------------------------------------------------
+
+/// range(0): rows per transaction (100 = a 100 ms batch at 1 kHz); range(1): rows per INSERT
+/// statement; range(2): 1 = PostgreSQL.
+void BM_RecorderInsert(benchmark::State& state) {
+    const auto rowsPerBatch = static_cast<std::size_t>(state.range(0));
+    const bool postgres = state.range(2) != 0;
+    if (postgres && !havePostgres()) {
+        state.SkipWithError("SOFTCPM_TEST_POSTGRES_URL is not set");
+        return;
+    }
+    const std::vector<EngineSample>& source = recordedSamples();
+    BenchDatabase bench(postgres);
+    const qint64 sessionId = bench.beginSession();
+    SpscRing<EngineSample> ring(16384);
+    SpscRing<SessionEvent> events(64);
+    RecorderOptions options;
+    options.rowsPerStatement = static_cast<int>(state.range(1));
+    SessionRecorder recorder(bench.location, sessionId, ring, events, options);
+    std::uint64_t sequence = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        for (std::size_t i = 0; i < rowsPerBatch; ++i) {
+            EngineSample s = source[sequence % source.size()];
+            s.sequence = sequence;
+            s.loop.timeS = static_cast<double>(sequence) * kPeriodS;
+            ++sequence;
+            ring.tryPush(s);
+        }
+        state.ResumeTiming();
+        if (!recorder.drainOnce()) {
+            state.SkipWithError(recorder.failure().toLocal8Bit().constData());
+            break;
+        }
+    }
+    const RecorderStats stats = recorder.finish();
+    state.SetItemsProcessed(static_cast<std::int64_t>(stats.samplesCommitted));
+    state.counters["rows_per_s"] = benchmark::Counter(static_cast<double>(stats.samplesCommitted),
+                                                      benchmark::Counter::kIsRate);
+    state.counters["x_1kHz"] = benchmark::Counter(
+        static_cast<double>(stats.samplesCommitted) / 1000.0, benchmark::Counter::kIsRate);
+    state.counters["max_batch_ms"] = stats.maxBatchMs;
+}
+BENCHMARK(BM_RecorderInsert)
+    ->ArgNames({"rows_per_txn", "rows_per_insert", "pg"})
+    ->Args({100, 1, 0})
+    ->Args({100, 16, 0})
+    ->Args({100, 64, 0})
+    ->Args({100, 128, 0})
+    ->Args({1000, 1, 0})
+    ->Args({1000, 16, 0})
+    ->Args({1000, 64, 0})
+    ->Args({1000, 128, 0})
+    ->Args({1000, 256, 0})
+    ->Args({10000, 128, 0})
+    ->Args({100, 128, 1})
+    ->Args({1000, 128, 1})
+    ->Args({10000, 128, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+// --- (b) a recorded 30-minute session -------------------------------------------------------
+
+/// range(0): the engine's bound, in multiples of real time (0: as fast as the writer keeps up,
+/// the engine waiting for it); range(1): 1 = PostgreSQL.
+void BM_RecordedSession30Min(benchmark::State& state) {
+    const double speedUp = static_cast<double>(state.range(0));
+    const bool postgres = state.range(1) != 0;
+    if (postgres && !havePostgres()) {
+        state.SkipWithError("SOFTCPM_TEST_POSTGRES_URL is not set");
+        return;
+    }
+    constexpr std::uint64_t kTicks = 1800000;  // 30 minutes at 1 kHz
+    for (auto _ : state) {
+        BenchDatabase bench(postgres);
+        const qint64 sessionId = bench.beginSession();
+        Rig rig(benchSession(1800.0));
+        SessionRecorder recorder(bench.location, sessionId, rig.engine->loggerRing(),
+                                 rig.engine->eventRing());
+        QString error;
+        if (!recorder.start(&error)) {
+            state.SkipWithError(error.toLocal8Bit().constData());
+            return;
+        }
+        rig.engine->post(SessionCommand::Start);
+        const auto t0 = std::chrono::steady_clock::now();
+        std::uint64_t ran = 0;
+        constexpr std::uint64_t kChunk = 50;
+        std::uint64_t waits = 0;
+        SpscRing<EngineSample>& ring = rig.engine->loggerRing();
+        while (ran < kTicks) {
+            if (speedUp <= 0.0) {
+                // As fast as the machine allows: the engine waits while the writer is more
+                // than half a ring behind (counted in engine_waits), so nothing is dropped.
+                while (ring.size() > ring.capacity() / 2) {
+                    ++waits;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                }
+                ran += rig.engine->runTicks(kChunk);
+                continue;
+            }
+            ran += rig.engine->runTicks(kChunk);
+            std::this_thread::sleep_until(
+                t0 +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(static_cast<double>(ran) * kPeriodS / speedUp)));
+        }
+        const double engineS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const RecorderStats stats = recorder.finish();
+        const double totalS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const EngineStats engine = rig.engine->stats();
+        // Dropped by the engine (ring full) or drained but not committed (a failed write).
+        const std::uint64_t lost = ran - stats.samplesCommitted;
+        state.SetIterationTime(totalS);
+        state.counters["ticks"] = static_cast<double>(ran);
+        state.counters["samples_committed"] = static_cast<double>(stats.samplesCommitted);
+        state.counters["lost"] = static_cast<double>(lost);
+        state.counters["sequence_gaps"] = static_cast<double>(stats.sequenceGaps);
+        state.counters["logger_dropped"] = static_cast<double>(engine.loggerDropped);
+        state.counters["engine_waits"] = static_cast<double>(waits);
+        state.counters["ring_high_water"] = static_cast<double>(stats.ringHighWater);
+        state.counters["ring_capacity"] = static_cast<double>(rig.engine->loggerRing().capacity());
+        state.counters["elapsed_s"] = totalS;
+        state.counters["x_realtime"] = static_cast<double>(ran) * kPeriodS / totalS;
+        state.counters["engine_s"] = engineS;
+        state.counters["batches"] = static_cast<double>(stats.batches);
+        state.counters["max_batch_ms"] = stats.maxBatchMs;
+        state.counters["mean_batch_ms"] =
+            stats.batches > 0 ? stats.totalBatchMs / static_cast<double>(stats.batches) : 0.0;
+        state.counters["failed"] = recorder.failed() ? 1.0 : 0.0;
+        if (recorder.failed()) {
+            std::fprintf(stderr, "recorder failed: %s\n",
+                         recorder.failure().toLocal8Bit().constData());
+        }
+    }
+}
+BENCHMARK(BM_RecordedSession30Min)
+    ->ArgNames({"x_bound", "pg"})
+    ->Args({50, 0})
+    ->Args({100, 0})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -12,6 +12,9 @@ add_library(softcpm_records STATIC
   SessionExport.h SessionExport.cpp
 )
 find_package(Threads REQUIRED)
+# The session recorder's sample INSERTs use the SQLite API on Qt's own connection (Qt's
+# binding costs more than SQLite's insert); Qt's SQLite plugin links this same system library.
+find_package(SQLite3 REQUIRED)
 target_include_directories(softcpm_records PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(softcpm_records PUBLIC softcpm_devices softcpm_core Qt6::Core Qt6::Sql
-  Qt6::Network Threads::Threads)
+  Qt6::Network Threads::Threads SQLite::SQLite3)

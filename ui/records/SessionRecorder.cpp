@@ -1,1 +1,642 @@
-// (in progress)
+#include "ui/records/SessionRecorder.h"
+
+#include <pthread.h>
+#include <sqlite3.h>
+
+#include <QSqlDriver>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QVariant>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <future>
+#include <optional>
+#include <vector>
+
+namespace softcpm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSampleColumns = 16;
+constexpr int kMaxRowsPerStatement = 256;
+constexpr int kStatementSizes = 9;  // 1, 2, 4, ... 256 rows
+
+const char* const kSampleInsertHead =
+    "INSERT INTO samples (session_id, sequence, time_s, state, reference_deg, angle_deg, "
+    "error_deg, pressure_a_bar, pressure_b_bar, command_a_bar, command_b_bar, control_bar, "
+    "s_deg_per_s, f_hat_deg_per_s2, load_nm, flags) VALUES ";
+
+const char* const kEventInsert =
+    "INSERT INTO events (session_id, time_s, kind, cause, from_state, to_state, value, "
+    "limit_value, channel, detail) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
+
+const char* const kSessionUpdate =
+    "UPDATE sessions SET sample_count = ?, last_sample_time_s = ? WHERE id = ?";
+
+QString multiRowSampleInsert(int rows) {
+    QString row = QStringLiteral("(");
+    for (int c = 0; c < kSampleColumns; ++c) {
+        row += c == 0 ? QStringLiteral("?") : QStringLiteral(",?");
+    }
+    row += QLatin1Char(')');
+    QString sql = QString::fromLatin1(kSampleInsertHead);
+    sql.reserve(sql.size() + rows * (row.size() + 1));
+    for (int r = 0; r < rows; ++r) {
+        if (r > 0) {
+            sql += QLatin1Char(',');
+        }
+        sql += row;
+    }
+    return sql;
+}
+
+/// NaN and infinity (a sensor fault's reading) are stored as NULL: SQLite cannot hold NaN and
+/// both databases then read the same.
+QVariant real(double value) {
+    return std::isfinite(value) ? QVariant(value) : QVariant(QMetaType(QMetaType::Double));
+}
+
+int sampleFlags(const EngineSample& s) {
+    return (s.controllerActive ? 1 : 0) | (s.loop.saturated ? 2 : 0);
+}
+
+/// The driver's message in words a clinician can act on; SQLite's own texts already are
+/// ("database or disk is full", "database is locked"), PostgreSQL's get the same words in
+/// front for the same causes.
+QString plainWords(const QSqlError& error, bool postgres) {
+    QString text = error.databaseText().trimmed();
+    if (text.isEmpty()) {
+        text = error.driverText().trimmed();
+    }
+    if (text.isEmpty()) {
+        text = QStringLiteral("unknown database error");
+    }
+    if (postgres) {
+        const QString code = error.nativeErrorCode();
+        if (code.startsWith(QLatin1String("53"))) {  // insufficient resources: disk full, ...
+            return QStringLiteral("database or disk is full: ") + text;
+        }
+        if (code == QLatin1String("55P03") || code == QLatin1String("40P01") ||
+            code == QLatin1String("57014")) {  // lock not available, deadlock, lock timeout
+            return QStringLiteral("database is locked: ") + text;
+        }
+    }
+    return text;
+}
+
+/// The SQLite connection under a Qt SQL one (QSqlDriver::handle(), documented for this use),
+/// or nullptr. Qt's SQLite plugin links the system libsqlite3, the one we link.
+sqlite3* sqliteHandleOf(QSqlDatabase& db) {
+    const QVariant handle = db.driver()->handle();
+    if (handle.isValid() && qstrcmp(handle.typeName(), "sqlite3*") == 0) {
+        return *static_cast<sqlite3* const*>(handle.constData());
+    }
+    return nullptr;
+}
+
+QSqlError sqliteError(sqlite3* db) {
+    return QSqlError(QString(), QString::fromUtf8(sqlite3_errmsg(db)), QSqlError::StatementError,
+                     QString::number(sqlite3_errcode(db)));
+}
+
+}  // namespace
+
+struct SessionRecorder::Impl {
+    Impl(DatabaseLocation where, qint64 session, SpscRing<EngineSample>& samples,
+         SpscRing<SessionEvent>& events, RecorderOptions opts, std::atomic<bool>& failedFlag)
+        : location(std::move(where)),
+          sessionId(session),
+          sampleRing(samples),
+          eventRing(events),
+          options(std::move(opts)),
+          failed(failedFlag) {
+        int rows = 1;
+        while (rows < std::clamp(options.rowsPerStatement, 1, kMaxRowsPerStatement)) {
+            rows *= 2;
+        }
+        maxRows = rows;
+        sampleBuffer.reserve(sampleRing.capacity());
+        eventBuffer.reserve(eventRing.capacity());
+    }
+
+    const DatabaseLocation location;
+    const qint64 sessionId;
+    SpscRing<EngineSample>& sampleRing;
+    SpscRing<SessionEvent>& eventRing;
+    const RecorderOptions options;
+    std::atomic<bool>& failed;
+    int maxRows = 128;
+
+    // --- the writer's side (its thread, or the lock-step caller) ------------------------
+    std::unique_ptr<Database> db;
+    std::array<std::optional<QSqlQuery>, kStatementSizes> sampleInserts;  // 2^i rows
+    // SQLite: the sample INSERTs go straight to the SQLite API on Qt's connection. Qt's
+    // positional binding costs about 0.5 us per value (a string and a hash look-up each),
+    // more than SQLite's whole insert; see docs/benchmarks.md, "Records".
+    sqlite3* lite = nullptr;
+    std::array<sqlite3_stmt*, kStatementSizes> liteInserts{};  // 2^i rows
+    std::optional<QSqlQuery> eventInsert;
+    std::optional<QSqlQuery> sessionUpdate;
+    bool connectionTried = false;
+    bool writing = false;
+    std::vector<EngineSample> sampleBuffer;
+    std::vector<SessionEvent> eventBuffer;
+    std::uint64_t nextSequence = 0;
+    bool haveSequence = false;
+    std::uint64_t committedSamples = 0;
+    double lastSampleTimeS = 0.0;
+
+    // --- shared with the owner, under mutex ----------------------------------------------
+    mutable std::mutex mutex;
+    RecorderStats stats;
+    SessionMetrics metrics;
+    QString failure;
+
+    // --- thread control -----------------------------------------------------------------
+    std::thread thread;
+    std::mutex wakeMutex;
+    std::condition_variable wake;
+    bool stopRequested = false;    // under wakeMutex
+    std::promise<QString> opened;  // the thread's connection: "" or why not
+    bool finished = false;         // owner thread only
+
+    /// Opens the writer's connection on the calling thread; "" or why not.
+    QString openConnection() {
+        connectionTried = true;
+        try {
+            db = Database::open(location);
+            if (options.connectionSetup) {
+                options.connectionSetup(*db);
+            }
+        } catch (const RecordsError& e) {
+            db.reset();
+            return e.message();
+        } catch (const std::exception& e) {
+            db.reset();
+            return QString::fromLocal8Bit(e.what());
+        }
+        lite = db->isPostgres() ? nullptr : sqliteHandleOf(db->sql());
+        if (!db->isPostgres() && lite == nullptr) {
+            db.reset();
+            return QStringLiteral("the SQLite driver does not expose its connection");
+        }
+        writing = true;
+        return QString();
+    }
+
+    void closeConnection() {
+        for (sqlite3_stmt*& stmt : liteInserts) {
+            sqlite3_finalize(stmt);  // before Qt closes the connection
+            stmt = nullptr;
+        }
+        lite = nullptr;
+        for (auto& q : sampleInserts) {
+            q.reset();
+        }
+        eventInsert.reset();
+        sessionUpdate.reset();
+        db.reset();
+        writing = false;
+    }
+
+    void fail(const QString& why) {
+        {
+            std::lock_guard lock(mutex);
+            if (failure.isEmpty()) {
+                failure = why;
+            }
+        }
+        failed.store(true, std::memory_order_release);
+    }
+
+    /// A statement prepared once on this connection.
+    QSqlQuery* prepared(std::optional<QSqlQuery>& slot, const QString& sql, QSqlError* error) {
+        if (!slot) {
+            slot.emplace(db->sql());
+            slot->setForwardOnly(true);
+            if (!slot->prepare(sql)) {
+                *error = slot->lastError();
+                slot.reset();
+                return nullptr;
+            }
+        }
+        return &*slot;
+    }
+
+    bool liteExec(const char* sql, QSqlError* error) {
+        if (sqlite3_exec(lite, sql, nullptr, nullptr, nullptr) != SQLITE_OK) {
+            *error = sqliteError(lite);
+            return false;
+        }
+        return true;
+    }
+
+    bool begin(QSqlError* error) {
+        if (db->isPostgres()) {
+            if (!db->sql().transaction()) {
+                *error = db->sql().lastError();
+                return false;
+            }
+            return true;
+        }
+        // IMMEDIATE takes the write lock now (waiting busy_timeout for it), instead of failing
+        // half-way through the batch when a deferred read lock cannot be upgraded.
+        return liteExec("BEGIN IMMEDIATE", error);
+    }
+
+    bool commit(QSqlError* error) {
+        if (db->isPostgres()) {
+            if (!db->sql().commit()) {
+                *error = db->sql().lastError();
+                return false;
+            }
+            return true;
+        }
+        return liteExec("COMMIT", error);
+    }
+
+    void rollback() {
+        if (db->isPostgres()) {
+            db->sql().rollback();
+            return;
+        }
+        if (sqlite3_get_autocommit(lite) == 0) {  // a transaction is open
+            QSqlError ignored;
+            liteExec("ROLLBACK", &ignored);
+        }
+    }
+
+    void bindSample(QSqlQuery& q, int row, const EngineSample& e) {
+        const ClosedLoopSample& s = e.loop;
+        const int p = row * kSampleColumns;
+        q.bindValue(p + 0, sessionId);
+        q.bindValue(p + 1, static_cast<qint64>(e.sequence));
+        q.bindValue(p + 2, s.timeS);
+        q.bindValue(p + 3, static_cast<int>(e.state));
+        q.bindValue(p + 4, real(s.referenceDeg));
+        q.bindValue(p + 5, real(s.angleDeg));
+        q.bindValue(p + 6, real(s.errorDeg));
+        q.bindValue(p + 7, real(s.pressureABar));
+        q.bindValue(p + 8, real(s.pressureBBar));
+        q.bindValue(p + 9, real(s.commandABar));
+        q.bindValue(p + 10, real(s.commandBBar));
+        q.bindValue(p + 11, real(s.controlBar));
+        q.bindValue(p + 12, real(s.slidingVariable));
+        q.bindValue(p + 13, real(s.fHat));
+        q.bindValue(p + 14, real(e.loadTorqueNm));
+        q.bindValue(p + 15, sampleFlags(e));
+    }
+
+    static void bindReal(sqlite3_stmt* stmt, int position, double value) {
+        if (std::isfinite(value)) {
+            sqlite3_bind_double(stmt, position, value);
+        } else {
+            sqlite3_bind_null(stmt, position);
+        }
+    }
+
+    void bindSampleLite(sqlite3_stmt* stmt, int row, const EngineSample& e) {
+        const ClosedLoopSample& s = e.loop;
+        const int p = row * kSampleColumns + 1;  // SQLite counts from 1
+        sqlite3_bind_int64(stmt, p + 0, sessionId);
+        sqlite3_bind_int64(stmt, p + 1, static_cast<sqlite3_int64>(e.sequence));
+        sqlite3_bind_double(stmt, p + 2, s.timeS);
+        sqlite3_bind_int(stmt, p + 3, static_cast<int>(e.state));
+        bindReal(stmt, p + 4, s.referenceDeg);
+        bindReal(stmt, p + 5, s.angleDeg);
+        bindReal(stmt, p + 6, s.errorDeg);
+        bindReal(stmt, p + 7, s.pressureABar);
+        bindReal(stmt, p + 8, s.pressureBBar);
+        bindReal(stmt, p + 9, s.commandABar);
+        bindReal(stmt, p + 10, s.commandBBar);
+        bindReal(stmt, p + 11, s.controlBar);
+        bindReal(stmt, p + 12, s.slidingVariable);
+        bindReal(stmt, p + 13, s.fHat);
+        bindReal(stmt, p + 14, e.loadTorqueNm);
+        sqlite3_bind_int(stmt, p + 15, sampleFlags(e));
+    }
+
+    /// Runs one prepared multi-row INSERT of @p rows samples from @p first on SQLite.
+    bool insertSamplesLite(int index, int rows, std::size_t first, QSqlError* error) {
+        sqlite3_stmt*& stmt = liteInserts[static_cast<std::size_t>(index)];
+        if (stmt == nullptr) {
+            const QByteArray sql = multiRowSampleInsert(rows).toLatin1();
+            if (sqlite3_prepare_v3(lite, sql.constData(), static_cast<int>(sql.size()),
+                                   SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) != SQLITE_OK) {
+                *error = sqliteError(lite);
+                sqlite3_finalize(stmt);
+                stmt = nullptr;
+                return false;
+            }
+        }
+        for (int r = 0; r < rows; ++r) {
+            bindSampleLite(stmt, r, sampleBuffer[first + static_cast<std::size_t>(r)]);
+        }
+        const int rc = sqlite3_step(stmt);
+        if (rc != SQLITE_DONE) {
+            *error = sqliteError(lite);
+            sqlite3_reset(stmt);
+            return false;
+        }
+        sqlite3_reset(stmt);
+        return true;
+    }
+
+    bool insertSamples(QSqlError* error) {
+        std::size_t done = 0;
+        const std::size_t n = sampleBuffer.size();
+        while (done < n) {
+            // The largest prepared size that fits what is left: full blocks, then one
+            // statement per set bit of the remainder.
+            int rows = maxRows;
+            while (static_cast<std::size_t>(rows) > n - done) {
+                rows /= 2;
+            }
+            int index = 0;
+            while ((1 << index) < rows) {
+                ++index;
+            }
+            if (lite != nullptr) {
+                if (!insertSamplesLite(index, rows, done, error)) {
+                    return false;
+                }
+                done += static_cast<std::size_t>(rows);
+                continue;
+            }
+            QSqlQuery* q = prepared(sampleInserts[static_cast<std::size_t>(index)],
+                                    multiRowSampleInsert(rows), error);
+            if (q == nullptr) {
+                return false;
+            }
+            for (int r = 0; r < rows; ++r) {
+                bindSample(*q, r, sampleBuffer[done + static_cast<std::size_t>(r)]);
+            }
+            if (!q->exec()) {
+                *error = q->lastError();
+                return false;
+            }
+            done += static_cast<std::size_t>(rows);
+        }
+        return true;
+    }
+
+    bool insertEvents(QSqlError* error) {
+        if (eventBuffer.empty()) {
+            return true;
+        }
+        QSqlQuery* q = prepared(eventInsert, QString::fromLatin1(kEventInsert), error);
+        if (q == nullptr) {
+            return false;
+        }
+        for (const SessionEvent& e : eventBuffer) {
+            QString detail = QStringLiteral("");
+            if (e.kind == EventKind::CommandRefused && std::isfinite(e.value)) {
+                detail = QString::fromLatin1(
+                    sessionCommandName(static_cast<SessionCommand>(static_cast<int>(e.value))));
+            }
+            q->bindValue(0, sessionId);
+            q->bindValue(1, e.timeS);
+            q->bindValue(2, QString::fromLatin1(eventKindName(e.kind)));
+            // Empty, not NULL: the text columns are NOT NULL DEFAULT ''.
+            q->bindValue(3, e.fault == FaultKind::None
+                                ? QStringLiteral("")
+                                : QString::fromLatin1(faultKindName(e.fault)));
+            q->bindValue(4, QString::fromLatin1(sessionStateName(e.fromState)));
+            q->bindValue(5, QString::fromLatin1(sessionStateName(e.toState)));
+            q->bindValue(6, real(e.value));
+            q->bindValue(7, real(e.limit));
+            q->bindValue(8, static_cast<int>(e.channel));
+            q->bindValue(9, detail);
+            if (!q->exec()) {
+                *error = q->lastError();
+                return false;
+            }
+        }
+        return true;
+    }
+
+    bool updateSession(std::uint64_t sampleCount, double lastTimeS, QSqlError* error) {
+        QSqlQuery* q = prepared(sessionUpdate, QString::fromLatin1(kSessionUpdate), error);
+        if (q == nullptr) {
+            return false;
+        }
+        q->bindValue(0, static_cast<qint64>(sampleCount));
+        q->bindValue(1, lastTimeS);
+        q->bindValue(2, sessionId);
+        if (!q->exec()) {
+            *error = q->lastError();
+            return false;
+        }
+        if (q->numRowsAffected() != 1) {
+            *error = QSqlError(QStringLiteral("session %1 is not in the database").arg(sessionId),
+                               QString(), QSqlError::StatementError);
+            return false;
+        }
+        return true;
+    }
+
+    /// One transaction with what is in the buffers. False with @p error (rolled back).
+    bool writeBatch(QSqlError* error) {
+        if (!begin(error)) {
+            rollback();
+            return false;
+        }
+        const std::uint64_t count = committedSamples + sampleBuffer.size();
+        const double lastTime =
+            sampleBuffer.empty() ? lastSampleTimeS : sampleBuffer.back().loop.timeS;
+        if (!insertSamples(error) || !insertEvents(error) ||
+            !updateSession(count, lastTime, error) || !commit(error)) {
+            rollback();
+            return false;
+        }
+        committedSamples = count;
+        lastSampleTimeS = lastTime;
+        return true;
+    }
+
+    /// Drains both rings once (at most one ring's worth each) and, while writing, commits
+    /// what it took. Returns true when something was drained.
+    bool drainAndWrite() {
+        const std::size_t waiting = sampleRing.size();
+        sampleBuffer.clear();
+        eventBuffer.clear();
+        EngineSample sample;
+        while (sampleBuffer.size() < sampleRing.capacity() && sampleRing.tryPop(sample)) {
+            sampleBuffer.push_back(sample);
+        }
+        SessionEvent event;
+        while (eventBuffer.size() < eventRing.capacity() && eventRing.tryPop(event)) {
+            eventBuffer.push_back(event);
+        }
+        std::uint64_t gaps = 0;
+        for (const EngineSample& s : sampleBuffer) {
+            if (haveSequence && s.sequence > nextSequence) {
+                gaps += s.sequence - nextSequence;
+            } else if (!haveSequence && s.sequence > 0) {
+                gaps += s.sequence;  // the engine dropped the first ones already
+            }
+            nextSequence = s.sequence + 1;
+            haveSequence = true;
+        }
+        {
+            std::lock_guard lock(mutex);
+            for (const SessionEvent& e : eventBuffer) {
+                metrics.addEvent(e);
+            }
+            for (const EngineSample& s : sampleBuffer) {
+                metrics.add(s);
+            }
+            stats.sequenceGaps += gaps;
+            stats.ringHighWater = std::max(stats.ringHighWater, waiting);
+            stats.samplesDrained += sampleBuffer.size();
+            stats.eventsDrained += eventBuffer.size();
+        }
+        const bool drained = !sampleBuffer.empty() || !eventBuffer.empty();
+        if (!writing || !drained) {
+            return drained;
+        }
+        const auto t0 = Clock::now();
+        QSqlError error;
+        if (!writeBatch(&error)) {
+            fail(plainWords(error, db->isPostgres()));
+            closeConnection();  // stop writing; the rings are still drained
+            return drained;
+        }
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        std::lock_guard lock(mutex);
+        stats.samplesCommitted += sampleBuffer.size();
+        stats.eventsCommitted += eventBuffer.size();
+        ++stats.batches;
+        stats.maxBatchMs = std::max(stats.maxBatchMs, ms);
+        stats.totalBatchMs += ms;
+        return drained;
+    }
+
+    void drainRest() {
+        while (drainAndWrite()) {
+        }
+    }
+};
+
+SessionRecorder::SessionRecorder(DatabaseLocation location, qint64 sessionId,
+                                 SpscRing<EngineSample>& loggerRing,
+                                 SpscRing<SessionEvent>& eventRing, RecorderOptions options)
+    : m_impl(std::make_unique<Impl>(std::move(location), sessionId, loggerRing, eventRing,
+                                    std::move(options), m_failed)) {}
+
+SessionRecorder::~SessionRecorder() { finish(); }
+
+bool SessionRecorder::start(QString* error) {
+    Impl& d = *m_impl;
+    if (d.thread.joinable() || d.connectionTried || d.finished) {
+        if (error != nullptr) {
+            *error = QStringLiteral("the recorder was already started");
+        }
+        return false;
+    }
+    d.connectionTried = true;
+    std::future<QString> result = d.opened.get_future();
+    d.thread = std::thread([this] { threadMain(); });
+    const QString why = result.get();
+    if (!why.isEmpty()) {
+        d.thread.join();
+        d.finished = true;
+        if (error != nullptr) {
+            *error = why;
+        }
+        return false;
+    }
+    return true;
+}
+
+void SessionRecorder::threadMain() {
+    Impl& d = *m_impl;
+    pthread_setname_np(pthread_self(), "softcpm-record");
+    const QString why = d.openConnection();
+    d.opened.set_value(why);
+    if (!why.isEmpty()) {
+        return;
+    }
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(std::max(0.001, d.options.batchPeriodS)));
+    auto next = Clock::now() + period;
+    for (;;) {
+        {
+            std::unique_lock lock(d.wakeMutex);
+            if (d.wake.wait_until(lock, next, [&d] { return d.stopRequested; })) {
+                break;
+            }
+        }
+        d.drainAndWrite();
+        next += period;
+        const auto now = Clock::now();
+        if (next < now) {
+            next = now;  // a slow batch: drain again at once, do not pile up deadlines
+        }
+    }
+    d.drainRest();
+    d.closeConnection();
+}
+
+bool SessionRecorder::drainOnce() {
+    Impl& d = *m_impl;
+    if (d.thread.joinable() || d.finished) {
+        return !failed();
+    }
+    if (!d.connectionTried) {
+        const QString why = d.openConnection();
+        if (!why.isEmpty()) {
+            d.fail(why);
+        }
+    }
+    d.drainAndWrite();
+    return !failed();
+}
+
+RecorderStats SessionRecorder::finish() {
+    Impl& d = *m_impl;
+    if (!d.finished) {
+        d.finished = true;
+        if (d.thread.joinable()) {
+            {
+                std::lock_guard lock(d.wakeMutex);
+                d.stopRequested = true;
+            }
+            d.wake.notify_all();
+            d.thread.join();
+        } else {
+            // Lock-step (or never drained): the rest on this thread.
+            if (!d.connectionTried) {
+                const QString why = d.openConnection();
+                if (!why.isEmpty()) {
+                    d.fail(why);
+                }
+            }
+            d.drainRest();
+            d.closeConnection();
+        }
+    }
+    return stats();
+}
+
+QString SessionRecorder::failure() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->failure;
+}
+
+RecorderStats SessionRecorder::stats() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->stats;
+}
+
+SessionMetrics SessionRecorder::metrics() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->metrics;
+}
+
+}  // namespace softcpm
