@@ -1,1 +1,465 @@
-// (in progress)
+#include "app/RecordsCommands.h"
+
+#include <QDate>
+#include <QDir>
+#include <QFileInfo>
+#include <QMap>
+#include <QSet>
+#include <cmath>
+#include <cstdio>
+
+#include "app/JsonReader.h"
+#include "ui/SessionReport.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
+
+namespace softcpm {
+
+namespace {
+
+std::string text(const QString& s) { return s.toStdString(); }
+
+/// "--key value" options and "--flag" switches; anything else is refused with the usage.
+class Options {
+public:
+    Options(const QStringList& args, const QStringList& valueOptions,
+            const QStringList& flagOptions, const QString& usage)
+        : m_usage(usage) {
+        for (int i = 0; i < args.size(); ++i) {
+            const QString& a = args[i];
+            if (flagOptions.contains(a)) {
+                m_flags.insert(a);
+                continue;
+            }
+            if (!valueOptions.contains(a)) {
+                throw InputError(
+                    text(QStringLiteral("unexpected argument '%1' (usage: %2)").arg(a, usage)));
+            }
+            if (i + 1 >= args.size()) {
+                throw InputError(
+                    text(QStringLiteral("%1: needs a value (usage: %2)").arg(a, usage)));
+            }
+            if (m_values.contains(a)) {
+                throw InputError(text(QStringLiteral("%1: given twice").arg(a)));
+            }
+            m_values.insert(a, args[++i]);
+        }
+    }
+    bool has(const QString& key) const { return m_values.contains(key); }
+    bool flag(const QString& key) const { return m_flags.contains(key); }
+    QString value(const QString& key) const { return m_values.value(key); }
+    QString required(const QString& key, const QString& what) const {
+        const QString v = m_values.value(key);
+        if (v.isEmpty()) {
+            throw InputError(
+                text(QStringLiteral("%1: required (%2; usage: %3)").arg(key, what, m_usage)));
+        }
+        return v;
+    }
+    double number(const QString& key, double minValue, double maxValue, const QString& unit) const {
+        const QString v =
+            required(key, QStringLiteral("%1 .. %2 %3").arg(minValue).arg(maxValue).arg(unit));
+        bool ok = false;
+        const double x = v.toDouble(&ok);
+        if (!ok || !std::isfinite(x) || x < minValue || x > maxValue) {
+            throw InputError(
+                text(QStringLiteral("%1: '%2' is outside the allowed range %3 .. %4 %5")
+                         .arg(key, v)
+                         .arg(minValue)
+                         .arg(maxValue)
+                         .arg(unit)));
+        }
+        return x;
+    }
+    QDate date(const QString& key, std::optional<QDate> fallback) const {
+        if (!has(key) && fallback) {
+            return *fallback;
+        }
+        const QString v = required(key, QStringLiteral("a date YYYY-MM-DD"));
+        const QDate d = QDate::fromString(v, Qt::ISODate);
+        if (!d.isValid() || v.size() != 10) {
+            throw InputError(
+                text(QStringLiteral("%1: '%2' is not a date of the form YYYY-MM-DD").arg(key, v)));
+        }
+        return d;
+    }
+    /// The acting user: --as or --user (synonyms).
+    QString login() const {
+        if (has(QStringLiteral("--as")) && has(QStringLiteral("--user"))) {
+            throw InputError("--as and --user: give one of them (they mean the same)");
+        }
+        return has(QStringLiteral("--as")) ? value(QStringLiteral("--as"))
+                                           : value(QStringLiteral("--user"));
+    }
+    QString loginOption() const {
+        return has(QStringLiteral("--as")) ? QStringLiteral("--as") : QStringLiteral("--user");
+    }
+
+private:
+    QString m_usage;
+    QMap<QString, QString> m_values;
+    QSet<QString> m_flags;
+};
+
+/// Runs a command body: InputError -> 2, PermissionDenied/InvalidRecord -> 2, RecordsError -> 1.
+template <class Body>
+int guarded(Body body) {
+    try {
+        return body();
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "softcpm-cli: %s\n", e.what());
+        return 2;
+    } catch (const RecordsError& e) {
+        return reportRecordsError(e);
+    }
+}
+
+Prescription prescriptionFromOptions(const Options& o) {
+    Prescription p;
+    p.lowerDeg = o.number(QStringLiteral("--lower"), -40, 40, QStringLiteral("deg"));
+    p.upperDeg = o.number(QStringLiteral("--upper"), -40, 40, QStringLiteral("deg"));
+    if (p.upperDeg < p.lowerDeg + 5.0) {
+        throw InputError(text(QStringLiteral("--upper: %1 deg must be at least 5 deg above --lower "
+                                             "(%2 deg)")
+                                  .arg(p.upperDeg)
+                                  .arg(p.lowerDeg)));
+    }
+    p.maxSpeedDegPerS = o.number(QStringLiteral("--max-speed"), 0.5, 60, QStringLiteral("deg/s"));
+    p.sessionMinutes = o.number(QStringLiteral("--minutes"), 1, 600, QStringLiteral("min"));
+    p.validFrom = o.date(QStringLiteral("--valid-from"), QDate::currentDate());
+    p.notes = o.value(QStringLiteral("--prescription-notes"));
+    return p;
+}
+
+const QString kDb = QStringLiteral("--db");
+const QString kAs = QStringLiteral("--as");
+const QString kUser = QStringLiteral("--user");
+
+Patient requirePatient(RecordStore& store, const QString& recordNumber, const QString& option) {
+    const std::optional<Patient> p = store.patientByRecordNumber(recordNumber);
+    if (!p) {
+        throw InputError(text(
+            QStringLiteral("%1 %2: no patient with this record number").arg(option, recordNumber)));
+    }
+    return *p;
+}
+
+QString formatNumber(const QJsonObject& o, const QString& key, int decimals) {
+    const QJsonValue v = o.value(key);
+    return v.isDouble() ? QString::number(v.toDouble(), 'f', decimals) : QStringLiteral("-");
+}
+
+}  // namespace
+
+int reportRecordsError(const RecordsError& error) {
+    std::fprintf(stderr, "softcpm-cli: %s\n", error.what());
+    const bool badRequest = dynamic_cast<const PermissionDenied*>(&error) != nullptr ||
+                            dynamic_cast<const InvalidRecord*>(&error) != nullptr;
+    return badRequest ? 2 : 1;
+}
+
+CliRecords openRecordsAs(const QString& dbText, const QString& login, const QString& loginOption) {
+    DatabaseLocation location;
+    try {
+        location = DatabaseLocation::parse(dbText);
+    } catch (const InvalidRecord& e) {
+        throw InputError(text(QStringLiteral("--db: %1").arg(e.message())));
+    }
+    if (login.isEmpty()) {
+        throw InputError(text(QStringLiteral("%1 LOGIN: required with --db (the password comes "
+                                             "from the environment variable SOFTCPM_PASSWORD)")
+                                  .arg(loginOption)));
+    }
+    const QString password = qEnvironmentVariable("SOFTCPM_PASSWORD");
+    if (password.isEmpty()) {
+        throw InputError(text(QStringLiteral("SOFTCPM_PASSWORD: not set; it must hold the password "
+                                             "of %1 %2 (passwords are never given as options)")
+                                  .arg(loginOption, login)));
+    }
+    CliRecords records;
+    records.db = Database::open(location);  // RecordsError: cannot open, foreign, newer schema
+    const int interrupted = records.db->markInterruptedSessions();
+    if (interrupted > 0) {
+        std::fprintf(stderr,
+                     "softcpm-cli: %d session(s) of this station were left running by a "
+                     "crash; marked interrupted\n",
+                     interrupted);
+    }
+    RecordStore store(*records.db);
+    const std::optional<User> user = store.authenticate(login, password);
+    if (!user) {
+        throw InputError(text(QStringLiteral("%1 %2: wrong login or password, or the user is "
+                                             "inactive (password from SOFTCPM_PASSWORD)")
+                                  .arg(loginOption, login)));
+    }
+    records.user = *user;
+    return records;
+}
+
+int userCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage = QStringLiteral(
+            "softcpm-cli user add --db DB --login L --name NAME --role "
+            "therapist|engineer|administrator [--as ADMIN]");
+        if (args.isEmpty() || args.front() != QLatin1String("add")) {
+            throw InputError(text(QStringLiteral("user: expected 'add' (usage: %1)").arg(usage)));
+        }
+        const Options o(args.mid(1),
+                        {kDb, QStringLiteral("--login"), QStringLiteral("--name"),
+                         QStringLiteral("--role"), kAs, kUser},
+                        {}, usage);
+        const QString dbText =
+            o.required(kDb, QStringLiteral("an SQLite file or postgresql://..."));
+        const QString login =
+            o.required(QStringLiteral("--login"), QStringLiteral("the new login"));
+        const QString name = o.required(QStringLiteral("--name"), QStringLiteral("the full name"));
+        const QString roleText = o.required(QStringLiteral("--role"),
+                                            QStringLiteral("therapist, engineer or administrator"));
+        const std::optional<Role> role = roleFromName(roleText);
+        if (!role) {
+            throw InputError(text(QStringLiteral("--role: '%1' is not a role (therapist, engineer, "
+                                                 "administrator)")
+                                      .arg(roleText)));
+        }
+        const QString newPassword = qEnvironmentVariable("SOFTCPM_NEW_PASSWORD");
+        if (newPassword.isEmpty()) {
+            throw InputError(
+                "SOFTCPM_NEW_PASSWORD: not set; it must hold the new user's password "
+                "(at least 8 characters)");
+        }
+        DatabaseLocation location;
+        try {
+            location = DatabaseLocation::parse(dbText);
+        } catch (const InvalidRecord& e) {
+            throw InputError(text(QStringLiteral("--db: %1").arg(e.message())));
+        }
+        std::unique_ptr<Database> db;
+        User created;
+        {
+            // Probe whether this is the first user before asking for an administrator's login.
+            db = Database::open(location);
+            db->markInterruptedSessions();
+            RecordStore store(*db);
+            if (!store.hasUsers()) {
+                if (*role != Role::Administrator) {
+                    throw InputError("--role: the first user must be an administrator");
+                }
+                if (!o.login().isEmpty()) {
+                    throw InputError(text(QStringLiteral("%1: there are no users yet; the first "
+                                                         "administrator is created without it")
+                                              .arg(o.loginOption())));
+                }
+                created = store.createFirstAdministrator(login, name, newPassword);
+            } else {
+                if (o.login().isEmpty()) {
+                    throw InputError(
+                        "--as ADMIN: required (an administrator adds users; the "
+                        "password comes from SOFTCPM_PASSWORD)");
+                }
+                db.reset();
+                CliRecords records = openRecordsAs(dbText, o.login(), o.loginOption());
+                RecordStore adminStore(*records.db);
+                created = adminStore.createUser(records.user, login, name, *role, newPassword);
+            }
+        }
+        std::printf("user %s (%s) created with id %lld\n", created.login.toUtf8().constData(),
+                    roleName(created.role).toUtf8().constData(),
+                    static_cast<long long>(created.id));
+        return 0;
+    });
+}
+
+int patientCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage = QStringLiteral(
+            "softcpm-cli patient add --db DB --as LOGIN --record-number R --name NAME --born "
+            "YYYY-MM-DD --joint JOINT --side left|right --lower DEG --upper DEG --max-speed DEG/S "
+            "--minutes MIN [--notes TEXT] | softcpm-cli patient prescribe --db DB --as LOGIN "
+            "--record-number R --lower DEG --upper DEG --max-speed DEG/S --minutes MIN "
+            "[--valid-from YYYY-MM-DD]");
+        const QString verb = args.isEmpty() ? QString() : args.front();
+        if (verb != QLatin1String("add") && verb != QLatin1String("prescribe")) {
+            throw InputError(text(
+                QStringLiteral("patient: expected 'add' or 'prescribe' (usage: %1)").arg(usage)));
+        }
+        const bool add = verb == QLatin1String("add");
+        QStringList valueOptions = {kDb,
+                                    kAs,
+                                    kUser,
+                                    QStringLiteral("--record-number"),
+                                    QStringLiteral("--lower"),
+                                    QStringLiteral("--upper"),
+                                    QStringLiteral("--max-speed"),
+                                    QStringLiteral("--minutes"),
+                                    QStringLiteral("--valid-from"),
+                                    QStringLiteral("--prescription-notes")};
+        if (add) {
+            valueOptions << QStringLiteral("--name") << QStringLiteral("--born")
+                         << QStringLiteral("--joint") << QStringLiteral("--side")
+                         << QStringLiteral("--notes");
+        }
+        const Options o(args.mid(1), valueOptions, {}, usage);
+        const QString dbText =
+            o.required(kDb, QStringLiteral("an SQLite file or postgresql://..."));
+        const QString recordNumber = o.required(QStringLiteral("--record-number"),
+                                                QStringLiteral("the patient's record number"));
+        Patient patient;
+        if (add) {
+            patient.recordNumber = recordNumber;
+            patient.name =
+                o.required(QStringLiteral("--name"), QStringLiteral("the patient's name"));
+            patient.dateOfBirth = o.date(QStringLiteral("--born"), std::nullopt);
+            if (patient.dateOfBirth > QDate::currentDate()) {
+                throw InputError("--born: the date of birth cannot be in the future");
+            }
+            patient.joint =
+                o.required(QStringLiteral("--joint"),
+                           QStringLiteral("knee, elbow, ankle, wrist, shoulder or hip"));
+            patient.side = o.required(QStringLiteral("--side"), QStringLiteral("left or right"));
+            if (patient.side != QLatin1String("left") && patient.side != QLatin1String("right")) {
+                throw InputError(
+                    text(QStringLiteral("--side: '%1' must be left or right").arg(patient.side)));
+            }
+            patient.notes = o.value(QStringLiteral("--notes"));
+        }
+        // Checked before anything is written: a patient is never stored without its
+        // prescription because of a typo in it.
+        Prescription prescription = prescriptionFromOptions(o);
+        CliRecords records = openRecordsAs(dbText, o.login(), o.loginOption());
+        RecordStore store(*records.db);
+        if (add) {
+            patient.id = store.addPatient(records.user, patient);
+        } else {
+            patient = requirePatient(store, recordNumber, QStringLiteral("--record-number"));
+        }
+        prescription.patientId = patient.id;
+        const qint64 prescriptionId = store.addPrescription(records.user, prescription);
+        std::printf(
+            "patient %s (id %lld): prescription %lld: %.1f .. %.1f deg, max %.1f deg/s, "
+            "%.0f min, valid from %s\n",
+            patient.recordNumber.toUtf8().constData(), static_cast<long long>(patient.id),
+            static_cast<long long>(prescriptionId), prescription.lowerDeg, prescription.upperDeg,
+            prescription.maxSpeedDegPerS, prescription.sessionMinutes,
+            prescription.validFrom.toString(Qt::ISODate).toUtf8().constData());
+        return 0;
+    });
+}
+
+int sessionsCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage =
+            QStringLiteral("softcpm-cli sessions --db DB --as LOGIN [--patient RECORD_NUMBER]");
+        const Options o(args, {kDb, kAs, kUser, QStringLiteral("--patient")}, {}, usage);
+        CliRecords records =
+            openRecordsAs(o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")),
+                          o.login(), o.loginOption());
+        RecordStore store(*records.db);
+        std::vector<SessionRecord> sessions;
+        if (o.has(QStringLiteral("--patient"))) {
+            const Patient p = requirePatient(store, o.value(QStringLiteral("--patient")),
+                                             QStringLiteral("--patient"));
+            sessions = store.sessions(p.id);
+        } else {
+            sessions = store.recentSessions(1000);
+        }
+        QMap<qint64, QString> recordNumbers;
+        QMap<qint64, QString> logins;
+        std::printf("%6s  %-24s %9s  %-12s %-10s %-14s %-7s %-11s %9s %9s %8s\n", "id",
+                    "started (UTC)", "minutes", "patient", "user", "device", "ctrl", "status",
+                    "samples", "range_deg", "rms_deg");
+        for (const SessionRecord& s : sessions) {
+            if (s.patientId != 0 && !recordNumbers.contains(s.patientId)) {
+                const std::optional<Patient> p = store.patient(s.patientId);
+                recordNumbers.insert(s.patientId, p ? p->recordNumber : QStringLiteral("?"));
+            }
+            if (!logins.contains(s.userId)) {
+                const std::optional<User> u = store.user(s.userId);
+                logins.insert(s.userId, u ? u->login : QStringLiteral("?"));
+            }
+            // Session time (lock-step simulations run faster than the wall clock).
+            const double minutes =
+                s.metrics.contains(QStringLiteral("duration_s"))
+                    ? s.metrics.value(QStringLiteral("duration_s")).toDouble() / 60.0
+                : s.endedAt.isValid() ? s.startedAt.msecsTo(s.endedAt) / 60000.0
+                                      : 0.0;
+            const QString patient =
+                s.patientId == 0 ? QStringLiteral("(training)") : recordNumbers.value(s.patientId);
+            const QString device = s.simulation ? QStringLiteral("SIM ") + s.device : s.device;
+            std::printf(
+                "%6lld  %-24s %9.2f  %-12s %-10s %-14s %-7s %-11s %9lld %9s %8s\n",
+                static_cast<long long>(s.id),
+                s.startedAt.toUTC().toString(Qt::ISODateWithMs).toUtf8().constData(), minutes,
+                patient.toUtf8().constData(), logins.value(s.userId).toUtf8().constData(),
+                device.left(14).toUtf8().constData(), s.controllerKind.toUtf8().constData(),
+                sessionStatusName(s.status).toUtf8().constData(),
+                static_cast<long long>(s.sampleCount),
+                formatNumber(s.metrics, QStringLiteral("range_reached_deg"), 1)
+                    .toUtf8()
+                    .constData(),
+                formatNumber(s.metrics, QStringLiteral("rms_error_deg"), 3).toUtf8().constData());
+        }
+        return 0;
+    });
+}
+
+int exportCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage = QStringLiteral(
+            "softcpm-cli export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]");
+        const Options o(args,
+                        {kDb, kAs, kUser, QStringLiteral("--session"), QStringLiteral("--out")},
+                        {QStringLiteral("--pdf-only"), QStringLiteral("--no-pdf")}, usage);
+        const QString dbText =
+            o.required(kDb, QStringLiteral("an SQLite file or postgresql://..."));
+        const QString idText =
+            o.required(QStringLiteral("--session"), QStringLiteral("a session id"));
+        bool ok = false;
+        const qint64 sessionId = idText.toLongLong(&ok);
+        if (!ok || sessionId < 1) {
+            throw InputError(text(
+                QStringLiteral("--session: '%1' is not a session id (1 or more)").arg(idText)));
+        }
+        const QString outDir = o.required(QStringLiteral("--out"), QStringLiteral("a directory"));
+        const bool pdfOnly = o.flag(QStringLiteral("--pdf-only"));
+        const bool noPdf = o.flag(QStringLiteral("--no-pdf"));
+        if (pdfOnly && noPdf) {
+            throw InputError("--pdf-only and --no-pdf: give at most one");
+        }
+        const QFileInfo info(outDir);
+        if (info.exists() && !info.isDir()) {
+            throw InputError(
+                text(QStringLiteral("--out %1: exists and is not a directory").arg(outDir)));
+        }
+        CliRecords records = openRecordsAs(dbText, o.login(), o.loginOption());
+        RecordStore store(*records.db);
+        if (!store.session(sessionId)) {
+            throw InputError(text(QStringLiteral("--session %1: no such session in %2")
+                                      .arg(sessionId)
+                                      .arg(records.db->location().displayName())));
+        }
+        if (!QDir().mkpath(outDir)) {
+            std::fprintf(stderr, "softcpm-cli: --out %s: cannot create the directory\n",
+                         outDir.toLocal8Bit().constData());
+            return 1;
+        }
+        if (!pdfOnly) {
+            exportSessionFiles(*records.db, sessionId, outDir);  // RecordsError -> 1
+        }
+        if (!noPdf) {
+            QString error;
+            const QString pdf = QDir(outDir).filePath(QStringLiteral("report.pdf"));
+            if (!writeSessionReportPdf(*records.db, sessionId, pdf, &error)) {
+                std::fprintf(stderr, "softcpm-cli: %s\n", error.toLocal8Bit().constData());
+                return 1;
+            }
+        }
+        std::printf("session %lld exported to %s (%s)\n", static_cast<long long>(sessionId),
+                    outDir.toLocal8Bit().constData(),
+                    pdfOnly ? "report.pdf"
+                    : noPdf ? "samples.csv, events.csv, session.json"
+                            : "samples.csv, events.csv, session.json, report.pdf");
+        return 0;
+    });
+}
+
+}  // namespace softcpm

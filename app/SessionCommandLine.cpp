@@ -1,5 +1,6 @@
 #include "app/SessionCommandLine.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -10,11 +11,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "app/DeviceConfigFile.h"
 #include "app/JsonReader.h"
+#include "app/RecordsCommands.h"
 #include "app/RunOutputs.h"
 #include "app/Scenario.h"
 #include "core/ControllerFactory.h"
@@ -23,6 +27,10 @@
 #include "devices/ModbusJointDevice.h"
 #include "devices/MuscleLoadEstimator.h"
 #include "devices/SimulatedJointDevice.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
+#include "ui/records/SessionMetrics.h"
+#include "ui/records/SessionRecorder.h"
 
 namespace softcpm {
 
@@ -208,6 +216,7 @@ std::unique_ptr<JointDevice> makeComediJointDevice(const QString& devicePath,
 struct DeviceBundle {
     std::unique_ptr<JointDevice> device;
     bool realTime = false;
+    QJsonObject calibration;  ///< the calibration in use ({} in simulation)
 };
 
 DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
@@ -235,6 +244,11 @@ DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
     static const QRegularExpression comedi(QStringLiteral("^comedi:(/dev/comedi\\d+)$"));
     if (const auto m = comedi.match(spec); m.hasMatch()) {
         b.device = makeComediJointDevice(m.captured(1), deviceConfig);
+        if (!deviceConfig.isEmpty()) {
+            b.calibration = deviceConfigToJson(loadDeviceConfig(deviceConfig))
+                                .value(QStringLiteral("calibration"))
+                                .toObject();
+        }
         b.realTime = true;
         return b;
     }
@@ -243,32 +257,19 @@ DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
                          .toStdString());
 }
 
-const char* const kSamplesCsvHeader =
-    "sequence,time_s,state,reference_deg,angle_deg,error_deg,pressure_a_bar,pressure_b_bar,"
-    "command_a_bar,command_b_bar,control_bar,s_deg_per_s,f_hat_deg_per_s2,load_nm,"
-    "wake_latency_us,compute_us\n";
-
-/// Streams samples.csv as the logger drains, so a long session needs no memory for its
+/// Streams samples.csv as the samples are drained, so a long session needs no memory for its
 /// samples. It writes samples.csv.partial and renames it when the session is over: a crash
-/// leaves a file that says it is incomplete, never a samples.csv that looks whole.
+/// leaves a file that says it is incomplete, never a samples.csv that looks whole. The layout
+/// is the records' export layout (kSamplesCsvHeader), so importSamplesCsv() reads both.
 class SampleCsvWriter {
 public:
     explicit SampleCsvWriter(const QString& path) : m_path(path), m_file(path + ".partial") {
         m_ok = m_file.open(QIODevice::WriteOnly | QIODevice::Truncate) &&
-               m_file.write(kSamplesCsvHeader) > 0;
+               m_file.write(QByteArray(kSamplesCsvHeader) + '\n') > 0;
         m_buffer.reserve(1 << 20);
     }
     void append(const EngineSample& e) {
-        const ClosedLoopSample& s = e.loop;
-        char line[512];
-        const int n = std::snprintf(
-            line, sizeof line,
-            "%llu,%.4f,%s,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5g,%.5g,%.4f,%.1f,%.2f\n",
-            static_cast<unsigned long long>(e.sequence), s.timeS, sessionStateName(e.state),
-            s.referenceDeg, s.angleDeg, s.errorDeg, s.pressureABar, s.pressureBBar, s.commandABar,
-            s.commandBBar, s.controlBar, s.slidingVariable, s.fHat, e.loadTorqueNm, e.wakeLatencyUs,
-            e.computeUs);
-        m_buffer.append(line, n);
+        appendSamplesCsvRow(m_buffer, toRecordedSample(e));
         if (m_buffer.size() > (1 << 20) - 1024) {
             flush();
         }
@@ -296,20 +297,58 @@ private:
     bool m_ok = false;
 };
 
-QByteArray eventsCsv(const std::vector<SessionEvent>& events, const std::vector<QString>& extra) {
-    QByteArray csv = "time_s,kind,cause,from_state,to_state,value,limit,channel,detail\n";
-    char line[256];
+QByteArray eventsCsv(const std::vector<SessionEvent>& events,
+                     const std::vector<RecordedEvent>& extra) {
+    QByteArray csv = QByteArray(kEventsCsvHeader) + '\n';
     for (const SessionEvent& e : events) {
-        const int n = std::snprintf(line, sizeof line, "%.4f,%s,%s,%s,%s,%.6g,%.6g,%d,\n", e.timeS,
-                                    eventKindName(e.kind), faultKindName(e.fault),
-                                    sessionStateName(e.fromState), sessionStateName(e.toState),
-                                    e.value, e.limit, e.channel);
-        csv.append(line, n);
+        appendEventsCsvRow(csv, toRecordedEvent(e));
     }
-    for (const QString& row : extra) {
-        csv += row.toUtf8() + '\n';
+    for (const RecordedEvent& e : extra) {
+        appendEventsCsvRow(csv, e);
     }
     return csv;
+}
+
+/// What --db adds to a session: the records, the acting user, the patient.
+struct SessionRecords {
+    CliRecords records;
+    std::optional<Patient> patient;
+    std::optional<Prescription> prescription;
+};
+
+/// --patient: the patient's current prescription replaces the scenario's; the session must
+/// fit it (range, speed, and the prescribed time). Throws InputError naming the field.
+void applyPrescription(const Prescription& p, const QString& recordNumber, SessionScenario& s) {
+    CpmSessionConfig& c = s.session;
+    c.prescribedLowerDeg = p.lowerDeg;
+    c.prescribedUpperDeg = p.upperDeg;
+    c.prescribedMaxSpeedDegPerS = p.maxSpeedDegPerS;
+    s.supervisor.prescribedLowerDeg = p.lowerDeg;
+    s.supervisor.prescribedUpperDeg = p.upperDeg;
+    const QString context = QStringLiteral(
+                                "--patient %1: the scenario's session does not fit the patient's "
+                                "prescription (%2 .. %3 deg, at most %4 deg/s, %5 min)")
+                                .arg(recordNumber)
+                                .arg(p.lowerDeg)
+                                .arg(p.upperDeg)
+                                .arg(p.maxSpeedDegPerS)
+                                .arg(p.sessionMinutes);
+    const std::string error = CpmSession::validate(c);
+    if (!error.empty()) {
+        throw InputError((context + ": session." + toFileKeys(error)).toStdString());
+    }
+    const CpmSession probe(c);
+    const double plannedS =
+        c.durationS > 0.0 ? c.durationS : c.cycles * probe.nominalCyclePeriodS();
+    if (plannedS > p.sessionMinutes * 60.0 + 1e-6) {
+        throw InputError(
+            (context +
+             QStringLiteral(": session.%1 plans %2 min, more than the prescribed %3 min")
+                 .arg(c.durationS > 0.0 ? QStringLiteral("duration_s") : QStringLiteral("cycles"))
+                 .arg(plannedS / 60.0, 0, 'f', 1)
+                 .arg(p.sessionMinutes))
+                .toStdString());
+    }
 }
 
 }  // namespace
@@ -337,8 +376,16 @@ int sessionCommand(const QStringList& args) {
     QString outDir;
     QString deviceConfig;
     QString cpu;
+    QString dbText;
+    QString login;
+    QString patientRecord;
     SessionScenario scenario;
     DeviceBundle bundle;
+    std::optional<SessionRecords> records;
+    const char* const usage =
+        "usage: softcpm-cli session --device sim|sim-realtime|modbus://HOST:PORT|"
+        "comedi:/dev/comediN --scenario S.json [--out DIR] [--db DB --user LOGIN "
+        "[--patient RECORD_NUMBER]] [--device-config FILE] [--cpu N] (--out, --db or both)";
     try {
         for (int i = 0; i < args.size(); ++i) {
             const QString& a = args[i];
@@ -347,19 +394,23 @@ int sessionCommand(const QStringList& args) {
                               : a == QLatin1String("--out")           ? &outDir
                               : a == QLatin1String("--device-config") ? &deviceConfig
                               : a == QLatin1String("--cpu")           ? &cpu
+                              : a == QLatin1String("--db")            ? &dbText
+                              : a == QLatin1String("--user")          ? &login
+                              : a == QLatin1String("--as")            ? &login
+                              : a == QLatin1String("--patient")       ? &patientRecord
                                                                       : nullptr;
             if (target == nullptr || i + 1 >= args.size()) {
-                throw InputError(("unexpected argument '" + a +
-                                  "' (usage: softcpm-cli session --device D --scenario S.json "
-                                  "--out DIR [--device-config FILE])")
-                                     .toStdString());
+                throw InputError(("unexpected argument '" + a + "' (" + usage + ")").toStdString());
             }
             *target = args[++i];
         }
-        if (deviceSpec.isEmpty() || scenarioPath.isEmpty() || outDir.isEmpty()) {
+        if (deviceSpec.isEmpty() || scenarioPath.isEmpty() ||
+            (outDir.isEmpty() && dbText.isEmpty())) {
+            throw InputError(usage);
+        }
+        if (dbText.isEmpty() && (!login.isEmpty() || !patientRecord.isEmpty())) {
             throw InputError(
-                "usage: softcpm-cli session --device sim|sim-realtime|"
-                "modbus://HOST:PORT|comedi:/dev/comediN --scenario S.json --out DIR");
+                "--user and --patient: only with --db (the session is recorded there)");
         }
         if (!cpu.isEmpty()) {
             bool ok = false;
@@ -370,37 +421,78 @@ int sessionCommand(const QStringList& args) {
         }
         scenario = loadSessionScenario(scenarioPath);
         bundle = createDevice(deviceSpec, scenario, deviceConfig);
-        const QFileInfo info(outDir);
-        if ((info.exists() && !info.isDir()) || !QDir().mkpath(outDir)) {
-            throw InputError(("--out " + outDir + ": cannot create the directory").toStdString());
+        if (!dbText.isEmpty()) {
+            if (!bundle.device->isSimulation() && patientRecord.isEmpty()) {
+                throw InputError(("--patient RECORD_NUMBER: required for a session on a real "
+                                  "device (" +
+                                  deviceSpec + "); only a simulation may run without a patient")
+                                     .toStdString());
+            }
+            records.emplace();
+            records->records = openRecordsAs(dbText, login, QStringLiteral("--user"));
+            if (!patientRecord.isEmpty()) {
+                RecordStore store(*records->records.db);
+                records->patient = store.patientByRecordNumber(patientRecord);
+                if (!records->patient) {
+                    throw InputError(
+                        ("--patient " + patientRecord + ": no patient with this record number")
+                            .toStdString());
+                }
+                records->prescription = store.currentPrescription(records->patient->id);
+                if (!records->prescription) {
+                    throw InputError(
+                        ("--patient " + patientRecord + ": has no prescription valid today")
+                            .toStdString());
+                }
+                applyPrescription(*records->prescription, patientRecord, scenario);
+            }
+        }
+        if (!outDir.isEmpty()) {
+            const QFileInfo info(outDir);
+            if ((info.exists() && !info.isDir()) || !QDir().mkpath(outDir)) {
+                throw InputError(
+                    ("--out " + outDir + ": cannot create the directory").toStdString());
+            }
         }
     } catch (const InputError& e) {
         std::fprintf(stderr, "softcpm-cli: %s\n", e.what());
         return 2;
+    } catch (const RecordsError& e) {
+        return reportRecordsError(e);
     }
 
+    const bool writeFiles = !outDir.isEmpty();
     FaultInjectingDevice device(*bundle.device);
     std::vector<SessionEvent> events;
-    std::vector<QString> extraEvents;
+    std::vector<RecordedEvent> extraEvents;
     const QDir out(outDir);
-    SampleCsvWriter samplesCsv(out.filePath(QStringLiteral("samples.csv")));
+    std::optional<SampleCsvWriter> samplesCsv;
+    if (writeFiles) {
+        samplesCsv.emplace(out.filePath(QStringLiteral("samples.csv")));
+    }
     QString writeError;
     auto writeOutputs = [&](const QJsonObject& timing) {
-        return samplesCsv.finish(&writeError) &&
-               writeFileAtomically(out.filePath(QStringLiteral("events.csv")),
-                                   eventsCsv(events, extraEvents), &writeError) &&
-               writeFileAtomically(out.filePath(QStringLiteral("timing.json")),
-                                   QJsonDocument(timing).toJson(QJsonDocument::Indented),
-                                   &writeError);
+        return !writeFiles ||
+               (samplesCsv->finish(&writeError) &&
+                writeFileAtomically(out.filePath(QStringLiteral("events.csv")),
+                                    eventsCsv(events, extraEvents), &writeError) &&
+                writeFileAtomically(out.filePath(QStringLiteral("timing.json")),
+                                    QJsonDocument(timing).toJson(QJsonDocument::Indented),
+                                    &writeError));
     };
 
     std::string error;
     if (!device.configure(&error) || !device.activate(&error)) {
         std::fprintf(stderr, "softcpm-cli: device %s: %s\n", deviceSpec.toLocal8Bit().constData(),
                      error.c_str());
-        extraEvents.push_back(
-            QStringLiteral("0.0000,fault,device_read_error,idle,safe_stop,nan,nan,0,\"%1\"")
-                .arg(QString::fromStdString(error).replace('"', '\'')));
+        RecordedEvent failure;
+        failure.kind = QString::fromLatin1(eventKindName(EventKind::Fault));
+        failure.cause = QString::fromLatin1(faultKindName(FaultKind::DeviceReadError));
+        failure.fromState = QString::fromLatin1(sessionStateName(SessionState::Idle));
+        failure.toState = QString::fromLatin1(sessionStateName(SessionState::SafeStop));
+        failure.value = failure.limit = std::numeric_limits<double>::quiet_NaN();
+        failure.detail = QString::fromStdString(error);
+        extraEvents.push_back(failure);
         writeOutputs(QJsonObject{{QStringLiteral("error"), QString::fromStdString(error)}});
         return 1;
     }
@@ -417,6 +509,52 @@ int sessionCommand(const QStringList& args) {
     config.cpu = cpu.isEmpty() ? -1 : cpu.toInt();
     ControlEngine engine(device, *controller, session, supervisor, load, config);
 
+    // --db: the session is recorded exactly as the GUI records it. The recorder is the only
+    // consumer of the logger and event rings; this loop then follows the GUI rings.
+    qint64 sessionId = 0;
+    std::unique_ptr<SessionRecorder> recorder;
+    if (records) {
+        SessionRecord record;
+        record.patientId = records->patient ? records->patient->id : 0;
+        record.userId = records->records.user.id;
+        record.device = QString::fromStdString(device.name());
+        record.simulation = device.isSimulation();
+        record.station = Database::stationName();
+        record.cpmSettings = cpmSettingsToJson(scenario.session);
+        record.controllerKind = QString::fromStdString(scenario.controllerKind);
+        record.gains = controllerGainsToJson(*controller);
+        record.calibration = bundle.calibration;
+        record.programVersion = QCoreApplication::applicationVersion();
+        try {
+            RecordStore store(*records->records.db);
+            sessionId = store.beginSession(records->records.user, record);
+        } catch (const RecordsError& e) {
+            device.deactivate();
+            return reportRecordsError(e);
+        }
+        recorder = std::make_unique<SessionRecorder>(records->records.db->location(), sessionId,
+                                                     engine.loggerRing(), engine.eventRing());
+        if (bundle.realTime) {
+            QString recorderError;
+            if (!recorder->start(&recorderError)) {
+                std::fprintf(stderr, "softcpm-cli: recording session %lld: %s\n",
+                             static_cast<long long>(sessionId),
+                             recorderError.toLocal8Bit().constData());
+                recorder.reset();
+                RecordStore(*records->records.db)
+                    .finishSession(sessionId, SessionStatus::Aborted, QJsonObject());
+                device.deactivate();
+                return 1;
+            }
+        }
+    }
+    const bool recording = recorder != nullptr;
+    if (recording) {
+        std::printf("recording as session %lld in %s\n", static_cast<long long>(sessionId),
+                    records->records.db->location().displayName().toLocal8Bit().constData());
+        std::fflush(stdout);
+    }
+
     const CpmSessionConfig& sc = scenario.session;
     const double plannedS =
         sc.durationS > 0.0 ? sc.durationS : sc.cycles * session.nominalCyclePeriodS();
@@ -427,6 +565,8 @@ int sessionCommand(const QStringList& args) {
     std::size_t nextCommand = 0;
     std::size_t nextFault = 0;
     SessionState lastState = SessionState::Idle;
+    bool recordingFailed = false;
+    QString recordingFailure;
     auto applyScript = [&](double t) {
         while (nextCommand < scenario.commands.size() &&
                scenario.commands[nextCommand].timeS <= t) {
@@ -442,14 +582,46 @@ int sessionCommand(const QStringList& args) {
         gui.highWater = std::max(gui.highWater, engine.guiRing().size());
         while (engine.guiRing().tryPop(sample)) {
             gui.see(sample.sequence);
+            if (recording) {
+                lastState = sample.state;
+                if (samplesCsv) {
+                    samplesCsv->append(sample);
+                }
+            }
+        }
+        if (recording) {
+            SessionEvent e;
+            while (engine.guiEventRing().tryPop(e)) {
+                events.push_back(e);
+            }
+        }
+    };
+    // A failed database write puts the session in its safe state; the cause is shown and,
+    // when the database still takes it, recorded as a note.
+    auto checkRecorder = [&] {
+        if (recording && !recordingFailed && recorder->failed()) {
+            recordingFailed = true;
+            recordingFailure = recorder->failure();
+            engine.post(SessionCommand::EmergencyStop);
+            std::fprintf(stderr, "softcpm-cli: recording failed: %s; emergency stop\n",
+                         recordingFailure.toLocal8Bit().constData());
         }
     };
     auto drainLogger = [&] {
+        if (recording) {
+            if (!bundle.realTime) {
+                recorder->drainOnce();  // lock-step: one batch per 100 ticks = 100 ms
+            }
+            checkRecorder();
+            return;
+        }
         logger.highWater = std::max(logger.highWater, engine.loggerRing().size());
         while (engine.loggerRing().tryPop(sample)) {
             logger.see(sample.sequence);
             lastState = sample.state;
-            samplesCsv.append(sample);
+            if (samplesCsv) {
+                samplesCsv->append(sample);
+            }
         }
         SessionEvent e;
         while (engine.eventRing().tryPop(e)) {
@@ -483,7 +655,7 @@ int sessionCommand(const QStringList& args) {
         while (engine.timeS() < maxDuration && !ended() && engine.isRunning()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
             applyScript(engine.timeS());
-            if (std::chrono::steady_clock::now() >= nextGui) {
+            if (recording || std::chrono::steady_clock::now() >= nextGui) {
                 drainGui();
                 nextGui += std::chrono::milliseconds(33);
             }
@@ -496,6 +668,45 @@ int sessionCommand(const QStringList& args) {
     device.deactivate();
 
     const EngineStats st = engine.stats();
+    int exitCode = lastState == SessionState::Done ? 0 : 1;
+    QString recordSummary;
+    if (recording) {
+        const RecorderStats rs = recorder->finish();
+        checkRecorder();
+        logger.nextSequence = rs.samplesCommitted + rs.sequenceGaps;
+        logger.gaps = rs.sequenceGaps;
+        logger.highWater = rs.ringHighWater;
+        const SessionMetrics metrics = recorder->metrics();
+        const SessionStatus status =
+            recordingFailed ? SessionStatus::Aborted : sessionStatusFor(metrics, sc);
+        try {
+            RecordStore store(*records->records.db);
+            if (recordingFailed) {
+                try {
+                    store.addSessionNote(sessionId, engine.timeS(),
+                                         QStringLiteral("recording_failed"), recordingFailure);
+                } catch (const RecordsError&) {
+                    // The database that failed may refuse the note too; the cause is on stderr.
+                }
+            }
+            store.finishSession(sessionId, status, metrics.toJson());
+        } catch (const RecordsError& e) {
+            std::fprintf(stderr, "softcpm-cli: closing session %lld: %s\n",
+                         static_cast<long long>(sessionId), e.what());
+            exitCode = 1;
+        }
+        if (recordingFailed) {
+            exitCode = 1;
+        }
+        recordSummary =
+            QStringLiteral(
+                "recorded as session %1 (%2, %3 samples, %4 batches, ring high-water %5)")
+                .arg(sessionId)
+                .arg(sessionStatusName(status))
+                .arg(rs.samplesCommitted)
+                .arg(rs.batches)
+                .arg(rs.ringHighWater);
+    }
     const QJsonObject timing{
         {QStringLiteral("mode"),
          bundle.realTime ? QStringLiteral("real_time") : QStringLiteral("lock_step")},
@@ -518,14 +729,26 @@ int sessionCommand(const QStringList& args) {
          QJsonObject{{QStringLiteral("gui"), static_cast<double>(gui.highWater)},
                      {QStringLiteral("logger"), static_cast<double>(logger.highWater)}}},
         {QStringLiteral("final_state"), QString::fromLatin1(sessionStateName(lastState))}};
+    if (recording) {
+        if (recordingFailed) {
+            RecordedEvent note;
+            note.timeS = engine.timeS();
+            note.kind = QStringLiteral("recording_failed");
+            note.value = note.limit = std::numeric_limits<double>::quiet_NaN();
+            note.detail = recordingFailure;
+            extraEvents.push_back(note);
+        }
+    }
     if (!writeOutputs(timing)) {
         std::fprintf(stderr, "softcpm-cli: %s\n", writeError.toLocal8Bit().constData());
         return 1;
     }
-    std::printf("session %s after %.3f s (%llu ticks); latency p99 %.0f us, overruns %llu -> %s\n",
+    std::printf("session %s after %.3f s (%llu ticks); latency p99 %.0f us, overruns %llu%s%s\n",
                 sessionStateName(lastState), static_cast<double>(st.ticks) * kPeriodS,
                 static_cast<unsigned long long>(st.ticks), st.latencyP99Us,
-                static_cast<unsigned long long>(st.overruns), outDir.toLocal8Bit().constData());
+                static_cast<unsigned long long>(st.overruns),
+                writeFiles ? (" -> " + outDir).toLocal8Bit().constData() : "",
+                recording ? ("; " + recordSummary).toLocal8Bit().constData() : "");
     if (lastState == SessionState::SafeStop) {
         for (const SessionEvent& e : events) {
             if (e.kind == EventKind::Fault) {
@@ -536,7 +759,7 @@ int sessionCommand(const QStringList& args) {
         }
         return 1;
     }
-    return lastState == SessionState::Done ? 0 : 1;
+    return exitCode;
 }
 
 }  // namespace softcpm

@@ -48,9 +48,13 @@ struct SessionScenario {
 SessionScenario loadSessionScenario(const QString& path);
 
 /// softcpm-cli session --device sim|sim-realtime|modbus://HOST:PORT|comedi:/dev/comediN
-///                     --scenario S.json --out DIR [--device-config FILE.json] [--cpu N]
-/// Exit codes: 0 session done, 1 ended by a fault (recorded in events.csv) or failed to start,
-/// 2 bad input (nothing written).
+///                     --scenario S.json [--out DIR] [--db DB --user LOGIN [--patient R]]
+///                     [--device-config FILE.json] [--cpu N]
+/// --out writes samples.csv, events.csv, timing.json; --db records the session in the
+/// records database exactly as the GUI does (password from SOFTCPM_PASSWORD; a real device
+/// needs --patient, whose current prescription replaces the scenario's). Either or both.
+/// Exit codes: 0 session done, 1 ended by a fault (recorded in events.csv and the records),
+/// failed to start, or the recording failed; 2 bad input (nothing written).
 int sessionCommand(const QStringList& args);
 
 }  // namespace softcpm

@@ -5,7 +5,12 @@
 #include <memory>
 
 #include "app/CliCommands.h"
+#include "app/RecordsCommands.h"
 #include "app/SessionCommandLine.h"
+
+#ifndef SOFTCPM_VERSION
+#define SOFTCPM_VERSION "unknown"
+#endif
 
 namespace {
 const char* const kUsage =
@@ -15,17 +20,38 @@ const char* const kUsage =
     "  reproduce-paper --out DIR                          the paper's experiments with ASTFC,\n"
     "                                                     FSMC and PID; writes results.md, plots\n"
     "  session --device sim|sim-realtime|modbus://HOST:PORT|comedi:/dev/comediN\n"
-    "          --scenario SESSION.json --out DIR [--device-config DEVICE.json] [--cpu N]\n"
+    "          --scenario SESSION.json [--out DIR] [--db DB --user LOGIN [--patient R]]\n"
+    "          [--device-config DEVICE.json] [--cpu N]\n"
     "                                                     a whole CPM session through the engine;\n"
-    "                                                     writes samples.csv, events.csv, "
-    "timing.json\n"
+    "                                                     --out writes samples.csv, events.csv,\n"
+    "                                                     timing.json; --db records it\n"
     "  plant-params                                       every plant parameter as JSON\n"
+    "records (DB: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB; the acting user's\n"
+    "password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
+    "  user add --db DB --login L --name NAME --role therapist|engineer|administrator\n"
+    "           [--as ADMIN]                              (the first user: an administrator)\n"
+    "  patient add --db DB --as LOGIN --record-number R --name NAME --born YYYY-MM-DD\n"
+    "           --joint knee --side left|right --lower DEG --upper DEG --max-speed DEG/S\n"
+    "           --minutes MIN [--notes TEXT]              a patient and their prescription\n"
+    "  patient prescribe --db DB --as LOGIN --record-number R --lower DEG --upper DEG\n"
+    "           --max-speed DEG/S --minutes MIN [--valid-from YYYY-MM-DD]   a new prescription\n"
+    "  sessions --db DB --as LOGIN [--patient R]          list the recorded sessions\n"
+    "  export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]\n"
+    "                                                     samples.csv, events.csv, session.json,\n"
+    "                                                     report.pdf\n"
     "exit codes: 0 ok, 1 run failed or ended by a fault, 2 bad input (nothing written)\n";
 }  // namespace
 
 int main(int argc, char* argv[]) {
-    // Only reproduce-paper renders plots; it needs a GUI application, but no screen.
-    const bool renders = argc > 1 && std::strcmp(argv[1], "reproduce-paper") == 0;
+    // Our options as given: QApplication takes some of its own out of argv (it would eat
+    // "--session ID" of export as a session-management option).
+    QStringList args;
+    for (int i = 1; i < argc; ++i) {
+        args << QString::fromLocal8Bit(argv[i]);
+    }
+    // Only reproduce-paper and export render plots; they need a GUI application, but no screen.
+    const bool renders = argc > 1 && (std::strcmp(argv[1], "reproduce-paper") == 0 ||
+                                      std::strcmp(argv[1], "export") == 0);
     std::unique_ptr<QCoreApplication> app;
     if (renders) {
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
@@ -35,7 +61,8 @@ int main(int argc, char* argv[]) {
     } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
     }
-    QStringList args = QCoreApplication::arguments().mid(1);
+    QCoreApplication::setApplicationName(QStringLiteral("SoftCPM"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
     if (args.isEmpty() || args.front() == QLatin1String("--help") ||
         args.front() == QLatin1String("-h")) {
         std::fputs(kUsage, args.isEmpty() ? stderr : stdout);
@@ -53,6 +80,18 @@ int main(int argc, char* argv[]) {
     }
     if (command == QLatin1String("reproduce-paper")) {
         return softcpm::reproducePaperCommand(args);
+    }
+    if (command == QLatin1String("user")) {
+        return softcpm::userCommand(args);
+    }
+    if (command == QLatin1String("patient")) {
+        return softcpm::patientCommand(args);
+    }
+    if (command == QLatin1String("sessions")) {
+        return softcpm::sessionsCommand(args);
+    }
+    if (command == QLatin1String("export")) {
+        return softcpm::exportCommand(args);
     }
     std::fprintf(stderr, "softcpm-cli: unknown command '%s'\n%s", command.toLocal8Bit().constData(),
                  kUsage);

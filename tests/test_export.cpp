@@ -1,1 +1,496 @@
-// (in progress)
+// Records through the softcpm-cli binary, end to end: a clinic set up from scratch (first
+// administrator, a therapist, a patient with a prescription), a lock-step session recorded
+// with --db, the session list, the export (samples.csv, events.csv, session.json, report.pdf),
+// the CSV import of what was exported, and the refusals: malformed CSV files with line and
+// column, a wrong password, bad options (exit 2, the option named).
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <cmath>
+#include <memory>
+
+#include "ui/records/Database.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
+
+namespace softcpm {
+namespace {
+
+QCoreApplication& app() {
+    static int argc = 1;
+    static char name[] = "test_export";
+    static char* argv[] = {name, nullptr};
+    static QCoreApplication instance(argc, argv);
+    return instance;
+}
+
+struct CliRun {
+    int exitCode = -1;
+    QString out;
+    QString err;
+    QString all() const { return out + err; }
+};
+
+/// Runs softcpm-cli with @p args; @p password / @p newPassword go into the environment.
+CliRun cli(const QStringList& args, const QString& password = QString(),
+           const QString& newPassword = QString()) {
+    QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("SOFTCPM_PASSWORD"));
+    env.remove(QStringLiteral("SOFTCPM_NEW_PASSWORD"));
+    if (!password.isEmpty()) {
+        env.insert(QStringLiteral("SOFTCPM_PASSWORD"), password);
+    }
+    if (!newPassword.isEmpty()) {
+        env.insert(QStringLiteral("SOFTCPM_NEW_PASSWORD"), newPassword);
+    }
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    process.setProcessEnvironment(env);
+    process.start(QStringLiteral(SOFTCPM_CLI_PATH), args);
+    CliRun run;
+    if (!process.waitForFinished(120000)) {
+        process.kill();
+        process.waitForFinished();
+        run.err = QStringLiteral("timed out");
+        return run;
+    }
+    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    run.out = QString::fromLocal8Bit(process.readAllStandardOutput());
+    run.err = QString::fromLocal8Bit(process.readAllStandardError());
+    return run;
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeAll(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(bytes);
+}
+
+qint64 countLines(const QByteArray& bytes) { return bytes.count('\n'); }
+
+// 3 cycles of 10 deg at 10 deg/s, short pauses: about 10 s of simulated time.
+const char* const kScenario = R"({
+  "controller": { "type": "ASTFC" },
+  "session": { "lower_deg": 0, "upper_deg": 10, "speed_deg_per_s": 10,
+               "acceleration_deg_per_s2": 40, "pause_lower_s": 0.2, "pause_upper_s": 0.2,
+               "cycles": 3, "rest_angle_deg": 0 },
+  "prescription": { "lower_deg": -40, "upper_deg": 40, "max_speed_deg_per_s": 30 },
+  "seed": 3
+})";
+
+const QString kAdminPassword = QStringLiteral("admin-secret-1");
+const QString kTherapistPassword = QStringLiteral("therapist-secret-2");
+
+/// The clinic of every test: a database with an administrator, a therapist and a patient,
+/// and one recorded session, made once for the whole suite through the CLI.
+class Export : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        app();
+        s_dir = std::make_unique<QTemporaryDir>();
+        s_db = s_dir->filePath(QStringLiteral("records.sqlite"));
+        s_setupLog.clear();
+        auto step = [](const QString& what, const CliRun& r, int expected = 0) {
+            s_setupLog +=
+                QStringLiteral("== %1 -> %2\n%3\n").arg(what).arg(r.exitCode).arg(r.all());
+            if (r.exitCode != expected) {
+                s_setupFailed = true;
+            }
+            return r;
+        };
+        step("first administrator", cli({"user", "add", "--db", s_db, "--login", "admin", "--name",
+                                         "Ada Admin", "--role", "administrator"},
+                                        QString(), kAdminPassword));
+        step("therapist", cli({"user", "add", "--db", s_db, "--login", "tina", "--name",
+                               "Tina Therapist", "--role", "therapist", "--as", "admin"},
+                              kAdminPassword, kTherapistPassword));
+        step(
+            "patient",
+            cli({"patient",         "add",    "--db",        s_db,        "--as",      "tina",
+                 "--record-number", "K-1001", "--name",      "Karl Knee", "--born",    "1960-04-01",
+                 "--joint",         "knee",   "--side",      "left",      "--lower",   "-30",
+                 "--upper",         "30",     "--max-speed", "10",        "--minutes", "30"},
+                kTherapistPassword));
+        const QString scenario = s_dir->filePath(QStringLiteral("scenario.json"));
+        QFile f(scenario);
+        f.open(QIODevice::WriteOnly);
+        f.write(kScenario);
+        f.close();
+        s_cliOut = s_dir->filePath(QStringLiteral("cli-out"));
+        s_sessionRun =
+            step("session", cli({"session", "--device", "sim", "--scenario", scenario, "--db", s_db,
+                                 "--user", "tina", "--patient", "K-1001", "--out", s_cliOut},
+                                kTherapistPassword));
+        const QRegularExpression id(QStringLiteral("recording as session (\\d+)"));
+        const auto m = id.match(s_sessionRun.out);
+        s_sessionId = m.hasMatch() ? m.captured(1).toLongLong() : 0;
+        s_export = s_dir->filePath(QStringLiteral("export"));
+        s_exportRun = step("export", cli({"export", "--db", s_db, "--user", "tina", "--session",
+                                          QString::number(s_sessionId), "--out", s_export},
+                                         kTherapistPassword));
+    }
+    static void TearDownTestSuite() { s_dir.reset(); }
+
+    void SetUp() override { ASSERT_FALSE(s_setupFailed) << s_setupLog.toStdString(); }
+
+    QString exported(const char* name) const {
+        return QDir(s_export).filePath(QString::fromLatin1(name));
+    }
+
+    static inline std::unique_ptr<QTemporaryDir> s_dir;
+    static inline QString s_db, s_cliOut, s_export, s_setupLog;
+    static inline bool s_setupFailed = false;
+    static inline CliRun s_sessionRun, s_exportRun;
+    static inline qint64 s_sessionId = 0;
+};
+
+TEST_F(Export, TheSessionIsRecordedCompletedWithEveryTick) {
+    ASSERT_GT(s_sessionId, 0) << s_sessionRun.all().toStdString();
+    EXPECT_EQ(s_sessionRun.exitCode, 0);
+    auto db = Database::open(DatabaseLocation::parse(s_db));
+    RecordStore store(*db);
+    const std::optional<SessionRecord> session = store.session(s_sessionId);
+    ASSERT_TRUE(session);
+    EXPECT_EQ(session->status, SessionStatus::Completed);
+    EXPECT_TRUE(session->simulation);
+    EXPECT_EQ(session->controllerKind, QStringLiteral("ASTFC"));
+    const std::optional<Patient> patient = store.patientByRecordNumber(QStringLiteral("K-1001"));
+    ASSERT_TRUE(patient);
+    EXPECT_EQ(session->patientId, patient->id);
+    // --patient replaced the scenario's prescription (-40..40, 30 deg/s) by the patient's.
+    EXPECT_EQ(session->cpmSettings.value(QStringLiteral("prescribed_lower_deg")).toDouble(), -30.0);
+    EXPECT_EQ(
+        session->cpmSettings.value(QStringLiteral("prescribed_max_speed_deg_per_s")).toDouble(),
+        10.0);
+    EXPECT_EQ(session->cpmSettings.value(QStringLiteral("cycles")).toInt(), 3);
+    EXPECT_TRUE(session->gains.contains(QStringLiteral("slope_per_s")));
+
+    const QJsonObject timing =
+        QJsonDocument::fromJson(readAll(QDir(s_cliOut).filePath(QStringLiteral("timing.json"))))
+            .object();
+    const qint64 ticks = static_cast<qint64>(timing.value(QStringLiteral("ticks")).toDouble());
+    EXPECT_GT(ticks, 8000);  // ~10 s of 1 kHz
+    EXPECT_EQ(session->sampleCount, ticks);
+    EXPECT_EQ(timing.value(QStringLiteral("samples_lost"))
+                  .toObject()
+                  .value(QStringLiteral("logger"))
+                  .toDouble(),
+              0.0);
+    EXPECT_EQ(session->metrics.value(QStringLiteral("samples")).toDouble(),
+              static_cast<double>(ticks));
+}
+
+TEST_F(Export, TheSessionListShowsItWithPatientAndStatus) {
+    const CliRun all = cli({"sessions", "--db", s_db, "--as", "tina"}, kTherapistPassword);
+    ASSERT_EQ(all.exitCode, 0) << all.all().toStdString();
+    const QString line =
+        all.out.split('\n')
+            .filter(QRegularExpression(QStringLiteral("^\\s*%1\\s").arg(s_sessionId)))
+            .value(0);
+    EXPECT_TRUE(line.contains(QStringLiteral("K-1001"))) << all.out.toStdString();
+    EXPECT_TRUE(line.contains(QStringLiteral("completed"))) << all.out.toStdString();
+    EXPECT_TRUE(line.contains(QStringLiteral("tina"))) << all.out.toStdString();
+    const CliRun byPatient =
+        cli({"sessions", "--db", s_db, "--as", "tina", "--patient", "K-1001"}, kTherapistPassword);
+    ASSERT_EQ(byPatient.exitCode, 0);
+    EXPECT_TRUE(byPatient.out.contains(QStringLiteral("K-1001")));
+    const CliRun unknown =
+        cli({"sessions", "--db", s_db, "--as", "tina", "--patient", "NOPE"}, kTherapistPassword);
+    EXPECT_EQ(unknown.exitCode, 2);
+    EXPECT_TRUE(unknown.err.contains(QStringLiteral("--patient NOPE")))
+        << unknown.all().toStdString();
+}
+
+TEST_F(Export, SamplesCsvHasOneRowPerTickAndEqualsTheCliFile) {
+    ASSERT_EQ(s_exportRun.exitCode, 0) << s_exportRun.all().toStdString();
+    const QByteArray csv = readAll(exported("samples.csv"));
+    ASSERT_TRUE(csv.startsWith(QByteArray(kSamplesCsvHeader) + '\n'));
+    auto db = Database::open(DatabaseLocation::parse(s_db));
+    const std::optional<SessionRecord> session = RecordStore(*db).session(s_sessionId);
+    ASSERT_TRUE(session);
+    EXPECT_EQ(countLines(csv) - 1, session->sampleCount);
+    // The CLI's own --out file (from the display ring) and the export (from the database) are
+    // one layout with the same values: byte for byte the same file.
+    const QByteArray cliCsv = readAll(QDir(s_cliOut).filePath(QStringLiteral("samples.csv")));
+    EXPECT_EQ(cliCsv.size(), csv.size());
+    EXPECT_TRUE(cliCsv == csv);
+}
+
+TEST_F(Export, EventsCsvHasTheStateChanges) {
+    const QByteArray events = readAll(exported("events.csv"));
+    ASSERT_TRUE(events.startsWith(QByteArray(kEventsCsvHeader) + '\n')) << events.left(200).data();
+    for (const char* change : {",idle,checks,", ",checks,approach,", ",approach,running,",
+                               ",running,finishing,", ",finishing,done,"}) {
+        EXPECT_TRUE(events.contains(change)) << change << "\n" << events.data();
+    }
+    // The CLI's --out events.csv and the export are one layout with the same rows.
+    EXPECT_EQ(events.toStdString(),
+              readAll(QDir(s_cliOut).filePath(QStringLiteral("events.csv"))).toStdString());
+}
+
+TEST_F(Export, SessionJsonHasSettingsGainsMetricsPatientAndPrescription) {
+    QJsonParseError error;
+    const QJsonObject json =
+        QJsonDocument::fromJson(readAll(exported("session.json")), &error).object();
+    ASSERT_EQ(error.error, QJsonParseError::NoError) << error.errorString().toStdString();
+    const QJsonObject controller = json.value(QStringLiteral("controller")).toObject();
+    EXPECT_EQ(controller.value(QStringLiteral("kind")).toString(), QStringLiteral("ASTFC"));
+    const QJsonObject gains = controller.value(QStringLiteral("gains")).toObject();
+    EXPECT_GE(gains.size(), 10);
+    EXPECT_TRUE(gains.value(QStringLiteral("slope_per_s")).isDouble());
+    const QJsonObject metrics = json.value(QStringLiteral("metrics")).toObject();
+    for (const char* key : {"rms_error_deg", "range_reached_deg", "cycles_done", "duration_s"}) {
+        EXPECT_TRUE(metrics.contains(QLatin1String(key))) << key;
+    }
+    EXPECT_EQ(metrics.value(QStringLiteral("cycles_done")).toInt(), 3);
+    EXPECT_NEAR(metrics.value(QStringLiteral("range_reached_deg")).toDouble(), 10.0, 1.5);
+    EXPECT_EQ(json.value(QStringLiteral("cpm_settings"))
+                  .toObject()
+                  .value(QStringLiteral("upper_deg"))
+                  .toDouble(),
+              10.0);
+    EXPECT_EQ(json.value(QStringLiteral("patient"))
+                  .toObject()
+                  .value(QStringLiteral("record_number"))
+                  .toString(),
+              QStringLiteral("K-1001"));
+    EXPECT_EQ(json.value(QStringLiteral("prescription"))
+                  .toObject()
+                  .value(QStringLiteral("max_speed_deg_per_s"))
+                  .toDouble(),
+              10.0);
+    const QJsonObject session = json.value(QStringLiteral("session")).toObject();
+    EXPECT_EQ(session.value(QStringLiteral("status")).toString(), QStringLiteral("completed"));
+    EXPECT_EQ(
+        session.value(QStringLiteral("user")).toObject().value(QStringLiteral("login")).toString(),
+        QStringLiteral("tina"));
+    EXPECT_FALSE(session.value(QStringLiteral("program_version")).toString().isEmpty());
+}
+
+TEST_F(Export, ReportPdfIsAPdfWithPages) {
+    const QByteArray pdf = readAll(exported("report.pdf"));
+    ASSERT_TRUE(pdf.startsWith("%PDF-")) << pdf.left(16).data();
+    const qsizetype pages =
+        QString::fromLatin1(pdf).count(QRegularExpression(QStringLiteral("/Type\\s*/Page[^s]")));
+    EXPECT_GE(pages, 3);           // summary, plots, events
+    EXPECT_GT(pdf.size(), 20000);  // plots drawn, not an empty page
+    // --pdf-only writes only the report.
+    const QString only = s_dir->filePath(QStringLiteral("pdf-only"));
+    const CliRun r = cli({"export", "--db", s_db, "--user", "tina", "--session",
+                          QString::number(s_sessionId), "--out", only, "--pdf-only"},
+                         kTherapistPassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    EXPECT_TRUE(QFile::exists(QDir(only).filePath(QStringLiteral("report.pdf"))));
+    EXPECT_FALSE(QFile::exists(QDir(only).filePath(QStringLiteral("samples.csv"))));
+}
+
+TEST_F(Export, ImportOfTheExportedSamplesRoundTrips) {
+    const std::vector<RecordedSample> imported = importSamplesCsv(exported("samples.csv"));
+    auto db = Database::open(DatabaseLocation::parse(s_db));
+    const std::vector<RecordedSample> stored = loadSamples(*db, s_sessionId);
+    ASSERT_EQ(imported.size(), stored.size());
+    ASSERT_GT(stored.size(), 8000u);
+    std::size_t running = 0;
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+        const RecordedSample& a = imported[i];
+        const RecordedSample& b = stored[i];
+        ASSERT_EQ(a.sequence, i);
+        ASSERT_EQ(a.sequence, b.sequence);
+        ASSERT_EQ(a.state, b.state) << i;
+        ASSERT_EQ(a.flags, b.flags) << i;
+        ASSERT_NEAR(a.timeS, b.timeS, 5.1e-5) << i;
+        ASSERT_NEAR(a.angleDeg, b.angleDeg, 5.1e-6) << i;
+        ASSERT_NEAR(a.referenceDeg, b.referenceDeg, 5.1e-6) << i;
+        ASSERT_NEAR(a.pressureABar, b.pressureABar, 5.1e-5) << i;
+        ASSERT_NEAR(a.commandBBar, b.commandBBar, 5.1e-5) << i;
+        ASSERT_NEAR(a.fHat, b.fHat, std::abs(b.fHat) * 1e-5 + 1e-9) << i;
+        running += a.state == QLatin1String("running") ? 1 : 0;
+    }
+    EXPECT_GT(running, 5000u);
+}
+
+/// A malformed copy of the exported file must be refused with this line, column and name.
+struct Malformation {
+    const char* name;
+    int line;    // 1-based line to change
+    int column;  // 1-based column to change (0: replace the whole line)
+    const char* replacement;
+    const char* expected;  // part of the message, e.g. "line 3, column 5 (angle_deg)"
+};
+
+TEST_F(Export, MalformedSamplesCsvIsRefusedWithLineAndColumn) {
+    const Malformation cases[] = {
+        {"header", 1, 3, "mode", "line 1, column 3 (state)"},
+        {"header_short", 1, 0, "sequence,time_s", "line 1, column 3 (state)"},
+        {"too_few_columns", 3, 0, "1,0.0010,idle,0", "line 3, column 5 (angle_deg)"},
+        {"too_many_columns", 4, 15, "0,7", "line 4, column 16"},
+        {"bad_number", 5, 5, "12.3x", "line 5, column 5 (angle_deg): '12.3x' is not a number"},
+        {"empty_number", 6, 8, "", "line 6, column 8 (pressure_b_bar): empty"},
+        {"sequence_repeated", 7, 1, "4", "line 7, column 1 (sequence): sequence 4 after 4"},
+        {"sequence_negative", 8, 1, "-6", "line 8, column 1 (sequence)"},
+        {"time_goes_back", 9, 2, "0.0001", "line 9, column 2 (time_s)"},
+        {"unknown_state", 10, 3, "flying",
+         "line 10, column 3 (state): 'flying' is not a session state"},
+        {"flags_out_of_range", 11, 15, "9", "line 11, column 15 (flags)"},
+        {"empty_line_inside", 12, 0, "", "line 12, column 1"},
+    };
+    const QList<QByteArray> good = readAll(exported("samples.csv")).split('\n');
+    ASSERT_GT(good.size(), 20);
+    for (const Malformation& m : cases) {
+        SCOPED_TRACE(m.name);
+        QList<QByteArray> lines = good;
+        QByteArray& line = lines[m.line - 1];
+        if (m.column == 0) {
+            line = m.replacement;
+        } else {
+            QList<QByteArray> fields = line.split(',');
+            fields[m.column - 1] = m.replacement;
+            line = fields.join(',');
+        }
+        const QString file = QStringLiteral("bad-%1.csv").arg(QLatin1String(m.name));
+        const QString path = s_dir->filePath(file);
+        writeAll(path, lines.join('\n'));
+        try {
+            importSamplesCsv(path);
+            ADD_FAILURE() << m.name << ": accepted";
+        } catch (const InvalidRecord& e) {
+            EXPECT_TRUE(e.message().startsWith(file + QStringLiteral(": line "))) << e.what();
+            EXPECT_TRUE(e.message().contains(QLatin1String(m.expected))) << e.what();
+        }
+    }
+}
+
+TEST_F(Export, EmptyAndMissingFilesAreRefused) {
+    const QString empty = s_dir->filePath(QStringLiteral("empty.csv"));
+    writeAll(empty, QByteArray());
+    EXPECT_THROW(importSamplesCsv(empty), InvalidRecord);
+    EXPECT_THROW(importSamplesCsv(s_dir->filePath(QStringLiteral("missing.csv"))), RecordsError);
+}
+
+TEST_F(Export, AWrongPasswordIsRefused) {
+    for (const QStringList& args :
+         {QStringList{"sessions", "--db", s_db, "--as", "tina"},
+          QStringList{"export", "--db", s_db, "--user", "tina", "--session",
+                      QString::number(s_sessionId), "--out", s_dir->filePath("never")}}) {
+        const CliRun wrong = cli(args, QStringLiteral("not-the-password"));
+        EXPECT_EQ(wrong.exitCode, 2) << wrong.all().toStdString();
+        EXPECT_TRUE(wrong.err.contains(QStringLiteral("wrong login or password")))
+            << wrong.all().toStdString();
+        const CliRun none = cli(args);
+        EXPECT_EQ(none.exitCode, 2);
+        EXPECT_TRUE(none.err.contains(QStringLiteral("SOFTCPM_PASSWORD")))
+            << none.all().toStdString();
+    }
+    EXPECT_FALSE(QFile::exists(s_dir->filePath("never")));
+    // A therapist cannot add users: the store refuses, naming the role.
+    const CliRun notAdmin = cli({"user", "add", "--db", s_db, "--login", "eve", "--name", "Eve",
+                                 "--role", "administrator", "--as", "tina"},
+                                kTherapistPassword, QStringLiteral("eve-password-3"));
+    EXPECT_EQ(notAdmin.exitCode, 2) << notAdmin.all().toStdString();
+    EXPECT_TRUE(notAdmin.err.contains(QStringLiteral("administrator")))
+        << notAdmin.all().toStdString();
+}
+
+TEST_F(Export, BadOptionsExitTwoNamingTheOption) {
+    struct Case {
+        QStringList args;
+        const char* expected;
+    };
+    const QString scenario = s_dir->filePath(QStringLiteral("scenario.json"));
+    const QString tight = s_dir->filePath(QStringLiteral("too-fast.json"));
+    QByteArray fast = kScenario;
+    fast.replace("\"speed_deg_per_s\": 10", "\"speed_deg_per_s\": 12");
+    writeAll(tight, fast);
+    const std::vector<Case> cases = {
+        {{"patient",         "add",  "--db",        s_db,   "--as",      "tina",
+          "--record-number", "X-1",  "--name",      "X",    "--born",    "1970-01-01",
+          "--joint",         "knee", "--side",      "left", "--lower",   "-50",
+          "--upper",         "30",   "--max-speed", "10",   "--minutes", "30"},
+         "--lower: '-50' is outside the allowed range -40 .. 40 deg"},
+        {{"patient",         "add",  "--db",        s_db,   "--as",      "tina",
+          "--record-number", "X-2",  "--name",      "X",    "--born",    "1970-13-01",
+          "--joint",         "knee", "--side",      "left", "--lower",   "-30",
+          "--upper",         "30",   "--max-speed", "10",   "--minutes", "30"},
+         "--born"},
+        {{"patient",         "add",  "--db",        s_db,     "--as",      "tina",
+          "--record-number", "X-3",  "--name",      "X",      "--born",    "1970-01-01",
+          "--joint",         "knee", "--side",      "middle", "--lower",   "-30",
+          "--upper",         "30",   "--max-speed", "10",     "--minutes", "30"},
+         "--side"},
+        {{"export", "--db", s_db, "--user", "tina", "--session", "abc", "--out",
+          s_dir->filePath("x")},
+         "--session: 'abc'"},
+        {{"export", "--db", s_db, "--user", "tina", "--session", "999999", "--out",
+          s_dir->filePath("x")},
+         "--session 999999: no such session"},
+        {{"export", "--db", s_db, "--user", "tina", "--session", "1", "--out", s_dir->filePath("x"),
+          "--pdf-only", "--no-pdf"},
+         "--pdf-only and --no-pdf"},
+        {{"session", "--device", "sim", "--scenario", scenario, "--db", s_db}, "--user"},
+        {{"session", "--device", "sim", "--scenario", scenario, "--user", "tina"}, "usage"},
+        {{"session", "--device", "modbus://127.0.0.1:1", "--scenario", scenario, "--db", s_db,
+          "--user", "tina"},
+         "--patient RECORD_NUMBER: required for a session on a real device"},
+        {{"session", "--device", "sim", "--scenario", tight, "--db", s_db, "--user", "tina",
+          "--patient", "K-1001"},
+         "--patient K-1001: the scenario's session does not fit the patient's prescription"},
+        {{"sessions", "--db", s_db, "--as", "tina", "--bogus", "1"},
+         "unexpected argument '--bogus'"},
+        {{"user", "add", "--db", s_db, "--login", "z", "--name", "Z", "--role", "boss", "--as",
+          "admin"},
+         "--role: 'boss'"},
+    };
+    for (const Case& c : cases) {
+        const CliRun r = cli(c.args, kTherapistPassword, QStringLiteral("new-password-4"));
+        EXPECT_EQ(r.exitCode, 2) << c.args.join(' ').toStdString() << "\n" << r.all().toStdString();
+        EXPECT_TRUE(r.err.contains(QLatin1String(c.expected)))
+            << "expected '" << c.expected << "' in: " << r.all().toStdString();
+    }
+    EXPECT_FALSE(QFile::exists(s_dir->filePath("x")));
+    // Nothing was recorded by the refused sessions or added by the refused patients.
+    auto db = Database::open(DatabaseLocation::parse(s_db));
+    RecordStore store(*db);
+    EXPECT_EQ(store.recentSessions().size(), 1u);
+    EXPECT_FALSE(store.patientByRecordNumber(QStringLiteral("X-1")));
+}
+
+TEST_F(Export, TheFirstUserMustBeAnAdministrator) {
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("fresh.sqlite"));
+    const CliRun therapist =
+        cli({"user", "add", "--db", db, "--login", "t", "--name", "T", "--role", "therapist"},
+            QString(), QStringLiteral("long-enough-5"));
+    EXPECT_EQ(therapist.exitCode, 2);
+    EXPECT_TRUE(therapist.err.contains(QStringLiteral("first user must be an administrator")))
+        << therapist.all().toStdString();
+    const CliRun noPassword =
+        cli({"user", "add", "--db", db, "--login", "a", "--name", "A", "--role", "administrator"});
+    EXPECT_EQ(noPassword.exitCode, 2);
+    EXPECT_TRUE(noPassword.err.contains(QStringLiteral("SOFTCPM_NEW_PASSWORD")));
+    const CliRun admin =
+        cli({"user", "add", "--db", db, "--login", "a", "--name", "A", "--role", "administrator"},
+            QString(), QStringLiteral("long-enough-5"));
+    EXPECT_EQ(admin.exitCode, 0) << admin.all().toStdString();
+    // The second user needs an administrator's login.
+    const CliRun second =
+        cli({"user", "add", "--db", db, "--login", "b", "--name", "B", "--role", "therapist"},
+            QString(), QStringLiteral("long-enough-6"));
+    EXPECT_EQ(second.exitCode, 2);
+    EXPECT_TRUE(second.err.contains(QStringLiteral("--as ADMIN"))) << second.all().toStdString();
+}
+
+}  // namespace
+}  // namespace softcpm

@@ -2,27 +2,44 @@
 /// @file SessionExport.h
 /// A recorded session out of the database as files, and a CSV back in for replay.
 ///   samples.csv  one row per 1 kHz tick (header kSamplesCsvHeader)
-///   events.csv   one row per event
+///   events.csv   one row per event (header kEventsCsvHeader)
 ///   session.json settings, controller and gains, calibration, metrics, patient, prescription
-/// (The PDF report is ui/SessionReport: it needs Qwt.)
+/// (The PDF report is ui/SessionReport: it needs Qwt.) The same row writers serve
+/// softcpm-cli session, so a file from the CLI and one exported from the records have one
+/// layout, and importSamplesCsv() reads both.
 
+#include <QByteArray>
+#include <QJsonObject>
 #include <QString>
+#include <functional>
+#include <optional>
 #include <vector>
 
+#include "core/Controller.h"
+#include "core/CpmSession.h"
 #include "devices/ControlEngine.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
 
 namespace softcpm {
 
-/// Columns of samples.csv, the same layout softcpm-cli session writes.
+/// Columns of samples.csv (no line end), the same layout softcpm-cli session writes:
+/// sequence,time_s,state,reference_deg,angle_deg,error_deg,pressure_a_bar,pressure_b_bar,
+/// command_a_bar,command_b_bar,control_bar,s_deg_per_s,f_hat_deg_per_s2,load_nm,flags
 extern const char* const kSamplesCsvHeader;
+/// Columns of events.csv (no line end):
+/// time_s,kind,cause,from_state,to_state,value,limit,channel,detail
+extern const char* const kEventsCsvHeader;
+
+/// samples.flags bits.
+constexpr std::uint32_t kSampleFlagControllerActive = 1u << 0;
+constexpr std::uint32_t kSampleFlagSaturated = 1u << 1;
 
 /// One recorded sample as read back (the columns of samples.csv).
 struct RecordedSample {
     std::uint64_t sequence = 0;
     double timeS = 0.0;
-    QString state;
+    QString state;  ///< sessionStateName()
     double referenceDeg = 0.0, angleDeg = 0.0, errorDeg = 0.0;
     double pressureABar = 0.0, pressureBBar = 0.0, commandABar = 0.0, commandBBar = 0.0;
     double controlBar = 0.0, slidingVariable = 0.0, fHat = 0.0, loadNm = 0.0;
@@ -32,22 +49,49 @@ struct RecordedSample {
 struct RecordedEvent {
     double timeS = 0.0;
     QString kind, cause, fromState, toState;
-    double value = 0.0, limit = 0.0;
+    double value = 0.0, limit = 0.0;  ///< NaN when not applicable
     int channel = 0;
     QString detail;
 };
 
+/// The sample of an engine tick as the records keep it. Any thread.
+RecordedSample toRecordedSample(const EngineSample& sample);
+/// The event as the records keep it. Any thread.
+RecordedEvent toRecordedEvent(const SessionEvent& event);
+/// Appends one samples.csv / events.csv line (with '\n'). Any thread.
+void appendSamplesCsvRow(QByteArray& csv, const RecordedSample& sample);
+void appendEventsCsvRow(QByteArray& csv, const RecordedEvent& event);
+
+/// Every CpmSessionConfig field as snake_case keys (sessions.cpm_settings_json). Any thread.
+QJsonObject cpmSettingsToJson(const CpmSessionConfig& config);
+/// Every parameter of @p controller with its present value (sessions.gains_json). Off the loop.
+QJsonObject controllerGainsToJson(const Controller& controller);
+
 /// Reads a session's samples (in sequence order) and events. Throws RecordsError.
+/// The thread that owns @p db.
 std::vector<RecordedSample> loadSamples(Database& db, qint64 sessionId);
 std::vector<RecordedEvent> loadEvents(Database& db, qint64 sessionId);
+/// Streams the samples in sequence order without holding them all (a 30-minute session has
+/// 1.8 million). Throws RecordsError. The thread that owns @p db.
+void forEachSample(Database& db, qint64 sessionId,
+                   const std::function<void(const RecordedSample&)>& visit);
+
+/// The prescription that applied when the session started (newest valid one created before
+/// it), or nullopt (no patient, none recorded). The thread that owns @p db.
+std::optional<Prescription> prescriptionAtSessionStart(Database& db, const SessionRecord& session);
+
+/// session.json's content: {"format", "session": {...}, "cpm_settings", "controller": {kind,
+/// gain_set, gains}, "calibration", "metrics", "patient"?, "prescription"?}. Throws
+/// RecordsError. The thread that owns @p db.
+QJsonObject sessionSummaryJson(Database& db, qint64 sessionId);
 
 /// Writes samples.csv, events.csv and session.json into @p dir (each written to a temporary
-/// file and renamed). Throws RecordsError naming the file.
+/// file and renamed). Throws RecordsError naming the file. The thread that owns @p db.
 void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir);
 
 /// Reads a samples.csv written by this program (export or softcpm-cli session). Throws
 /// InvalidRecord "FILE: line L, column C (NAME): why" on the first problem; nothing is
-/// returned for a malformed file.
+/// returned for a malformed file. RecordsError when it cannot be read. Any thread.
 std::vector<RecordedSample> importSamplesCsv(const QString& path);
 
 }  // namespace softcpm
