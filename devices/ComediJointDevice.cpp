@@ -457,6 +457,23 @@ bool ComediJointDevice::read(JointReading& reading) noexcept {
     return true;
 }
 
+bool ComediJointDevice::readRaw(JointRawReading& raw) noexcept {
+    if (!m_active) {
+        return false;
+    }
+    double volts[3] = {};
+    for (std::size_t i = 0; i < m_inputs.size(); ++i) {
+        if (!readVolts(m_inputs[i], volts[i])) {
+            return false;
+        }
+        m_lastVolts[i].store(volts[i], std::memory_order_relaxed);
+    }
+    raw.angleVolts = volts[0];
+    raw.pressureAVolts = volts[1];
+    raw.pressureBVolts = volts[2];
+    return true;
+}
+
 bool ComediJointDevice::write(const JointCommand& command) noexcept {
     if (!m_active) {
         return false;

@@ -88,6 +88,9 @@ public:
     bool write(const JointCommand& command) noexcept override;
     /// Writes the safe pressure to both valves and closes the card. Off the loop.
     void deactivate() noexcept override;
+    /// The volts of the three inputs, one conversion each (no calibration). False on a read
+    /// error or when not active. Control thread, or off the loop with the loop stopped.
+    bool readRaw(JointRawReading& raw) noexcept override;
 
     /// Empty when @p config is usable, else what is wrong, naming the file key and the allowed
     /// range ("angle_channel 300 is out of range (0..255)"). Any thread.

@@ -43,6 +43,10 @@ public:
     bool read(JointReading& reading) noexcept override;
     bool write(const JointCommand& command) noexcept override;
     void deactivate() noexcept override { m_inner.deactivate(); }
+    bool readRaw(JointRawReading& raw) noexcept override { return m_inner.readRaw(raw); }
+    bool setTrainingTorqueNm(double torqueNm) noexcept override {
+        return m_inner.setTrainingTorqueNm(torqueNm);
+    }
 
 private:
     JointDevice& m_inner;

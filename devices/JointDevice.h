@@ -20,6 +20,14 @@ struct JointReading {
     double disturbanceNm = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Raw values of the three analog inputs (volts, before calibration), for the two-point
+/// calibration wizard.
+struct JointRawReading {
+    double angleVolts = 0.0;
+    double pressureAVolts = 0.0;
+    double pressureBVolts = 0.0;
+};
+
 /// Valve pressure commands, bar gauge.
 struct JointCommand {
     double pressureABar = 0.0;
@@ -57,6 +65,21 @@ public:
 
     /// Brings the outputs to the safe state and releases the device. Off the loop.
     virtual void deactivate() noexcept = 0;
+
+    /// Reads the raw volts of the analog inputs (for calibration). False when the device has
+    /// no raw side or the read failed. Same thread as read(), never concurrently with it.
+    virtual bool readRaw(JointRawReading& raw) noexcept {
+        (void)raw;
+        return false;
+    }
+
+    /// Training mode: an extra torque (N*m, positive towards positive angles) that a simulated
+    /// joint adds to its load from its next step on, until set to 0. False on hardware.
+    /// Any thread (an atomic store).
+    virtual bool setTrainingTorqueNm(double torqueNm) noexcept {
+        (void)torqueNm;
+        return false;
+    }
 };
 
 }  // namespace softcpm

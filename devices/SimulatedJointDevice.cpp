@@ -1,12 +1,14 @@
 #include "devices/SimulatedJointDevice.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace softcpm {
 
 SimulatedJointDevice::SimulatedJointDevice(SimulatedJointConfig config)
-    : m_config(std::move(config)) {}
+    : m_config(std::move(config)),
+      m_recalibrate(!(m_config.calibration == m_config.sensorCalibration)) {}
 
 SimulatedJointDevice::~SimulatedJointDevice() = default;
 
@@ -55,9 +57,17 @@ bool SimulatedJointDevice::read(JointReading& reading) noexcept {
     }
     const PlantMeasurement m = m_plant->measure();
     const PlantState& truth = m_plant->state();
-    reading.angleDeg = m.angleDeg;
-    reading.pressureABar = m.pressureABar;
-    reading.pressureBBar = m.pressureBBar;
+    if (m_recalibrate) {
+        const JointCalibration& sensor = m_config.sensorCalibration;
+        const JointCalibration& applied = m_config.calibration;
+        reading.angleDeg = applied.angle.toPhysical(sensor.angle.toRaw(m.angleDeg));
+        reading.pressureABar = applied.pressureA.toPhysical(sensor.pressureA.toRaw(m.pressureABar));
+        reading.pressureBBar = applied.pressureB.toPhysical(sensor.pressureB.toRaw(m.pressureBBar));
+    } else {
+        reading.angleDeg = m.angleDeg;
+        reading.pressureABar = m.pressureABar;
+        reading.pressureBBar = m.pressureBBar;
+    }
     reading.patientStop = false;
     reading.trueAngleDeg = truth.angleDeg;
     reading.disturbanceNm = truth.disturbanceNm;
@@ -69,7 +79,25 @@ bool SimulatedJointDevice::write(const JointCommand& command) noexcept {
         return false;
     }
     m_plant->setValveCommands(command.pressureABar, command.pressureBBar);
+    m_plant->setExtraTorqueNm(m_trainingTorqueNm.load(std::memory_order_relaxed));
     m_plant->step(m_config.samplePeriodS);
+    return true;
+}
+
+bool SimulatedJointDevice::readRaw(JointRawReading& raw) noexcept {
+    if (!m_active) {
+        return false;
+    }
+    const PlantMeasurement m = m_plant->measure();
+    const JointCalibration& sensor = m_config.sensorCalibration;
+    raw.angleVolts = sensor.angle.toRaw(m.angleDeg);
+    raw.pressureAVolts = sensor.pressureA.toRaw(m.pressureABar);
+    raw.pressureBVolts = sensor.pressureB.toRaw(m.pressureBBar);
+    return true;
+}
+
+bool SimulatedJointDevice::setTrainingTorqueNm(double torqueNm) noexcept {
+    m_trainingTorqueNm.store(std::isfinite(torqueNm) ? torqueNm : 0.0, std::memory_order_relaxed);
     return true;
 }
 

@@ -214,7 +214,7 @@ void PamJointPlant::step(double dtS) noexcept {
     double disturbanceNm = 0.0;
 
     for (int i = 0; i < m_substeps; ++i) {
-        disturbanceNm = m_disturbance.torqueNm(m_timeS);
+        disturbanceNm = m_disturbance.torqueNm(m_timeS) + m_extraTorqueNm;
         const TorqueTerms terms = evaluateTorque(m_angleRad, m_velocityRadPerS, m_pressureAPa,
                                                  m_pressureBPa, disturbanceNm);
 
@@ -241,7 +241,7 @@ void PamJointPlant::step(double dtS) noexcept {
         m_timeS = startS + (i + 1) * h;
     }
     m_timeS = startS + dtS;
-    refreshState(m_disturbance.torqueNm(m_timeS));
+    refreshState(m_disturbance.torqueNm(m_timeS) + m_extraTorqueNm);
 }
 
 void PamJointPlant::refreshState(double disturbanceNm) noexcept {

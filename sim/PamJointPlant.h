@@ -5,6 +5,7 @@
 /// quantised noisy sensors and an external disturbance torque. Integrated in SI internally;
 /// the interface speaks degrees, bar (gauge) and N*m. Equations: docs/plant.md.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <random>
@@ -67,6 +68,13 @@ public:
     /// Samples the sensors: true values plus seeded Gaussian noise, quantised by the A/D and
     /// saturated at the sensor ranges. Each call draws new noise. Control thread.
     PlantMeasurement measure() noexcept;
+
+    /// An extra external torque (N*m, positive towards positive angles) added to the
+    /// disturbance from the next step() on, until changed (training mode's torque pulses).
+    /// Non-finite values count as 0; reset() does not clear it. Control thread.
+    void setExtraTorqueNm(double torqueNm) noexcept {
+        m_extraTorqueNm = std::isfinite(torqueNm) ? torqueNm : 0.0;
+    }
 
     /// The true state after the last reset() or step(). Control thread.
     const PlantState& state() const noexcept { return m_state; }
@@ -136,6 +144,7 @@ private:
     std::size_t m_historyCount = 0;
 
     PlantState m_state;
+    double m_extraTorqueNm = 0.0;
 };
 
 }  // namespace softcpm

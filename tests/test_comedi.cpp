@@ -668,6 +668,25 @@ TEST_F(ComediDeviceTest, ReadReturnsFalseOnApiErrorsAndLeavesTheReading) {
     EXPECT_DOUBLE_EQ(r.angleDeg, -102.0);
 }
 
+TEST_F(ComediDeviceTest, ReadRawGivesTheVoltsBeforeCalibration) {
+    ASSERT_EQ(start(), "");
+    JointRawReading raw;
+    card.counts[0][0] = 13107;  // 2 V
+    card.counts[0][1] = 39321;  // 6 V
+    card.counts[0][2] = 52428;  // 8 V
+    ASSERT_TRUE(device->readRaw(raw));
+    EXPECT_DOUBLE_EQ(raw.angleVolts, 2.0);
+    EXPECT_DOUBLE_EQ(raw.pressureAVolts, 6.0);
+    EXPECT_DOUBLE_EQ(raw.pressureBVolts, 8.0);
+    EXPECT_DOUBLE_EQ(device->lastVolts(ComediInput::PressureA), 6.0);
+    card.failAnalogReadChannel = 2;
+    EXPECT_FALSE(device->readRaw(raw));
+    EXPECT_FALSE(device->setTrainingTorqueNm(1.0)) << "no training torque on hardware";
+    card.failAnalogReadChannel = -1;
+    device->deactivate();
+    EXPECT_FALSE(device->readRaw(raw)) << "not active";
+}
+
 // --- write -----------------------------------------------------------------------------------
 
 TEST_F(ComediDeviceTest, WriteConvertsBarToVoltsToCounts) {
