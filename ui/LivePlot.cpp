@@ -1,19 +1,30 @@
 #include "ui/LivePlot.h"
 
 #include <qwt_painter.h>
+#include <qwt_picker_machine.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_legenditem.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_picker.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_scale_div.h>
 #include <qwt_scale_draw.h>
+#include <qwt_scale_engine.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
 
+#include <QEvent>
 #include <QFontMetrics>
+#include <QLocale>
 #include <QPainter>
 #include <QPen>
+#include <QStringList>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ui/RingSeriesData.h"
 
@@ -32,6 +43,33 @@ double niceCeiling(double value) {
     return 10.0 * decade;
 }
 
+/// How far from the nearest sample the readout still shows a value (1 kHz data: a few ticks).
+constexpr double kReadoutToleranceS = 0.01;
+
+/// The cursor readout: the plot's readoutText() at the cursor's time, always on.
+class ReadoutPicker final : public QwtPlotPicker {
+public:
+    explicit ReadoutPicker(LivePlot* plot)
+        : QwtPlotPicker(QwtAxis::XBottom, QwtAxis::YLeft, QwtPicker::NoRubberBand,
+                        QwtPicker::AlwaysOn, plot->canvas()),
+          m_plot(plot) {
+        setStateMachine(new QwtPickerTrackerMachine());
+    }
+
+protected:
+    QwtText trackerTextF(const QPointF& position) const override {
+        QwtText text(m_plot->readoutText(position.x()));
+        text.setRenderFlags(Qt::AlignLeft | Qt::AlignVCenter);
+        text.setBackgroundBrush(QColor(255, 255, 255, 235));
+        text.setBorderPen(QPen(QColor(150, 150, 150)));
+        text.setBorderRadius(3.0);
+        return text;
+    }
+
+private:
+    LivePlot* m_plot;
+};
+
 }  // namespace
 
 LivePlot::LivePlot(const QString& title, const QString& yAxisTitle, double windowS,
@@ -39,18 +77,12 @@ LivePlot::LivePlot(const QString& title, const QString& yAxisTitle, double windo
     : QwtPlot(parent), m_windowS(windowS > 0.0 ? windowS : 10.0), m_capacity(capacity) {
     setAutoReplot(false);
     setCanvasBackground(Qt::white);
+    setTitles(title, yAxisTitle);
 
-    QwtText titleText(title);
-    QFont titleFont = font();
-    titleFont.setPointSizeF(titleFont.pointSizeF() * 1.15);
-    titleFont.setBold(true);
-    titleText.setFont(titleFont);
-    setTitle(titleText);
-
-    setAxisTitle(QwtAxis::XBottom, tr("Time (s)"));
-    setAxisTitle(QwtAxis::YLeft, yAxisTitle);
     setAxisScale(QwtAxis::XBottom, 0.0, m_windowS);
-    setAxisScale(QwtAxis::YLeft, -1.0, 1.0);
+    setAxisScale(QwtAxis::YLeft, m_fixedMin, m_fixedMax);
+    setAxisMaxMajor(QwtAxis::YLeft, 5);  // stacked plots are short: few labels
+    setAxisMaxMinor(QwtAxis::YLeft, 2);
     // Same left axis width whatever the labels, so stacked plots share their time axis.
     const QFontMetrics metrics(axisWidget(QwtAxis::YLeft)->font());
     axisScaleDraw(QwtAxis::YLeft)
@@ -59,9 +91,56 @@ LivePlot::LivePlot(const QString& title, const QString& yAxisTitle, double windo
     auto* grid = new QwtPlotGrid();
     grid->setMajorPen(QColor(210, 210, 210), 0.0, Qt::DotLine);
     grid->attach(this);  // the plot owns its items
+
+    // Zoom and pan act only on a frozen view: a live view would scroll away under the mouse.
+    m_zoomer = new QwtPlotZoomer(canvas(), false);
+    m_zoomer->setTrackerMode(QwtPicker::AlwaysOff);  // the readout picker shows the cursor
+    m_zoomer->setRubberBandPen(QPen(QColor(0x15, 0x65, 0xC0), 1.0, Qt::DashLine));
+    m_zoomer->setEnabled(false);
+    connect(m_zoomer, &QwtPlotZoomer::zoomed, this, [this](const QRectF&) { emitUserTimeRange(); });
+
+    m_panner = new QwtPlotPanner(canvas());
+    m_panner->setMouseButton(Qt::LeftButton, Qt::ShiftModifier);
+    m_panner->setEnabled(false);
+    connect(m_panner, &QwtPlotPanner::panned, this, [this](int, int) { emitUserTimeRange(); });
+
+    m_readout = new ReadoutPicker(this);
+
+    retranslateUi();
 }
 
 LivePlot::~LivePlot() = default;
+
+void LivePlot::retranslateUi() {
+    setAxisTitle(QwtAxis::XBottom, m_timeAxisTitle ? tr("Time (s)") : QString());
+    axisScaleDraw(QwtAxis::XBottom)->enableComponent(QwtAbstractScaleDraw::Labels, m_timeAxisTitle);
+    updateAxes();
+}
+
+void LivePlot::changeEvent(QEvent* event) {
+    QwtPlot::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+    }
+}
+
+void LivePlot::setTitles(const QString& title, const QString& yAxisTitle) {
+    QwtText titleText(title);
+    QFont titleFont = font();
+    titleFont.setPointSizeF(titleFont.pointSizeF() * 1.1);
+    titleFont.setBold(true);
+    titleText.setFont(titleFont);
+    setTitle(titleText);
+    // One line (Qwt wraps by default), so stacked plots keep equal axis widths.
+    QwtText axisText(yAxisTitle);
+    axisText.setRenderFlags(Qt::AlignCenter);
+    setAxisTitle(QwtAxis::YLeft, axisText);
+}
+
+void LivePlot::setTimeAxisTitleVisible(bool visible) {
+    m_timeAxisTitle = visible;
+    retranslateUi();
+}
 
 int LivePlot::addCurve(const QString& title, const QColor& color, double width, bool dashed) {
     auto* curve = new QwtPlotCurve(title);
@@ -86,6 +165,14 @@ int LivePlot::addCurve(const QString& title, const QColor& color, double width, 
     return static_cast<int>(m_curves.size()) - 1;
 }
 
+void LivePlot::setCurveTitle(int index, const QString& title) {
+    m_curves.at(static_cast<std::size_t>(index)).curve->setTitle(title);
+}
+
+void LivePlot::setCurveVisible(int index, bool visible) {
+    m_curves.at(static_cast<std::size_t>(index)).curve->setVisible(visible);
+}
+
 void LivePlot::showLegend() {
     auto* legend = new QwtPlotLegendItem();
     legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
@@ -94,29 +181,46 @@ void LivePlot::showLegend() {
     legend->setBackgroundBrush(QColor(255, 255, 255, 230));
     legend->setBorderPen(QPen(QColor(190, 190, 190)));
     legend->setBorderRadius(3.0);
-    legend->setMargin(6);
-    legend->setItemMargin(4);
+    legend->setMargin(4);
+    legend->setItemMargin(2);
     legend->setZ(100.0);  // above the curves
     legend->attach(this);
 }
 
 void LivePlot::drawCanvas(QPainter* painter) {
+    // The curves see only the visible time range (plus one point each side).
+    const QwtScaleDiv& x = axisScaleDiv(QwtAxis::XBottom);
+    for (Curve& c : m_curves) {
+        c.data->setVisibleRange(x.lowerBound(), x.upperBound());
+    }
     const bool splitting = QwtPainter::polylineSplitting();
     QwtPainter::setPolylineSplitting(false);
     QwtPlot::drawCanvas(painter);
     QwtPainter::setPolylineSplitting(splitting);
 }
 
-void LivePlot::setFixedYRange(double minimum, double maximum) {
-    m_autoY = false;
-    setAxisScale(QwtAxis::YLeft, minimum, maximum);
+void LivePlot::setFixedYRange(double minimum, double maximum, double step) {
+    m_symmetricY = false;
+    m_fixedMin = minimum;
+    m_fixedMax = maximum;
+    m_fixedStep = step;
+    if (!m_autoscale) {
+        setAxisScale(QwtAxis::YLeft, minimum, maximum, step);
+    }
 }
 
 void LivePlot::setSymmetricAutoYRange(double minimumHalfSpan) {
-    m_autoY = true;
+    m_symmetricY = true;
     m_minimumHalfSpan = minimumHalfSpan > 0.0 ? minimumHalfSpan : 1.0;
-    m_currentHalfSpan = 0.0;
     updateYScale();
+}
+
+void LivePlot::setAutoscale(bool on) {
+    m_autoscale = on;
+    if (!m_frozen) {
+        updateYScale();
+        replot();
+    }
 }
 
 void LivePlot::append(double tS, std::initializer_list<double> values) {
@@ -132,35 +236,251 @@ void LivePlot::clear() {
     for (Curve& c : m_curves) {
         c.data->clear();
     }
+    for (EventMarker& m : m_eventMarkers) {
+        m.marker->detach();
+        delete m.marker;
+    }
+    m_eventMarkers.clear();
     m_appended = 0;
     m_latestTimeS = 0.0;
-    m_currentHalfSpan = 0.0;
-    refresh();
+    setFrozen(false);  // also refreshes
+}
+
+void LivePlot::applyLiveTimeRange() {
+    const double right = std::max(m_latestTimeS, m_windowS);
+    const double left = right - m_windowS;
+    setAxisScale(QwtAxis::XBottom, left, right);
+    for (Curve& c : m_curves) {
+        c.data->setVisibleRange(left, right);
+    }
 }
 
 void LivePlot::refresh() {
-    const double right = std::max(m_latestTimeS, m_windowS);
-    setAxisScale(QwtAxis::XBottom, right - m_windowS, right);
-    if (m_autoY) {
-        updateYScale();
+    if (m_frozen) {
+        return;  // the rings fill; the view stays where the user froze it
     }
+    applyLiveTimeRange();
+    updateYScale();
     replot();
 }
 
+void LivePlot::setWindowS(double windowS) {
+    if (!(windowS > 0.0)) {
+        return;
+    }
+    m_windowS = windowS;
+    if (m_frozen) {
+        const double right = visibleTimeTo();
+        setAxisScale(QwtAxis::XBottom, right - windowS, right);
+        replot();
+        m_zoomer->setZoomBase(false);
+    } else {
+        refresh();
+    }
+}
+
+void LivePlot::setFrozen(bool frozen) {
+    if (frozen == m_frozen) {
+        if (!frozen) {
+            refresh();
+        }
+        return;
+    }
+    m_frozen = frozen;
+    if (frozen) {
+        m_zoomer->setZoomBase(false);  // right click returns to the view as frozen
+        m_zoomer->setEnabled(true);
+        m_panner->setEnabled(true);
+    } else {
+        m_zoomer->setEnabled(false);
+        m_panner->setEnabled(false);
+        if (!m_symmetricY && !m_autoscale) {
+            setAxisScale(QwtAxis::YLeft, m_fixedMin, m_fixedMax, m_fixedStep);  // undo a y zoom
+        }
+        refresh();  // jump to now
+    }
+}
+
+void LivePlot::showTimeRange(double t0, double t1) {
+    if (!m_frozen || !(t1 > t0)) {
+        return;
+    }
+    setAxisScale(QwtAxis::XBottom, t0, t1);
+    replot();
+}
+
+double LivePlot::visibleTimeFrom() const { return axisScaleDiv(QwtAxis::XBottom).lowerBound(); }
+
+double LivePlot::visibleTimeTo() const { return axisScaleDiv(QwtAxis::XBottom).upperBound(); }
+
+void LivePlot::emitUserTimeRange() {
+    emit timeRangeChangedByUser(visibleTimeFrom(), visibleTimeTo());
+}
+
 void LivePlot::updateYScale() {
-    double extent = m_minimumHalfSpan;
-    for (const Curve& c : m_curves) {
-        const QRectF r = c.data->boundingRect();
-        if (r.width() >= 0.0 && r.height() >= 0.0 && std::isfinite(r.top()) &&
-            std::isfinite(r.bottom())) {
-            extent = std::max({extent, std::abs(r.top()), std::abs(r.bottom())});
+    const QwtScaleDiv& current = axisScaleDiv(QwtAxis::YLeft);
+    double low = 0.0;
+    double high = 0.0;
+    if (m_autoscale) {
+        double minY = std::numeric_limits<double>::infinity();
+        double maxY = -std::numeric_limits<double>::infinity();
+        for (const Curve& c : m_curves) {
+            if (!c.curve->isVisible()) {
+                continue;
+            }
+            const QRectF r = c.data->boundingRect();
+            if (r.width() >= 0.0 && r.height() >= 0.0) {
+                minY = std::min(minY, r.top());
+                maxY = std::max(maxY, r.bottom());
+            }
+        }
+        for (const QwtPlotMarker* line : m_limitLines) {
+            minY = std::min(minY, line->yValue());
+            maxY = std::max(maxY, line->yValue());
+        }
+        if (!(minY <= maxY)) {
+            minY = -1.0;
+            maxY = 1.0;
+        }
+        const double margin = std::max((maxY - minY) * 0.05, 1e-3);
+        low = minY - margin;
+        high = maxY + margin;
+        double step = 0.0;
+        QwtLinearScaleEngine engine;
+        engine.autoScale(8, low, high, step);  // nice bounds: they change in steps, not jitter
+    } else if (m_symmetricY) {
+        double extent = m_minimumHalfSpan;
+        for (const Curve& c : m_curves) {
+            if (!c.curve->isVisible()) {
+                continue;
+            }
+            const QRectF r = c.data->boundingRect();
+            if (r.width() >= 0.0 && r.height() >= 0.0) {
+                extent = std::max({extent, std::abs(r.top()), std::abs(r.bottom())});
+            }
+        }
+        high = niceCeiling(extent);
+        low = -high;
+    } else {
+        low = m_fixedMin;
+        high = m_fixedMax;
+    }
+    if (low != current.lowerBound() || high != current.upperBound()) {
+        setAxisScale(QwtAxis::YLeft, low, high, m_autoscale || m_symmetricY ? 0.0 : m_fixedStep);
+    }
+}
+
+void LivePlot::setLimitLines(const std::vector<LimitLine>& lines) {
+    for (QwtPlotMarker* line : m_limitLines) {
+        line->detach();
+        delete line;
+    }
+    m_limitLines.clear();
+    for (const LimitLine& spec : lines) {
+        auto* line = new QwtPlotMarker(spec.label);
+        line->setLineStyle(QwtPlotMarker::HLine);
+        line->setLinePen(spec.color, 1.5, spec.style);
+        line->setYValue(spec.value);
+        QwtText label(spec.label);
+        label.setColor(spec.color);
+        QFont labelFont = font();
+        labelFont.setPointSizeF(labelFont.pointSizeF() * 0.85);
+        label.setFont(labelFont);
+        line->setLabel(label);
+        line->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
+        line->setZ(50.0);
+        line->attach(this);
+        m_limitLines.push_back(line);
+    }
+    if (!m_frozen) {
+        refresh();
+    }
+}
+
+std::vector<double> LivePlot::limitLineValues() const {
+    std::vector<double> values;
+    values.reserve(m_limitLines.size());
+    for (const QwtPlotMarker* line : m_limitLines) {
+        values.push_back(line->yValue());
+    }
+    return values;
+}
+
+void LivePlot::addEventMarker(double tS, const QString& label, const QColor& color, int tag) {
+    while (m_maxEventMarkers > 0 && m_eventMarkers.size() >= m_maxEventMarkers) {
+        m_eventMarkers.front().marker->detach();
+        delete m_eventMarkers.front().marker;
+        m_eventMarkers.pop_front();
+    }
+    if (m_maxEventMarkers == 0) {
+        return;
+    }
+    auto* marker = new QwtPlotMarker(label);
+    marker->setLineStyle(QwtPlotMarker::VLine);
+    marker->setLinePen(color, 1.5, Qt::SolidLine);
+    marker->setXValue(tS);
+    marker->setLabelOrientation(Qt::Vertical);
+    marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    marker->setZ(60.0);
+    marker->attach(this);
+    m_eventMarkers.push_back({marker, label, tag});
+    if (m_eventLabels) {
+        QwtText text(label);
+        text.setColor(color.darker(130));
+        QFont labelFont = font();
+        labelFont.setPointSizeF(labelFont.pointSizeF() * 0.85);
+        labelFont.setBold(true);
+        text.setFont(labelFont);
+        marker->setLabel(text);
+    }
+}
+
+void LivePlot::relabelEventMarkers(const std::function<QString(int)>& labelForTag) {
+    for (EventMarker& m : m_eventMarkers) {
+        m.label = labelForTag(m.tag);
+        m.marker->setTitle(m.label);
+        if (m_eventLabels) {
+            QwtText text = m.marker->label();
+            text.setText(m.label);
+            m.marker->setLabel(text);
         }
     }
-    const double halfSpan = niceCeiling(extent);
-    if (halfSpan != m_currentHalfSpan) {
-        m_currentHalfSpan = halfSpan;
-        setAxisScale(QwtAxis::YLeft, -halfSpan, halfSpan);
+}
+
+void LivePlot::setEventLabelsVisible(bool visible) { m_eventLabels = visible; }
+
+void LivePlot::setMaxEventMarkers(std::size_t count) {
+    m_maxEventMarkers = count;
+    while (m_eventMarkers.size() > m_maxEventMarkers) {
+        m_eventMarkers.front().marker->detach();
+        delete m_eventMarkers.front().marker;
+        m_eventMarkers.pop_front();
     }
+}
+
+std::vector<double> LivePlot::eventMarkerTimes() const {
+    std::vector<double> times;
+    times.reserve(m_eventMarkers.size());
+    for (const EventMarker& m : m_eventMarkers) {
+        times.push_back(m.marker->xValue());
+    }
+    return times;
+}
+
+QString LivePlot::readoutText(double tS) const {
+    const QLocale locale;
+    QStringList lines;
+    lines << tr("t = %1 s").arg(locale.toString(tS, 'f', 3));
+    for (const Curve& c : m_curves) {
+        if (!c.curve->isVisible()) {
+            continue;
+        }
+        const double value = c.data->valueNear(tS, kReadoutToleranceS);
+        const QString shown = std::isfinite(value) ? locale.toString(value, 'f', 2) + m_valueUnit
+                                                   : QStringLiteral("—");
+        lines << tr("%1: %2").arg(c.curve->title().text(), shown);
+    }
+    return lines.join(QLatin1Char('\n'));
 }
 
 }  // namespace softcpm

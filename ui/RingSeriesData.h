@@ -13,35 +13,48 @@
 namespace softcpm {
 
 /// The newest capacity() points of a curve, oldest first, in a fixed ring; appending when full
-/// drops the oldest point. append() is amortised O(1) and never allocates after construction.
+/// drops the oldest point. append() is O(1) and never allocates after construction, so memory
+/// and per-point cost do not grow with the session's length.
 ///
-/// boundingRect() is O(1): x comes from the oldest and newest points (x must not decrease, as
-/// for a time axis), and the y range is kept by two monotonic wedges (the sliding-window
-/// minimum/maximum algorithm), each holding the indices of the points that can still become the
-/// window's minimum or maximum.
+/// A visible time range (setVisibleRange()) restricts what the curve sees through size() and
+/// sample() to the points inside it plus one on either side, so a plot showing 5 s of a 60 s
+/// ring draws 5 s of points. boundingRect() covers the same slice; its y range comes from
+/// per-block minima and maxima (blocks of kBlockSize points, updated on append), so it costs
+/// O(slice / kBlockSize + kBlockSize) instead of a scan of every point.
 ///
-/// GUI thread only (like the QwtPlotCurve that owns it).
+/// x must not decrease (a time axis). GUI thread only (like the QwtPlotCurve that owns it).
 class RingSeriesData final : public QwtSeriesData<QPointF> {
 public:
+    static constexpr std::size_t kBlockSize = 64;
+
     /// Reserves @p capacity points (at least 1). GUI thread.
     explicit RingSeriesData(std::size_t capacity);
 
     /// Appends a point, dropping the oldest when full. @p x must be >= the previous point's x;
-    /// NaN values are stored but ignored by boundingRect(). GUI thread.
+    /// NaN y values are stored (the curve shows a gap) but ignored by boundingRect(). GUI thread.
     void append(QPointF point);
 
-    /// Removes every point (keeps the storage). GUI thread.
+    /// Removes every point (keeps the storage) and the visible range. GUI thread.
     void clear();
 
-    /// Number of points held, 0..capacity(). GUI thread.
+    /// Shows only the points with x in [@p x0, @p x1], plus the nearest one outside on each
+    /// side so the line reaches the plot's edges. O(log n). GUI thread.
+    void setVisibleRange(double x0, double x1);
+    /// Shows every point held again. GUI thread.
+    void clearVisibleRange();
+
+    /// Number of points in the visible slice (all points when no range is set). GUI thread.
     std::size_t size() const override;
 
-    /// The i-th oldest point, 0 <= i < size(). GUI thread.
+    /// The i-th oldest point of the visible slice, 0 <= i < size(). GUI thread.
     QPointF sample(std::size_t i) const override;
 
-    /// Smallest rectangle containing every (non-NaN) point, or an invalid QRectF(0, 0, -1, -1)
-    /// when there is none. O(1). GUI thread.
+    /// Smallest rectangle containing every non-NaN point of the visible slice, or an invalid
+    /// QRectF(0, 0, -1, -1) when there is none. GUI thread.
     QRectF boundingRect() const override;
+
+    /// Number of points held, 0..capacity(), whatever the visible range. GUI thread.
+    std::size_t heldCount() const { return static_cast<std::size_t>(m_next - m_first); }
 
     /// Maximum number of points. GUI thread.
     std::size_t capacity() const { return m_points.size(); }
@@ -50,33 +63,30 @@ public:
     /// GUI thread.
     std::uint64_t appendedCount() const { return m_next - m_base; }
 
-private:
-    /// Indices (absolute sequence numbers) of wedge candidates, in a fixed ring of capacity().
-    class Wedge {
-    public:
-        explicit Wedge(std::size_t capacity) : m_slots(capacity) {}
-        bool empty() const { return m_begin == m_end; }
-        std::uint64_t front() const { return m_slots[m_begin % m_slots.size()]; }
-        std::uint64_t back() const { return m_slots[(m_end - 1) % m_slots.size()]; }
-        void popFront() { ++m_begin; }
-        void popBack() { --m_end; }
-        void pushBack(std::uint64_t index) { m_slots[m_end++ % m_slots.size()] = index; }
-        void clear() { m_begin = m_end = 0; }
+    /// y of the held point whose x is nearest to @p x; NaN when nothing is held or @p x lies
+    /// more than @p tolerance outside the held x range. O(log n). GUI thread.
+    double valueNear(double x, double tolerance) const;
 
-    private:
-        std::vector<std::uint64_t> m_slots;
-        std::uint64_t m_begin = 0;
-        std::uint64_t m_end = 0;
+private:
+    struct Block {
+        double minY;
+        double maxY;
     };
 
     const QPointF& at(std::uint64_t sequence) const { return m_points[sequence % m_points.size()]; }
+    /// First held sequence number whose x >= @p x (m_next when none).
+    std::uint64_t lowerBound(double x) const;
+    std::uint64_t sliceBegin() const;
+    std::uint64_t sliceEnd() const;
 
     std::vector<QPointF> m_points;
-    std::uint64_t m_first = 0;  ///< sequence number of the oldest point held
-    std::uint64_t m_next = 0;   ///< sequence number the next point gets
-    std::uint64_t m_base = 0;   ///< m_first at the last clear(), for appendedCount()
-    Wedge m_minWedge;           ///< y increasing from front to back
-    Wedge m_maxWedge;           ///< y decreasing from front to back
+    std::vector<Block> m_blocks;  ///< y range of each block of kBlockSize sequence numbers
+    std::uint64_t m_first = 0;    ///< sequence number of the oldest point held
+    std::uint64_t m_next = 0;     ///< sequence number the next point gets
+    std::uint64_t m_base = 0;     ///< m_first at the last clear(), for appendedCount()
+    bool m_hasRange = false;
+    std::uint64_t m_rangeBegin = 0;  ///< visible slice [m_rangeBegin, m_rangeEnd) when m_hasRange
+    std::uint64_t m_rangeEnd = 0;
 };
 
 }  // namespace softcpm
