@@ -1,1 +1,102 @@
 #pragma once
+/// @file TuningPanel.h
+/// The engineer's gain editor: every parameter of the chosen controller with its unit, allowed
+/// range, whether it can change live, and a tooltip that says what it does. Changes are applied
+/// live to the running session (bounded, at a tick boundary, audited), or kept for the next
+/// session, reverted, reset to the defaults, or saved and loaded as named gain sets.
+///
+/// GUI thread only.
+
+#include <QJsonObject>
+#include <QString>
+#include <QWidget>
+#include <map>
+#include <vector>
+
+#include "core/ParameterSpec.h"
+
+class QAbstractSpinBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace softcpm {
+
+class AppContext;
+
+class TuningPanel final : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit TuningPanel(AppContext& context, QWidget* parent = nullptr);
+
+    /// The controller whose parameters are shown. GUI thread.
+    QString controllerKind() const;
+    /// Shows the parameters of @p kind (one of the factory's kinds). GUI thread.
+    void setControllerKind(const QString& kind);
+
+    /// The names of the rows, in table order. GUI thread.
+    QStringList parameterNames() const;
+    /// The value in the editor of @p name (NaN for an unknown name). GUI thread.
+    double editedValue(const QString& name) const;
+    /// Puts @p value into the editor of @p name (bounded to its range, like typing). GUI thread.
+    void setEditedValue(const QString& name, double value);
+    /// The value in effect (running session, else the next session's). GUI thread.
+    double valueInEffect(const QString& name) const;
+    /// True when the editor differs from the value in effect (the row is highlighted).
+    bool isPending(const QString& name) const;
+    /// The last message shown (refusals, what was applied). GUI thread.
+    QString statusText() const;
+
+    /// The buttons' actions, for the buttons and tests. GUI thread.
+    void applyLive();
+    void useForNextSession();
+    void revert();
+    void restoreDefaults();
+    /// Saves the edited values as gain set @p name. False with the reason in statusText().
+    bool saveGainSet(const QString& name);
+    /// Loads the gain set @p name of the current kind into the editors (pending until applied).
+    bool loadGainSet(const QString& name);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslateUi();
+    void rebuildTable();
+    void refreshInEffect();
+    void refreshHighlight();
+    void refreshEnabled();
+    void refreshGainSets();
+    void showStatus(const QString& text, bool error);
+    int rowOf(const QString& name) const;
+    std::map<QString, double> editedValues() const;
+
+    AppContext& m_context;
+    std::vector<ParameterSpec> m_specs;
+    std::vector<QAbstractSpinBox*> m_editors;  ///< one per row of m_specs
+    std::map<QString, double> m_inEffect;
+    std::map<QString, double> m_appliedLive;  ///< live changes of the running session
+    QString m_loadedSetName;                  ///< the set whose values are in the editors
+    bool m_statusIsError = false;
+
+    QLabel* m_kindLabel = nullptr;
+    QComboBox* m_kindCombo = nullptr;
+    QLabel* m_roleLabel = nullptr;
+    QTableWidget* m_table = nullptr;
+    QPushButton* m_applyLiveButton = nullptr;
+    QPushButton* m_nextSessionButton = nullptr;
+    QPushButton* m_revertButton = nullptr;
+    QPushButton* m_defaultsButton = nullptr;
+    QLabel* m_setNameLabel = nullptr;
+    QLineEdit* m_setNameEdit = nullptr;
+    QPushButton* m_saveSetButton = nullptr;
+    QLabel* m_loadLabel = nullptr;
+    QComboBox* m_loadCombo = nullptr;
+    QPushButton* m_loadButton = nullptr;
+    QLabel* m_status = nullptr;
+};
+
+}  // namespace softcpm
