@@ -1,1 +1,73 @@
 #pragma once
+/// @file ProgressView.h
+/// A patient's progress across sessions (RecordStore::sessions(), their metrics JSON): range
+/// reached per session as a min/max bar with the prescribed range, RMS tracking error,
+/// resistance (peak and mean load, reverse-on-load count) and completed versus prescribed
+/// time, as Qwt plots over the session number, with a table that gives the date of each.
+/// Sessions without metrics (still running, never ran) are listed but not plotted.
+
+#include <QString>
+#include <QWidget>
+#include <vector>
+
+#include "ui/records/RecordTypes.h"
+
+class QEvent;
+class QLabel;
+class QTableWidget;
+class QwtPlot;
+class QwtPlotBarChart;
+class QwtPlotCurve;
+class QwtPlotIntervalCurve;
+
+namespace softcpm {
+
+class AppContext;
+
+/// GUI thread only.
+class ProgressView final : public QWidget {
+    Q_OBJECT
+
+public:
+    /// Follows the context's patient (AppContext::patientChanged).
+    explicit ProgressView(AppContext& context, QWidget* parent = nullptr);
+
+    /// Re-reads the sessions of the context's patient.
+    void reload();
+    /// Sessions plotted (one point per session with metrics).
+    int plottedSessionCount() const;
+    /// Rows of the table (every session of the patient).
+    int tableRowCount() const;
+    /// The RMS tracking error plotted for each session, in session order (tests).
+    std::vector<double> rmsErrors() const;
+
+protected:
+    void changeEvent(QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+
+private:
+    void buildUi();
+    void retranslateUi();
+    QwtPlot* makePlot();
+
+    AppContext& m_context;
+    bool m_stale = true;  // reload when shown next
+
+    QLabel* m_title = nullptr;
+    QwtPlot* m_rangePlot = nullptr;
+    QwtPlot* m_errorPlot = nullptr;
+    QwtPlot* m_loadPlot = nullptr;
+    QwtPlot* m_timePlot = nullptr;
+    QwtPlotIntervalCurve* m_rangeBars = nullptr;
+    QwtPlotCurve* m_prescribedLower = nullptr;
+    QwtPlotCurve* m_prescribedUpper = nullptr;
+    QwtPlotCurve* m_rmsCurve = nullptr;
+    QwtPlotCurve* m_peakLoadCurve = nullptr;
+    QwtPlotCurve* m_meanLoadCurve = nullptr;
+    QwtPlotCurve* m_reverseCurve = nullptr;
+    QwtPlotBarChart* m_completedBars = nullptr;
+    QwtPlotCurve* m_prescribedTime = nullptr;
+    QTableWidget* m_table = nullptr;
+};
+
+}  // namespace softcpm

@@ -1,1 +1,456 @@
-// (in progress)
+#include "ui/SessionsPage.h"
+
+#include <QCheckBox>
+#include <QDir>
+#include <QEvent>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QThread>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <map>
+#include <memory>
+
+#include "ui/AppContext.h"
+#include "ui/ProgressView.h"
+#include "ui/ReplayPlotWindow.h"
+#include "ui/SessionReport.h"
+#include "ui/records/Database.h"
+#include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
+
+namespace softcpm {
+
+namespace {
+
+enum Column {
+    kStartColumn,
+    kPatientColumn,
+    kDurationColumn,
+    kUserColumn,
+    kDeviceColumn,
+    kControllerColumn,
+    kStatusColumn,
+    kRangeColumn,
+    kRmsColumn,
+    kColumnCount
+};
+
+constexpr int kRecentLimit = 200;
+
+QString formatDuration(qint64 seconds) {
+    if (seconds < 0) return {};
+    return QStringLiteral("%1:%2:%3")
+        .arg(seconds / 3600)
+        .arg((seconds / 60) % 60, 2, 10, QLatin1Char('0'))
+        .arg(seconds % 60, 2, 10, QLatin1Char('0'));
+}
+
+}  // namespace
+
+SessionsPage::SessionsPage(AppContext& context, QWidget* parent)
+    : QWidget(parent), m_context(context) {
+    buildUi();
+    retranslateUi();
+    connect(&m_context, &AppContext::patientChanged, this, &SessionsPage::reload);
+    connect(&m_context, &AppContext::userChanged, this, &SessionsPage::updateEnabled);
+    reload();
+}
+
+SessionsPage::~SessionsPage() {
+    // The worker does database and file work only (never waits for this thread): joining
+    // cannot deadlock. Its queued continuation dies with this object.
+    if (m_worker.joinable()) m_worker.join();
+}
+
+void SessionsPage::buildUi() {
+    auto* outer = new QVBoxLayout(this);
+    m_tabs = new QTabWidget(this);
+    m_tabs->setObjectName(QStringLiteral("sessionsTabs"));
+    outer->addWidget(m_tabs);
+
+    m_listTab = new QWidget(m_tabs);
+    auto* layout = new QVBoxLayout(m_listTab);
+    auto* top = new QHBoxLayout;
+    m_title = new QLabel(m_listTab);
+    m_title->setObjectName(QStringLiteral("sessionsTitle"));
+    QFont bold = m_title->font();
+    bold.setBold(true);
+    m_title->setFont(bold);
+    top->addWidget(m_title, 1);
+    m_allSessions = new QCheckBox(m_listTab);
+    m_allSessions->setObjectName(QStringLiteral("allSessions"));
+    top->addWidget(m_allSessions);
+    layout->addLayout(top);
+
+    m_table = new QTableWidget(0, kColumnCount, m_listTab);
+    m_table->setObjectName(QStringLiteral("sessionList"));
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->verticalHeader()->setVisible(false);
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->setTabKeyNavigation(false);
+    layout->addWidget(m_table, 1);
+
+    auto* buttons = new QHBoxLayout;
+    m_exportButton = new QPushButton(m_listTab);
+    m_exportButton->setObjectName(QStringLiteral("exportSession"));
+    m_reportButton = new QPushButton(m_listTab);
+    m_reportButton->setObjectName(QStringLiteral("sessionReport"));
+    m_importButton = new QPushButton(m_listTab);
+    m_importButton->setObjectName(QStringLiteral("importReplay"));
+    buttons->addWidget(m_exportButton);
+    buttons->addWidget(m_reportButton);
+    buttons->addStretch(1);
+    buttons->addWidget(m_importButton);
+    layout->addLayout(buttons);
+
+    auto* statusRow = new QHBoxLayout;
+    m_busyBar = new QProgressBar(m_listTab);
+    m_busyBar->setObjectName(QStringLiteral("sessionsBusy"));
+    m_busyBar->setRange(0, 0);  // busy: the work does not report its progress
+    m_busyBar->setMaximumWidth(160);
+    m_busyBar->setTextVisible(false);
+    m_busyBar->hide();
+    m_statusLabel = new QLabel(m_listTab);
+    m_statusLabel->setObjectName(QStringLiteral("sessionsStatus"));
+    m_statusLabel->setWordWrap(true);
+    m_statusLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    statusRow->addWidget(m_busyBar);
+    statusRow->addWidget(m_statusLabel, 1);
+    layout->addLayout(statusRow);
+
+    m_tabs->addTab(m_listTab, QString());
+    m_progress = new ProgressView(m_context, m_tabs);
+    m_tabs->addTab(m_progress, QString());
+
+    setTabOrder(m_allSessions, m_table);
+    setTabOrder(m_table, m_exportButton);
+    setTabOrder(m_exportButton, m_reportButton);
+    setTabOrder(m_reportButton, m_importButton);
+
+    connect(m_allSessions, &QCheckBox::toggled, this, &SessionsPage::reload);
+    connect(m_table, &QTableWidget::itemSelectionChanged, this, &SessionsPage::updateEnabled);
+    connect(m_exportButton, &QPushButton::clicked, this, [this] { exportSelected(); });
+    connect(m_reportButton, &QPushButton::clicked, this, [this] { writeReport(); });
+    connect(m_importButton, &QPushButton::clicked, this, [this] { importForReplay(); });
+}
+
+void SessionsPage::retranslateUi() {
+    m_tabs->setTabText(0, tr("&Sessions"));
+    m_tabs->setTabText(1, tr("P&rogress"));
+    m_allSessions->setText(tr("Show recent sessions of &all patients"));
+    m_allSessions->setAccessibleName(tr("Show recent sessions of all patients"));
+    m_table->setHorizontalHeaderLabels({tr("Start"), tr("Patient"), tr("Duration"), tr("User"),
+                                        tr("Device"), tr("Controller"), tr("Status"),
+                                        tr("Range reached"), tr("RMS error")});
+    m_table->setAccessibleName(tr("Recorded sessions"));
+    m_exportButton->setText(tr("&Export CSV/JSON…"));
+    m_exportButton->setAccessibleName(tr("Export the session as CSV and JSON"));
+    m_exportButton->setToolTip(tr("Writes samples.csv, events.csv and session.json"));
+    m_reportButton->setText(tr("PDF re&port…"));
+    m_reportButton->setAccessibleName(tr("Write the session's PDF report"));
+    m_importButton->setText(tr("&Import CSV for replay…"));
+    m_importButton->setAccessibleName(tr("Import a samples CSV for replay"));
+    m_busyBar->setAccessibleName(tr("Working"));
+    m_statusLabel->setAccessibleName(tr("Export status"));
+}
+
+void SessionsPage::changeEvent(QEvent* event) {
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
+        reload();  // status and device texts of the rows
+    }
+}
+
+void SessionsPage::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    reload();  // a session may have ended since
+}
+
+void SessionsPage::reload() {
+    const qint64 selected = selectedSessionId();
+    RecordStore* store = m_context.records();
+    const qint64 patientId = m_context.patientId();
+    const bool all = m_allSessions->isChecked() || patientId == 0;
+    m_sessions.clear();
+    std::map<qint64, QString> logins;
+    std::map<qint64, QString> recordNumbers;
+    QString patientName;
+    if (store) {
+        try {
+            if (all) {
+                m_sessions = store->recentSessions(kRecentLimit);
+            } else {
+                m_sessions = store->sessions(patientId);
+                std::reverse(m_sessions.begin(), m_sessions.end());  // newest first
+            }
+            for (const User& user : store->users()) logins[user.id] = user.login;
+            for (const SessionRecord& s : m_sessions) {
+                if (s.patientId != 0 && !recordNumbers.count(s.patientId)) {
+                    const auto patient = store->patient(s.patientId);
+                    recordNumbers[s.patientId] = patient ? patient->recordNumber : QString();
+                    if (patient && s.patientId == patientId) patientName = patient->name;
+                }
+            }
+            if (!all && patientName.isEmpty()) {
+                if (const auto patient = store->patient(patientId)) patientName = patient->name;
+            }
+        } catch (const RecordsError& error) {
+            setStatus(error.message(), true);
+        }
+    }
+    m_title->setText(all ? tr("Recent sessions (all patients)")
+                         : tr("Sessions of %1").arg(patientName));
+    m_table->setColumnHidden(kPatientColumn, !all);
+
+    const QLocale locale;
+    const QColor simulationColor(255, 236, 179);  // the amber of the simulation banner
+    const QColor interruptedColor(255, 204, 128);
+    const QColor abortedColor(255, 179, 179);
+    const QSignalBlocker blocker(m_table);
+    m_table->clearContents();
+    m_table->setRowCount(static_cast<int>(m_sessions.size()));
+    int selectedRow = -1;
+    for (int row = 0; row < static_cast<int>(m_sessions.size()); ++row) {
+        const SessionRecord& s = m_sessions[static_cast<std::size_t>(row)];
+        auto* start =
+            new QTableWidgetItem(locale.toString(s.startedAt.toLocalTime(), QLocale::ShortFormat));
+        start->setData(Qt::UserRole, s.id);
+        m_table->setItem(row, kStartColumn, start);
+        m_table->setItem(
+            row, kPatientColumn,
+            new QTableWidgetItem(s.patientId == 0 ? tr("training") : recordNumbers[s.patientId]));
+        const qint64 seconds = s.endedAt.isValid() ? s.startedAt.secsTo(s.endedAt) : -1;
+        m_table->setItem(
+            row, kDurationColumn,
+            new QTableWidgetItem(seconds >= 0 ? formatDuration(seconds) : tr("running")));
+        const auto login = logins.find(s.userId);
+        m_table->setItem(row, kUserColumn,
+                         new QTableWidgetItem(login != logins.end() ? login->second
+                                                                    : QString::number(s.userId)));
+        auto* device = new QTableWidgetItem(s.simulation ? tr("SIM: %1").arg(s.device) : s.device);
+        if (s.simulation) {
+            device->setBackground(simulationColor);
+            device->setToolTip(tr("Simulated joint: no patient was treated"));
+        }
+        m_table->setItem(row, kDeviceColumn, device);
+        m_table->setItem(
+            row, kControllerColumn,
+            new QTableWidgetItem(s.gainSetName.isEmpty()
+                                     ? s.controllerKind
+                                     : tr("%1 (%2)").arg(s.controllerKind, s.gainSetName)));
+        QString statusText;
+        switch (s.status) {
+            case SessionStatus::Running:
+                statusText = tr("running");
+                break;
+            case SessionStatus::Completed:
+                statusText = tr("completed");
+                break;
+            case SessionStatus::Stopped:
+                statusText = tr("stopped");
+                break;
+            case SessionStatus::Aborted:
+                statusText = tr("aborted");
+                break;
+            case SessionStatus::Interrupted:
+                statusText = tr("interrupted");
+                break;
+        }
+        auto* status = new QTableWidgetItem(statusText);
+        if (s.status == SessionStatus::Interrupted) {
+            status->setBackground(interruptedColor);
+            status->setToolTip(tr("The program ended while this session was recorded"));
+        } else if (s.status == SessionStatus::Aborted) {
+            status->setBackground(abortedColor);
+            status->setToolTip(tr("Ended in the safe state (fault or emergency stop)"));
+        }
+        m_table->setItem(row, kStatusColumn, status);
+        const QJsonValue range = s.metrics.value(QLatin1String("range_reached_deg"));
+        const QJsonValue low = s.metrics.value(QLatin1String("min_angle_deg"));
+        const QJsonValue high = s.metrics.value(QLatin1String("max_angle_deg"));
+        auto* rangeItem = new QTableWidgetItem(
+            range.isDouble() ? tr("%1° (%2° to %3°)")
+                                   .arg(locale.toString(range.toDouble(), 'f', 1),
+                                        locale.toString(low.toDouble(), 'f', 1),
+                                        locale.toString(high.toDouble(), 'f', 1))
+                             : QStringLiteral("–"));
+        m_table->setItem(row, kRangeColumn, rangeItem);
+        const QJsonValue rms = s.metrics.value(QLatin1String("rms_error_deg"));
+        auto* rmsItem = new QTableWidgetItem(
+            rms.isDouble() ? tr("%1°").arg(locale.toString(rms.toDouble(), 'f', 2))
+                           : QStringLiteral("–"));
+        rmsItem->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        m_table->setItem(row, kRmsColumn, rmsItem);
+        if (s.id == selected) selectedRow = row;
+    }
+    if (selectedRow >= 0) m_table->selectRow(selectedRow);
+    m_table->resizeColumnsToContents();
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    updateEnabled();
+}
+
+int SessionsPage::sessionCount() const { return m_table->rowCount(); }
+
+bool SessionsPage::selectSession(qint64 sessionId) {
+    for (int row = 0; row < m_table->rowCount(); ++row) {
+        if (m_table->item(row, kStartColumn)->data(Qt::UserRole).toLongLong() == sessionId) {
+            m_table->selectRow(row);
+            updateEnabled();
+            return true;
+        }
+    }
+    return false;
+}
+
+qint64 SessionsPage::selectedSessionId() const {
+    const QList<QTableWidgetItem*> items = m_table->selectedItems();
+    if (items.isEmpty()) return 0;
+    return m_table->item(items.first()->row(), kStartColumn)->data(Qt::UserRole).toLongLong();
+}
+
+QString SessionsPage::statusText() const { return m_status; }
+
+void SessionsPage::setStatus(const QString& text, bool error) {
+    m_status = text;
+    m_statusIsError = error;
+    m_statusLabel->setText(text);
+    m_statusLabel->setStyleSheet(error ? QStringLiteral("color: #b00020; font-weight: bold;")
+                                       : QString());
+}
+
+void SessionsPage::updateEnabled() {
+    const bool haveSession = selectedSessionId() != 0 && m_context.database() != nullptr;
+    m_exportButton->setEnabled(haveSession && !m_busy);
+    m_reportButton->setEnabled(haveSession && !m_busy);
+    m_importButton->setEnabled(!m_busy);
+}
+
+bool SessionsPage::startJob(const QString& busyText, std::function<Continuation()> work) {
+    if (m_busy) return false;
+    if (m_worker.joinable()) m_worker.join();  // the previous one has finished
+    m_busy = true;
+    m_busyBar->show();
+    setStatus(busyText, false);
+    updateEnabled();
+    QThread* guiThread = thread();
+    m_worker = std::thread([this, guiThread, work = std::move(work)] {
+        const bool offGuiThread = QThread::currentThread() != guiThread;
+        Continuation done;
+        try {
+            done = work();
+        } catch (const std::exception& error) {
+            const QString message = QString::fromUtf8(error.what());
+            done = [this, message] { finishJob(false, message); };
+        }
+        QMetaObject::invokeMethod(
+            this,
+            [this, offGuiThread, done = std::move(done)] {
+                m_lastJobOffGuiThread = offGuiThread;
+                if (m_worker.joinable()) m_worker.join();
+                done();
+            },
+            Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void SessionsPage::finishJob(bool ok, const QString& message) {
+    m_busy = false;
+    m_busyBar->hide();
+    setStatus(message, !ok);
+    updateEnabled();
+    emit jobFinished(ok);
+}
+
+bool SessionsPage::exportSelected(const QString& dir) {
+    const qint64 id = selectedSessionId();
+    if (id == 0 || !m_context.database() || m_busy) return false;
+    QString target = dir;
+    if (target.isEmpty()) {
+        target = QFileDialog::getExistingDirectory(this, tr("Export session %1 into").arg(id));
+        if (target.isEmpty()) return false;
+    }
+    const DatabaseLocation location = m_context.database()->location();
+    return startJob(tr("Exporting session %1…").arg(id), [this, location, id, target] {
+        {
+            const std::unique_ptr<Database> db = Database::open(location);
+            exportSessionFiles(*db, id, target);
+        }
+        return Continuation([this, id, target] {
+            finishJob(true, tr("Session %1 exported to %2 (samples.csv, events.csv, "
+                               "session.json).")
+                                .arg(id)
+                                .arg(QDir::toNativeSeparators(target)));
+        });
+    });
+}
+
+bool SessionsPage::writeReport(const QString& path) {
+    const qint64 id = selectedSessionId();
+    if (id == 0 || !m_context.database() || m_busy) return false;
+    QString target = path;
+    if (target.isEmpty()) {
+        target = QFileDialog::getSaveFileName(
+            this, tr("PDF report of session %1").arg(id),
+            QDir::home().filePath(QStringLiteral("session-%1.pdf").arg(id)),
+            tr("PDF files (*.pdf)"));
+        if (target.isEmpty()) return false;
+    }
+    const DatabaseLocation location = m_context.database()->location();
+    // The database work runs on the worker; the Qwt plots (widgets) render on this thread.
+    return startJob(tr("Writing the report of session %1…").arg(id), [this, location, id, target] {
+        auto data = std::make_shared<SessionReportData>();
+        {
+            const std::unique_ptr<Database> db = Database::open(location);
+            *data = loadSessionReportData(*db, id);
+        }
+        return Continuation([this, data, id, target] {
+            QString error;
+            if (renderSessionReportPdf(*data, target, &error)) {
+                finishJob(true, tr("Report of session %1 written to %2.")
+                                    .arg(id)
+                                    .arg(QDir::toNativeSeparators(target)));
+            } else {
+                finishJob(false, error);
+            }
+        });
+    });
+}
+
+bool SessionsPage::importForReplay(const QString& path) {
+    if (m_busy) return false;
+    QString source = path;
+    if (source.isEmpty()) {
+        source = QFileDialog::getOpenFileName(this, tr("Samples CSV to replay"), QString(),
+                                              tr("CSV files (*.csv);;All files (*)"));
+        if (source.isEmpty()) return false;
+    }
+    return startJob(tr("Reading %1…").arg(QDir::toNativeSeparators(source)), [this, source] {
+        auto data = std::make_shared<ReplayData>(ReplayPlotWindow::load(source));
+        return Continuation([this, data] {
+            const QString message = tr("%1: %2 samples opened for replay.")
+                                        .arg(QDir::toNativeSeparators(data->path))
+                                        .arg(data->samples);
+            auto* window = new ReplayPlotWindow(std::move(*data), this);
+            m_replay = window;
+            window->show();
+            finishJob(true, message);
+        });
+    });
+}
+
+}  // namespace softcpm

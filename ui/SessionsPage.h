@@ -1,1 +1,112 @@
 #pragma once
+/// @file SessionsPage.h
+/// The recorded sessions: those of the context's patient (or the most recent of all), with
+/// start, duration, user, device (simulations marked), controller, status (interrupted and
+/// aborted coloured), range reached and RMS error. Exports a session's CSV/JSON files or its
+/// PDF report, and imports a samples.csv for replay; that work runs on a worker thread with
+/// its own database connection while a busy indicator shows, so the GUI never freezes. The
+/// patient's progress across sessions is the second tab (ProgressView).
+
+#include <QPointer>
+#include <QString>
+#include <QWidget>
+#include <functional>
+#include <thread>
+#include <vector>
+
+#include "ui/records/RecordTypes.h"
+
+class QCheckBox;
+class QEvent;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+class QTabWidget;
+
+namespace softcpm {
+
+class AppContext;
+class ProgressView;
+class ReplayPlotWindow;
+
+/// GUI thread only.
+class SessionsPage final : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit SessionsPage(AppContext& context, QWidget* parent = nullptr);
+    ~SessionsPage() override;  ///< waits for a running export (database work only)
+
+    /// Re-reads the list (keeps the selected session when it is still listed).
+    void reload();
+    int sessionCount() const;
+    /// Selects @p sessionId; false when it is not listed.
+    bool selectSession(qint64 sessionId);
+    /// 0 when none is selected.
+    qint64 selectedSessionId() const;
+
+    /// True while an export, report or import runs on the worker.
+    bool isBusy() const { return m_busy; }
+    /// The line under the buttons: what runs, what was done, or why it failed.
+    QString statusText() const;
+    /// True when the last background job ran on a thread other than the GUI thread (tests).
+    bool lastJobRanOffGuiThread() const { return m_lastJobOffGuiThread; }
+    ProgressView* progressView() const { return m_progress; }
+    /// The replay window opened last (nullptr when closed or none).
+    ReplayPlotWindow* replayWindow() const { return m_replay; }
+
+public slots:
+    /// Writes samples.csv, events.csv and session.json of the selected session into @p dir
+    /// (empty: asks for a folder). Returns at once; false when nothing was started.
+    bool exportSelected(const QString& dir = QString());
+    /// Writes the selected session's PDF report to @p path (empty: asks). Returns at once.
+    bool writeReport(const QString& path = QString());
+    /// Reads @p path (empty: asks) as a samples.csv and opens a replay window; a malformed
+    /// file is refused with its line and column in the status line. Returns at once.
+    bool importForReplay(const QString& path = QString());
+
+signals:
+    /// A background job ended (@p ok false: statusText() says why).
+    void jobFinished(bool ok);
+
+protected:
+    void changeEvent(QEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+
+private:
+    /// What runs on the GUI thread when the worker is done.
+    using Continuation = std::function<void()>;
+
+    void buildUi();
+    void retranslateUi();
+    void updateEnabled();
+    /// Runs @p work on a worker thread; its returned continuation (or the error) then runs on
+    /// the GUI thread. False when a job runs already.
+    bool startJob(const QString& busyText, std::function<Continuation()> work);
+    void finishJob(bool ok, const QString& message);
+    void setStatus(const QString& text, bool error);
+
+    AppContext& m_context;
+    std::vector<SessionRecord> m_sessions;
+    std::thread m_worker;
+    bool m_busy = false;
+    bool m_lastJobOffGuiThread = false;
+    QString m_status;
+    bool m_statusIsError = false;
+    QPointer<ReplayPlotWindow> m_replay;
+
+    QTabWidget* m_tabs = nullptr;
+    QWidget* m_listTab = nullptr;
+    QLabel* m_title = nullptr;
+    QCheckBox* m_allSessions = nullptr;
+    QTableWidget* m_table = nullptr;
+    QPushButton* m_exportButton = nullptr;
+    QPushButton* m_reportButton = nullptr;
+    QPushButton* m_importButton = nullptr;
+    QProgressBar* m_busyBar = nullptr;
+    QLabel* m_statusLabel = nullptr;
+    ProgressView* m_progress = nullptr;
+};
+
+}  // namespace softcpm
