@@ -1,82 +1,391 @@
-// softcpm: the clinician's main window. For now it drives the simulated joint only.
+// softcpm: the control station's main window.
 //
-//   softcpm                                        the window, simulated session
-//   softcpm --screenshot FILE.png [--after-ms N]   starts a simulated session, waits N ms
-//                                                  (default 4000), saves the window to FILE.png
-//                                                  and exits (docs and GUI checks)
+//   softcpm [--db LOCATION] [--device sim|modbus://HOST:PORT|comedi:/dev/comediN]
+//           [--device-config FILE] [--lock-step] [--user LOGIN]
+//   softcpm --screenshot FILE.png [--after-ms N]   saves the window after N ms and exits
+//   softcpm --screenshots DIR                      a demo database and a lock-step simulated
+//                                                  session; saves every main screen to DIR
+//
+// --user LOGIN takes the password from the environment variable SOFTCPM_PASSWORD and skips
+// the login dialog (kiosk and training stations, screenshots).
 #include <QApplication>
 #include <QCommandLineOption>
 #include <QCommandLineParser>
+#include <QDate>
+#include <QDialog>
+#include <QDir>
+#include <QEventLoop>
+#include <QFileInfo>
+#include <QMessageBox>
 #include <QPixmap>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
-#include "core/ControllerFactory.h"
-#include "core/PressureMapping.h"
-#include "core/SineTrajectory.h"
-#include "devices/SimulatedJointDevice.h"
+#include "app/AppRigFactory.h"
+#include "ui/AppContext.h"
+#include "ui/InactivityWatcher.h"
+#include "ui/LanguageManager.h"
+#include "ui/LoginDialog.h"
 #include "ui/MainWindow.h"
-#include "ui/SessionRunner.h"
+#include "ui/SessionHost.h"
+#include "ui/SessionSetupPage.h"
+#include "ui/records/Database.h"
+#include "ui/records/RecordStore.h"
 
 namespace {
 
-constexpr double kSamplePeriodS = 0.001;
-constexpr double kNominalPressureBar = 2.94;
+using namespace softcpm;
 
-/// A simulated session: the reference plant, a 30 deg / 0.2 Hz sine for one hour, faded in
-/// over 3 s.
-softcpm::SessionParts makeSimulatedSession(std::string_view controllerKind) {
-    softcpm::SessionParts parts;
-    parts.controller = softcpm::makeController(controllerKind);
+void printError(const QString& text) {
+    std::fprintf(stderr, "softcpm: %s\n", text.toLocal8Bit().constData());
+}
 
-    softcpm::SineTrajectoryConfig sine;
-    sine.amplitudeDeg = 30.0;
-    sine.frequencyHz = 0.2;
-    sine.durationS = 3600.0;
-    sine.rampInS = 3.0;  // start at rest: no jolt at the first tick
-    parts.trajectory = std::make_unique<softcpm::SineTrajectory>(sine);
+/// A message for the user: on stderr always, and in a box when a window can be shown.
+void reportFatal(const QString& title, const QString& text, bool interactive) {
+    printError(text);
+    if (interactive) {
+        QMessageBox::critical(nullptr, title, text);
+    }
+}
 
-    softcpm::SimulatedJointConfig joint;
-    joint.samplePeriodS = kSamplePeriodS;
-    joint.nominalPressureBar = kNominalPressureBar;
-    parts.device = std::make_unique<softcpm::SimulatedJointDevice>(joint);
+/// Lets queued work, timers and repaints run for @p ms (screenshot tool only).
+void settle(int ms) {
+    QEventLoop loop;
+    QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+    loop.exec();
+}
 
-    parts.options.samplePeriodS = kSamplePeriodS;
-    parts.options.mapping.nominalPressureBar = kNominalPressureBar;
-    return parts;
+bool saveShot(QWidget* widget, const QDir& dir, const QString& name) {
+    settle(150);
+    const QString path = dir.filePath(name);
+    if (!widget->grab().save(path, "PNG")) {
+        printError(QCoreApplication::translate("main", "cannot write %1").arg(path));
+        return false;
+    }
+    std::printf("%s\n", path.toLocal8Bit().constData());
+    return true;
+}
+
+struct DemoUsers {
+    User admin, engineer, therapist;
+    qint64 patientA = 0, patientB = 0;
+};
+
+constexpr auto kDemoPassword = "demo-password-1";
+
+/// Demo staff and two patients with prescriptions (the screenshots' database).
+DemoUsers createDemoRecords(RecordStore& store) {
+    DemoUsers d;
+    const QString password = QString::fromLatin1(kDemoPassword);
+    d.admin = store.createFirstAdministrator(QStringLiteral("admin"), QStringLiteral("Alex Admin"),
+                                             password);
+    d.engineer = store.createUser(d.admin, QStringLiteral("erin"), QStringLiteral("Erin Engineer"),
+                                  Role::Engineer, password);
+    d.therapist = store.createUser(d.admin, QStringLiteral("theo"),
+                                   QStringLiteral("Theo Therapist"), Role::Therapist, password);
+    Patient a;
+    a.recordNumber = QStringLiteral("P-0001");
+    a.name = QStringLiteral("Maria Example");
+    a.dateOfBirth = QDate(1961, 4, 17);
+    a.joint = QStringLiteral("knee");
+    a.side = QStringLiteral("left");
+    a.notes = QStringLiteral("Total knee replacement, day 3.");
+    d.patientA = store.addPatient(d.therapist, a);
+    Patient b;
+    b.recordNumber = QStringLiteral("P-0002");
+    b.name = QStringLiteral("Jonas Sample");
+    b.dateOfBirth = QDate(1978, 11, 2);
+    b.joint = QStringLiteral("elbow");
+    b.side = QStringLiteral("right");
+    d.patientB = store.addPatient(d.therapist, b);
+    Prescription pa;
+    pa.patientId = d.patientA;
+    pa.lowerDeg = -25.0;
+    pa.upperDeg = 30.0;
+    pa.maxSpeedDegPerS = 12.0;
+    pa.sessionMinutes = 20.0;
+    pa.validFrom = QDate::currentDate().addDays(-2);
+    store.addPrescription(d.therapist, pa);
+    Prescription pb = pa;
+    pb.patientId = d.patientB;
+    pb.lowerDeg = -15.0;
+    pb.upperDeg = 20.0;
+    pb.maxSpeedDegPerS = 8.0;
+    store.addPrescription(d.therapist, pb);
+    return d;
+}
+
+/// The --screenshots run: returns the exit code.
+int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, const QDir& dir) {
+    bool ok = true;
+    window.resize(1440, 960);
+    ctx.setUser(demo.engineer);
+    settle(200);
+
+    SessionHost& host = ctx.session();
+    host.setLockStepSpeed(1.0);
+    window.showPage(QStringLiteral("sessionPage"));
+    auto* setup = window.findChild<SessionSetupPage*>();
+    if (setup != nullptr) {
+        setup->selectPatient(demo.patientA);
+        settle(100);
+        ok = saveShot(&window, dir, QStringLiteral("session-setup.png")) && ok;
+        if (!setup->startSession()) {
+            printError(QCoreApplication::translate("main", "the demo session did not start: %1")
+                           .arg(setup->firstProblem()));
+            return 1;
+        }
+    }
+    for (int i = 0; i < 100 && host.phase() == HostPhase::Preparing; ++i) {
+        settle(50);
+    }
+    if (host.phase() != HostPhase::Running) {
+        printError(QCoreApplication::translate("main", "the demo session did not start: %1")
+                       .arg(host.lastError()));
+        return 1;
+    }
+    host.advance(25.0);  // well into the profile
+    ok = saveShot(&window, dir, QStringLiteral("session-running.png")) && ok;
+    if (window.showPage(QStringLiteral("engineeringPage"))) {
+        ok = saveShot(&window, dir, QStringLiteral("engineering.png")) && ok;
+    }
+    if (window.showPage(QStringLiteral("trainingPage"))) {
+        ok = saveShot(&window, dir, QStringLiteral("training.png")) && ok;
+    }
+
+    // A trainee's fault: the angle sensor freezes; the supervisor stops within 0.1 s.
+    window.showPage(QStringLiteral("sessionPage"));
+    host.injectFault(InjectedFault::AngleStuck);
+    host.advance(0.5);
+    ok = saveShot(&window, dir, QStringLiteral("safe-stop.png")) && ok;
+    host.injectFault(InjectedFault::None);
+    host.acknowledge();
+    host.advance(0.1);
+    settle(100);
+
+    if (window.showPage(QStringLiteral("patientsPage"))) {
+        ok = saveShot(&window, dir, QStringLiteral("patients.png")) && ok;
+    }
+    if (window.showPage(QStringLiteral("sessionsPage"))) {
+        ok = saveShot(&window, dir, QStringLiteral("history.png")) && ok;
+    }
+    if (window.showPage(QStringLiteral("auditPage"))) {
+        ok = saveShot(&window, dir, QStringLiteral("audit.png")) && ok;
+    }
+    ctx.setUser(demo.admin);
+    settle(100);
+    if (window.showPage(QStringLiteral("usersPage"))) {
+        ok = saveShot(&window, dir, QStringLiteral("users.png")) && ok;
+    }
+
+    window.openSettings();
+    settle(200);
+    for (QDialog* dialog : window.findChildren<QDialog*>()) {
+        if (dialog->isVisible() && dialog->objectName() != QLatin1String("loginDialog")) {
+            ok = saveShot(dialog, dir, QStringLiteral("settings.png")) && ok;
+            dialog->reject();
+        }
+    }
+
+    ctx.setUser(std::nullopt);
+    LoginDialog login(*ctx.records(), &window);
+    login.show();
+    ok = saveShot(&login, dir, QStringLiteral("login.png")) && ok;
+    login.reject();
+    ok = saveShot(&window, dir, QStringLiteral("logged-off.png")) && ok;
+    return ok ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char* argv[]) {
     QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QCoreApplication::translate("main", "SoftCPM control station (simulated joint)."));
+        QCoreApplication::translate("main", "SoftCPM control station."));
     parser.addHelpOption();
     parser.addVersionOption();
+    const QCommandLineOption dbOption(
+        QStringLiteral("db"),
+        QCoreApplication::translate(
+            "main",
+            "Records database: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB "
+            "(default: the setting records/location, else %1).")
+            .arg(DatabaseLocation::defaultLocation().displayName()),
+        QCoreApplication::translate("main", "location"));
+    const QCommandLineOption deviceOption(
+        QStringLiteral("device"),
+        QCoreApplication::translate(
+            "main",
+            "sim, modbus://HOST:PORT or comedi:/dev/comediN (default: the setting device/spec, "
+            "else sim)."),
+        QCoreApplication::translate("main", "device"));
+    const QCommandLineOption deviceConfigOption(
+        QStringLiteral("device-config"),
+        QCoreApplication::translate("main",
+                                    "Device config file with the calibration (default: the setting "
+                                    "device/config_path, else %1).")
+            .arg(AppRigFactory::defaultDeviceConfigPath()),
+        QCoreApplication::translate("main", "file"));
+    const QCommandLineOption lockStepOption(
+        QStringLiteral("lock-step"),
+        QCoreApplication::translate("main", "Virtual time instead of the real-time loop (tests)."));
+    const QCommandLineOption userOption(
+        QStringLiteral("user"),
+        QCoreApplication::translate(
+            "main", "Log in as <login> with the password in SOFTCPM_PASSWORD (no login dialog)."),
+        QCoreApplication::translate("main", "login"));
     const QCommandLineOption screenshotOption(
         QStringLiteral("screenshot"),
-        QCoreApplication::translate("main",
-                                    "Start a simulated session, save the window to <file> and "
-                                    "exit."),
+        QCoreApplication::translate("main", "Save the window to <file> after --after-ms and exit."),
         QCoreApplication::translate("main", "file"));
     const QCommandLineOption afterOption(
         QStringLiteral("after-ms"),
-        QCoreApplication::translate("main",
-                                    "With --screenshot: wait <ms> before saving "
-                                    "(default 4000)."),
+        QCoreApplication::translate("main", "With --screenshot: wait <ms> (default 4000)."),
         QCoreApplication::translate("main", "ms"), QStringLiteral("4000"));
-    parser.addOption(screenshotOption);
-    parser.addOption(afterOption);
+    const QCommandLineOption screenshotsOption(
+        QStringLiteral("screenshots"),
+        QCoreApplication::translate(
+            "main",
+            "Demo database and simulated session; save every main screen into <dir> and exit."),
+        QCoreApplication::translate("main", "dir"));
+    for (const QCommandLineOption* o :
+         {&dbOption, &deviceOption, &deviceConfigOption, &lockStepOption, &userOption,
+          &screenshotOption, &afterOption, &screenshotsOption}) {
+        parser.addOption(*o);
+    }
     parser.process(app);
 
-    auto window = std::make_unique<softcpm::MainWindow>(&makeSimulatedSession);
-    window->show();
+    const bool screenshots = parser.isSet(screenshotsOption);
+    const bool interactive = !screenshots && !parser.isSet(screenshotOption);
+
+    LanguageManager languages;
+    languages.setLanguage(screenshots ? QStringLiteral("en") : languages.savedLanguage());
+
+    // Records.
+    QTemporaryDir demoDir;
+    DatabaseLocation location;
+    std::unique_ptr<Database> database;
+    try {
+        if (screenshots) {
+            if (!demoDir.isValid()) {
+                printError(QCoreApplication::translate(
+                    "main", "cannot create a temporary folder for the demo database"));
+                return 1;
+            }
+            location = DatabaseLocation::parse(demoDir.filePath(QStringLiteral("demo.sqlite")));
+        } else if (parser.isSet(dbOption)) {
+            location = DatabaseLocation::parse(parser.value(dbOption));
+        } else if (const QString saved =
+                       QSettings().value(QStringLiteral("records/location")).toString();
+                   !saved.isEmpty()) {
+            location = DatabaseLocation::parse(saved);  // chosen in the settings dialog
+        } else {
+            location = DatabaseLocation::defaultLocation();
+        }
+        if (location.kind == DatabaseLocation::Kind::Sqlite) {
+            QDir().mkpath(QFileInfo(location.sqlitePath).absolutePath());
+        }
+        database = Database::open(location);
+        const int interrupted = database->markInterruptedSessions();
+        if (interrupted > 0) {
+            printError(QCoreApplication::translate(
+                "main", "%n session(s) of an earlier run were marked interrupted", nullptr,
+                interrupted));
+        }
+    } catch (const std::exception& e) {
+        reportFatal(
+            QCoreApplication::translate("main", "SoftCPM — records"),
+            QCoreApplication::translate("main", "The records database %1 cannot be used: %2")
+                .arg(location.displayName(), QString::fromStdString(e.what())),
+            interactive);
+        return 1;
+    }
+
+    // Device.
+    QSettings settings;
+    const QString deviceSpec =
+        screenshots ? QStringLiteral("sim")
+        : parser.isSet(deviceOption)
+            ? parser.value(deviceOption)
+            : settings.value(QStringLiteral("device/spec"), QStringLiteral("sim")).toString();
+    std::unique_ptr<AppRigFactory> factory;
+    try {
+        const QString deviceConfig =
+            parser.isSet(deviceConfigOption)
+                ? parser.value(deviceConfigOption)
+                : settings.value(QStringLiteral("device/config_path")).toString();
+        factory = std::make_unique<AppRigFactory>(
+            deviceSpec, screenshots ? demoDir.filePath("device.json") : deviceConfig);
+    } catch (const std::exception& e) {
+        reportFatal(QCoreApplication::translate("main", "SoftCPM — device"),
+                    QString::fromStdString(e.what()), interactive);
+        return 2;
+    }
+
+    DemoUsers demo;
+    if (screenshots) {
+        try {
+            RecordStore store(*database);
+            demo = createDemoRecords(store);
+        } catch (const std::exception& e) {
+            printError(QCoreApplication::translate("main", "cannot create the demo records: %1")
+                           .arg(QString::fromStdString(e.what())));
+            return 1;
+        }
+    }
+
+    const bool lockStep = screenshots || parser.isSet(lockStepOption);
+    AppContext context(std::move(database), std::move(factory), lockStep);
+    InactivityWatcher watcher(context);
+    MainWindow window(context, languages);
+    window.show();
+
+    if (screenshots) {
+        const QDir dir(parser.value(screenshotsOption));
+        if (!QDir().mkpath(dir.absolutePath())) {
+            printError(
+                QCoreApplication::translate("main", "cannot create %1").arg(dir.absolutePath()));
+            return 1;
+        }
+        int code = 0;
+        QTimer::singleShot(0, &window, [&] {
+            code = runScreenshots(context, window, demo, dir);
+            QCoreApplication::exit(0);  // not quit(): that would ask to close a running session
+        });
+        QApplication::exec();
+        return code;
+    }
+
+    if (parser.isSet(userOption)) {
+        const QString login = parser.value(userOption);
+        const QString password = qEnvironmentVariable("SOFTCPM_PASSWORD");
+        std::optional<User> user;
+        try {
+            user = context.records()->authenticate(login, password);
+        } catch (const std::exception& e) {
+            printError(QString::fromStdString(e.what()));
+            return 1;
+        }
+        if (!user) {
+            printError(QCoreApplication::translate(
+                           "main", "--user %1: wrong user name or password (SOFTCPM_PASSWORD)")
+                           .arg(login));
+            return 1;
+        }
+        context.setUser(user);
+    } else if (!parser.isSet(screenshotOption)) {
+        QTimer::singleShot(0, &window, &MainWindow::showLogin);
+    }
 
     if (!parser.isSet(screenshotOption)) {
         return QApplication::exec();
@@ -85,20 +394,25 @@ int main(int argc, char* argv[]) {
     bool ok = false;
     const int afterMs = parser.value(afterOption).toInt(&ok);
     if (!ok || afterMs < 0) {
-        std::fprintf(stderr, "softcpm: --after-ms needs a number of milliseconds >= 0\n");
+        printError(
+            QCoreApplication::translate("main", "--after-ms needs a number of milliseconds >= 0"));
         return 2;
     }
     const QString path = parser.value(screenshotOption);
     int exitCode = 0;
-    QTimer::singleShot(0, window.get(), [&window] { window->startSession(); });
-    QTimer::singleShot(afterMs, window.get(), [&] {
-        const QPixmap shot = window->grab();
-        if (!shot.save(path, "PNG")) {
-            std::fprintf(stderr, "softcpm: cannot write %s\n", path.toLocal8Bit().constData());
+    if (context.user()) {
+        QTimer::singleShot(0, &window, [&window] {
+            if (auto* setup = window.findChild<SessionSetupPage*>()) {
+                setup->startSession();
+            }
+        });
+    }
+    QTimer::singleShot(afterMs, &window, [&] {
+        if (!window.grab().save(path, "PNG")) {
+            printError(QCoreApplication::translate("main", "cannot write %1").arg(path));
             exitCode = 1;
         }
-        window->stopSession();
-        QApplication::quit();
+        QCoreApplication::exit(0);  // not quit(): that would ask to close a running session
     });
     const int rc = QApplication::exec();
     return rc != 0 ? rc : exitCode;

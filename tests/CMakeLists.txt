@@ -75,7 +75,7 @@ target_link_libraries(test_spsc_ring PRIVATE Threads::Threads)
 # --- GUI (offscreen) --------------------------------------------------------------------------
 if(SOFTCPM_WITH_QT)
   add_executable(test_gui test_gui.cpp)
-  target_link_libraries(test_gui PRIVATE softcpm_ui softcpm_devices Qt6::Test)
+  target_link_libraries(test_gui PRIVATE softcpm_app softcpm_ui softcpm_devices Qt6::Test)
   add_test(NAME test_gui COMMAND test_gui)
   set_tests_properties(test_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endif()
@@ -115,4 +115,13 @@ if(SOFTCPM_BUILD_BENCHMARKS AND SOFTCPM_WITH_QT)
   target_link_libraries(softcpm_records_bench PRIVATE softcpm_app benchmark::benchmark)
   add_executable(softcpm_plot_bench bench/plot_bench.cpp)
   target_link_libraries(softcpm_plot_bench PRIVATE softcpm_ui benchmark::benchmark)
+endif()
+
+# --- packaging (issue 4, part 6): the installed tree is complete and runs on its own ------------
+if(SOFTCPM_WITH_QT)
+  add_test(NAME test_install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+            -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckInstall.cmake)
+  set_tests_properties(test_install PROPERTIES TIMEOUT 120)
 endif()

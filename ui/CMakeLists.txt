@@ -23,11 +23,11 @@ add_library(softcpm_ui STATIC
   TrainingPanel.h TrainingPanel.cpp
   PatientsPage.h PatientsPage.cpp
   SessionsPage.h SessionsPage.cpp
+  ReplayPlotWindow.h ReplayPlotWindow.cpp
   ProgressView.h ProgressView.cpp
   UsersPage.h UsersPage.cpp
   AuditPage.h AuditPage.cpp
   SettingsDialog.h SettingsDialog.cpp
-  SessionRunner.h SessionRunner.cpp
   MainWindow.h MainWindow.cpp
 )
 find_package(Threads REQUIRED)

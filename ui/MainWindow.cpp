@@ -1,74 +1,206 @@
 #include "ui/MainWindow.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
+#include <QDialog>
+#include <QEvent>
 #include <QFont>
+#include <QFrame>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QKeySequence>
 #include <QLabel>
-#include <QLocale>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QShortcut>
-#include <QStatusBar>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QToolButton>
+#include <QTreeWidget>
 #include <QVBoxLayout>
-#include <QWidget>
 #include <cmath>
-#include <utility>
 
-#include "core/ControllerFactory.h"
-#include "ui/LivePlot.h"
+#include "ui/AppContext.h"
+#include "ui/AuditPage.h"
+#include "ui/CalibrationWizard.h"
+#include "ui/ControllerInternalsView.h"
+#include "ui/LanguageManager.h"
+#include "ui/LoginDialog.h"
+#include "ui/PatientsPage.h"
+#include "ui/PlotPanel.h"
+#include "ui/ReplayPlotWindow.h"  // SessionsPage.h needs it complete (replayWindow())
+#include "ui/SessionHost.h"
+#include "ui/SessionProgressPanel.h"
+#include "ui/SessionSetupPage.h"
+#include "ui/SessionsPage.h"
+#include "ui/SettingsDialog.h"
+#include "ui/TrainingPanel.h"
+#include "ui/TuningPanel.h"
+#include "ui/UsersPage.h"
 
 namespace softcpm {
 
 namespace {
 
-/// "m:ss" below an hour, "h:mm:ss" from there on.
-QString formatClock(double seconds) {
-    const auto total = static_cast<long long>(std::floor(std::max(0.0, seconds)));
-    const long long h = total / 3600;
-    const long long m = (total / 60) % 60;
-    const long long s = total % 60;
-    if (h > 0) {
-        return QStringLiteral("%1:%2:%3")
-            .arg(h)
-            .arg(m, 2, 10, QLatin1Char('0'))
-            .arg(s, 2, 10, QLatin1Char('0'));
+constexpr int kStatusRefreshMs = 500;
+
+QString stateText(SessionState state) {
+    switch (state) {
+        case SessionState::Idle:
+            return MainWindow::tr("Idle");
+        case SessionState::Checks:
+            return MainWindow::tr("Checks");
+        case SessionState::Approach:
+            return MainWindow::tr("Approach");
+        case SessionState::Running:
+            return MainWindow::tr("Running");
+        case SessionState::Paused:
+            return MainWindow::tr("Paused");
+        case SessionState::Finishing:
+            return MainWindow::tr("Finishing");
+        case SessionState::Done:
+            return MainWindow::tr("Done");
+        case SessionState::SafeStop:
+            return MainWindow::tr("SAFE STOP");
     }
-    return QStringLiteral("%1:%2").arg(m).arg(s, 2, 10, QLatin1Char('0'));
+    return {};
 }
 
-constexpr std::size_t kPlotCapacity = 10240;  // > 10 s at 1 kHz per curve
+QString faultText(FaultKind fault) {
+    switch (fault) {
+        case FaultKind::None:
+            return {};
+        case FaultKind::AngleOutsidePrescribedRange:
+            return MainWindow::tr("angle outside the prescribed range");
+        case FaultKind::AngleOutsideMachineRange:
+            return MainWindow::tr("angle outside the machine's range");
+        case FaultKind::VelocityLimit:
+            return MainWindow::tr("speed above the limit");
+        case FaultKind::PressureLimit:
+            return MainWindow::tr("pressure outside its limits");
+        case FaultKind::SensorNotFinite:
+            return MainWindow::tr("sensor reading invalid (not a number)");
+        case FaultKind::SensorOutOfRange:
+            return MainWindow::tr("sensor reading outside its span");
+        case FaultKind::SensorStuck:
+            return MainWindow::tr("angle sensor stuck");
+        case FaultKind::PressureNotFollowing:
+            return MainWindow::tr("pressure not following its command (leak or stuck valve)");
+        case FaultKind::DeviceReadError:
+            return MainWindow::tr("device read error");
+        case FaultKind::DeviceWriteError:
+            return MainWindow::tr("device write error");
+        case FaultKind::DeviceTimeout:
+            return MainWindow::tr("device too slow (timeout)");
+        case FaultKind::ConsecutiveOverruns:
+            return MainWindow::tr("control loop overruns");
+        case FaultKind::GuiHeartbeatLost:
+            return MainWindow::tr("user interface not responding");
+        case FaultKind::PatientStop:
+            return MainWindow::tr("patient stop button");
+        case FaultKind::EmergencyStop:
+            return MainWindow::tr("emergency stop by the operator");
+        case FaultKind::ChecksFailed:
+            return MainWindow::tr("pre-start checks failed");
+    }
+    return {};
+}
 
-const char* const kButtonStyle =
-    "QPushButton { font-weight: bold; padding: 6px 22px; border-radius: 4px;"
-    "  border: 2px solid transparent; color: white; }"
-    "QPushButton:focus { border: 2px solid #0D47A1; }"
-    "QPushButton:disabled { background: #BDBDBD; color: #F5F5F5; }"
-    "QPushButton#startButton:enabled { background: #2E7D32; }"
-    "QPushButton#startButton:enabled:hover { background: #388E3C; }"
-    "QPushButton#stopButton:enabled { background: #C62828; }"
-    "QPushButton#stopButton:enabled:hover { background: #D32F2F; }";
+QString number(double value, int decimals) {
+    return std::isfinite(value) ? QLocale().toString(value, 'f', decimals) : QStringLiteral("—");
+}
+
+/// A colour-coded label style: background, text colour.
+QString badgeStyle(const char* background, const char* foreground) {
+    return QStringLiteral(
+               "QLabel { background: %1; color: %2; border-radius: 3px;"
+               " padding: 2px 8px; font-weight: bold; }")
+        .arg(QLatin1String(background), QLatin1String(foreground));
+}
+
+/// Style sheets are costly to re-apply (the widget is re-polished): only on a change, since
+/// the status row refreshes at 30 Hz.
+void setStyleIfChanged(QWidget* widget, const QString& style) {
+    if (widget->styleSheet() != style) {
+        widget->setStyleSheet(style);
+    }
+}
 
 }  // namespace
 
-MainWindow::MainWindow(SessionFactory factory, QWidget* parent)
-    : QMainWindow(parent), m_runner(std::move(factory)) {
-    m_drained.reserve(SessionRunner::kRingCapacity);
+MainWindow::MainWindow(AppContext& context, LanguageManager& languages, QWidget* parent)
+    : QMainWindow(parent),
+      m_context(context),
+      m_languages(languages),
+      m_pageStash(std::make_unique<QWidget>()) {
+    setObjectName(QStringLiteral("mainWindow"));
     buildUi();
+    buildPages();
 
-    const SessionDeviceInfo info = m_runner.probeDevice(m_controllerCombo->currentText());
-    applyDeviceInfo(info);
-    if (!info.known) {
-        m_messageLabel->setText(tr("Device unavailable: %1").arg(m_runner.lastError()));
-    }
+    SessionHost& host = m_context.session();
+    connect(&host, &SessionHost::preparing, this, [this] {
+        m_events->clear();
+        setMessage(tr("Preparing the device…"));
+        updateControls();
+    });
+    connect(&host, &SessionHost::started, this, [this] {
+        m_rateClock.start();
+        m_rateTicks = 0;
+        m_loopRateHz = 0.0;
+        const QString warning = m_context.session().lastError();
+        setMessage(warning.isEmpty() ? tr("Session started.")
+                                     : tr("Session started. Note: %1").arg(warning));
+        updateControls();
+    });
+    connect(&host, &SessionHost::startFailed, this, [this](const QString& reason) {
+        setMessage(tr("The session could not start: %1").arg(reason), true);
+        updateControls();
+    });
+    connect(&host, &SessionHost::eventArrived, this, &MainWindow::addSafetyEvent);
+    connect(&host, &SessionHost::stateChanged, this, [this] { updateControls(); });
+    connect(&host, &SessionHost::recordingFailed, this, [this](const QString& cause) {
+        addSafetyNote(tr("Recording failed"), cause);
+        setMessage(tr("Recording failed: %1. The session was put in its safe state.").arg(cause),
+                   true);
+    });
+    connect(&host, &SessionHost::ended, this, [this](SessionStatus status) {
+        QString text;
+        switch (status) {
+            case SessionStatus::Completed:
+                text = tr("Session completed.");
+                break;
+            case SessionStatus::Stopped:
+                text = tr("Session stopped before the end of its profile.");
+                break;
+            default:
+                text = tr("Session aborted after a safe stop.");
+                break;
+        }
+        if (!m_messageAlarm) {
+            setMessage(text);
+        } else {
+            setMessage(m_messageText + QLatin1Char(' ') + text, true);
+        }
+        updateControls();
+        updateStatus();
+    });
+    connect(&host, &SessionHost::frame, this, &MainWindow::updateStatus);
+    connect(&m_context, &AppContext::userChanged, this, &MainWindow::onUserChanged);
 
-    m_refreshTimer.setInterval(1000 / kRefreshHz);
-    connect(&m_refreshTimer, &QTimer::timeout, this, &MainWindow::refresh);
-    connect(&m_runner, &SessionRunner::finished, this, &MainWindow::refresh);
-    setState(State::Idle);
+    m_statusTimer.setInterval(kStatusRefreshMs);
+    connect(&m_statusTimer, &QTimer::timeout, this, &MainWindow::updateStatus);
+    m_statusTimer.start();
+
+    retranslateUi();
+    onUserChanged();
 }
 
-MainWindow::~MainWindow() { m_runner.stop(); }
+MainWindow::~MainWindow() {
+    // Pages in the stash hold references to the context, which outlives this window.
+    m_pageStash.reset();
+}
 
 void MainWindow::buildUi() {
     auto* central = new QWidget(this);
@@ -76,294 +208,714 @@ void MainWindow::buildUi() {
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
 
-    m_banner = new QLabel(tr("SIMULATION MODE — no patient connected"), central);
+    m_banner = new QLabel(central);
     m_banner->setObjectName(QStringLiteral("simulationBanner"));
     m_banner->setAlignment(Qt::AlignCenter);
-    m_banner->setAccessibleName(tr("Simulation mode"));
-    m_banner->setAccessibleDescription(
-        tr("The joint is simulated; no machine and no patient are connected."));
     QFont bannerFont = m_banner->font();
-    bannerFont.setPointSizeF(bannerFont.pointSizeF() * 1.6);
+    bannerFont.setPointSizeF(bannerFont.pointSizeF() * 1.4);
     bannerFont.setBold(true);
     m_banner->setFont(bannerFont);
     m_banner->setStyleSheet(
-        QStringLiteral("QLabel { background: #FFB300; color: #1A1A1A; padding: 10px;"
-                       " border-bottom: 4px solid #E65100; }"));
-    m_banner->setVisible(false);
+        QStringLiteral("QLabel { background: #FFB300; color: #1A1A1A; padding: 0.4em;"
+                       " border-bottom: 3px solid #E65100; }"));
+    m_banner->setVisible(m_context.factory().isSimulation());
     layout->addWidget(m_banner);
 
-    auto* body = new QWidget(central);
-    auto* bodyLayout = new QVBoxLayout(body);
-    bodyLayout->setContentsMargins(12, 10, 12, 6);
-    bodyLayout->setSpacing(8);
-
-    // Controls.
-    auto* controls = new QHBoxLayout();
-    controls->setSpacing(10);
-    auto* controllerLabel = new QLabel(tr("&Controller:"), body);
-    m_controllerCombo = new QComboBox(body);
-    m_controllerCombo->setObjectName(QStringLiteral("controllerCombo"));
-    for (const std::string_view kind : controllerKinds()) {
-        m_controllerCombo->addItem(
-            QString::fromUtf8(kind.data(), static_cast<qsizetype>(kind.size())));
+    // Status row: state, device, health, loop figures, then the user.
+    auto* statusRow = new QFrame(central);
+    statusRow->setObjectName(QStringLiteral("statusRow"));
+    statusRow->setFrameShape(QFrame::StyledPanel);
+    auto* status = new QHBoxLayout(statusRow);
+    status->setContentsMargins(8, 4, 8, 4);
+    auto makeLabel = [statusRow](const char* name) {
+        auto* label = new QLabel(statusRow);
+        label->setObjectName(QLatin1String(name));
+        label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        return label;
+    };
+    m_stateLabel = makeLabel("stateLabel");
+    m_deviceLabel = makeLabel("deviceLabel");
+    m_healthLabel = makeLabel("healthLabel");
+    m_rateLabel = makeLabel("loopRateLabel");
+    m_latencyLabel = makeLabel("latencyLabel");
+    m_overrunsLabel = makeLabel("overrunsLabel");
+    m_userLabel = makeLabel("userLabel");
+    for (QLabel* label : {m_stateLabel, m_deviceLabel, m_healthLabel, m_rateLabel, m_latencyLabel,
+                          m_overrunsLabel}) {
+        status->addWidget(label);
     }
-    m_controllerCombo->setAccessibleName(tr("Controller"));
-    m_controllerCombo->setToolTip(tr("Control law that drives the joint in the next session"));
-    m_controllerCombo->setMinimumContentsLength(8);
-    controllerLabel->setBuddy(m_controllerCombo);
+    status->addStretch(1);
+    status->addWidget(m_userLabel);
 
-    m_startButton = new QPushButton(tr("Start"), body);
-    m_startButton->setObjectName(QStringLiteral("startButton"));
-    m_startButton->setAccessibleName(tr("Start motion"));
-    m_startButton->setToolTip(tr("Start the motion with the selected controller"));
-    m_stopButton = new QPushButton(tr("Stop (Esc)"), body);
+    m_settingsAction = new QAction(this);
+    m_settingsAction->setObjectName(QStringLiteral("settingsAction"));
+    m_settingsAction->setShortcut(QKeySequence::Preferences);
+    connect(m_settingsAction, &QAction::triggered, this, &MainWindow::openSettings);
+    m_calibrateAction = new QAction(this);
+    m_calibrateAction->setObjectName(QStringLiteral("calibrateAction"));
+    connect(m_calibrateAction, &QAction::triggered, this, &MainWindow::openCalibration);
+    m_logOffAction = new QAction(this);
+    m_logOffAction->setObjectName(QStringLiteral("logOffAction"));
+    m_logOffAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    connect(m_logOffAction, &QAction::triggered, this, &MainWindow::logOff);
+
+    m_calibrateButton = new QToolButton(statusRow);
+    m_calibrateButton->setObjectName(QStringLiteral("calibrateButton"));
+    m_calibrateButton->setDefaultAction(m_calibrateAction);
+    m_settingsButton = new QToolButton(statusRow);
+    m_settingsButton->setObjectName(QStringLiteral("settingsButton"));
+    m_settingsButton->setDefaultAction(m_settingsAction);
+    m_logOffButton = new QPushButton(statusRow);
+    m_logOffButton->setObjectName(QStringLiteral("logOffButton"));
+    connect(m_logOffButton, &QPushButton::clicked, this, &MainWindow::logOff);
+    status->addWidget(m_calibrateButton);
+    status->addWidget(m_settingsButton);
+    status->addWidget(m_logOffButton);
+    layout->addWidget(statusRow);
+
+    // Controls: the emergency stop first, large and red.
+    auto* controlsRow = new QWidget(central);
+    controlsRow->setObjectName(QStringLiteral("controlsRow"));
+    auto* controls = new QHBoxLayout(controlsRow);
+    controls->setContentsMargins(8, 6, 8, 6);
+    m_emergencyButton = new QPushButton(controlsRow);
+    m_emergencyButton->setObjectName(QStringLiteral("emergencyStopButton"));
+    QFont big = m_emergencyButton->font();
+    big.setPointSizeF(big.pointSizeF() * 1.5);
+    big.setBold(true);
+    m_emergencyButton->setFont(big);
+    m_emergencyButton->setMinimumHeight(QFontMetrics(big).height() * 3);
+    m_emergencyButton->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    m_emergencyButton->setStyleSheet(
+        QStringLiteral("QPushButton#emergencyStopButton { background: #C62828; color: white;"
+                       " border: 3px solid #7F0000; border-radius: 6px; padding: 0.3em 1.5em; }"
+                       "QPushButton#emergencyStopButton:hover { background: #D32F2F; }"
+                       "QPushButton#emergencyStopButton:pressed { background: #8E0000; }"
+                       "QPushButton#emergencyStopButton:focus { border: 3px solid #FFD600; }"));
+    connect(m_emergencyButton, &QPushButton::clicked, this, &MainWindow::emergencyStop);
+    controls->addWidget(m_emergencyButton, 2);
+
+    QFont medium = font();
+    medium.setPointSizeF(medium.pointSizeF() * 1.15);
+    m_pauseButton = new QPushButton(controlsRow);
+    m_pauseButton->setObjectName(QStringLiteral("pauseButton"));
+    m_stopButton = new QPushButton(controlsRow);
     m_stopButton->setObjectName(QStringLiteral("stopButton"));
-    m_stopButton->setAccessibleName(tr("Stop motion"));
-    m_stopButton->setAccessibleDescription(tr("Stops the motion. Shortcut: Escape."));
-    m_stopButton->setToolTip(tr("Stop the motion now (Esc)"));
-    for (QPushButton* button : {m_startButton, m_stopButton}) {
-        button->setStyleSheet(QString::fromLatin1(kButtonStyle));
-        button->setMinimumHeight(36);
-        QFont f = button->font();
-        f.setPointSizeF(f.pointSizeF() * 1.15);
-        button->setFont(f);
+    m_acknowledgeButton = new QPushButton(controlsRow);
+    m_acknowledgeButton->setObjectName(QStringLiteral("acknowledgeButton"));
+    for (QPushButton* button : {m_pauseButton, m_stopButton, m_acknowledgeButton}) {
+        button->setFont(medium);
+        button->setMinimumHeight(QFontMetrics(medium).height() * 2);
+        controls->addWidget(button, 1);
     }
-    connect(m_startButton, &QPushButton::clicked, this, [this] { startSession(); });
+    connect(m_pauseButton, &QPushButton::clicked, this, &MainWindow::togglePause);
     connect(m_stopButton, &QPushButton::clicked, this, &MainWindow::stopSession);
-    // Esc stops from anywhere in the window, whatever has the focus.
-    auto* stopShortcut = new QShortcut(QKeySequence(Qt::Key_Escape), this);
-    stopShortcut->setContext(Qt::WindowShortcut);
-    connect(stopShortcut, &QShortcut::activated, this, &MainWindow::stopSession);
+    connect(m_acknowledgeButton, &QPushButton::clicked, this, &MainWindow::acknowledge);
+    layout->addWidget(controlsRow);
 
-    controls->addWidget(controllerLabel);
-    controls->addWidget(m_controllerCombo);
-    controls->addSpacing(12);
-    controls->addWidget(m_startButton);
-    controls->addWidget(m_stopButton);
-    controls->addStretch(1);
-    bodyLayout->addLayout(controls);
+    m_messageLabel = new QLabel(central);
+    m_messageLabel->setObjectName(QStringLiteral("messageLabel"));
+    m_messageLabel->setWordWrap(true);
+    m_messageLabel->setContentsMargins(10, 2, 10, 2);
+    m_messageLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_messageLabel);
 
-    // Plots.
-    m_anglePlot = new LivePlot(tr("Joint angle"), tr("Angle (°)"), kWindowS, kPlotCapacity, body);
-    m_anglePlot->setObjectName(QStringLiteral("anglePlot"));
-    m_anglePlot->setAccessibleName(tr("Joint angle plot"));
-    m_anglePlot->addCurve(tr("Reference"), QColor(0x42, 0x42, 0x42), 2.0, true);
-    m_anglePlot->addCurve(tr("Measured"), QColor(0x15, 0x65, 0xC0), 2.0);
-    m_anglePlot->showLegend();
-    m_anglePlot->setFixedYRange(-kMaxAngleDeg, kMaxAngleDeg);
-    m_anglePlot->setMinimumHeight(240);
+    // Centre: the pages (or the logged-off page) above this session's safety events.
+    m_splitter = new QSplitter(Qt::Vertical, central);
+    m_splitter->setObjectName(QStringLiteral("centreSplitter"));
+    m_centre = new QStackedWidget(m_splitter);
+    m_centre->setObjectName(QStringLiteral("centreStack"));
+    m_tabs = new QTabWidget(m_centre);
+    m_tabs->setObjectName(QStringLiteral("pageTabs"));
+    m_tabs->setDocumentMode(true);
+    m_loggedOffPage = new QWidget(m_centre);
+    m_loggedOffPage->setObjectName(QStringLiteral("loggedOffPage"));
+    auto* off = new QVBoxLayout(m_loggedOffPage);
+    off->addStretch(1);
+    m_loggedOffLabel = new QLabel(m_loggedOffPage);
+    m_loggedOffLabel->setAlignment(Qt::AlignCenter);
+    m_loggedOffLabel->setWordWrap(true);
+    off->addWidget(m_loggedOffLabel);
+    m_logInButton = new QPushButton(m_loggedOffPage);
+    m_logInButton->setObjectName(QStringLiteral("logInButton"));
+    connect(m_logInButton, &QPushButton::clicked, this, &MainWindow::showLogin);
+    off->addWidget(m_logInButton, 0, Qt::AlignHCenter);
+    off->addStretch(2);
+    m_centre->addWidget(m_tabs);
+    m_centre->addWidget(m_loggedOffPage);
+    m_splitter->addWidget(m_centre);
 
-    m_errorPlot = new LivePlot(tr("Tracking error (measured − reference)"), tr("Error (°)"),
-                               kWindowS, kPlotCapacity, body);
-    m_errorPlot->setObjectName(QStringLiteral("errorPlot"));
-    m_errorPlot->setAccessibleName(tr("Tracking error plot"));
-    m_errorPlot->addCurve(tr("Error"), QColor(0xAD, 0x14, 0x57), 2.0);
-    m_errorPlot->setSymmetricAutoYRange(1.0);
-    m_errorPlot->setMinimumHeight(180);
-
-    bodyLayout->addWidget(m_anglePlot, 3);
-    bodyLayout->addWidget(m_errorPlot, 2);
-    layout->addWidget(body, 1);
+    auto* eventsBox = new QWidget(m_splitter);
+    auto* eventsLayout = new QVBoxLayout(eventsBox);
+    eventsLayout->setContentsMargins(8, 2, 8, 4);
+    m_eventsTitle = new QLabel(eventsBox);
+    m_eventsTitle->setObjectName(QStringLiteral("safetyEventsTitle"));
+    m_events = new QTreeWidget(eventsBox);
+    m_events->setObjectName(QStringLiteral("safetyEvents"));
+    m_events->setColumnCount(3);
+    m_events->setRootIsDecorated(false);
+    m_events->setUniformRowHeights(true);
+    m_events->header()->setStretchLastSection(true);
+    m_events->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    m_events->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    m_eventsTitle->setBuddy(m_events);
+    eventsLayout->addWidget(m_eventsTitle);
+    eventsLayout->addWidget(m_events);
+    m_splitter->addWidget(eventsBox);
+    m_splitter->setStretchFactor(0, 1);
+    m_splitter->setStretchFactor(1, 0);
+    m_events->setMinimumHeight(m_events->fontMetrics().height() * 4);
+    m_splitter->setSizes(
+        {m_events->fontMetrics().height() * 40, m_events->fontMetrics().height() * 6});
+    layout->addWidget(m_splitter, 1);
     setCentralWidget(central);
 
-    // Status line.
-    m_stateLabel = new QLabel(this);
-    m_stateLabel->setObjectName(QStringLiteral("stateLabel"));
+    // Emergency stop from anywhere in the window; Ctrl+Space also from this window's dialogs.
+    auto* escape = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+    escape->setContext(Qt::WindowShortcut);
+    connect(escape, &QShortcut::activated, this, &MainWindow::emergencyStop);
+    auto* ctrlSpace = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space), this);
+    ctrlSpace->setContext(Qt::ApplicationShortcut);
+    connect(ctrlSpace, &QShortcut::activated, this, &MainWindow::emergencyStop);
+    auto* pause = new QShortcut(QKeySequence(Qt::Key_F6), this);
+    pause->setContext(Qt::WindowShortcut);
+    connect(pause, &QShortcut::activated, this, &MainWindow::togglePause);
+    auto* stop = new QShortcut(QKeySequence(Qt::Key_F8), this);
+    stop->setContext(Qt::WindowShortcut);
+    connect(stop, &QShortcut::activated, this, &MainWindow::stopSession);
+
+    setTabOrder(m_emergencyButton, m_pauseButton);
+    setTabOrder(m_pauseButton, m_stopButton);
+    setTabOrder(m_stopButton, m_acknowledgeButton);
+    setTabOrder(m_acknowledgeButton, m_tabs);
+    setTabOrder(m_tabs, m_events);
+    setTabOrder(m_events, m_calibrateButton);
+    setTabOrder(m_calibrateButton, m_settingsButton);
+    setTabOrder(m_settingsButton, m_logOffButton);
+
+    const QFontMetrics fm(font());
+    resize(fm.averageCharWidth() * 180, fm.height() * 52);
+}
+
+void MainWindow::buildPages() {
+    AppContext& ctx = m_context;
+    auto loggedIn = [&ctx] { return ctx.user().has_value(); };
+
+    // Session: setup on the left, progress and live plots on the right.
+    auto* sessionPage = new QSplitter(Qt::Horizontal);
+    sessionPage->setObjectName(QStringLiteral("sessionPage"));
+    sessionPage->setChildrenCollapsible(false);
+    auto* setup = new SessionSetupPage(ctx, sessionPage);
+    setup->setObjectName(QStringLiteral("sessionSetupPage"));
+    auto* right = new QWidget(sessionPage);
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    auto* progress = new SessionProgressPanel(ctx, right);
+    progress->setObjectName(QStringLiteral("sessionProgressPanel"));
+    auto* plots = new PlotPanel(ctx, right);
+    plots->setObjectName(QStringLiteral("plotPanel"));
+    rightLayout->addWidget(progress);
+    rightLayout->addWidget(plots, 1);
+    sessionPage->addWidget(setup);
+    sessionPage->addWidget(right);
+    sessionPage->setStretchFactor(0, 2);
+    sessionPage->setStretchFactor(1, 3);
+    m_pages.push_back({sessionPage, [] { return tr("&Session"); }, loggedIn});
+
+    // Engineering (engineers): gains, and the controller's internals live.
+    auto* engineering = new QSplitter(Qt::Horizontal);
+    engineering->setObjectName(QStringLiteral("engineeringPage"));
+    engineering->setChildrenCollapsible(false);
+    auto* tuning = new TuningPanel(ctx, engineering);
+    tuning->setObjectName(QStringLiteral("tuningPanel"));
+    auto* internals = new ControllerInternalsView(ctx, engineering);
+    internals->setObjectName(QStringLiteral("controllerInternalsView"));
+    engineering->addWidget(tuning);
+    engineering->addWidget(internals);
+    m_pages.push_back({engineering, [] { return tr("&Engineering"); },
+                       [&ctx] { return ctx.can(Role::Engineer); }});
+
+    // Training: only on a simulated joint.
+    auto* training = new TrainingPanel(ctx);
+    training->setObjectName(QStringLiteral("trainingPage"));
+    m_pages.push_back({training, [] { return tr("&Training"); },
+                       [&ctx] { return ctx.user().has_value() && ctx.factory().isSimulation(); }});
+
+    auto* patients = new PatientsPage(ctx);
+    patients->setObjectName(QStringLiteral("patientsPage"));
+    m_pages.push_back({patients, [] { return tr("&Patients"); }, loggedIn});
+
+    auto* sessions = new SessionsPage(ctx);
+    sessions->setObjectName(QStringLiteral("sessionsPage"));
+    m_pages.push_back({sessions, [] { return tr("&History"); }, loggedIn});
+
+    auto* users = new UsersPage(ctx);
+    users->setObjectName(QStringLiteral("usersPage"));
+    m_pages.push_back(
+        {users, [] { return tr("&Users"); }, [&ctx] { return ctx.can(Role::Administrator); }});
+
+    auto* audit = new AuditPage(ctx);
+    audit->setObjectName(QStringLiteral("auditPage"));
+    m_pages.push_back(
+        {audit, [] { return tr("Au&dit"); }, [&ctx] { return ctx.can(Role::Engineer); }});
+
+    for (const PageEntry& entry : m_pages) {
+        entry.widget->setParent(m_pageStash.get());
+    }
+}
+
+void MainWindow::retranslateUi() {
+    const bool simulation = m_context.factory().isSimulation();
+    setWindowTitle(simulation ? tr("SoftCPM — SIMULATION")
+                              : tr("SoftCPM — %1").arg(m_context.factory().deviceName()));
+    m_banner->setText(tr("SIMULATION — no machine and no patient are connected"));
+    m_banner->setAccessibleName(tr("Simulation mode"));
+    m_banner->setAccessibleDescription(
+        tr("The joint is simulated; no machine and no patient are connected."));
+
+    m_emergencyButton->setText(tr("EMERGENCY STOP  (Esc)"));
+    m_emergencyButton->setAccessibleName(tr("Emergency stop"));
+    m_emergencyButton->setAccessibleDescription(
+        tr("Stops the machine at once and holds the joint where it is. Shortcuts: Escape, or "
+           "Ctrl+Space from any dialog."));
+    m_emergencyButton->setToolTip(
+        tr("Stop at once, holding the joint (Esc; Ctrl+Space also in dialogs)"));
+    m_stopButton->setText(tr("Stop (F8)"));
+    m_stopButton->setAccessibleName(tr("Stop session"));
+    m_stopButton->setToolTip(tr("Finish the session in order: back to rest, pressures down (F8)"));
+    m_acknowledgeButton->setText(tr("&Acknowledge"));
+    m_acknowledgeButton->setAccessibleName(tr("Acknowledge safe stop"));
+    m_acknowledgeButton->setToolTip(tr("Confirm the safe stop and return to Idle"));
+    m_pauseButton->setAccessibleName(tr("Pause or resume"));
+    m_pauseButton->setToolTip(tr("Hold the motion where it is, or continue it (F6)"));
+
+    m_settingsAction->setText(tr("Setti&ngs…"));
+    m_settingsAction->setToolTip(tr("Language, records, device and security settings"));
+    m_calibrateAction->setText(tr("&Calibrate…"));
+    m_calibrateAction->setToolTip(tr("Two-point calibration of the angle and pressure channels"));
+    m_logOffAction->setText(tr("Log &off"));
+    m_settingsButton->setAccessibleName(tr("Settings"));
+    m_calibrateButton->setAccessibleName(tr("Calibrate"));
+    m_logOffButton->setText(tr("Log &off"));
+    m_logOffButton->setAccessibleName(tr("Log off"));
+    m_logOffButton->setToolTip(tr("Log off (Ctrl+L)"));
+
+    m_loggedOffLabel->setText(tr("Nobody is logged in. Log in to set up and run sessions."));
+    m_logInButton->setText(tr("&Log in…"));
+    m_logInButton->setAccessibleName(tr("Log in"));
+
+    m_eventsTitle->setText(tr("Safety e&vents of this session"));
+    m_events->setHeaderLabels({tr("Time (s)"), tr("Event"), tr("Detail")});
+    m_events->setAccessibleName(tr("Safety events of this session"));
+    m_tabs->setAccessibleName(tr("Pages"));
+
     m_stateLabel->setAccessibleName(tr("Session state"));
-    m_stateLabel->setMinimumWidth(90);
-    m_stateLabel->setAlignment(Qt::AlignCenter);
-    m_elapsedLabel = new QLabel(this);
-    m_elapsedLabel->setObjectName(QStringLiteral("elapsedLabel"));
-    m_errorLabel = new QLabel(this);
-    m_errorLabel->setObjectName(QStringLiteral("errorLabel"));
-    m_ticksLabel = new QLabel(this);
-    m_ticksLabel->setObjectName(QStringLiteral("ticksLabel"));
-    m_overrunsLabel = new QLabel(this);
-    m_overrunsLabel->setObjectName(QStringLiteral("overrunsLabel"));
-    m_droppedLabel = new QLabel(this);
-    m_droppedLabel->setObjectName(QStringLiteral("droppedLabel"));
-    m_messageLabel = new QLabel(this);
-    m_messageLabel->setObjectName(QStringLiteral("messageLabel"));
-    m_messageLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    QStatusBar* bar = statusBar();
-    bar->setSizeGripEnabled(false);
-    bar->setStyleSheet(
-        QStringLiteral("QStatusBar { border-top: 1px solid #CFCFCF; }"
-                       " QStatusBar QLabel { padding: 2px 8px; }"));
-    bar->addWidget(m_stateLabel);
-    bar->addWidget(m_elapsedLabel);
-    bar->addWidget(m_errorLabel);
-    bar->addWidget(m_ticksLabel);
-    bar->addWidget(m_overrunsLabel);
-    bar->addWidget(m_droppedLabel);
-    bar->addWidget(m_messageLabel, 1);
+    m_deviceLabel->setAccessibleName(tr("Device"));
+    m_healthLabel->setAccessibleName(tr("Connection health"));
+    m_rateLabel->setAccessibleName(tr("Loop rate"));
+    m_latencyLabel->setAccessibleName(tr("Latency p99"));
+    m_overrunsLabel->setAccessibleName(tr("Overruns"));
+    m_userLabel->setAccessibleName(tr("Logged-in user"));
+    m_messageLabel->setAccessibleName(tr("Message"));
 
-    setWindowTitle(tr("SoftCPM"));
-    resize(1200, 820);
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        for (const PageEntry& entry : m_pages) {
+            if (entry.widget == m_tabs->widget(i)) {
+                m_tabs->setTabText(i, entry.title());
+            }
+        }
+    }
+    updateControls();
+    updateStatus();
+    onUserChanged();
 }
 
-QString MainWindow::stateText() const {
-    switch (m_state) {
-        case State::Idle:
-            return tr("Idle");
-        case State::Running:
-            return tr("Running");
-        case State::Stopped:
-            return tr("Stopped");
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateUi();
     }
-    return {};
+    QMainWindow::changeEvent(event);
 }
 
-std::uint64_t MainWindow::plottedSampleCount() const { return m_anglePlot->plottedSampleCount(); }
+void MainWindow::onUserChanged() {
+    const std::optional<User>& user = m_context.user();
+    const HostPhase phase = m_context.session().phase();
+    if (!user && phase != HostPhase::Running && phase != HostPhase::Preparing) {
+        m_events->clear();  // the last session's events are not for the next user
+    }
+    m_userLabel->setText(
+        user ? tr("%1 (%2)").arg(user->fullName.isEmpty() ? user->login : user->fullName,
+                                 user->login)
+             : tr("Not logged in"));
+    applyRoleGates();
+}
 
-bool MainWindow::startSession() {
-    if (m_state == State::Running || m_runner.isRunning()) {
+void MainWindow::applyRoleGates() {
+    const bool loggedIn = m_context.user().has_value();
+    QWidget* current = m_tabs->currentWidget();
+    m_tabs->blockSignals(true);
+    while (m_tabs->count() > 0) {
+        m_tabs->removeTab(0);
+    }
+    for (const PageEntry& entry : m_pages) {
+        if (entry.allowed()) {
+            m_tabs->addTab(entry.widget, entry.title());
+        } else {
+            entry.widget->setParent(m_pageStash.get());  // removed from the window entirely
+        }
+    }
+    if (current != nullptr && m_tabs->indexOf(current) >= 0) {
+        m_tabs->setCurrentWidget(current);
+    }
+    m_tabs->blockSignals(false);
+    m_centre->setCurrentWidget(loggedIn ? static_cast<QWidget*>(m_tabs) : m_loggedOffPage);
+
+    const bool engineer = m_context.can(Role::Engineer);
+    if (engineer) {
+        addAction(m_calibrateAction);
+    } else {
+        removeAction(m_calibrateAction);
+    }
+    m_calibrateAction->setEnabled(engineer);
+    m_calibrateButton->setVisible(engineer);
+    if (loggedIn) {
+        addAction(m_settingsAction);
+        addAction(m_logOffAction);
+    } else {
+        removeAction(m_settingsAction);
+        removeAction(m_logOffAction);
+    }
+    m_settingsAction->setEnabled(loggedIn);
+    m_settingsButton->setVisible(loggedIn);
+    m_logOffAction->setEnabled(loggedIn);
+    m_logOffButton->setVisible(loggedIn);
+}
+
+QStringList MainWindow::pageTitles() const {
+    QStringList titles;
+    if (m_centre->currentWidget() != m_tabs) {
+        return titles;
+    }
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        titles << m_tabs->tabText(i).remove(QLatin1Char('&'));
+    }
+    return titles;
+}
+
+bool MainWindow::showPage(const QString& objectName) {
+    QWidget* widget = page(objectName);
+    if (widget == nullptr) {
         return false;
     }
-    m_anglePlot->clear();
-    m_errorPlot->clear();
-    m_haveError = false;
-    m_messageLabel->clear();
-    if (!m_runner.start(m_controllerCombo->currentText())) {
-        m_messageLabel->setText(tr("Could not start: %1").arg(m_runner.lastError()));
-        updateStatus();
-        return false;
-    }
-    setState(State::Running);
-    const QString kind = m_controllerCombo->currentText();
-    m_messageLabel->setText(
-        m_simulation ? tr("%1 controller driving the simulated joint.").arg(kind)
-                     : tr("%1 controller driving %2.").arg(kind, m_runner.deviceInfo().name));
-    m_refreshTimer.start();
+    m_tabs->setCurrentWidget(widget);
     return true;
 }
 
+QWidget* MainWindow::page(const QString& objectName) const {
+    if (m_centre->currentWidget() != m_tabs) {
+        return nullptr;
+    }
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        if (m_tabs->widget(i)->objectName() == objectName) {
+            return m_tabs->widget(i);
+        }
+    }
+    return nullptr;
+}
+
+QAction* MainWindow::calibrateAction() const {
+    return m_context.can(Role::Engineer) ? m_calibrateAction : nullptr;
+}
+
+int MainWindow::safetyEventCount() const { return m_events->topLevelItemCount(); }
+
+QString MainWindow::message() const { return m_messageText; }
+
+void MainWindow::setMessage(const QString& text, bool alarm) {
+    m_messageText = text;
+    m_messageAlarm = alarm;
+    m_messageLabel->setText(text);
+    m_messageLabel->setStyleSheet(alarm ? QStringLiteral("QLabel { color: #B71C1C; font-weight: "
+                                                         "bold; }")
+                                        : QString());
+}
+
+void MainWindow::emergencyStop() {
+    SessionHost& host = m_context.session();
+    if (host.phase() != HostPhase::Running) {
+        return;  // nothing drives the joint
+    }
+    if (!host.emergencyStop()) {
+        setMessage(tr("The emergency stop could not be queued: the engine is not running."), true);
+        return;
+    }
+    setMessage(tr("EMERGENCY STOP: the joint is held where it is. Acknowledge to continue."), true);
+}
+
+void MainWindow::togglePause() {
+    SessionHost& host = m_context.session();
+    if (host.phase() != HostPhase::Running) {
+        return;
+    }
+    if (host.state() == SessionState::Paused) {
+        host.resume();
+    } else if (host.state() == SessionState::Running || host.state() == SessionState::Approach) {
+        host.pause();
+    }
+}
+
 void MainWindow::stopSession() {
-    if (m_state != State::Running) {
+    if (m_context.session().phase() == HostPhase::Running) {
+        m_context.session().stop();
+    }
+}
+
+void MainWindow::acknowledge() {
+    if (m_context.session().acknowledge()) {
+        setMessage(tr("Safe stop acknowledged."));
+    }
+}
+
+void MainWindow::openSettings() {
+    if (!m_context.user()) {
         return;
     }
-    finishSession();
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-    stopSession();
-    event->accept();
-}
-
-void MainWindow::refresh() {
-    if (m_state != State::Running) {
+    if (m_settingsDialog) {
+        m_settingsDialog->raise();
+        m_settingsDialog->activateWindow();
         return;
     }
-    const bool ended = !m_runner.isRunning();  // read before draining: no sample is left behind
-    plotNewSamples();
-    if (ended) {
-        finishSession();
+    auto* dialog = new SettingsDialog(m_context, m_languages, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::finished, this, &MainWindow::onDeviceMaybeChanged);
+    m_settingsDialog = dialog;
+    dialog->open();
+}
+
+void MainWindow::openCalibration() {
+    if (!m_context.can(Role::Engineer)) {
         return;
     }
-    updateStatus();
+    const HostPhase phase = m_context.session().phase();
+    if (phase == HostPhase::Running || phase == HostPhase::Preparing) {
+        setMessage(tr("Calibration needs the machine: stop the session first."), true);
+        return;
+    }
+    if (m_calibrationWizard) {
+        m_calibrationWizard->raise();
+        m_calibrationWizard->activateWindow();
+        return;
+    }
+    auto* wizard = new CalibrationWizard(m_context, this);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    m_calibrationWizard = wizard;
+    wizard->open();
 }
 
-void MainWindow::plotNewSamples() {
-    m_runner.drain(m_drained);
-    for (const ClosedLoopSample& s : m_drained) {
-        m_anglePlot->append(s.timeS, {s.referenceDeg, s.angleDeg});
-        m_errorPlot->append(s.timeS, {s.errorDeg});
-    }
-    if (!m_drained.empty()) {
-        m_lastErrorDeg = m_drained.back().errorDeg;
-        m_haveError = true;
-    }
-    m_anglePlot->refresh();
-    m_errorPlot->refresh();
-    applyDeviceInfo(m_runner.deviceInfo());
+void MainWindow::onDeviceMaybeChanged() {
+    m_banner->setVisible(m_context.factory().isSimulation());
+    retranslateUi();  // title, device label, role gates (the Training page follows the device)
 }
 
-void MainWindow::finishSession() {
-    m_runner.stop();
-    m_refreshTimer.stop();
-    plotNewSamples();  // whatever the loop produced after the last frame
-
-    const QString error = m_runner.lastError();
-    if (!error.isEmpty()) {
-        m_messageLabel->setText(tr("Session ended: %1").arg(error));
-    } else if (m_runner.completed()) {
-        m_messageLabel->setText(tr("Session complete."));
-    } else {
-        m_messageLabel->setText(tr("Stopped by the user."));
+void MainWindow::showLogin() {
+    if (m_context.records() == nullptr) {
+        setMessage(tr("No records database is open: nobody can log in."), true);
+        return;
     }
-    setState(State::Stopped);
+    if (m_loginDialog) {
+        m_loginDialog->raise();
+        m_loginDialog->activateWindow();
+        return;
+    }
+    auto* dialog = new LoginDialog(*m_context.records(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        if (dialog->user()) {
+            m_context.setUser(dialog->user());
+        }
+    });
+    m_loginDialog = dialog;
+    dialog->open();
 }
 
-void MainWindow::setState(State state) {
-    m_state = state;
-    const bool running = state == State::Running;
-    m_startButton->setEnabled(!running);
-    m_stopButton->setEnabled(running);
-    m_controllerCombo->setEnabled(!running);
-    QString style;
-    switch (state) {
-        case State::Idle:
-            style = QStringLiteral("background: #ECEFF1; color: #37474F;");
-            break;
-        case State::Running:
-            style = QStringLiteral("background: #2E7D32; color: white;");
-            break;
-        case State::Stopped:
-            style = QStringLiteral("background: #455A64; color: white;");
-            break;
+bool MainWindow::logOff() {
+    const HostPhase phase = m_context.session().phase();
+    if (phase == HostPhase::Running || phase == HostPhase::Preparing) {
+        setMessage(tr("A session is running: stop it before logging off."), true);
+        return false;
     }
-    m_stateLabel->setStyleSheet(
-        QStringLiteral("QLabel { font-weight: bold; border-radius: 3px; %1 }").arg(style));
-    updateStatus();
+    m_context.setUser(std::nullopt);
+    setMessage(tr("Logged off."));
+    return true;
 }
 
-void MainWindow::applyDeviceInfo(const SessionDeviceInfo& info) {
-    const bool simulation = info.known && info.simulation;
-    QString title;
-    if (simulation) {
-        title = tr("SoftCPM — SIMULATION");
-    } else if (info.known) {
-        title = tr("SoftCPM — %1").arg(info.name);
-    } else {
-        title = tr("SoftCPM");
-    }
-    if (title != windowTitle()) {
-        setWindowTitle(title);
-    }
-    if (simulation != m_simulation || m_banner->isVisible() != simulation) {
-        m_simulation = simulation;
-        m_banner->setVisible(simulation);
-    }
+void MainWindow::updateControls() {
+    const SessionHost& host = m_context.session();
+    const bool running = host.phase() == HostPhase::Running;
+    const SessionState state = host.state();
+    const bool paused = running && state == SessionState::Paused;
+    m_pauseButton->setText(paused ? tr("Resume (F6)") : tr("Pause (F6)"));
+    m_pauseButton->setEnabled(
+        running && (paused || state == SessionState::Running || state == SessionState::Approach));
+    m_stopButton->setEnabled(running &&
+                             (state == SessionState::Checks || state == SessionState::Approach ||
+                              state == SessionState::Running || state == SessionState::Paused));
+    m_acknowledgeButton->setEnabled(running && state == SessionState::SafeStop);
 }
 
 void MainWindow::updateStatus() {
-    const QLocale locale;
-    m_stateLabel->setText(stateText());
-
-    const double elapsedS = m_runner.sessionTimeS();
-    const double durationS = m_runner.sessionDurationS();
-    if (m_state == State::Idle) {
-        m_elapsedLabel->setText(tr("Elapsed —"));
-    } else if (std::isfinite(durationS) && durationS > 0.0) {
-        m_elapsedLabel->setText(
-            tr("Elapsed %1 of %2").arg(formatClock(elapsedS), formatClock(durationS)));
+    const SessionHost& host = m_context.session();
+    const HostPhase phase = host.phase();
+    const SessionState state = host.state();
+    QString text;
+    const char* background = "#ECEFF1";
+    const char* foreground = "#263238";
+    if (phase == HostPhase::Preparing) {
+        text = tr("Preparing…");
+    } else if (phase == HostPhase::Idle) {
+        text = tr("Idle");
     } else {
-        m_elapsedLabel->setText(tr("Elapsed %1").arg(formatClock(elapsedS)));
+        text = stateText(state);
+        if (state == SessionState::SafeStop) {
+            background = "#C62828";
+            foreground = "white";
+        } else if (state == SessionState::Paused) {
+            background = "#FFB300";
+            foreground = "#1A1A1A";
+        } else if (state == SessionState::Running || state == SessionState::Approach ||
+                   state == SessionState::Checks) {
+            background = "#2E7D32";
+            foreground = "white";
+        }
     }
+    m_stateLabel->setText(tr("State: %1").arg(text));
+    setStyleIfChanged(m_stateLabel, badgeStyle(background, foreground));
 
-    if (m_haveError) {
-        const QString value = locale.toString(std::abs(m_lastErrorDeg), 'f', 2);
-        m_errorLabel->setText(
-            tr("Error %1%2°")
-                .arg(m_lastErrorDeg < 0.0 ? QStringLiteral("−") : QStringLiteral("+"), value));
-    } else {
-        m_errorLabel->setText(tr("Error —"));
+    m_deviceLabel->setText(tr("Device: %1").arg(host.deviceName()));
+    setStyleIfChanged(m_deviceLabel,
+                      host.isSimulation() ? badgeStyle("#FFB300", "#1A1A1A") : QString());
+
+    const EngineStats stats = host.stats();
+    if (phase != HostPhase::Running) {
+        m_healthLabel->setText(tr("Connection: —"));
+        setStyleIfChanged(m_healthLabel, QString());
+        m_rateLabel->setText(tr("Loop: —"));
+        m_latencyLabel->setText(tr("Latency p99: —"));
+        m_overrunsLabel->setText(tr("Overruns: —"));
+        return;
     }
-    m_ticksLabel->setText(tr("Ticks %1").arg(locale.toString(qulonglong{m_runner.ticks()})));
-    m_overrunsLabel->setText(
-        tr("Overruns %1").arg(locale.toString(qulonglong{m_runner.overruns()})));
-    m_droppedLabel->setText(
-        tr("Dropped %1").arg(locale.toString(qulonglong{m_runner.droppedSamples()})));
+    if (stats.readErrors == 0 && stats.writeErrors == 0) {
+        m_healthLabel->setText(tr("Connection: OK"));
+        setStyleIfChanged(m_healthLabel, badgeStyle("#2E7D32", "white"));
+    } else {
+        m_healthLabel->setText(tr("Connection: %1 read errors, %2 write errors")
+                                   .arg(stats.readErrors)
+                                   .arg(stats.writeErrors));
+        setStyleIfChanged(m_healthLabel, badgeStyle("#C62828", "white"));
+    }
+    if (m_rateClock.isValid() && m_rateClock.elapsed() >= kStatusRefreshMs) {
+        const double seconds = static_cast<double>(m_rateClock.nsecsElapsed()) * 1e-9;
+        m_loopRateHz =
+            static_cast<double>(stats.ticks - std::min(stats.ticks, m_rateTicks)) / seconds;
+        m_rateTicks = stats.ticks;
+        m_rateClock.restart();
+    }
+    m_rateLabel->setText(tr("Loop: %1 ticks/s").arg(number(m_loopRateHz, 0)));
+    m_latencyLabel->setText(tr("Latency p99: %1 µs").arg(number(stats.latencyP99Us, 0)));
+    m_overrunsLabel->setText(tr("Overruns: %1").arg(stats.overruns));
+    setStyleIfChanged(m_overrunsLabel,
+                      stats.overruns > 0 ? badgeStyle("#FFB300", "#1A1A1A") : QString());
+}
+
+void MainWindow::addSafetyEvent(const SessionEvent& event) {
+    QString what;
+    QString detail;
+    switch (event.kind) {
+        case EventKind::Fault:
+            what = event.fault == FaultKind::EmergencyStop ? tr("Emergency stop") : tr("Fault");
+            detail = faultText(event.fault);
+            if (event.fault != FaultKind::EmergencyStop) {
+                setMessage(tr("SAFE STOP: %1. The joint is held where it is; find the cause, "
+                              "then acknowledge.")
+                               .arg(detail),
+                           true);
+            }
+            if (std::isfinite(event.value) && event.fault != FaultKind::EmergencyStop) {
+                detail +=
+                    tr(" (value %1, limit %2)").arg(number(event.value, 3), number(event.limit, 3));
+            }
+            break;
+        case EventKind::Acknowledged:
+            what = tr("Acknowledged");
+            break;
+        case EventKind::Paused:
+            what = tr("Paused");
+            break;
+        case EventKind::Resumed:
+            what = tr("Resumed");
+            break;
+        case EventKind::PatientStop:
+            what = tr("Patient stop");
+            detail = tr("the patient pressed the stop button");
+            break;
+        case EventKind::ReverseOnLoad:
+            what = tr("Reverse on load");
+            detail = tr("resisting torque %1 N·m").arg(number(event.value, 2));
+            break;
+        case EventKind::ComfortZoneEntered:
+            what = tr("Comfort zone");
+            detail = tr("range narrowed for the next cycles");
+            break;
+        case EventKind::ParameterChanged: {
+            what = tr("Parameter changed");
+            const Controller* controller = m_context.session().controller();
+            QString name = tr("session settings");
+            if (controller != nullptr && event.channel < controller->parameterSpecs().size() &&
+                std::isfinite(event.value)) {
+                name = QString::fromStdString(controller->parameterSpecs()[event.channel].name);
+            }
+            detail =
+                std::isfinite(event.value) ? tr("%1 = %2").arg(name, number(event.value, 4)) : name;
+            break;
+        }
+        case EventKind::StateChanged:
+        case EventKind::CommandRefused:
+            return;  // not safety events: the state is in the status row
+    }
+    auto* item = new QTreeWidgetItem({number(event.timeS, 3), what, detail});
+    if (event.kind == EventKind::Fault) {
+        for (int c = 0; c < 3; ++c) {
+            item->setForeground(c, QColor(0xB7, 0x1C, 0x1C));
+        }
+    }
+    m_events->addTopLevelItem(item);
+    m_events->scrollToItem(item);
+}
+
+void MainWindow::addSafetyNote(const QString& what, const QString& detail) {
+    auto* item = new QTreeWidgetItem({number(m_context.session().elapsedS(), 3), what, detail});
+    for (int c = 0; c < 3; ++c) {
+        item->setForeground(c, QColor(0xB7, 0x1C, 0x1C));
+    }
+    m_events->addTopLevelItem(item);
+    m_events->scrollToItem(item);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    const HostPhase phase = m_context.session().phase();
+    if (phase == HostPhase::Running || phase == HostPhase::Preparing) {
+        const auto answer = QMessageBox::question(
+            this, tr("Session running"),
+            tr("A session is running. Quitting stops it at once and holds the joint where it "
+               "is. Quit anyway?"),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes) {
+            event->ignore();
+            return;
+        }
+        m_context.session().emergencyStop();  // the host closes the record when it goes
+    }
+    event->accept();
 }
 
 }  // namespace softcpm

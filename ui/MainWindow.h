@@ -1,110 +1,145 @@
 #pragma once
 /// @file MainWindow.h
-/// The clinician's main window: choose a controller, start and stop a session, watch the
-/// joint follow its reference live.
+/// The application shell: what is always visible (simulation banner, status row, emergency
+/// stop, pause/resume, stop, acknowledge, this session's safety events, the user and log off)
+/// and, in the centre, the pages each role may use. Pages are removed, not merely disabled,
+/// for a role that may not use them, and come back when such a user logs in.
+///
+/// Keyboard: Esc or Ctrl+Space = EMERGENCY STOP (Ctrl+Space also while a dialog of this
+/// window is open), F6 = pause / resume, F8 = stop, Ctrl+L = log off.
+///
+/// GUI thread only.
 
+#include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPointer>
 #include <QString>
 #include <QTimer>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
-#include "devices/ClosedLoop.h"
-#include "ui/SessionRunner.h"
+#include "core/SafetyTypes.h"
+#include "ui/records/RecordTypes.h"
 
+class QAction;
 class QCloseEvent;
-class QComboBox;
+class QEvent;
 class QLabel;
 class QPushButton;
+class QSplitter;
+class QStackedWidget;
+class QTabWidget;
+class QToolButton;
+class QTreeWidget;
 
 namespace softcpm {
 
-class LivePlot;
+class AppContext;
+class LanguageManager;
 
-/// Main window of SoftCPM.
-///
-/// Shows, top to bottom: an amber "SIMULATION MODE" banner when the device is simulated (the
-/// title then also says SIMULATION), the controller choice with Start and Stop (Esc stops
-/// from anywhere in the window), the joint angle with its reference and the tracking error as
-/// scrolling 10 s plots, and a status line (state, elapsed time, current error, ticks,
-/// overruns, dropped samples).
-///
-/// The session runs on SessionRunner's thread; a 30 Hz timer drains its samples into the
-/// plots. Nothing here blocks the GUI thread longer than stopping the loop (one tick).
-///
-/// GUI thread only.
 class MainWindow final : public QMainWindow {
     Q_OBJECT
 
 public:
-    /// What the session is doing, as the status line shows it.
-    enum class State { Idle, Running, Stopped };
-
-    static constexpr double kWindowS = 10.0;      ///< visible time span of the plots
-    static constexpr int kRefreshHz = 30;         ///< plot and status refresh rate
-    static constexpr double kMaxAngleDeg = 45.0;  ///< fixed angle axis: the machine's +-40 deg
-
-    /// Builds the window around @p factory (the app decides what device it creates) and asks
-    /// the factory once which device it is. GUI thread.
-    explicit MainWindow(SessionFactory factory, QWidget* parent = nullptr);
+    /// Builds the shell around @p context (records, user, session host, rig factory) and
+    /// @p languages (the settings dialog switches the language). Shows the logged-off page
+    /// until a user logs in. GUI thread.
+    MainWindow(AppContext& context, LanguageManager& languages, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Starts a session with the selected controller; false when one is running already or
-    /// the thread could not be created. GUI thread.
-    bool startSession();
+    /// Opens the login dialog (non-modal to the event loop: returns at once). GUI thread.
+    void showLogin();
+    /// Logs the user off; refused (false, with a message) while a session runs. GUI thread.
+    bool logOff();
 
-    /// Stops the running session (waits at most one control tick). GUI thread.
+    /// Titles of the pages the present user sees, in tab order (tests, screenshots).
+    QStringList pageTitles() const;
+    /// Shows the page with this objectName ("sessionPage", "engineeringPage", "trainingPage",
+    /// "patientsPage", "sessionsPage", "usersPage", "auditPage"); false when not present.
+    bool showPage(const QString& objectName);
+    /// The page widget with this objectName when the present user sees it, else nullptr.
+    QWidget* page(const QString& objectName) const;
+    /// The Calibrate… action when the present user may calibrate, else nullptr.
+    QAction* calibrateAction() const;
+    /// Number of rows in the safety event list.
+    int safetyEventCount() const;
+    /// The message line under the controls (errors, recording failures).
+    QString message() const;
+
+public slots:
+    void emergencyStop();
+    void togglePause();
     void stopSession();
-
-    /// Current state. GUI thread.
-    State state() const { return m_state; }
-
-    /// The state as shown in the status line ("Idle", "Running", "Stopped", translated).
-    /// GUI thread.
-    QString stateText() const;
-
-    /// True when the device is a simulation (banner and title say so). GUI thread.
-    bool isSimulation() const { return m_simulation; }
-
-    /// Time steps the plots received since the session started. GUI thread.
-    std::uint64_t plottedSampleCount() const;
-
-    /// The session runner, for status queries. GUI thread.
-    const SessionRunner& runner() const { return m_runner; }
+    void acknowledge();
+    void openSettings();
+    void openCalibration();
 
 protected:
+    void changeEvent(QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
 
 private:
-    void buildUi();
-    void refresh();
-    void plotNewSamples();  ///< drains the runner into the plots and replots
-    void finishSession();
-    void setState(State state);
-    void applyDeviceInfo(const SessionDeviceInfo& info);
-    void updateStatus();
+    struct PageEntry {
+        QWidget* widget = nullptr;
+        std::function<QString()> title;
+        std::function<bool()> allowed;
+    };
 
-    SessionRunner m_runner;
-    QTimer m_refreshTimer;
-    std::vector<ClosedLoopSample> m_drained;
-    State m_state = State::Idle;
-    bool m_simulation = false;
-    double m_lastErrorDeg = 0.0;
-    bool m_haveError = false;
+    void buildUi();
+    void buildPages();
+    void retranslateUi();
+    void applyRoleGates();
+    void updateStatus();
+    void updateControls();
+    void addSafetyEvent(const SessionEvent& event);
+    void addSafetyNote(const QString& what, const QString& detail);
+    void setMessage(const QString& text, bool alarm = false);
+    void onUserChanged();
+    void onDeviceMaybeChanged();
+
+    AppContext& m_context;
+    LanguageManager& m_languages;
+    std::vector<PageEntry> m_pages;
+    std::unique_ptr<QWidget> m_pageStash;  // pages the present user may not see (not children)
+    QTimer m_statusTimer;
+    QElapsedTimer m_rateClock;
+    std::uint64_t m_rateTicks = 0;
+    double m_loopRateHz = 0.0;
 
     QLabel* m_banner = nullptr;
-    QComboBox* m_controllerCombo = nullptr;
-    QPushButton* m_startButton = nullptr;
-    QPushButton* m_stopButton = nullptr;
-    LivePlot* m_anglePlot = nullptr;
-    LivePlot* m_errorPlot = nullptr;
     QLabel* m_stateLabel = nullptr;
-    QLabel* m_elapsedLabel = nullptr;
-    QLabel* m_errorLabel = nullptr;
-    QLabel* m_ticksLabel = nullptr;
+    QLabel* m_deviceLabel = nullptr;
+    QLabel* m_healthLabel = nullptr;
+    QLabel* m_rateLabel = nullptr;
+    QLabel* m_latencyLabel = nullptr;
     QLabel* m_overrunsLabel = nullptr;
-    QLabel* m_droppedLabel = nullptr;
+    QLabel* m_userLabel = nullptr;
+    QToolButton* m_settingsButton = nullptr;
+    QToolButton* m_calibrateButton = nullptr;
+    QPushButton* m_logOffButton = nullptr;
+    QPushButton* m_emergencyButton = nullptr;
+    QPushButton* m_pauseButton = nullptr;
+    QPushButton* m_stopButton = nullptr;
+    QPushButton* m_acknowledgeButton = nullptr;
     QLabel* m_messageLabel = nullptr;
+    QLabel* m_eventsTitle = nullptr;
+    QTreeWidget* m_events = nullptr;
+    QStackedWidget* m_centre = nullptr;
+    QWidget* m_loggedOffPage = nullptr;
+    QLabel* m_loggedOffLabel = nullptr;
+    QPushButton* m_logInButton = nullptr;
+    QSplitter* m_splitter = nullptr;
+    QTabWidget* m_tabs = nullptr;
+    QAction* m_settingsAction = nullptr;
+    QAction* m_calibrateAction = nullptr;
+    QAction* m_logOffAction = nullptr;
+    QPointer<QDialog> m_loginDialog;
+    QPointer<QDialog> m_settingsDialog;
+    QPointer<QDialog> m_calibrationWizard;
+    QString m_messageText;
+    bool m_messageAlarm = false;
 };
 
 }  // namespace softcpm

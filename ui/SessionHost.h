@@ -9,11 +9,16 @@
 ///
 /// GUI thread only.
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "core/SafetyTypes.h"
@@ -63,16 +68,25 @@ public:
     QString applyLiveGain(const QString& name, double value, const User& user);
     /// Training: injects a device fault (simulation only). False on a real device.
     bool injectFault(InjectedFault fault, double parameter = 0.0);
+    /// Training: an extra torque on the simulated joint (N*m, positive raises the limb) from
+    /// its next tick on, until set to 0. False when nothing runs or on a real device.
+    bool injectTorque(double torqueNm);
+
+    /// Lock-step only: simulated seconds per wall second from now on (tests, screenshots).
+    void setLockStepSpeed(double speed);
+    /// Lock-step only: runs @p simulatedS of engine time now, delivering frames as the timer
+    /// would (at most 1 s of engine time per frame). No-op when nothing runs.
+    void advance(double simulatedS);
 
     HostPhase phase() const;
-    SessionState state() const;      ///< of the newest sample seen
+    SessionState state() const;  ///< of the newest sample seen
     bool isSimulation() const;
     QString deviceName() const;
-    EngineStats stats() const;       ///< zeros when no engine
-    qint64 sessionId() const;        ///< 0 when not recorded
+    EngineStats stats() const;  ///< zeros when no engine
+    qint64 sessionId() const;   ///< 0 when not recorded
     const SessionRequest& request() const;
     const Controller* controller() const;  ///< the running one, for the tuning panel
-    double elapsedS() const;         ///< engine time
+    double elapsedS() const;               ///< engine time
     int cyclesDone() const;
     double rangeReachedLowDeg() const;   ///< smallest angle while Running
     double rangeReachedHighDeg() const;  ///< largest angle while Running
@@ -94,6 +108,52 @@ signals:
     void ended(softcpm::SessionStatus status);
     /// Once per frame after samples and events: status widgets refresh.
     void frame();
+
+private:
+    struct Prepared;  // what the worker thread built
+    struct Active;    // one running session, in destruction order
+
+    void prepare(SessionRequest request);  // worker thread
+    void onPrepared();
+    void failStart(const QString& reason);
+    void refresh();
+    void runLockStep(std::uint64_t ticks);
+    void drainGui();
+    void processFrame();
+    /// Stops the engine, closes the record (status from the metrics), deactivates the device.
+    void endSession();
+    bool post(SessionCommand command);
+    void joinWorker();
+
+    RigFactory& m_factory;
+    SessionHostOptions m_options;
+    RecordStore* m_records = nullptr;
+    std::optional<DatabaseLocation> m_location;
+    QTimer m_timer;
+    QElapsedTimer m_wall;  // lock-step: wall time since the last frame
+
+    std::thread m_worker;
+    std::mutex m_preparedMutex;
+    std::unique_ptr<Prepared> m_prepared;  // guarded by m_preparedMutex
+
+    std::unique_ptr<Active> m_active;
+    HostPhase m_phase = HostPhase::Idle;
+    SessionState m_state = SessionState::Idle;
+    bool m_leftIdle = false;  // the session has been beyond Idle (so Idle again means ended)
+    bool m_recordingFailed = false;
+    SessionRequest m_request;
+    User m_user;
+    qint64 m_patientId = 0;
+    qint64 m_sessionId = 0;
+    std::vector<EngineSample> m_frame;      // reused every frame
+    std::map<std::string, double> m_gains;  // present value of every controller parameter
+    double m_elapsedS = 0.0;
+    int m_cyclesDone = 0;
+    double m_rangeLowDeg = 0.0;
+    double m_rangeHighDeg = 0.0;
+    bool m_haveRange = false;
+    std::optional<RecorderStats> m_finalRecorderStats;
+    QString m_lastError;
 };
 
 }  // namespace softcpm
