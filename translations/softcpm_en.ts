@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en" sourcelanguage="en">
+<context>
+    <name>main</name>
+    <message numerus="yes">
+        <source>%n session(s) of an earlier run were marked interrupted</source>
+        <translation>
+            <numerusform>%n session of an earlier run was marked interrupted</numerusform>
+            <numerusform>%n sessions of an earlier run were marked interrupted</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::MotionPreview</name>
+    <message numerus="yes">
+        <source>%n cycle(s), %1 of motion; about %2 in all with the checks, the approach and the return to rest.</source>
+        <translation>
+            <numerusform>%n cycle, %1 of motion; about %2 in all with the checks, the approach and the return to rest.</numerusform>
+            <numerusform>%n cycles, %1 of motion; about %2 in all with the checks, the approach and the return to rest.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The plot shows the first %n cycle(s).</source>
+        <translation>
+            <numerusform>The plot shows the first %n cycle.</numerusform>
+            <numerusform>The plot shows the first %n cycles.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionSetupPage</name>
+    <message numerus="yes">
+        <source>%n problem(s) to fix before the start. First: %1</source>
+        <translation>
+            <numerusform>%n problem to fix before the start. First: %1</numerusform>
+            <numerusform>%n problems to fix before the start. First: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Ready: %n cycle(s), about %1.</source>
+        <translation>
+            <numerusform>Ready: %n cycle, about %1.</numerusform>
+            <numerusform>Ready: %n cycles, about %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::TuningPanel</name>
+    <message numerus="yes">
+        <source>The next session uses the %1 controller with %n changed value(s).</source>
+        <translation>
+            <numerusform>The next session uses the %1 controller with %n changed value.</numerusform>
+            <numerusform>The next session uses the %1 controller with %n changed values.</numerusform>
+        </translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,4417 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_TW" sourcelanguage="en">
+<context>
+    <name>SessionReport</name>
+    <message>
+        <source>session %1 does not exist</source>
+        <translation>療程 %1 不存在</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message numerus="yes">
+        <source>%n session(s) of an earlier run were marked interrupted</source>
+        <translation>
+            <numerusform>先前執行的 %n 個療程已標記為中斷</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>無法寫入 %1</translation>
+    </message>
+    <message>
+        <source>the demo session did not start: %1</source>
+        <translation>示範療程未能啟動：%1</translation>
+    </message>
+    <message>
+        <source>SoftCPM control station.</source>
+        <translation>SoftCPM 控制站。</translation>
+    </message>
+    <message>
+        <source>Records database: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB (default: the setting records/location, else %1).</source>
+        <translation>紀錄資料庫：SQLite 檔案或 postgresql://USER:PASS@HOST:PORT/DB（預設：設定 records/location，否則為 %1）。</translation>
+    </message>
+    <message>
+        <source>location</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>sim, modbus://HOST:PORT or comedi:/dev/comediN (default: the setting device/spec, else sim).</source>
+        <translation>sim、modbus://HOST:PORT 或 comedi:/dev/comediN（預設：設定 device/spec，否則為 sim）。</translation>
+    </message>
+    <message>
+        <source>device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>Device config file with the calibration (default: the setting device/config_path, else %1).</source>
+        <translation>含校正資料的裝置設定檔（預設：設定 device/config_path，否則為 %1）。</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>file</translation>
+    </message>
+    <message>
+        <source>Virtual time instead of the real-time loop (tests).</source>
+        <translation>以虛擬時間取代即時迴圈（測試用）。</translation>
+    </message>
+    <message>
+        <source>Log in as &lt;login&gt; with the password in SOFTCPM_PASSWORD (no login dialog).</source>
+        <translation>以 &lt;login&gt; 身分登入，密碼取自 SOFTCPM_PASSWORD（不顯示登入對話框）。</translation>
+    </message>
+    <message>
+        <source>login</source>
+        <translation>login</translation>
+    </message>
+    <message>
+        <source>Save the window to &lt;file&gt; after --after-ms and exit.</source>
+        <translation>在 --after-ms 之後將視窗存成 &lt;file&gt; 並結束。</translation>
+    </message>
+    <message>
+        <source>With --screenshot: wait &lt;ms&gt; (default 4000).</source>
+        <translation>搭配 --screenshot：等待 &lt;ms&gt; 毫秒（預設 4000）。</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>Demo database and simulated session; save every main screen into &lt;dir&gt; and exit.</source>
+        <translation>使用示範資料庫與模擬療程；將每個主畫面存入 &lt;dir&gt; 後結束。</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>dir</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary folder for the demo database</source>
+        <translation>無法為示範資料庫建立暫存資料夾</translation>
+    </message>
+    <message>
+        <source>SoftCPM — records</source>
+        <translation>SoftCPM — 紀錄</translation>
+    </message>
+    <message>
+        <source>The records database %1 cannot be used: %2</source>
+        <translation>無法使用紀錄資料庫 %1：%2</translation>
+    </message>
+    <message>
+        <source>SoftCPM — device</source>
+        <translation>SoftCPM — 裝置</translation>
+    </message>
+    <message>
+        <source>cannot create the demo records: %1</source>
+        <translation>無法建立示範紀錄：%1</translation>
+    </message>
+    <message>
+        <source>cannot create %1</source>
+        <translation>無法建立 %1</translation>
+    </message>
+    <message>
+        <source>--user %1: wrong user name or password (SOFTCPM_PASSWORD)</source>
+        <translation>--user %1：使用者名稱或密碼錯誤（SOFTCPM_PASSWORD）</translation>
+    </message>
+    <message>
+        <source>--after-ms needs a number of milliseconds &gt;= 0</source>
+        <translation>--after-ms 需要 &gt;= 0 的毫秒數</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm</name>
+    <message>
+        <source>Record number</source>
+        <translation>病歷號碼</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <source>Maximum speed</source>
+        <translation>最高速度</translation>
+    </message>
+    <message>
+        <source>Session time</source>
+        <translation>療程時間</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>時間 (s)</translation>
+    </message>
+    <message>
+        <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
+        <translation>PDF 報告需要 QApplication（Qwt 圖表為 widget）</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1：無法寫入：%2</translation>
+    </message>
+    <message>
+        <source>SoftCPM session %1</source>
+        <translation>SoftCPM 療程 %1</translation>
+    </message>
+    <message>
+        <source>%1: the PDF cannot be started</source>
+        <translation>%1：無法開始產生 PDF</translation>
+    </message>
+    <message>
+        <source>SoftCPM session report</source>
+        <translation>SoftCPM 療程報告</translation>
+    </message>
+    <message>
+        <source>Session %1 - %2 - %3</source>
+        <translation>療程 %1 - %2 - %3</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>療程</translation>
+    </message>
+    <message>
+        <source> (SIMULATION)</source>
+        <translation>（模擬）</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>狀態</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>開始時間</translation>
+    </message>
+    <message>
+        <source>Ended</source>
+        <translation>結束時間</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>持續時間</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>取樣數</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>工作站</translation>
+    </message>
+    <message>
+        <source>Program version</source>
+        <translation>程式版本</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>關節</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>側別</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>備註：%1</translation>
+    </message>
+    <message>
+        <source>No patient: a simulation training session.</source>
+        <translation>無病患：模擬訓練療程。</translation>
+    </message>
+    <message>
+        <source>Prescription</source>
+        <translation>處方</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>活動範圍</translation>
+    </message>
+    <message>
+        <source>%1 .. %2 deg</source>
+        <translation>%1 .. %2 deg</translation>
+    </message>
+    <message>
+        <source>%1 deg/s</source>
+        <translation>%1 deg/s</translation>
+    </message>
+    <message>
+        <source>%1 min</source>
+        <translation>%1 min</translation>
+    </message>
+    <message>
+        <source>Valid from</source>
+        <translation>生效日期</translation>
+    </message>
+    <message>
+        <source>No prescription on record; the session&apos;s limits: %1 .. %2 deg, at most %3 deg/s.</source>
+        <translation>無處方紀錄；本療程限制：%1 .. %2 deg，最高 %3 deg/s。</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation>指標</translation>
+    </message>
+    <message>
+        <source>CPM settings</source>
+        <translation>CPM 設定</translation>
+    </message>
+    <message>
+        <source>Controller %1%2</source>
+        <translation>控制器 %1%2</translation>
+    </message>
+    <message>
+        <source> (gain set &quot;%1&quot;)</source>
+        <translation>（增益組「%1」）</translation>
+    </message>
+    <message>
+        <source>Tracking and pressures</source>
+        <translation>追蹤與壓力</translation>
+    </message>
+    <message>
+        <source>Angle and reference</source>
+        <translation>角度與參考值</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>角度 (deg)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>參考值</translation>
+    </message>
+    <message>
+        <source>measured angle</source>
+        <translation>量測角度</translation>
+    </message>
+    <message>
+        <source>Tracking error</source>
+        <translation>追蹤誤差</translation>
+    </message>
+    <message>
+        <source>error (deg)</source>
+        <translation>誤差 (deg)</translation>
+    </message>
+    <message>
+        <source>angle - reference</source>
+        <translation>角度 - 參考值</translation>
+    </message>
+    <message>
+        <source>Muscle pressures</source>
+        <translation>肌肉壓力</translation>
+    </message>
+    <message>
+        <source>pressure (bar)</source>
+        <translation>壓力 (bar)</translation>
+    </message>
+    <message>
+        <source>muscle A</source>
+        <translation>肌肉 A</translation>
+    </message>
+    <message>
+        <source>muscle B</source>
+        <translation>肌肉 B</translation>
+    </message>
+    <message>
+        <source>Events (%1)</source>
+        <translation>事件 (%1)</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <source>cause</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>狀態</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>數值</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>channel</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <source>detail</source>
+        <translation>詳細資訊</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>使用者</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::AppRigFactory</name>
+    <message>
+        <source>Device &apos;%1&apos;: the port must be between 1 and 65535.</source>
+        <translation>裝置「%1」：連接埠必須介於 1 到 65535 之間。</translation>
+    </message>
+    <message>
+        <source>Device &apos;%1&apos;: must be sim, modbus://HOST:PORT or comedi:/dev/comediN.</source>
+        <translation>裝置「%1」：必須為 sim、modbus://HOST:PORT 或 comedi:/dev/comediN。</translation>
+    </message>
+    <message>
+        <source>Unknown simulated patient &apos;%1&apos;.</source>
+        <translation>未知的模擬病患「%1」。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read, so the calibration was not saved: %2</source>
+        <translation>無法讀取 %1，因此未儲存校正：%2</translation>
+    </message>
+    <message>
+        <source>Cannot create the folder %1.</source>
+        <translation>無法建立資料夾 %1。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::AuditPage</name>
+    <message>
+        <source>&amp;Filter:</source>
+        <translation>篩選(&amp;F)：</translation>
+    </message>
+    <message>
+        <source>Any text: a login, a field, a value…</source>
+        <translation>任意文字：帳號、欄位、數值…</translation>
+    </message>
+    <message>
+        <source>Filter the audit log</source>
+        <translation>篩選稽核紀錄</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh</source>
+        <translation>重新整理(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Refresh the audit log</source>
+        <translation>重新整理稽核紀錄</translation>
+    </message>
+    <message>
+        <source>When</source>
+        <translation>時間</translation>
+    </message>
+    <message>
+        <source>Who</source>
+        <translation>使用者</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>項目</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>欄位</translation>
+    </message>
+    <message>
+        <source>Old value</source>
+        <translation>舊值</translation>
+    </message>
+    <message>
+        <source>New value</source>
+        <translation>新值</translation>
+    </message>
+    <message>
+        <source>Audit log</source>
+        <translation>稽核紀錄</translation>
+    </message>
+    <message>
+        <source>patient</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>prescription</source>
+        <translation>處方</translation>
+    </message>
+    <message>
+        <source>gains</source>
+        <translation>控制參數</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>校正</translation>
+    </message>
+    <message>
+        <source>user</source>
+        <translation>使用者</translation>
+    </message>
+    <message>
+        <source>preset</source>
+        <translation>預設組</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>尚未開啟病歷資料庫。</translation>
+    </message>
+    <message>
+        <source>Log in to read the audit log.</source>
+        <translation>請登入以檢視稽核紀錄。</translation>
+    </message>
+    <message>
+        <source>%1 #%2</source>
+        <translation>%1 #%2</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::CalibrationWizard</name>
+    <message>
+        <source>A session is starting: calibration stopped and the device released.</source>
+        <translation>療程即將開始：已停止校正並釋放裝置。</translation>
+    </message>
+    <message>
+        <source>Calibration needs the engineer role.</source>
+        <translation>校正需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>A session is running: calibrate when it has ended (the device is in use).</source>
+        <translation>療程進行中：請於療程結束後再校正（裝置使用中）。</translation>
+    </message>
+    <message>
+        <source>The device cannot be opened: %1</source>
+        <translation>無法開啟裝置：%1</translation>
+    </message>
+    <message>
+        <source>%1 has no raw analog inputs to calibrate.</source>
+        <translation>%1 沒有可校正的原始類比輸入。</translation>
+    </message>
+    <message>
+        <source>Capturing: keep the channel still...</source>
+        <translation>擷取中：請保持通道穩定不動...</translation>
+    </message>
+    <message>
+        <source>The valve command could not be written.</source>
+        <translation>無法寫入閥門指令。</translation>
+    </message>
+    <message>
+        <source>The device gave no raw reading; the capture was abandoned.</source>
+        <translation>裝置未傳回原始讀數；已放棄擷取。</translation>
+    </message>
+    <message>
+        <source>Captured %1 V (mean of %2 readings, spread %3 V) at %4 %5.</source>
+        <translation>已於 %4 %5 擷取 %1 V（%2 筆讀數平均，離散 %3 V）。</translation>
+    </message>
+    <message>
+        <source>Device: not open</source>
+        <translation>裝置：未開啟</translation>
+    </message>
+    <message>
+        <source>Device: no reading</source>
+        <translation>裝置：無讀數</translation>
+    </message>
+    <message>
+        <source>Now: %1 V
+(%2 %3 with the calibration in use)</source>
+        <translation>目前：%1 V
+（以現用校正為 %2 %3）</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Channel:&lt;/b&gt; %1&lt;br&gt;&lt;b&gt;In use:&lt;/b&gt; %2 = %3 × V %4 %5</source>
+        <translation>&lt;b&gt;通道：&lt;/b&gt;%1&lt;br&gt;&lt;b&gt;現用：&lt;/b&gt;%2 = %3 × V %4 %5</translation>
+    </message>
+    <message>
+        <source>Capture both points first.</source>
+        <translation>請先擷取兩個點。</translation>
+    </message>
+    <message>
+        <source>No calibration from these points: %1.</source>
+        <translation>無法由這些點求得校正：%1。</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;b&gt;New:&lt;/b&gt; %1 = %2 × V %3 %4</source>
+        <translation>&lt;br&gt;&lt;b&gt;新：&lt;/b&gt;%1 = %2 × V %3 %4</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;At point 1 (%1 V) the old calibration reads %2 %3, the new %4 %3.</source>
+        <translation>&lt;br&gt;在點 1（%1 V）舊校正讀數為 %2 %3，新校正為 %4 %3。</translation>
+    </message>
+    <message>
+        <source>Finish saves it to %1 and records the change in the audit log.</source>
+        <translation>按「完成」會將其存入 %1，並將變更記錄於稽核日誌。</translation>
+    </message>
+    <message>
+        <source>The calibration was not saved: %1</source>
+        <translation>未儲存校正：%1</translation>
+    </message>
+    <message>
+        <source>The calibration was saved, but the audit log could not be written: %1</source>
+        <translation>已儲存校正，但無法寫入稽核日誌：%1</translation>
+    </message>
+    <message>
+        <source>In use for %1: %2 = %3 × V + %4 (from %5)</source>
+        <translation>%1 現用：%2 = %3 × V + %4（來自 %5）</translation>
+    </message>
+    <message>
+        <source>Point %1: bring the joint to a known angle (measure it with a goniometer), type it, keep the joint still and press Capture.</source>
+        <translation>點 %1：將關節移至已知角度（以量角器量測），輸入該值，保持關節不動後按「擷取」。</translation>
+    </message>
+    <message>
+        <source>Point %1: bring the muscle to a known pressure (read it on a reference gauge), type it and press Capture.</source>
+        <translation>點 %1：將肌肉調至已知壓力（由參考壓力計讀取），輸入該值後按「擷取」。</translation>
+    </message>
+    <message>
+        <source>Known &amp;angle:</source>
+        <translation>已知角度(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>Known &amp;pressure:</source>
+        <translation>已知壓力(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Known value of point %1</source>
+        <translation>點 %1 的已知值</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>校正</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>儲存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Choose the channel</source>
+        <translation>選擇通道</translation>
+    </message>
+    <message>
+        <source>Two-point calibration: the channel is brought to two known values and the raw volts are recorded at each. Take the patient off the machine first.</source>
+        <translation>兩點校正：將通道調至兩個已知值，並分別記錄原始電壓。請先讓病患離開機器。</translation>
+    </message>
+    <message>
+        <source>&amp;Angle (potentiometer)</source>
+        <translation>角度（電位計）(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Pressure of muscle &amp;a</source>
+        <translation>肌肉 a 壓力(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Pressure of muscle &amp;b</source>
+        <translation>肌肉 b 壓力(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Angle channel</source>
+        <translation>角度通道</translation>
+    </message>
+    <message>
+        <source>Pressure a channel</source>
+        <translation>壓力 a 通道</translation>
+    </message>
+    <message>
+        <source>Pressure b channel</source>
+        <translation>壓力 b 通道</translation>
+    </message>
+    <message>
+        <source>First point</source>
+        <translation>第一點</translation>
+    </message>
+    <message>
+        <source>Second point</source>
+        <translation>第二點</translation>
+    </message>
+    <message>
+        <source>&amp;Capture (0.5 s)</source>
+        <translation>擷取 (0.5 s)(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Capture point %1</source>
+        <translation>擷取點 %1</translation>
+    </message>
+    <message>
+        <source>Capture progress</source>
+        <translation>擷取進度</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>&amp;Hold valve commands</source>
+        <translation>保持閥門指令(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Writes these two valve pressures continuously, to move the joint to a new angle or set a muscle pressure. Released when unticked or when the wizard closes.</source>
+        <translation>持續寫入這兩個閥門壓力，以將關節移至新角度或設定肌肉壓力。取消勾選或關閉精靈時即釋放。</translation>
+    </message>
+    <message>
+        <source>Hold valve commands</source>
+        <translation>保持閥門指令</translation>
+    </message>
+    <message>
+        <source>Valve a:</source>
+        <translation>閥門 a：</translation>
+    </message>
+    <message>
+        <source>Valve b:</source>
+        <translation>閥門 b：</translation>
+    </message>
+    <message>
+        <source>Valve a command</source>
+        <translation>閥門 a 指令</translation>
+    </message>
+    <message>
+        <source>Valve b command</source>
+        <translation>閥門 b 指令</translation>
+    </message>
+    <message>
+        <source>No calibration from these points: the two raw readings differ by only %1 V; at least %2 V are needed for an accurate line. Move the channel further between the points.</source>
+        <translation>無法由這些點求得校正：兩個原始讀數僅相差 %1 V；至少需相差 %2 V 才能得到準確的直線。請加大兩點之間的差距。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::ControllerInternalsView</name>
+    <message>
+        <source>SATURATED</source>
+        <translation>飽和</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>Session state:</source>
+        <translation>療程狀態：</translation>
+    </message>
+    <message>
+        <source>Sliding variable s:</source>
+        <translation>滑動變數 s：</translation>
+    </message>
+    <message>
+        <source>Boundary layer φ:</source>
+        <translation>邊界層 φ：</translation>
+    </message>
+    <message>
+        <source>s/φ:</source>
+        <translation>s/φ:</translation>
+    </message>
+    <message>
+        <source>Fourier estimate f̂:</source>
+        <translation>傅立葉估計 f̂：</translation>
+    </message>
+    <message>
+        <source>Fuzzy term Cᵀξ:</source>
+        <translation>模糊項 Cᵀξ：</translation>
+    </message>
+    <message>
+        <source>Robust term η·sat(s/φ):</source>
+        <translation>強健項 η·sat(s/φ)：</translation>
+    </message>
+    <message>
+        <source>Valve saturation:</source>
+        <translation>閥門飽和：</translation>
+    </message>
+    <message>
+        <source>The controller is not driving the joint now (no session, checks, pause or safe stop): its internals read zero.</source>
+        <translation>控制器目前未驅動關節（無療程、檢查中、暫停或安全停止）：內部數值皆為零。</translation>
+    </message>
+    <message>
+        <source>Fuzzy activations ξ(s) and consequents C</source>
+        <translation>模糊激發度 ξ(s) 與後件 C</translation>
+    </message>
+    <message>
+        <source>fuzzy set</source>
+        <translation>模糊集合</translation>
+    </message>
+    <message>
+        <source>activation ξ (1)</source>
+        <translation>激發度 ξ (1)</translation>
+    </message>
+    <message>
+        <source>consequent C (deg/s²)</source>
+        <translation>後件 C (deg/s²)</translation>
+    </message>
+    <message>
+        <source>Fuzzy activations and consequents</source>
+        <translation>模糊激發度與後件</translation>
+    </message>
+    <message>
+        <source>activation ξ</source>
+        <translation>激發度 ξ</translation>
+    </message>
+    <message>
+        <source>consequent C</source>
+        <translation>後件 C</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::LivePlot</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>時間 (s)</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::LoginDialog</name>
+    <message>
+        <source>SoftCPM — create the first administrator</source>
+        <translation>SoftCPM — 建立第一位管理員</translation>
+    </message>
+    <message>
+        <source>SoftCPM — log in</source>
+        <translation>SoftCPM — 登入</translation>
+    </message>
+    <message>
+        <source>This database has no users yet. Create the first administrator; they can then add therapists and engineers.</source>
+        <translation>此資料庫尚無使用者。請建立第一位管理員，之後即可由其新增治療師與工程師。</translation>
+    </message>
+    <message>
+        <source>Log in with your user name and password.</source>
+        <translation>請以您的使用者名稱與密碼登入。</translation>
+    </message>
+    <message>
+        <source>&amp;User name:</source>
+        <translation>使用者名稱(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>&amp;Full name:</source>
+        <translation>全名(&amp;F)：</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>密碼(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>&amp;Repeat password:</source>
+        <translation>再次輸入密碼(&amp;R)：</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>使用者名稱</translation>
+    </message>
+    <message>
+        <source>Full name</source>
+        <translation>全名</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>密碼</translation>
+    </message>
+    <message>
+        <source>Repeat password</source>
+        <translation>再次輸入密碼</translation>
+    </message>
+    <message>
+        <source>at least 8 characters</source>
+        <translation>至少 8 個字元</translation>
+    </message>
+    <message>
+        <source>&amp;Create administrator</source>
+        <translation>建立管理員(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Log in</source>
+        <translation>登入(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>User name: enter your user name.</source>
+        <translation>使用者名稱：請輸入您的使用者名稱。</translation>
+    </message>
+    <message>
+        <source>Full name: enter 1 to 200 characters.</source>
+        <translation>全名：請輸入 1 到 200 個字元。</translation>
+    </message>
+    <message>
+        <source>Password: at least 8 characters.</source>
+        <translation>密碼：至少 8 個字元。</translation>
+    </message>
+    <message>
+        <source>Repeat password: the two passwords differ.</source>
+        <translation>再次輸入密碼：兩次輸入的密碼不一致。</translation>
+    </message>
+    <message>
+        <source>Wrong user name or password.</source>
+        <translation>使用者名稱或密碼錯誤。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::MainWindow</name>
+    <message>
+        <source>Simulation mode</source>
+        <translation>模擬模式</translation>
+    </message>
+    <message>
+        <source>The joint is simulated; no machine and no patient are connected.</source>
+        <translation>關節為模擬；未連接機器與病患。</translation>
+    </message>
+    <message>
+        <source>Session state</source>
+        <translation>療程狀態</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>閒置</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>進行中</translation>
+    </message>
+    <message>
+        <source>SoftCPM — SIMULATION</source>
+        <translation>SoftCPM — 模擬</translation>
+    </message>
+    <message>
+        <source>SoftCPM — %1</source>
+        <translation>SoftCPM — %1</translation>
+    </message>
+    <message>
+        <source>Checks</source>
+        <translation>檢查中</translation>
+    </message>
+    <message>
+        <source>Approach</source>
+        <translation>趨近中</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>已暫停</translation>
+    </message>
+    <message>
+        <source>Finishing</source>
+        <translation>結束中</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>SAFE STOP</source>
+        <translation>安全停止</translation>
+    </message>
+    <message>
+        <source>angle outside the prescribed range</source>
+        <translation>角度超出處方範圍</translation>
+    </message>
+    <message>
+        <source>angle outside the machine&apos;s range</source>
+        <translation>角度超出機器範圍</translation>
+    </message>
+    <message>
+        <source>speed above the limit</source>
+        <translation>速度超過限值</translation>
+    </message>
+    <message>
+        <source>pressure outside its limits</source>
+        <translation>壓力超出限值</translation>
+    </message>
+    <message>
+        <source>sensor reading invalid (not a number)</source>
+        <translation>感測器讀數無效（非數值）</translation>
+    </message>
+    <message>
+        <source>sensor reading outside its span</source>
+        <translation>感測器讀數超出量程</translation>
+    </message>
+    <message>
+        <source>angle sensor stuck</source>
+        <translation>角度感測器卡住</translation>
+    </message>
+    <message>
+        <source>pressure not following its command (leak or stuck valve)</source>
+        <translation>壓力未跟隨指令（洩漏或閥門卡住）</translation>
+    </message>
+    <message>
+        <source>device read error</source>
+        <translation>裝置讀取錯誤</translation>
+    </message>
+    <message>
+        <source>device write error</source>
+        <translation>裝置寫入錯誤</translation>
+    </message>
+    <message>
+        <source>device too slow (timeout)</source>
+        <translation>裝置回應過慢（逾時）</translation>
+    </message>
+    <message>
+        <source>control loop overruns</source>
+        <translation>控制迴圈超時</translation>
+    </message>
+    <message>
+        <source>user interface not responding</source>
+        <translation>使用者介面沒有回應</translation>
+    </message>
+    <message>
+        <source>patient stop button</source>
+        <translation>病患停止按鈕</translation>
+    </message>
+    <message>
+        <source>emergency stop by the operator</source>
+        <translation>操作者緊急停止</translation>
+    </message>
+    <message>
+        <source>pre-start checks failed</source>
+        <translation>啟動前檢查未通過</translation>
+    </message>
+    <message>
+        <source>Preparing the device…</source>
+        <translation>正在準備裝置…</translation>
+    </message>
+    <message>
+        <source>Session started.</source>
+        <translation>療程已開始。</translation>
+    </message>
+    <message>
+        <source>Session started. Note: %1</source>
+        <translation>療程已開始。注意：%1</translation>
+    </message>
+    <message>
+        <source>The session could not start: %1</source>
+        <translation>療程無法開始：%1</translation>
+    </message>
+    <message>
+        <source>Recording failed</source>
+        <translation>記錄失敗</translation>
+    </message>
+    <message>
+        <source>Recording failed: %1. The session was put in its safe state.</source>
+        <translation>記錄失敗：%1。療程已進入安全狀態。</translation>
+    </message>
+    <message>
+        <source>Session completed.</source>
+        <translation>療程已完成。</translation>
+    </message>
+    <message>
+        <source>Session stopped before the end of its profile.</source>
+        <translation>療程在運動曲線結束前已停止。</translation>
+    </message>
+    <message>
+        <source>Session aborted after a safe stop.</source>
+        <translation>療程因安全停止而中止。</translation>
+    </message>
+    <message>
+        <source>&amp;Session</source>
+        <translation>療程(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Engineering</source>
+        <translation>工程(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Patients</source>
+        <translation>病患(&amp;P)</translation>
+    </message>
+    <message>
+        <source>SIMULATION — no machine and no patient are connected</source>
+        <translation>模擬 — 未連接機器與病患</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP  (Esc)</source>
+        <translation>緊急停止  (Esc)</translation>
+    </message>
+    <message>
+        <source>Emergency stop</source>
+        <translation>緊急停止</translation>
+    </message>
+    <message>
+        <source>Stops the machine at once and holds the joint where it is. Shortcuts: Escape, or Ctrl+Space from any dialog.</source>
+        <translation>立即停止機器並將關節保持在目前位置。快速鍵：Escape，或在任何對話框中按 Ctrl+Space。</translation>
+    </message>
+    <message>
+        <source>Stop at once, holding the joint (Esc; Ctrl+Space also in dialogs)</source>
+        <translation>立即停止並保持關節（Esc；對話框中亦可按 Ctrl+Space）</translation>
+    </message>
+    <message>
+        <source>Stop (F8)</source>
+        <translation>停止 (F8)</translation>
+    </message>
+    <message>
+        <source>Stop session</source>
+        <translation>停止療程</translation>
+    </message>
+    <message>
+        <source>Finish the session in order: back to rest, pressures down (F8)</source>
+        <translation>依序結束療程：回到休息位置、降低壓力 (F8)</translation>
+    </message>
+    <message>
+        <source>&amp;Acknowledge</source>
+        <translation>確認(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Acknowledge safe stop</source>
+        <translation>確認安全停止</translation>
+    </message>
+    <message>
+        <source>Confirm the safe stop and return to Idle</source>
+        <translation>確認安全停止並回到閒置</translation>
+    </message>
+    <message>
+        <source>Pause or resume</source>
+        <translation>暫停或繼續</translation>
+    </message>
+    <message>
+        <source>Hold the motion where it is, or continue it (F6)</source>
+        <translation>在目前位置暫停動作，或繼續動作 (F6)</translation>
+    </message>
+    <message>
+        <source>Language, records, device and security settings</source>
+        <translation>語言、紀錄、裝置與安全性設定</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation>校正(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Two-point calibration of the angle and pressure channels</source>
+        <translation>角度與壓力通道的兩點校正</translation>
+    </message>
+    <message>
+        <source>Log &amp;off</source>
+        <translation>登出(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>設定</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>校正</translation>
+    </message>
+    <message>
+        <source>Log off</source>
+        <translation>登出</translation>
+    </message>
+    <message>
+        <source>Log off (Ctrl+L)</source>
+        <translation>登出 (Ctrl+L)</translation>
+    </message>
+    <message>
+        <source>Nobody is logged in. Log in to set up and run sessions.</source>
+        <translation>目前無人登入。請登入以設定並執行療程。</translation>
+    </message>
+    <message>
+        <source>&amp;Log in…</source>
+        <translation>登入(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Log in</source>
+        <translation>登入</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>時間 (s)</translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation>詳細資訊</translation>
+    </message>
+    <message>
+        <source>Safety events of this session</source>
+        <translation>本療程的安全事件</translation>
+    </message>
+    <message>
+        <source>Pages</source>
+        <translation>頁面</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>Connection health</source>
+        <translation>連線狀況</translation>
+    </message>
+    <message>
+        <source>Loop rate</source>
+        <translation>迴圈頻率</translation>
+    </message>
+    <message>
+        <source>Latency p99</source>
+        <translation>延遲 p99</translation>
+    </message>
+    <message>
+        <source>Overruns</source>
+        <translation>超時次數</translation>
+    </message>
+    <message>
+        <source>Logged-in user</source>
+        <translation>已登入使用者</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>訊息</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Not logged in</source>
+        <translation>未登入</translation>
+    </message>
+    <message>
+        <source>The emergency stop could not be queued: the engine is not running.</source>
+        <translation>無法排入緊急停止：引擎未執行。</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: the joint is held where it is. Acknowledge to continue.</source>
+        <translation>緊急停止：關節保持在目前位置。請確認以繼續。</translation>
+    </message>
+    <message>
+        <source>Safe stop acknowledged.</source>
+        <translation>已確認安全停止。</translation>
+    </message>
+    <message>
+        <source>Calibration needs the machine: stop the session first.</source>
+        <translation>校正需要使用機器：請先停止療程。</translation>
+    </message>
+    <message>
+        <source>No records database is open: nobody can log in.</source>
+        <translation>未開啟紀錄資料庫：無法登入。</translation>
+    </message>
+    <message>
+        <source>A session is running: stop it before logging off.</source>
+        <translation>療程進行中：請先停止療程再登出。</translation>
+    </message>
+    <message>
+        <source>Logged off.</source>
+        <translation>已登出。</translation>
+    </message>
+    <message>
+        <source>Preparing…</source>
+        <translation>準備中…</translation>
+    </message>
+    <message>
+        <source>State: %1</source>
+        <translation>狀態：%1</translation>
+    </message>
+    <message>
+        <source>Device: %1</source>
+        <translation>裝置：%1</translation>
+    </message>
+    <message>
+        <source>Connection: —</source>
+        <translation>連線：—</translation>
+    </message>
+    <message>
+        <source>Loop: —</source>
+        <translation>迴圈：—</translation>
+    </message>
+    <message>
+        <source>Latency p99: —</source>
+        <translation>延遲 p99：—</translation>
+    </message>
+    <message>
+        <source>Overruns: —</source>
+        <translation>超時：—</translation>
+    </message>
+    <message>
+        <source>Connection: OK</source>
+        <translation>連線：正常</translation>
+    </message>
+    <message>
+        <source>Connection: %1 read errors, %2 write errors</source>
+        <translation>連線：%1 次讀取錯誤，%2 次寫入錯誤</translation>
+    </message>
+    <message>
+        <source>Loop: %1 ticks/s</source>
+        <translation>迴圈：%1 次/s</translation>
+    </message>
+    <message>
+        <source>Latency p99: %1 µs</source>
+        <translation>延遲 p99：%1 µs</translation>
+    </message>
+    <message>
+        <source>Overruns: %1</source>
+        <translation>超時：%1</translation>
+    </message>
+    <message>
+        <source>Fault</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source> (value %1, limit %2)</source>
+        <translation>（數值 %1，限值 %2）</translation>
+    </message>
+    <message>
+        <source>Acknowledged</source>
+        <translation>已確認</translation>
+    </message>
+    <message>
+        <source>Resumed</source>
+        <translation>已繼續</translation>
+    </message>
+    <message>
+        <source>Patient stop</source>
+        <translation>病患停止</translation>
+    </message>
+    <message>
+        <source>the patient pressed the stop button</source>
+        <translation>病患按下停止按鈕</translation>
+    </message>
+    <message>
+        <source>Reverse on load</source>
+        <translation>遇阻反轉</translation>
+    </message>
+    <message>
+        <source>resisting torque %1 N·m</source>
+        <translation>阻力扭矩 %1 N·m</translation>
+    </message>
+    <message>
+        <source>Comfort zone</source>
+        <translation>舒適區</translation>
+    </message>
+    <message>
+        <source>range narrowed for the next cycles</source>
+        <translation>後續週期的範圍已縮小</translation>
+    </message>
+    <message>
+        <source>Parameter changed</source>
+        <translation>參數已變更</translation>
+    </message>
+    <message>
+        <source>session settings</source>
+        <translation>療程設定</translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation>%1 = %2</translation>
+    </message>
+    <message>
+        <source>Session running</source>
+        <translation>療程進行中</translation>
+    </message>
+    <message>
+        <source>A session is running. Quitting stops it at once and holds the joint where it is. Quit anyway?</source>
+        <translation>療程進行中。結束程式會立即停止療程並將關節保持在目前位置。仍要結束嗎？</translation>
+    </message>
+    <message>
+        <source>&amp;Training</source>
+        <translation>訓練(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;History</source>
+        <translation>歷史紀錄(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Users</source>
+        <translation>使用者(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Au&amp;dit</source>
+        <translation>稽核(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Setti&amp;ngs…</source>
+        <translation>設定(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>Safety e&amp;vents of this session</source>
+        <translation>本療程的安全事件(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Resume (F6)</source>
+        <translation>繼續 (F6)</translation>
+    </message>
+    <message>
+        <source>Pause (F6)</source>
+        <translation>暫停 (F6)</translation>
+    </message>
+    <message>
+        <source>SAFE STOP: %1. The joint is held where it is; find the cause, then acknowledge.</source>
+        <translation>安全停止：%1。關節保持在目前位置；請找出原因後再確認。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::MotionPreview</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Planned motion</source>
+        <translation>預定動作</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>時間 (s)</translation>
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation>角度 (deg)</translation>
+    </message>
+    <message>
+        <source>Planned angle</source>
+        <translation>預定角度</translation>
+    </message>
+    <message>
+        <source>Preview of the planned motion</source>
+        <translation>預定動作預覽</translation>
+    </message>
+    <message>
+        <source>Planned session time</source>
+        <translation>預定療程時間</translation>
+    </message>
+    <message>
+        <source>prescribed lower %1</source>
+        <translation>處方下限 %1</translation>
+    </message>
+    <message>
+        <source>prescribed upper %1</source>
+        <translation>處方上限 %1</translation>
+    </message>
+    <message>
+        <source>No preview: the settings are not complete.</source>
+        <translation>無法預覽：設定尚未完成。</translation>
+    </message>
+    <message>
+        <source>No preview: %1</source>
+        <translation>無法預覽：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n cycle(s), %1 of motion; about %2 in all with the checks, the approach and the return to rest.</source>
+        <translation>
+            <numerusform>%n 個週期，動作時間 %1；含檢查、趨近與回到休息位置，共約 %2。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The plot shows the first %n cycle(s).</source>
+        <translation>
+            <numerusform>圖表顯示前 %n 個週期。</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::PatientsPage</name>
+    <message>
+        <source>&amp;Search:</source>
+        <translation>搜尋(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>Record number or name</source>
+        <translation>病歷號碼或姓名</translation>
+    </message>
+    <message>
+        <source>Search patients</source>
+        <translation>搜尋病患</translation>
+    </message>
+    <message>
+        <source>Record no.</source>
+        <translation>病歷號碼</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>Joint / side</source>
+        <translation>關節 / 側別</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>&amp;New patient</source>
+        <translation>新增病患(&amp;N)</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>新增病患</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>&amp;Record number:</source>
+        <translation>病歷號碼(&amp;R)：</translation>
+    </message>
+    <message>
+        <source>Record number</source>
+        <translation>病歷號碼</translation>
+    </message>
+    <message>
+        <source>Unique, 1 to 64 characters</source>
+        <translation>唯一，1 至 64 個字元</translation>
+    </message>
+    <message>
+        <source>Na&amp;me:</source>
+        <translation>姓名(&amp;M)：</translation>
+    </message>
+    <message>
+        <source>&amp;Date of birth:</source>
+        <translation>出生日期(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>&amp;Joint:</source>
+        <translation>關節(&amp;J)：</translation>
+    </message>
+    <message>
+        <source>Treated joint</source>
+        <translation>治療關節</translation>
+    </message>
+    <message>
+        <source>S&amp;ide:</source>
+        <translation>側別(&amp;I)：</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>側別</translation>
+    </message>
+    <message>
+        <source>N&amp;otes:</source>
+        <translation>備註(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>Patient notes</source>
+        <translation>病患備註</translation>
+    </message>
+    <message>
+        <source>Patient form problem</source>
+        <translation>病患表單問題</translation>
+    </message>
+    <message>
+        <source>&amp;Add patient</source>
+        <translation>新增病患(&amp;A)</translation>
+    </message>
+    <message>
+        <source>S&amp;ave changes</source>
+        <translation>儲存變更(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Prescriptions (newest first)</source>
+        <translation>處方（最新在前）</translation>
+    </message>
+    <message>
+        <source>Valid from</source>
+        <translation>生效日期</translation>
+    </message>
+    <message>
+        <source>Lower (°)</source>
+        <translation>下限（°）</translation>
+    </message>
+    <message>
+        <source>Upper (°)</source>
+        <translation>上限（°）</translation>
+    </message>
+    <message>
+        <source>Max speed (°/s)</source>
+        <translation>最大速度（°/s）</translation>
+    </message>
+    <message>
+        <source>Minutes</source>
+        <translation>分鐘</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>備註</translation>
+    </message>
+    <message>
+        <source>Prescriptions</source>
+        <translation>處方</translation>
+    </message>
+    <message>
+        <source>&amp;Lower angle:</source>
+        <translation>下限角度(&amp;L)：</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Prescribed lower angle</source>
+        <translation>處方下限角度</translation>
+    </message>
+    <message>
+        <source>-40 to 40 °</source>
+        <translation>-40 至 40 °</translation>
+    </message>
+    <message>
+        <source>&amp;Upper angle:</source>
+        <translation>上限角度(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>Prescribed upper angle</source>
+        <translation>處方上限角度</translation>
+    </message>
+    <message>
+        <source>-40 to 40 °, at least 5 ° above the lower angle</source>
+        <translation>-40 至 40 °，且至少比下限角度高 5 °</translation>
+    </message>
+    <message>
+        <source>Max s&amp;peed:</source>
+        <translation>最大速度(&amp;P)：</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Prescribed maximum speed</source>
+        <translation>處方最大速度</translation>
+    </message>
+    <message>
+        <source>0.5 to 60 °/s</source>
+        <translation>0.5 至 60 °/s</translation>
+    </message>
+    <message>
+        <source>Session &amp;time:</source>
+        <translation>療程時間(&amp;T)：</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> 分鐘</translation>
+    </message>
+    <message>
+        <source>Prescribed session time</source>
+        <translation>處方療程時間</translation>
+    </message>
+    <message>
+        <source>1 to 600 minutes per session</source>
+        <translation>每次療程 1 至 600 分鐘</translation>
+    </message>
+    <message>
+        <source>&amp;Valid from:</source>
+        <translation>生效日期(&amp;V)：</translation>
+    </message>
+    <message>
+        <source>Prescription valid from</source>
+        <translation>處方生效日期</translation>
+    </message>
+    <message>
+        <source>Prescription notes</source>
+        <translation>處方備註</translation>
+    </message>
+    <message>
+        <source>Prescription form problem</source>
+        <translation>處方表單問題</translation>
+    </message>
+    <message>
+        <source>New &amp;prescription</source>
+        <translation>新增處方(&amp;P)</translation>
+    </message>
+    <message>
+        <source>New prescription</source>
+        <translation>新增處方</translation>
+    </message>
+    <message>
+        <source>Knee</source>
+        <translation>膝關節</translation>
+    </message>
+    <message>
+        <source>Elbow</source>
+        <translation>肘關節</translation>
+    </message>
+    <message>
+        <source>Ankle</source>
+        <translation>踝關節</translation>
+    </message>
+    <message>
+        <source>Wrist</source>
+        <translation>腕關節</translation>
+    </message>
+    <message>
+        <source>Shoulder</source>
+        <translation>肩關節</translation>
+    </message>
+    <message>
+        <source>Hip</source>
+        <translation>髖關節</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左側</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右側</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1，%2</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>尚未開啟病歷資料庫。</translation>
+    </message>
+    <message>
+        <source>Log in to change patient records.</source>
+        <translation>請登入以變更病患資料。</translation>
+    </message>
+    <message>
+        <source>Choose or save a patient first.</source>
+        <translation>請先選擇或儲存病患。</translation>
+    </message>
+    <message>
+        <source>Not&amp;es:</source>
+        <translation>備註(&amp;E)：</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::PlotPanel</name>
+    <message>
+        <source>&amp;Window:</source>
+        <translation>時間範圍(&amp;W)：</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Plot time window</source>
+        <translation>圖表時間範圍</translation>
+    </message>
+    <message>
+        <source>How many seconds the plots show</source>
+        <translation>圖表顯示的秒數</translation>
+    </message>
+    <message>
+        <source>Freeze (F9)</source>
+        <translation>凍結 (F9)</translation>
+    </message>
+    <message>
+        <source>Freeze plots</source>
+        <translation>凍結圖表</translation>
+    </message>
+    <message>
+        <source>Stop scrolling to inspect the plots while the session goes on (F9). Frozen: drag to zoom, Shift+drag to pan, right click to return.</source>
+        <translation>停止捲動，以便在療程進行中檢視圖表 (F9)。凍結時：拖曳可縮放，Shift+拖曳可平移，按右鍵可返回。</translation>
+    </message>
+    <message>
+        <source>&amp;Autoscale</source>
+        <translation>自動縮放(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Autoscale the value axes</source>
+        <translation>自動縮放數值軸</translation>
+    </message>
+    <message>
+        <source>Fit each value axis to the data shown</source>
+        <translation>依顯示的資料調整各數值軸</translation>
+    </message>
+    <message>
+        <source>&amp;Engineer curves</source>
+        <translation>工程師曲線(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Show engineer curves</source>
+        <translation>顯示工程師曲線</translation>
+    </message>
+    <message>
+        <source>Show the sliding variable with its boundary layer, f̂ and the fuzzy activations</source>
+        <translation>顯示滑動變數及其邊界層、f̂ 與模糊激發度</translation>
+    </message>
+    <message>
+        <source>Frozen: drag to zoom, Shift+drag to pan, right click to return</source>
+        <translation>已凍結：拖曳可縮放，Shift+拖曳可平移，按右鍵可返回</translation>
+    </message>
+    <message>
+        <source>Joint angle</source>
+        <translation>關節角度</translation>
+    </message>
+    <message>
+        <source>Angle (°)</source>
+        <translation>角度 (°)</translation>
+    </message>
+    <message>
+        <source>Joint angle plot</source>
+        <translation>關節角度圖</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>參考值</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>量測值</translation>
+    </message>
+    <message>
+        <source>Tracking error (measured − reference)</source>
+        <translation>追蹤誤差（量測值 − 參考值）</translation>
+    </message>
+    <message>
+        <source>Error (°)</source>
+        <translation>誤差 (°)</translation>
+    </message>
+    <message>
+        <source>Tracking error plot</source>
+        <translation>追蹤誤差圖</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>誤差</translation>
+    </message>
+    <message>
+        <source>Muscle pressures</source>
+        <translation>肌肉壓力</translation>
+    </message>
+    <message>
+        <source>Pressure (bar)</source>
+        <translation>壓力 (bar)</translation>
+    </message>
+    <message>
+        <source>Muscle pressure plot</source>
+        <translation>肌肉壓力圖</translation>
+    </message>
+    <message>
+        <source>A commanded</source>
+        <translation>A 指令值</translation>
+    </message>
+    <message>
+        <source>A measured</source>
+        <translation>A 量測值</translation>
+    </message>
+    <message>
+        <source>B commanded</source>
+        <translation>B 指令值</translation>
+    </message>
+    <message>
+        <source>B measured</source>
+        <translation>B 量測值</translation>
+    </message>
+    <message>
+        <source>Control signal Δp</source>
+        <translation>控制訊號 Δp</translation>
+    </message>
+    <message>
+        <source>Δp (bar)</source>
+        <translation>Δp (bar)</translation>
+    </message>
+    <message>
+        <source>Control signal plot</source>
+        <translation>控制訊號圖</translation>
+    </message>
+    <message>
+        <source>Δp</source>
+        <translation>Δp</translation>
+    </message>
+    <message>
+        <source>Sliding variable s and boundary layer ±φ</source>
+        <translation>滑動變數 s 與邊界層 ±φ</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Sliding variable plot</source>
+        <translation>滑動變數圖</translation>
+    </message>
+    <message>
+        <source>+φ</source>
+        <translation>+φ</translation>
+    </message>
+    <message>
+        <source>−φ</source>
+        <translation>−φ</translation>
+    </message>
+    <message>
+        <source>Estimated dynamics f̂</source>
+        <translation>估計動態 f̂</translation>
+    </message>
+    <message>
+        <source>f̂ (°/s²)</source>
+        <translation>f̂ (°/s²)</translation>
+    </message>
+    <message>
+        <source>Estimated dynamics plot</source>
+        <translation>估計動態圖</translation>
+    </message>
+    <message>
+        <source>f̂</source>
+        <translation>f̂</translation>
+    </message>
+    <message>
+        <source>Fuzzy activations ξ (white 0, dark blue 1)</source>
+        <translation>模糊激發度 ξ（白 0，深藍 1）</translation>
+    </message>
+    <message>
+        <source>Set</source>
+        <translation>集合</translation>
+    </message>
+    <message>
+        <source>Fuzzy activation strip</source>
+        <translation>模糊激發度色帶</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暫停</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>繼續</translation>
+    </message>
+    <message>
+        <source>Patient stop</source>
+        <translation>病患停止</translation>
+    </message>
+    <message>
+        <source>Reverse</source>
+        <translation>反轉</translation>
+    </message>
+    <message>
+        <source>Fault</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source>E-stop</source>
+        <translation>緊急停止</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>增益</translation>
+    </message>
+    <message>
+        <source>Lower %1°</source>
+        <translation>下限 %1°</translation>
+    </message>
+    <message>
+        <source>Upper %1°</source>
+        <translation>上限 %1°</translation>
+    </message>
+    <message>
+        <source>Prescribed min %1°</source>
+        <translation>處方最小 %1°</translation>
+    </message>
+    <message>
+        <source>Prescribed max %1°</source>
+        <translation>處方最大 %1°</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::ProgressView</name>
+    <message>
+        <source>running</source>
+        <translation>進行中</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>已中斷</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>療程</translation>
+    </message>
+    <message>
+        <source>Range reached</source>
+        <translation>達到範圍</translation>
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation>角度（°）</translation>
+    </message>
+    <message>
+        <source>Tracking error</source>
+        <translation>追蹤誤差</translation>
+    </message>
+    <message>
+        <source>RMS error (deg)</source>
+        <translation>RMS 誤差（°）</translation>
+    </message>
+    <message>
+        <source>Resistance</source>
+        <translation>阻力</translation>
+    </message>
+    <message>
+        <source>Load (Nm)</source>
+        <translation>負載（Nm）</translation>
+    </message>
+    <message>
+        <source>Reverse on load (count)</source>
+        <translation>遇阻反轉（次數）</translation>
+    </message>
+    <message>
+        <source>Completed vs prescribed time</source>
+        <translation>完成時間與處方時間</translation>
+    </message>
+    <message>
+        <source>Time (min)</source>
+        <translation>時間（分鐘）</translation>
+    </message>
+    <message>
+        <source>Range reached (min to max)</source>
+        <translation>達到範圍（最小至最大）</translation>
+    </message>
+    <message>
+        <source>Prescribed limits</source>
+        <translation>處方限制</translation>
+    </message>
+    <message>
+        <source>RMS tracking error</source>
+        <translation>RMS 追蹤誤差</translation>
+    </message>
+    <message>
+        <source>Peak load</source>
+        <translation>峰值負載</translation>
+    </message>
+    <message>
+        <source>Mean load</source>
+        <translation>平均負載</translation>
+    </message>
+    <message>
+        <source>Reverse on load</source>
+        <translation>遇阻反轉</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>Prescribed</source>
+        <translation>處方</translation>
+    </message>
+    <message>
+        <source>Range reached per session</source>
+        <translation>每次療程達到的範圍</translation>
+    </message>
+    <message>
+        <source>Tracking error per session</source>
+        <translation>每次療程的追蹤誤差</translation>
+    </message>
+    <message>
+        <source>Resistance per session</source>
+        <translation>每次療程的阻力</translation>
+    </message>
+    <message>
+        <source>Completed versus prescribed time per session</source>
+        <translation>每次療程完成時間與處方時間</translation>
+    </message>
+    <message>
+        <source>No.</source>
+        <translation>編號</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>狀態</translation>
+    </message>
+    <message>
+        <source>Range (deg)</source>
+        <translation>範圍（°）</translation>
+    </message>
+    <message>
+        <source>Peak load (Nm)</source>
+        <translation>峰值負載（Nm）</translation>
+    </message>
+    <message>
+        <source>Mean load (Nm)</source>
+        <translation>平均負載（Nm）</translation>
+    </message>
+    <message>
+        <source>Completed / prescribed (min)</source>
+        <translation>完成 / 處方（分鐘）</translation>
+    </message>
+    <message>
+        <source>Sessions of the patient</source>
+        <translation>病患的療程</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>Progress: choose a patient on the Patients page</source>
+        <translation>進展：請在病患頁面選擇病患</translation>
+    </message>
+    <message>
+        <source>Progress of %1</source>
+        <translation>%1 的進展</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::Records</name>
+    <message>
+        <source>The Qt SQL driver %1 is not installed (Debian: libqt6sql6-sqlite for SQLite, libqt6sql6-psql for PostgreSQL).</source>
+        <translation>未安裝 Qt SQL 驅動程式 %1（Debian：SQLite 請安裝 libqt6sql6-sqlite，PostgreSQL 請安裝 libqt6sql6-psql）。</translation>
+    </message>
+    <message>
+        <source>%1 was written by a newer SoftCPM (schema %2); this program knows schema %3. It was not changed.</source>
+        <translation>%1 由較新版的 SoftCPM 寫入（結構描述 %2）；本程式僅支援結構描述 %3。未變更該檔案。</translation>
+    </message>
+    <message>
+        <source>%1 is not a SoftCPM records database (it holds other data and no SoftCPM schema_info). It was not changed.</source>
+        <translation>%1 不是 SoftCPM 紀錄資料庫（其中含有其他資料，且沒有 SoftCPM schema_info）。未變更該資料庫。</translation>
+    </message>
+    <message>
+        <source>reading the database&apos;s tables</source>
+        <translation>讀取資料庫的資料表</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>無法讀取 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1 is not a SoftCPM records database (it is not an SQLite file). It was not changed.</source>
+        <translation>%1 不是 SoftCPM 紀錄資料庫（不是 SQLite 檔案）。未變更該檔案。</translation>
+    </message>
+    <message>
+        <source>%1 is damaged (integrity check: %2). It was not changed.</source>
+        <translation>%1 已損壞（完整性檢查：%2）。未變更該檔案。</translation>
+    </message>
+    <message>
+        <source>%1 is damaged (%2). It was not changed.</source>
+        <translation>%1 已損壞（%2）。未變更該檔案。</translation>
+    </message>
+    <message>
+        <source>The database location is empty; give %1.</source>
+        <translation>資料庫位置為空；請指定 %1。</translation>
+    </message>
+    <message>
+        <source>The database location &quot;sqlite:&quot; has no file path.</source>
+        <translation>資料庫位置 &quot;sqlite:&quot; 沒有檔案路徑。</translation>
+    </message>
+    <message>
+        <source>The database kind &quot;%1&quot; is not supported; give %2.</source>
+        <translation>不支援資料庫類型「%1」；請指定 %2。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL port must be between 1 and 65535 (got %1).</source>
+        <translation>PostgreSQL 連接埠必須介於 1 到 65535 之間（目前為 %1）。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location is malformed; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE, with special characters in the user name or password percent-encoded (%40 for @, %3A for :, %2F for /).</source>
+        <translation>PostgreSQL 位置格式錯誤；應為 postgresql://USER:PASSWORD@HOST:PORT/DATABASE，且使用者名稱或密碼中的特殊字元須以百分比編碼（@ 為 %40，: 為 %3A，/ 為 %2F）。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location has no host; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</source>
+        <translation>PostgreSQL 位置缺少主機；應為 postgresql://USER:PASSWORD@HOST:PORT/DATABASE。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location has no user name; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</source>
+        <translation>此 PostgreSQL 位置沒有使用者名稱；應為 postgresql://USER:PASSWORD@HOST:PORT/DATABASE。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location needs one database name after the host (postgresql://USER:PASSWORD@HOST:PORT/DATABASE).</source>
+        <translation>PostgreSQL 位置須在主機後接一個資料庫名稱（postgresql://USER:PASSWORD@HOST:PORT/DATABASE）。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location must not have options after the database name (&quot;?...&quot; or &quot;#...&quot;).</source>
+        <translation>PostgreSQL 位置在資料庫名稱後不得有選項（&quot;?...&quot; 或 &quot;#...&quot;）。</translation>
+    </message>
+    <message>
+        <source>This system has no folder for application data.</source>
+        <translation>此系統沒有應用程式資料資料夾。</translation>
+    </message>
+    <message>
+        <source>Cannot create the folder %1 for the records.</source>
+        <translation>無法建立紀錄資料夾 %1。</translation>
+    </message>
+    <message>
+        <source>The database location has no file path.</source>
+        <translation>資料庫位置沒有檔案路徑。</translation>
+    </message>
+    <message>
+        <source>%1 is not a file. It was not changed.</source>
+        <translation>%1 不是檔案，未做變更。</translation>
+    </message>
+    <message>
+        <source>Cannot connect to %1: %2</source>
+        <translation>無法連線至 %1：%2</translation>
+    </message>
+    <message>
+        <source>setting up the connection</source>
+        <translation>建立連線</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>無法開啟 %1：%2</translation>
+    </message>
+    <message>
+        <source>setting up %1</source>
+        <translation>設定 %1</translation>
+    </message>
+    <message>
+        <source>Cannot switch %1 to write-ahead logging (journal mode is &quot;%2&quot;).</source>
+        <translation>無法將 %1 切換為預寫式日誌（write-ahead logging）模式（日誌模式為 &quot;%2&quot;）。</translation>
+    </message>
+    <message>
+        <source>closing interrupted sessions</source>
+        <translation>關閉中斷的療程</translation>
+    </message>
+    <message>
+        <source>checking running sessions</source>
+        <translation>檢查執行中的療程</translation>
+    </message>
+    <message>
+        <source>marking session %1 as being recorded</source>
+        <translation>將療程 %1 標記為記錄中</translation>
+    </message>
+    <message>
+        <source>Session %1 is being recorded elsewhere.</source>
+        <translation>療程 %1 正在其他地方記錄。</translation>
+    </message>
+    <message>
+        <source>Cannot create the lock file %1 of session %2.</source>
+        <translation>無法建立療程 %2 的鎖定檔 %1。</translation>
+    </message>
+    <message>
+        <source>%1 must be %2 to %3 characters long (it has %4).</source>
+        <translation>%1 長度須為 %2 至 %3 個字元（目前為 %4）。</translation>
+    </message>
+    <message>
+        <source>%1 may have at most %2 characters (it has %3).</source>
+        <translation>%1 最多 %2 個字元（目前為 %3）。</translation>
+    </message>
+    <message>
+        <source>%1 must be between %2 and %3 %4 (got %5).</source>
+        <translation>%1 須介於 %2 與 %3 %4 之間（目前為 %5）。</translation>
+    </message>
+    <message>
+        <source>Login must be 1 to 64 characters of A-Z, a-z, 0-9, &apos;.&apos;, &apos;_&apos; or &apos;-&apos; (got &quot;%1&quot;).</source>
+        <translation>帳號須為 1 至 64 個字元，僅限 A-Z、a-z、0-9、&apos;.&apos;、&apos;_&apos; 或 &apos;-&apos;（目前為 &quot;%1&quot;）。</translation>
+    </message>
+    <message>
+        <source>Password must be 8 to 1024 characters long (it has %1).</source>
+        <translation>密碼長度須為 8 至 1024 個字元（目前為 %1）。</translation>
+    </message>
+    <message>
+        <source>Record number</source>
+        <translation>病歷號碼</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <source>Date of birth must be a valid date between 1900-01-01 and today (got &quot;%1&quot;).</source>
+        <translation>出生日期須為 1900-01-01 至今日之間的有效日期（目前為 &quot;%1&quot;）。</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>無效</translation>
+    </message>
+    <message>
+        <source>Joint must be one of %1 (got &quot;%2&quot;).</source>
+        <translation>關節須為 %1 其中之一（目前為 &quot;%2&quot;）。</translation>
+    </message>
+    <message>
+        <source>Side must be left or right (got &quot;%1&quot;).</source>
+        <translation>側別須為左側或右側（目前為 &quot;%1&quot;）。</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>備註</translation>
+    </message>
+    <message>
+        <source>Lower limit</source>
+        <translation>下限</translation>
+    </message>
+    <message>
+        <source>Upper limit</source>
+        <translation>上限</translation>
+    </message>
+    <message>
+        <source>Upper limit must be at least 5 ° above the lower limit (lower %1 °, upper %2 °).</source>
+        <translation>上限須比下限至少高 5 °（下限 %1 °，上限 %2 °）。</translation>
+    </message>
+    <message>
+        <source>Maximum speed</source>
+        <translation>最大速度</translation>
+    </message>
+    <message>
+        <source>Session time</source>
+        <translation>療程時間</translation>
+    </message>
+    <message>
+        <source>minutes</source>
+        <translation>分鐘</translation>
+    </message>
+    <message>
+        <source>Valid from must be a valid date.</source>
+        <translation>生效日期須為有效日期。</translation>
+    </message>
+    <message>
+        <source>writing the audit log</source>
+        <translation>寫入稽核日誌</translation>
+    </message>
+    <message>
+        <source>reading users</source>
+        <translation>讀取使用者</translation>
+    </message>
+    <message>
+        <source>%1 needs a signed-in user (&quot;%2&quot; is not a known user).</source>
+        <translation>%1 需要已登入的使用者（&quot;%2&quot; 不是已知使用者）。</translation>
+    </message>
+    <message>
+        <source>reading the records</source>
+        <translation>讀取紀錄</translation>
+    </message>
+    <message>
+        <source>There is no patient with id %1.</source>
+        <translation>沒有 ID 為 %1 的病患。</translation>
+    </message>
+    <message>
+        <source>saving the user</source>
+        <translation>儲存使用者</translation>
+    </message>
+    <message>
+        <source>%1 needs an active user; %2 is deactivated.</source>
+        <translation>%1 需要啟用中的使用者；%2 已停用。</translation>
+    </message>
+    <message>
+        <source>%1 needs the %2 role (%3 is %4).</source>
+        <translation>%1 需要 %2 角色（%3 為 %4）。</translation>
+    </message>
+    <message>
+        <source>Full name</source>
+        <translation>全名</translation>
+    </message>
+    <message>
+        <source>creating the administrator</source>
+        <translation>建立管理員</translation>
+    </message>
+    <message>
+        <source>The first administrator exists already; further users are created by an administrator.</source>
+        <translation>第一位管理員已存在；其他使用者須由管理員建立。</translation>
+    </message>
+    <message>
+        <source>signing in</source>
+        <translation>登入</translation>
+    </message>
+    <message>
+        <source>Creating users</source>
+        <translation>建立使用者</translation>
+    </message>
+    <message>
+        <source>creating the user</source>
+        <translation>建立使用者</translation>
+    </message>
+    <message>
+        <source>Login &quot;%1&quot; is taken already; choose another.</source>
+        <translation>帳號 &quot;%1&quot; 已被使用，請另選一個。</translation>
+    </message>
+    <message>
+        <source>Changing user roles</source>
+        <translation>變更使用者角色</translation>
+    </message>
+    <message>
+        <source>changing the user&apos;s role</source>
+        <translation>變更使用者的角色</translation>
+    </message>
+    <message>
+        <source>There is no user with id %1.</source>
+        <translation>沒有 ID 為 %1 的使用者。</translation>
+    </message>
+    <message>
+        <source>%1 is the last active administrator; make another user administrator first.</source>
+        <translation>%1 是最後一位啟用中的管理員；請先將另一位使用者設為管理員。</translation>
+    </message>
+    <message>
+        <source>Activating or deactivating users</source>
+        <translation>啟用或停用使用者</translation>
+    </message>
+    <message>
+        <source>changing the user&apos;s state</source>
+        <translation>變更使用者的狀態</translation>
+    </message>
+    <message>
+        <source>%1 is the last active administrator and cannot be deactivated; make another user administrator first.</source>
+        <translation>%1 是最後一位啟用中的管理員，無法停用；請先將另一位使用者設為管理員。</translation>
+    </message>
+    <message>
+        <source>Changing your password</source>
+        <translation>變更您的密碼</translation>
+    </message>
+    <message>
+        <source>Changing another user&apos;s password</source>
+        <translation>變更其他使用者的密碼</translation>
+    </message>
+    <message>
+        <source>changing the password</source>
+        <translation>變更密碼</translation>
+    </message>
+    <message>
+        <source>Adding patients</source>
+        <translation>新增病患</translation>
+    </message>
+    <message>
+        <source>adding the patient</source>
+        <translation>新增病患</translation>
+    </message>
+    <message>
+        <source>Record number &quot;%1&quot; belongs to another patient already.</source>
+        <translation>病歷號碼 &quot;%1&quot; 已屬於另一位病患。</translation>
+    </message>
+    <message>
+        <source>Changing patients</source>
+        <translation>修改病患資料</translation>
+    </message>
+    <message>
+        <source>changing the patient</source>
+        <translation>修改病患資料</translation>
+    </message>
+    <message>
+        <source>reading patients</source>
+        <translation>讀取病患資料</translation>
+    </message>
+    <message>
+        <source>Adding prescriptions</source>
+        <translation>新增處方</translation>
+    </message>
+    <message>
+        <source>adding the prescription</source>
+        <translation>新增處方</translation>
+    </message>
+    <message>
+        <source>reading prescriptions</source>
+        <translation>讀取處方</translation>
+    </message>
+    <message>
+        <source>Saving CPM presets</source>
+        <translation>儲存 CPM 預設組</translation>
+    </message>
+    <message>
+        <source>Preset name</source>
+        <translation>預設組名稱</translation>
+    </message>
+    <message>
+        <source>Preset settings are empty.</source>
+        <translation>預設組設定為空。</translation>
+    </message>
+    <message>
+        <source>saving the preset</source>
+        <translation>儲存預設組</translation>
+    </message>
+    <message>
+        <source>Deleting CPM presets</source>
+        <translation>刪除 CPM 預設組</translation>
+    </message>
+    <message>
+        <source>deleting the preset</source>
+        <translation>刪除預設組</translation>
+    </message>
+    <message>
+        <source>There is no preset with id %1.</source>
+        <translation>沒有 ID 為 %1 的預設組。</translation>
+    </message>
+    <message>
+        <source>reading presets</source>
+        <translation>讀取預設組</translation>
+    </message>
+    <message>
+        <source>Saving gain sets</source>
+        <translation>儲存增益組</translation>
+    </message>
+    <message>
+        <source>Gain set name</source>
+        <translation>增益組名稱</translation>
+    </message>
+    <message>
+        <source>Controller must be one of %1 (got &quot;%2&quot;).</source>
+        <translation>控制器須為 %1 其中之一（目前為 &quot;%2&quot;）。</translation>
+    </message>
+    <message>
+        <source>The gain set has no parameters.</source>
+        <translation>此增益組沒有參數。</translation>
+    </message>
+    <message>
+        <source>saving the gain set</source>
+        <translation>儲存增益組</translation>
+    </message>
+    <message>
+        <source>reading gain sets</source>
+        <translation>讀取增益組</translation>
+    </message>
+    <message>
+        <source>Changing gains</source>
+        <translation>變更增益</translation>
+    </message>
+    <message>
+        <source>Parameter name</source>
+        <translation>參數名稱</translation>
+    </message>
+    <message>
+        <source>%1 must be a finite number.</source>
+        <translation>%1 須為有限數值。</translation>
+    </message>
+    <message>
+        <source>recording the gain change</source>
+        <translation>記錄增益變更</translation>
+    </message>
+    <message>
+        <source>Changing the calibration</source>
+        <translation>變更校正</translation>
+    </message>
+    <message>
+        <source>Calibration channel</source>
+        <translation>校正通道</translation>
+    </message>
+    <message>
+        <source>recording the calibration</source>
+        <translation>記錄校正</translation>
+    </message>
+    <message>
+        <source>Starting sessions</source>
+        <translation>開始療程</translation>
+    </message>
+    <message>
+        <source>A session on a real device needs a patient; choose one first.</source>
+        <translation>在實體裝置上的療程需要病患；請先選擇病患。</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>控制器</translation>
+    </message>
+    <message>
+        <source>starting the session</source>
+        <translation>開始療程</translation>
+    </message>
+    <message>
+        <source>A finished session needs a final status (not running).</source>
+        <translation>已結束的療程需要最終狀態（非執行中）。</translation>
+    </message>
+    <message>
+        <source>finishing the session</source>
+        <translation>結束療程</translation>
+    </message>
+    <message>
+        <source>There is no session with id %1.</source>
+        <translation>沒有 ID 為 %1 的療程。</translation>
+    </message>
+    <message>
+        <source>Note kind</source>
+        <translation>備註類型</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>備註</translation>
+    </message>
+    <message>
+        <source>Note time must be a finite number of seconds &gt;= 0 (got %1).</source>
+        <translation>備註時間須為 &gt;= 0 的有限秒數（目前為 %1）。</translation>
+    </message>
+    <message>
+        <source>adding the session note</source>
+        <translation>新增療程備註</translation>
+    </message>
+    <message>
+        <source>reading sessions</source>
+        <translation>讀取療程</translation>
+    </message>
+    <message>
+        <source>Reading the audit log</source>
+        <translation>讀取稽核日誌</translation>
+    </message>
+    <message>
+        <source>reading the audit log</source>
+        <translation>讀取稽核日誌</translation>
+    </message>
+    <message>
+        <source>creating the records schema</source>
+        <translation>建立紀錄資料庫結構</translation>
+    </message>
+    <message>
+        <source>adding CPM presets to the records schema</source>
+        <translation>將 CPM 預設組加入紀錄資料庫結構</translation>
+    </message>
+    <message>
+        <source>reading schema_info</source>
+        <translation>讀取 schema_info</translation>
+    </message>
+    <message>
+        <source>The records database has no valid schema version (&quot;%1&quot;).</source>
+        <translation>紀錄資料庫沒有有效的結構版本（&quot;%1&quot;）。</translation>
+    </message>
+    <message>
+        <source>migrating the records schema</source>
+        <translation>遷移紀錄資料庫結構</translation>
+    </message>
+    <message>
+        <source>locking the records schema</source>
+        <translation>鎖定紀錄資料庫結構</translation>
+    </message>
+    <message>
+        <source>The records schema went back from version %1 to %2 while it was being migrated.</source>
+        <translation>紀錄資料庫結構在遷移期間由版本 %1 退回至 %2。</translation>
+    </message>
+    <message>
+        <source>No migration from schema %1.</source>
+        <translation>無法從結構版本 %1 遷移。</translation>
+    </message>
+    <message>
+        <source>recording the schema version</source>
+        <translation>記錄結構版本</translation>
+    </message>
+    <message>
+        <source>Error while %1: %2</source>
+        <translation>%1時發生錯誤：%2</translation>
+    </message>
+    <message>
+        <source>Error while %1: no id was returned.</source>
+        <translation>%1時發生錯誤：未傳回 ID。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::ReplayPlotWindow</name>
+    <message>
+        <source>Replay: %1</source>
+        <translation>重播：%1</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples over %3 s (drag to zoom, right click to zoom out)</source>
+        <translation>%1：%2 筆樣本，共 %3 秒（拖曳以放大，按右鍵縮小）</translation>
+    </message>
+    <message>
+        <source>Angle and reference</source>
+        <translation>角度與參考值</translation>
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation>角度（°）</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>時間（秒）</translation>
+    </message>
+    <message>
+        <source>Tracking error</source>
+        <translation>追蹤誤差</translation>
+    </message>
+    <message>
+        <source>Error (deg)</source>
+        <translation>誤差（°）</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>參考值</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>角度</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>誤差</translation>
+    </message>
+    <message>
+        <source>Replayed angle and reference</source>
+        <translation>重播的角度與參考值</translation>
+    </message>
+    <message>
+        <source>Replayed tracking error</source>
+        <translation>重播的追蹤誤差</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::ReportLayout</name>
+    <message>
+        <source>(none)</source>
+        <translation>（無）</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionHost</name>
+    <message>
+        <source>Device configuration failed: %1</source>
+        <translation>裝置設定失敗：%1</translation>
+    </message>
+    <message>
+        <source>Device activation failed: %1</source>
+        <translation>裝置啟動失敗：%1</translation>
+    </message>
+    <message>
+        <source>The session cannot be recorded: %1</source>
+        <translation>無法記錄此療程：%1</translation>
+    </message>
+    <message>
+        <source>The control loop cannot start: %1</source>
+        <translation>控制迴路無法啟動：%1</translation>
+    </message>
+    <message>
+        <source>No session is running.</source>
+        <translation>沒有執行中的療程。</translation>
+    </message>
+    <message>
+        <source>Changing gains needs the engineer role.</source>
+        <translation>變更增益需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>parameter %1 %2 -&gt; %3 by %4</source>
+        <translation>參數 %1 %2 -&gt; %3，由 %4 變更</translation>
+    </message>
+    <message>
+        <source>The gain change was applied but not recorded: %1</source>
+        <translation>增益變更已套用但未記錄：%1</translation>
+    </message>
+    <message>
+        <source>Recording failed: %1</source>
+        <translation>記錄失敗：%1</translation>
+    </message>
+    <message>
+        <source>The session record could not be closed: %1</source>
+        <translation>無法關閉療程紀錄：%1</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionProgressPanel</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>閒置</translation>
+    </message>
+    <message>
+        <source>Pre-start checks</source>
+        <translation>啟動前檢查</translation>
+    </message>
+    <message>
+        <source>Moving to the start</source>
+        <translation>移動至起始位置</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>執行中</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>已暫停</translation>
+    </message>
+    <message>
+        <source>Finishing</source>
+        <translation>結束中</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>完成</translation>
+    </message>
+    <message>
+        <source>Safe stop</source>
+        <translation>安全停止</translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>Session progress</source>
+        <translation>療程進度</translation>
+    </message>
+    <message>
+        <source>State:</source>
+        <translation>狀態：</translation>
+    </message>
+    <message>
+        <source>Elapsed:</source>
+        <translation>已經過：</translation>
+    </message>
+    <message>
+        <source>Remaining:</source>
+        <translation>剩餘：</translation>
+    </message>
+    <message>
+        <source>Cycles:</source>
+        <translation>循環數：</translation>
+    </message>
+    <message>
+        <source>Range reached:</source>
+        <translation>已達範圍：</translation>
+    </message>
+    <message>
+        <source>Session state</source>
+        <translation>療程狀態</translation>
+    </message>
+    <message>
+        <source>Elapsed time</source>
+        <translation>已經過時間</translation>
+    </message>
+    <message>
+        <source>Remaining time</source>
+        <translation>剩餘時間</translation>
+    </message>
+    <message>
+        <source>Cycles done</source>
+        <translation>已完成循環數</translation>
+    </message>
+    <message>
+        <source>Range reached</source>
+        <translation>已達範圍</translation>
+    </message>
+    <message>
+        <source>Estimated from the planned session; pauses add to it.</source>
+        <translation>依計畫療程估計；暫停時間會另外累加。</translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>No session</source>
+        <translation>無療程</translation>
+    </message>
+    <message>
+        <source>Preparing the device</source>
+        <translation>正在準備裝置</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>about %1</source>
+        <translation>約 %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>%1 of about %2</source>
+        <translation>%1 / 約 %2</translation>
+    </message>
+    <message>
+        <source>set %1 to %2</source>
+        <translation>設定 %1 至 %2</translation>
+    </message>
+    <message>
+        <source>%1 to %2 (%3)</source>
+        <translation>%1 至 %2（%3）</translation>
+    </message>
+    <message>
+        <source>not yet (%1)</source>
+        <translation>尚未（%1）</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionSetupPage</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>The session could not start: %1</source>
+        <translation>療程無法開始：%1</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>Searc&amp;h:</source>
+        <translation>搜尋(&amp;H)：</translation>
+    </message>
+    <message>
+        <source>record number or name</source>
+        <translation>病歷號碼或姓名</translation>
+    </message>
+    <message>
+        <source>Search patients</source>
+        <translation>搜尋病患</translation>
+    </message>
+    <message>
+        <source>&amp;Patient:</source>
+        <translation>病患(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>The patient on the machine. Without a patient a session may only run on a simulated device (training).</source>
+        <translation>在機器上的病患。未選病患時，療程只能在模擬裝置上執行（訓練）。</translation>
+    </message>
+    <message>
+        <source>No patient (simulation training)</source>
+        <translation>無病患（模擬訓練）</translation>
+    </message>
+    <message>
+        <source>Joint si&amp;de:</source>
+        <translation>關節側別(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左側</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右側</translation>
+    </message>
+    <message>
+        <source>Joint side</source>
+        <translation>關節側別</translation>
+    </message>
+    <message>
+        <source>CPM motion</source>
+        <translation>CPM 運動</translation>
+    </message>
+    <message>
+        <source>&amp;Lower angle:</source>
+        <translation>下限角度(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>&amp;Upper angle:</source>
+        <translation>上限角度(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>&amp;Speed:</source>
+        <translation>速度(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>Pause at lo&amp;wer end:</source>
+        <translation>下端暫停(&amp;W)：</translation>
+    </message>
+    <message>
+        <source>Pause at upp&amp;er end:</source>
+        <translation>上端暫停(&amp;E)：</translation>
+    </message>
+    <message>
+        <source>C&amp;ycles:</source>
+        <translation>循環數(&amp;Y)：</translation>
+    </message>
+    <message>
+        <source>Dura&amp;tion:</source>
+        <translation>時長(&amp;T)：</translation>
+    </message>
+    <message>
+        <source>&amp;Warm-up cycles:</source>
+        <translation>暖身循環數(&amp;W)：</translation>
+    </message>
+    <message>
+        <source>&amp;Rest angle:</source>
+        <translation>休息角度(&amp;R)：</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> deg/s</source>
+        <translation> deg/s</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Lower angle in degrees</source>
+        <translation>下限角度（度）</translation>
+    </message>
+    <message>
+        <source>Upper angle in degrees</source>
+        <translation>上限角度（度）</translation>
+    </message>
+    <message>
+        <source>Speed in degrees per second</source>
+        <translation>速度（度/秒）</translation>
+    </message>
+    <message>
+        <source>Pause at the lower end in seconds</source>
+        <translation>下端暫停（秒）</translation>
+    </message>
+    <message>
+        <source>Pause at the upper end in seconds</source>
+        <translation>上端暫停（秒）</translation>
+    </message>
+    <message>
+        <source>Run for a number of cycles</source>
+        <translation>依循環數執行</translation>
+    </message>
+    <message>
+        <source>Number of cycles</source>
+        <translation>循環數</translation>
+    </message>
+    <message>
+        <source>Run for a duration</source>
+        <translation>依時長執行</translation>
+    </message>
+    <message>
+        <source>Duration in minutes</source>
+        <translation>時長（分鐘）</translation>
+    </message>
+    <message>
+        <source>Warm-up cycles</source>
+        <translation>暖身循環數</translation>
+    </message>
+    <message>
+        <source>Set a rest angle</source>
+        <translation>設定休息角度</translation>
+    </message>
+    <message>
+        <source>Rest angle in degrees</source>
+        <translation>休息角度（度）</translation>
+    </message>
+    <message>
+        <source>Where each cycle turns at the bottom; inside the machine&apos;s range and the prescription.</source>
+        <translation>每個循環在底端折返的位置；須在機器範圍與處方範圍內。</translation>
+    </message>
+    <message>
+        <source>Where each cycle turns at the top; at least %1 above the lower angle.</source>
+        <translation>每個循環在頂端折返的位置；須比下限角度至少高 %1。</translation>
+    </message>
+    <message>
+        <source>Cruise speed of each stroke, %1–%2 deg/s and at most the prescribed maximum.</source>
+        <translation>每次行程的巡航速度，%1–%2 deg/s，且不超過處方最大值。</translation>
+    </message>
+    <message>
+        <source>Rest at the lower end at the start of every cycle, 0–%1 s.</source>
+        <translation>每個循環開始時於下端停留，0–%1 s。</translation>
+    </message>
+    <message>
+        <source>Rest at the upper end, 0–%1 s.</source>
+        <translation>於上端停留，0–%1 s。</translation>
+    </message>
+    <message>
+        <source>Number of cycles, 1–%1.</source>
+        <translation>循環數，1–%1。</translation>
+    </message>
+    <message>
+        <source>Run time in minutes; the cycle in progress is completed.</source>
+        <translation>執行時間（分鐘）；進行中的循環會完成。</translation>
+    </message>
+    <message>
+        <source>Cycles over which the range widens from the centre to the full range, 0–%1.</source>
+        <translation>範圍由中心逐步擴大至完整範圍的循環數，0–%1。</translation>
+    </message>
+    <message>
+        <source>Where the joint goes before the start and after the end. Unset: 0° (or the nearest allowed angle).</source>
+        <translation>關節在開始前與結束後所處的位置。未設定：0°（或最接近的允許角度）。</translation>
+    </message>
+    <message>
+        <source>Presets of this patient</source>
+        <translation>此病患的預設組</translation>
+    </message>
+    <message>
+        <source>Saved presets</source>
+        <translation>已儲存的預設組</translation>
+    </message>
+    <message>
+        <source>L&amp;oad</source>
+        <translation>載入(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Load the chosen preset</source>
+        <translation>載入所選預設組</translation>
+    </message>
+    <message>
+        <source>Dele&amp;te</source>
+        <translation>刪除(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Delete the chosen preset</source>
+        <translation>刪除所選預設組</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>名稱(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Name of the preset to save</source>
+        <translation>要儲存的預設組名稱</translation>
+    </message>
+    <message>
+        <source>e.g. week 2, gentle</source>
+        <translation>例如：第 2 週、輕柔</translation>
+    </message>
+    <message>
+        <source>Sa&amp;ve preset</source>
+        <translation>儲存預設組(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Save the fields as a preset</source>
+        <translation>將欄位儲存為預設組</translation>
+    </message>
+    <message>
+        <source>&amp;Start session</source>
+        <translation>開始療程(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation>開始療程</translation>
+    </message>
+    <message>
+        <source>Setup status</source>
+        <translation>設定狀態</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3 %4</source>
+        <translation>%1 · %2 · %3 %4</translation>
+    </message>
+    <message>
+        <source>The patient list could not be read: %1</source>
+        <translation>無法讀取病患清單：%1</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s record could not be read: %1</source>
+        <translation>無法讀取病患紀錄：%1</translation>
+    </message>
+    <message>
+        <source>Training on the simulated joint: the machine&apos;s range applies instead of a prescription.</source>
+        <translation>在模擬關節上訓練：套用機器範圍而非處方。</translation>
+    </message>
+    <message>
+        <source>Choose the patient on the machine.</source>
+        <translation>請選擇在機器上的病患。</translation>
+    </message>
+    <message>
+        <source>Record %1, %2, %3 %4.</source>
+        <translation>病歷 %1，%2，%3 %4。</translation>
+    </message>
+    <message>
+        <source>Prescription from %1: %2 to %3, at most %4 deg/s, %5 min per session.</source>
+        <translation>%1 起的處方：%2 至 %3，最高 %4 deg/s，每次療程 %5 min。</translation>
+    </message>
+    <message>
+        <source>No prescription is valid today.</source>
+        <translation>今日沒有有效的處方。</translation>
+    </message>
+    <message>
+        <source>Log in to start a session.</source>
+        <translation>請登入以開始療程。</translation>
+    </message>
+    <message>
+        <source>Choose a patient: only a simulated device may run without one (training).</source>
+        <translation>請選擇病患：只有模擬裝置可在無病患時執行（訓練）。</translation>
+    </message>
+    <message>
+        <source>This patient has no prescription valid today: a clinician must prescribe the range and speed first.</source>
+        <translation>此病患今日沒有有效處方：須先由臨床人員開立範圍與速度。</translation>
+    </message>
+    <message>
+        <source>Lower angle %1 is outside the machine&apos;s range %2 to %3</source>
+        <translation>下限角度 %1 超出機器範圍 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>Lower angle %1 is below the prescription&apos;s %2</source>
+        <translation>下限角度 %1 低於處方的 %2</translation>
+    </message>
+    <message>
+        <source>Lower angle %1 exceeds the prescription&apos;s upper angle %2</source>
+        <translation>下限角度 %1 超過處方的上限角度 %2</translation>
+    </message>
+    <message>
+        <source>Upper angle %1 is outside the machine&apos;s range %2 to %3</source>
+        <translation>上限角度 %1 超出機器範圍 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>Upper angle %1 exceeds the prescription&apos;s %2</source>
+        <translation>上限角度 %1 超過處方的 %2</translation>
+    </message>
+    <message>
+        <source>Upper angle %1 is below the prescription&apos;s lower angle %2</source>
+        <translation>上限角度 %1 低於處方的下限角度 %2</translation>
+    </message>
+    <message>
+        <source>Upper angle %1 must be at least %2 above the lower angle %3</source>
+        <translation>上限角度 %1 須比下限角度 %3 至少高 %2</translation>
+    </message>
+    <message>
+        <source>Speed must be %1–%2 deg/s</source>
+        <translation>速度須為 %1–%2 deg/s</translation>
+    </message>
+    <message>
+        <source>Speed %1 deg/s exceeds the prescription&apos;s maximum of %2 deg/s</source>
+        <translation>速度 %1 deg/s 超過處方最大值 %2 deg/s</translation>
+    </message>
+    <message>
+        <source>Pause at the lower end must be 0–%1 s</source>
+        <translation>下端暫停須為 0–%1 s</translation>
+    </message>
+    <message>
+        <source>Pause at the upper end must be 0–%1 s</source>
+        <translation>上端暫停須為 0–%1 s</translation>
+    </message>
+    <message>
+        <source>Cycles must be 1–%1</source>
+        <translation>循環數須為 1–%1</translation>
+    </message>
+    <message>
+        <source>Duration must be more than 0 and at most %1 min</source>
+        <translation>時長須大於 0 且不超過 %1 min</translation>
+    </message>
+    <message>
+        <source>Warm-up must be 0–%1 cycles</source>
+        <translation>暖身須為 0–%1 個循環</translation>
+    </message>
+    <message>
+        <source>Every cycle is a warm-up cycle: the full range is never reached</source>
+        <translation>每個循環都是暖身循環：永遠不會達到完整範圍</translation>
+    </message>
+    <message>
+        <source>Rest angle %1 is outside the machine&apos;s range %2 to %3</source>
+        <translation>休息角度 %1 超出機器範圍 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>Rest angle %1 is outside the prescription&apos;s %2 to %3</source>
+        <translation>休息角度 %1 超出處方範圍 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>Planned %1 exceeds the prescribed %2 min per session</source>
+        <translation>計畫的 %1 超過處方每次療程 %2 min</translation>
+    </message>
+    <message>
+        <source>fix the fields marked in red.</source>
+        <translation>請修正紅色標示的欄位。</translation>
+    </message>
+    <message>
+        <source>A session is in progress.</source>
+        <translation>療程進行中。</translation>
+    </message>
+    <message>
+        <source>A session is in progress: the settings are read-only.</source>
+        <translation>療程進行中：設定為唯讀。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n problem(s) to fix before the start. First: %1</source>
+        <translation>
+            <numerusform>開始前須修正 %n 個問題。第一個：%1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Ready: %n cycle(s), about %1.</source>
+        <translation>
+            <numerusform>就緒：%n 個循環，約 %1。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Training without a patient (simulated joint).</source>
+        <translation>無病患訓練（模擬關節）。</translation>
+    </message>
+    <message>
+        <source>Note: %1.</source>
+        <translation>注意：%1。</translation>
+    </message>
+    <message>
+        <source>Start the session with these settings.</source>
+        <translation>以這些設定開始療程。</translation>
+    </message>
+    <message>
+        <source>The session could not start: another one is running.</source>
+        <translation>療程無法開始：另一個療程正在執行。</translation>
+    </message>
+    <message>
+        <source>The presets could not be read: %1</source>
+        <translation>無法讀取預設組：%1</translation>
+    </message>
+    <message>
+        <source>Preset name: 1–100 characters.</source>
+        <translation>預設組名稱：1–100 個字元。</translation>
+    </message>
+    <message>
+        <source>The preset was not saved: %1</source>
+        <translation>預設組未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Preset “%1” saved.</source>
+        <translation>已儲存預設組「%1」。</translation>
+    </message>
+    <message>
+        <source>Preset “%1” loaded.</source>
+        <translation>已載入預設組「%1」。</translation>
+    </message>
+    <message>
+        <source>The preset no longer exists.</source>
+        <translation>此預設組已不存在。</translation>
+    </message>
+    <message>
+        <source>The preset could not be read: %1</source>
+        <translation>無法讀取預設組：%1</translation>
+    </message>
+    <message>
+        <source>The preset was not deleted: %1</source>
+        <translation>預設組未刪除：%1</translation>
+    </message>
+    <message>
+        <source>Preset “%1” deleted.</source>
+        <translation>已刪除預設組「%1」。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionsPage</name>
+    <message>
+        <source>&amp;Sessions</source>
+        <translation>療程紀錄(&amp;S)</translation>
+    </message>
+    <message>
+        <source>P&amp;rogress</source>
+        <translation>進展(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Show recent sessions of &amp;all patients</source>
+        <translation>顯示所有病患的最近療程(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Show recent sessions of all patients</source>
+        <translation>顯示所有病患的最近療程</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>時長</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>使用者</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>控制器</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>狀態</translation>
+    </message>
+    <message>
+        <source>Range reached</source>
+        <translation>達到範圍</translation>
+    </message>
+    <message>
+        <source>RMS error</source>
+        <translation>RMS 誤差</translation>
+    </message>
+    <message>
+        <source>Recorded sessions</source>
+        <translation>已記錄的療程</translation>
+    </message>
+    <message>
+        <source>&amp;Export CSV/JSON…</source>
+        <translation>匯出 CSV/JSON(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Export the session as CSV and JSON</source>
+        <translation>將療程匯出為 CSV 與 JSON</translation>
+    </message>
+    <message>
+        <source>Writes samples.csv, events.csv and session.json</source>
+        <translation>寫入 samples.csv、events.csv 與 session.json</translation>
+    </message>
+    <message>
+        <source>PDF re&amp;port…</source>
+        <translation>PDF 報告(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>Write the session&apos;s PDF report</source>
+        <translation>寫入療程的 PDF 報告</translation>
+    </message>
+    <message>
+        <source>&amp;Import CSV for replay…</source>
+        <translation>匯入 CSV 以重播(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Import a samples CSV for replay</source>
+        <translation>匯入樣本 CSV 以重播</translation>
+    </message>
+    <message>
+        <source>Working</source>
+        <translation>處理中</translation>
+    </message>
+    <message>
+        <source>Export status</source>
+        <translation>匯出狀態</translation>
+    </message>
+    <message>
+        <source>Recent sessions (all patients)</source>
+        <translation>最近療程（所有病患）</translation>
+    </message>
+    <message>
+        <source>Sessions of %1</source>
+        <translation>%1 的療程</translation>
+    </message>
+    <message>
+        <source>training</source>
+        <translation>訓練</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>進行中</translation>
+    </message>
+    <message>
+        <source>SIM: %1</source>
+        <translation>模擬：%1</translation>
+    </message>
+    <message>
+        <source>Simulated joint: no patient was treated</source>
+        <translation>模擬關節：未治療任何病患</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>已中斷</translation>
+    </message>
+    <message>
+        <source>The program ended while this session was recorded</source>
+        <translation>記錄此療程時程式已結束</translation>
+    </message>
+    <message>
+        <source>Ended in the safe state (fault or emergency stop)</source>
+        <translation>以安全狀態結束（故障或緊急停止）</translation>
+    </message>
+    <message>
+        <source>%1° (%2° to %3°)</source>
+        <translation>%1°（%2° 至 %3°）</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Export session %1 into</source>
+        <translation>匯出療程 %1 至</translation>
+    </message>
+    <message>
+        <source>Exporting session %1…</source>
+        <translation>正在匯出療程 %1…</translation>
+    </message>
+    <message>
+        <source>Session %1 exported to %2 (samples.csv, events.csv, session.json).</source>
+        <translation>療程 %1 已匯出至 %2（samples.csv、events.csv、session.json）。</translation>
+    </message>
+    <message>
+        <source>PDF report of session %1</source>
+        <translation>療程 %1 的 PDF 報告</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF 檔案 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Writing the report of session %1…</source>
+        <translation>正在寫入療程 %1 的報告…</translation>
+    </message>
+    <message>
+        <source>Report of session %1 written to %2.</source>
+        <translation>療程 %1 的報告已寫入 %2。</translation>
+    </message>
+    <message>
+        <source>Samples CSV to replay</source>
+        <translation>要重播的樣本 CSV</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV 檔案 (*.csv);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>正在讀取 %1…</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples opened for replay.</source>
+        <translation>%1：已開啟 %2 筆樣本供重播。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SettingsDialog</name>
+    <message>
+        <source>Language: the translation for %1 is missing.</source>
+        <translation>語言：缺少 %1 的翻譯。</translation>
+    </message>
+    <message>
+        <source>Records database file</source>
+        <translation>病歷資料庫檔案</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db);;All files (*)</source>
+        <translation>SQLite 資料庫 (*.sqlite *.db);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Device config file</source>
+        <translation>裝置設定檔</translation>
+    </message>
+    <message>
+        <source>JSON files (*.json);;All files (*)</source>
+        <translation>JSON 檔案 (*.json);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>設定</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>語言</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>語言(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>Interface language</source>
+        <translation>介面語言</translation>
+    </message>
+    <message>
+        <source>Switches at once and is remembered</source>
+        <translation>立即切換並記住</translation>
+    </message>
+    <message>
+        <source>Records database</source>
+        <translation>病歷資料庫</translation>
+    </message>
+    <message>
+        <source>&amp;SQLite file on this computer</source>
+        <translation>本機 SQLite 檔案(&amp;S)</translation>
+    </message>
+    <message>
+        <source>SQLite file on this computer</source>
+        <translation>本機 SQLite 檔案</translation>
+    </message>
+    <message>
+        <source>PostgreSQL server</source>
+        <translation>PostgreSQL 伺服器</translation>
+    </message>
+    <message>
+        <source>&amp;File:</source>
+        <translation>檔案(&amp;F)：</translation>
+    </message>
+    <message>
+        <source>SQLite database file</source>
+        <translation>SQLite 資料庫檔案</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>瀏覽(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Choose the SQLite database file</source>
+        <translation>選擇 SQLite 資料庫檔案</translation>
+    </message>
+    <message>
+        <source>&amp;Host:</source>
+        <translation>主機(&amp;H)：</translation>
+    </message>
+    <message>
+        <source>PostgreSQL host</source>
+        <translation>PostgreSQL 主機</translation>
+    </message>
+    <message>
+        <source>P&amp;ort:</source>
+        <translation>連接埠(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>PostgreSQL port</source>
+        <translation>PostgreSQL 連接埠</translation>
+    </message>
+    <message>
+        <source>1 to 65535 (PostgreSQL&apos;s default: 5432)</source>
+        <translation>1 至 65535（PostgreSQL 預設：5432）</translation>
+    </message>
+    <message>
+        <source>&amp;Database:</source>
+        <translation>資料庫(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>PostgreSQL database name</source>
+        <translation>PostgreSQL 資料庫名稱</translation>
+    </message>
+    <message>
+        <source>&amp;User:</source>
+        <translation>使用者(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>PostgreSQL user</source>
+        <translation>PostgreSQL 使用者</translation>
+    </message>
+    <message>
+        <source>Pass&amp;word:</source>
+        <translation>密碼(&amp;W)：</translation>
+    </message>
+    <message>
+        <source>PostgreSQL password</source>
+        <translation>PostgreSQL 密碼</translation>
+    </message>
+    <message>
+        <source>A change of the database takes effect at the next start of SoftCPM.</source>
+        <translation>資料庫的變更將於下次啟動 SoftCPM 時生效。</translation>
+    </message>
+    <message>
+        <source>Security</source>
+        <translation>安全性</translation>
+    </message>
+    <message>
+        <source>Automatic logoff &amp;after:</source>
+        <translation>自動登出時間(&amp;A)：</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> 分鐘</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>永不</translation>
+    </message>
+    <message>
+        <source>Automatic logoff after minutes of inactivity</source>
+        <translation>無操作幾分鐘後自動登出</translation>
+    </message>
+    <message>
+        <source>0 to %1 minutes without input; 0: never</source>
+        <translation>無操作 0 至 %1 分鐘；0：永不</translation>
+    </message>
+    <message>
+        <source>Device (engineers)</source>
+        <translation>裝置（工程師）</translation>
+    </message>
+    <message>
+        <source>D&amp;evice:</source>
+        <translation>裝置(&amp;E)：</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>sim, modbus://HOST:PORT or comedi:/dev/comediN</source>
+        <translation>sim、modbus://HOST:PORT 或 comedi:/dev/comediN</translation>
+    </message>
+    <message>
+        <source>&amp;Config file:</source>
+        <translation>設定檔(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>預設</translation>
+    </message>
+    <message>
+        <source>Choose the device config file</source>
+        <translation>選擇裝置設定檔</translation>
+    </message>
+    <message>
+        <source>A new device is used at once when no session runs, otherwise at the next start. A new config file is used at the next start.</source>
+        <translation>若無療程進行中，新裝置會立即使用，否則於下次啟動時使用。新的設定檔於下次啟動時使用。</translation>
+    </message>
+    <message>
+        <source>The stored database location is invalid: %1</source>
+        <translation>已儲存的資料庫位置無效：%1</translation>
+    </message>
+    <message>
+        <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
+        <translation>裝置：Modbus 連接埠必須介於 1 至 65535（輸入為 %1）。</translation>
+    </message>
+    <message>
+        <source>Device: &quot;%1&quot; is not a device; use sim, modbus://HOST:PORT (port 1 to 65535) or comedi:/dev/comediN.</source>
+        <translation>裝置：「%1」不是有效的裝置；請使用 sim、modbus://HOST:PORT（連接埠 1 至 65535）或 comedi:/dev/comediN。</translation>
+    </message>
+    <message>
+        <source>Database file: give the path of the SQLite file.</source>
+        <translation>資料庫檔案：請輸入 SQLite 檔案的路徑。</translation>
+    </message>
+    <message>
+        <source>Host: give the PostgreSQL server&apos;s host name or address.</source>
+        <translation>主機：請輸入 PostgreSQL 伺服器的主機名稱或位址。</translation>
+    </message>
+    <message>
+        <source>Database: give the name of the PostgreSQL database.</source>
+        <translation>資料庫：請輸入 PostgreSQL 資料庫名稱。</translation>
+    </message>
+    <message>
+        <source>User: give the PostgreSQL user name.</source>
+        <translation>使用者：請輸入 PostgreSQL 使用者名稱。</translation>
+    </message>
+    <message>
+        <source>Automatic logoff: %1 min is outside 0 to %2 min.</source>
+        <translation>自動登出：%1 分鐘超出 0 至 %2 分鐘的範圍。</translation>
+    </message>
+    <message>
+        <source>Device: %1</source>
+        <translation>裝置：%1</translation>
+    </message>
+    <message>
+        <source>Device switched to %1.</source>
+        <translation>已切換裝置為 %1。</translation>
+    </message>
+    <message>
+        <source>The device %1 is used at the next start (a session runs).</source>
+        <translation>裝置 %1 將於下次啟動時使用（療程進行中）。</translation>
+    </message>
+    <message>
+        <source>The settings could not be saved (%1).</source>
+        <translation>無法儲存設定（%1）。</translation>
+    </message>
+    <message>
+        <source>The records database changes at the next start.</source>
+        <translation>病歷資料庫將於下次啟動時變更。</translation>
+    </message>
+    <message>
+        <source>&amp;PostgreSQL server (shared by several stations)</source>
+        <translation>PostgreSQL 伺服器（多個工作站共用）(&amp;P)</translation>
+    </message>
+    <message>
+        <source>B&amp;rowse…</source>
+        <translation>瀏覽(&amp;R)…</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::TrainingPanel</name>
+    <message>
+        <source>torque pulse ended</source>
+        <translation>扭矩脈衝結束</translation>
+    </message>
+    <message>
+        <source>patient released the stop button</source>
+        <translation>病患已放開停止按鈕</translation>
+    </message>
+    <message>
+        <source>simulated patient for the next session: %1</source>
+        <translation>下一療程的模擬病患：%1</translation>
+    </message>
+    <message>
+        <source>session started (simulated patient: %1)</source>
+        <translation>療程已開始（模擬病患：%1）</translation>
+    </message>
+    <message>
+        <source>session ended</source>
+        <translation>療程已結束</translation>
+    </message>
+    <message>
+        <source>typical limb</source>
+        <translation>一般肢體</translation>
+    </message>
+    <message>
+        <source>light limb</source>
+        <translation>較輕肢體</translation>
+    </message>
+    <message>
+        <source>heavy limb</source>
+        <translation>較重肢體</translation>
+    </message>
+    <message>
+        <source>stiff joint</source>
+        <translation>僵硬關節</translation>
+    </message>
+    <message>
+        <source>spastic (bursts)</source>
+        <translation>痙攣（陣發）</translation>
+    </message>
+    <message>
+        <source>resisting patient</source>
+        <translation>抗拒的病患</translation>
+    </message>
+    <message>
+        <source>refused: training injections work only on the simulated device</source>
+        <translation>已拒絕：訓練注入僅能用於模擬裝置</translation>
+    </message>
+    <message>
+        <source>refused: start a session first</source>
+        <translation>已拒絕：請先開始療程</translation>
+    </message>
+    <message>
+        <source>torque pulse %1 N·m for %2 s</source>
+        <translation>扭矩脈衝 %1 N·m，持續 %2 s</translation>
+    </message>
+    <message>
+        <source>angle sensor offset by %1 deg</source>
+        <translation>角度感測器偏移 %1 deg</translation>
+    </message>
+    <message>
+        <source>refused: %1 could not be injected</source>
+        <translation>已拒絕：無法注入 %1</translation>
+    </message>
+    <message>
+        <source>state %1 → %2</source>
+        <translation>狀態 %1 → %2</translation>
+    </message>
+    <message>
+        <source>fault %1 (value %2, limit %3)</source>
+        <translation>故障 %1（數值 %2，限制 %3）</translation>
+    </message>
+    <message>
+        <source>reverse on load: the patient resisted with %1 N·m (threshold %2)</source>
+        <translation>負載反轉：病患以 %1 N·m 抵抗（閾值 %2）</translation>
+    </message>
+    <message>
+        <source>patient stop button</source>
+        <translation>病患停止按鈕</translation>
+    </message>
+    <message>
+        <source> — %1 s after the injection</source>
+        <translation> — 注入後 %1 s</translation>
+    </message>
+    <message>
+        <source>machine [t = %1 s]: %2</source>
+        <translation>機器 [t = %1 s]：%2</translation>
+    </message>
+    <message>
+        <source>&amp;Disturbance torque pulse</source>
+        <translation>干擾扭矩脈衝(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Angle sensor &amp;stuck</source>
+        <translation>角度感測器卡住(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Angle sensor &amp;out of range</source>
+        <translation>角度感測器超出範圍(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Angle sensor o&amp;ffset</source>
+        <translation>角度感測器偏移(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Valve a stuck</source>
+        <translation>閥 a 卡住(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Muscle a &amp;leak</source>
+        <translation>肌肉 a 洩漏(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Pressure spike</source>
+        <translation>壓力突波(&amp;P)</translation>
+    </message>
+    <message>
+        <source>DA&amp;Q loss (read errors)</source>
+        <translation>DAQ 中斷（讀取錯誤）(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>Patient s&amp;top button</source>
+        <translation>病患停止按鈕(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Clear fault</source>
+        <translation>清除故障(&amp;C)</translation>
+    </message>
+    <message>
+        <source>the controller rejects the push and keeps tracking; a pulse against the motion beyond the reverse-on-load threshold (3 N·m by default) turns the stroke around.</source>
+        <translation>控制器會抵抗推力並持續追蹤；與運動方向相反且超過負載反轉閾值（預設 3 N·m）的脈衝會使行程反轉。</translation>
+    </message>
+    <message>
+        <source>the supervisor detects the frozen reading (sensor_stuck) within 0.1 s of the reference moving and stops safely: valves hold, the limb stays put.</source>
+        <translation>監控器在參考值移動後 0.1 s 內偵測到凍結的讀值（sensor_stuck）並安全停止：閥門保持，肢體維持不動。</translation>
+    </message>
+    <message>
+        <source>the supervisor stops safely on the same tick (sensor_out_of_range, within 1 ms): valves hold.</source>
+        <translation>監控器在同一個週期內安全停止（sensor_out_of_range，1 ms 內）：閥門保持。</translation>
+    </message>
+    <message>
+        <source>nothing can detect this from the angle alone: the controller follows the wrong reading, so the real joint is off by the offset; the range check stops the session if the reading leaves the prescribed range. Only calibration finds it.</source>
+        <translation>僅憑角度無法偵測此情況：控制器跟隨錯誤讀值，因此實際關節會偏移該量；若讀值離開處方範圍，範圍檢查會停止療程。只有校正才能發現。</translation>
+    </message>
+    <message>
+        <source>the measured pressure stops following the command; the supervisor stops safely within 0.3 s (pressure_not_following).</source>
+        <translation>量測壓力不再跟隨指令；監控器在 0.3 s 內安全停止（pressure_not_following）。</translation>
+    </message>
+    <message>
+        <source>muscle a&apos;s pressure falls to half; the supervisor stops safely within 0.3 s (pressure_not_following).</source>
+        <translation>肌肉 a 的壓力降至一半；監控器在 0.3 s 內安全停止（pressure_not_following）。</translation>
+    </message>
+    <message>
+        <source>the supervisor stops safely on the same tick (pressure_limit): both valves are equalised at p0.</source>
+        <translation>監控器在同一個週期內安全停止（pressure_limit）：兩個閥門均衡於 p0。</translation>
+    </message>
+    <message>
+        <source>three failed reads in a row (3 ms): the supervisor stops safely (device_read_error) and the valves hold their last commands.</source>
+        <translation>連續三次讀取失敗（3 ms）：監控器安全停止（device_read_error），閥門保持最後的指令。</translation>
+    </message>
+    <message>
+        <source>the session stops (or reverses, as set for this session) at once.</source>
+        <translation>療程立即停止（或依本療程設定反轉）。</translation>
+    </message>
+    <message>
+        <source>the device works normally again; a safe stop stays until acknowledged.</source>
+        <translation>裝置恢復正常運作；安全停止會持續到確認為止。</translation>
+    </message>
+    <message>
+        <source>Training mode needs the simulated device: start SoftCPM in simulation to practise the safety reactions.</source>
+        <translation>訓練模式需要模擬裝置：請以模擬模式啟動 SoftCPM 以練習安全反應。</translation>
+    </message>
+    <message>
+        <source>Simulated &amp;patient (next session):</source>
+        <translation>模擬病患（下一療程）(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Simulated patient</source>
+        <translation>模擬病患</translation>
+    </message>
+    <message>
+        <source>A light limb (60 % of the reference mass): the controller still tracks.</source>
+        <translation>較輕肢體（參考質量的 60 %）：控制器仍可追蹤。</translation>
+    </message>
+    <message>
+        <source>A heavy limb (160 %): more pressure difference to hold it; still tracked.</source>
+        <translation>較重肢體（160 %）：需要更大的壓力差來支撐；仍可追蹤。</translation>
+    </message>
+    <message>
+        <source>A stiff joint: much more friction and damping; tracking lags a little.</source>
+        <translation>僵硬關節：摩擦與阻尼大幅增加；追蹤略有延遲。</translation>
+    </message>
+    <message>
+        <source>Spastic bursts push the limb down for 1.5 s every 6 s; watch the error and the controller&apos;s reaction.</source>
+        <translation>痙攣陣發每 6 s 將肢體向下推 1.5 s；請觀察誤差與控制器的反應。</translation>
+    </message>
+    <message>
+        <source>The patient holds the limb down: upward strokes trigger reverse-on-load.</source>
+        <translation>病患將肢體向下壓住：向上行程會觸發負載反轉。</translation>
+    </message>
+    <message>
+        <source>The reference limb of the simulator.</source>
+        <translation>模擬器的參考肢體。</translation>
+    </message>
+    <message>
+        <source>Inject during the run</source>
+        <translation>執行中注入</translation>
+    </message>
+    <message>
+        <source>Pulse &amp;torque:</source>
+        <translation>脈衝扭矩(&amp;T)：</translation>
+    </message>
+    <message>
+        <source>Pulse torque</source>
+        <translation>脈衝扭矩</translation>
+    </message>
+    <message>
+        <source>Positive raises the limb; -10 to 10 N·m.</source>
+        <translation>正值抬升肢體；-10 至 10 N·m。</translation>
+    </message>
+    <message>
+        <source>Pulse d&amp;uration:</source>
+        <translation>脈衝時長(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>Pulse duration</source>
+        <translation>脈衝時長</translation>
+    </message>
+    <message>
+        <source>Angle off&amp;set:</source>
+        <translation>角度偏移(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>Angle offset</source>
+        <translation>角度偏移</translation>
+    </message>
+    <message>
+        <source>Expected: %1</source>
+        <translation>預期：%1</translation>
+    </message>
+    <message>
+        <source>What was injected and what the machine did:</source>
+        <translation>注入了什麼，以及機器如何反應：</translation>
+    </message>
+    <message>
+        <source>Training log</source>
+        <translation>訓練日誌</translation>
+    </message>
+    <message>
+        <source>injected [t = %1 s]: %2. Expected: %3</source>
+        <translation>已注入 [t = %1 s]：%2。預期：%3</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::TuningPanel</name>
+    <message>
+        <source>Cannot list the parameters of %1: %2</source>
+        <translation>無法列出 %1 的參數：%2</translation>
+    </message>
+    <message>
+        <source>Cannot read the gain sets: %1</source>
+        <translation>無法讀取增益組：%1</translation>
+    </message>
+    <message>
+        <source>Changing gains needs the engineer role.</source>
+        <translation>變更增益需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>Apply live works only while a session runs; use &quot;Use for next session&quot; instead.</source>
+        <translation>即時套用僅能在療程執行時使用；請改用「用於下一療程」。</translation>
+    </message>
+    <message>
+        <source>The running session uses the %1 controller; choose %1 to tune it live.</source>
+        <translation>執行中的療程使用 %1 控制器；請選擇 %1 以即時調校。</translation>
+    </message>
+    <message>
+        <source>Applied live at the next tick: %1.</source>
+        <translation>已於下一個週期即時套用：%1。</translation>
+    </message>
+    <message>
+        <source>Cannot change during a session (takes effect with the next session): %1.</source>
+        <translation>療程期間無法變更（於下一療程生效）：%1。</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>已拒絕：%1</translation>
+    </message>
+    <message>
+        <source>Nothing to apply: every value equals the one in effect.</source>
+        <translation>無需套用：所有數值皆與目前生效值相同。</translation>
+    </message>
+    <message>
+        <source>The next session uses these gains, but the audit log could not be written: %1</source>
+        <translation>下一療程將使用這些增益，但無法寫入稽核日誌：%1</translation>
+    </message>
+    <message>
+        <source>The next session uses the %1 controller with these gains (no value changed).</source>
+        <translation>下一療程將使用 %1 控制器及這些增益（無數值變更）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The next session uses the %1 controller with %n changed value(s).</source>
+        <translation>
+            <numerusform>下一療程將使用 %1 控制器，並變更 %n 個數值。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reverted to the values in effect.</source>
+        <translation>已還原為目前生效的數值。</translation>
+    </message>
+    <message>
+        <source>Default values in the editors; apply them or use them for the next session.</source>
+        <translation>編輯欄已填入預設值；可套用或用於下一療程。</translation>
+    </message>
+    <message>
+        <source>Saving gain sets needs the engineer role.</source>
+        <translation>儲存增益組需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>Gain set name: 1 to 100 characters.</source>
+        <translation>增益組名稱：1 至 100 個字元。</translation>
+    </message>
+    <message>
+        <source>No records database: gain sets cannot be saved.</source>
+        <translation>無紀錄資料庫：無法儲存增益組。</translation>
+    </message>
+    <message>
+        <source>Gain set not saved: %1</source>
+        <translation>增益組未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Gain set &quot;%1&quot; saved for %2.</source>
+        <translation>已為 %2 儲存增益組 &quot;%1&quot;。</translation>
+    </message>
+    <message>
+        <source>Choose a gain set to load.</source>
+        <translation>請選擇要載入的增益組。</translation>
+    </message>
+    <message>
+        <source>There is no %1 gain set &quot;%2&quot;.</source>
+        <translation>沒有名為 &quot;%2&quot; 的 %1 增益組。</translation>
+    </message>
+    <message>
+        <source>Gain set &quot;%1&quot; loaded; apply it live or use it for the next session.</source>
+        <translation>已載入增益組 &quot;%1&quot;；可即時套用或用於下一療程。</translation>
+    </message>
+    <message>
+        <source>Ignored unknown parameters: %1.</source>
+        <translation>已忽略未知參數：%1。</translation>
+    </message>
+    <message>
+        <source>&amp;Controller:</source>
+        <translation>控制器(&amp;C)：</translation>
+    </message>
+    <message>
+        <source>Controller kind</source>
+        <translation>控制器類型</translation>
+    </message>
+    <message>
+        <source>Tuning needs the engineer role: log in as an engineer to change gains.</source>
+        <translation>調校需要工程師角色：請以工程師身分登入以變更增益。</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>參數</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>數值</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>單位</translation>
+    </message>
+    <message>
+        <source>Allowed range</source>
+        <translation>允許範圍</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>即時</translation>
+    </message>
+    <message>
+        <source>Controller parameters</source>
+        <translation>控制器參數</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <source>live</source>
+        <translation>即時</translation>
+    </message>
+    <message>
+        <source>next session</source>
+        <translation>下一療程</translation>
+    </message>
+    <message>
+        <source>Allowed: %1 %2; default %3 %2.</source>
+        <translation>允許：%1 %2；預設 %3 %2。</translation>
+    </message>
+    <message>
+        <source>Can be changed live during a session.</source>
+        <translation>可在療程中即時變更。</translation>
+    </message>
+    <message>
+        <source>Takes effect with the next session only.</source>
+        <translation>僅於下一療程生效。</translation>
+    </message>
+    <message>
+        <source>Source: %1</source>
+        <translation>來源：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Apply live</source>
+        <translation>即時套用(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Sends the changed live parameters to the running session; each takes effect at the next 1 ms tick and is recorded with your name and the time.</source>
+        <translation>將變更的即時參數傳送至執行中的療程；每項參數於下一個 1 ms 週期生效，並記錄您的姓名與時間。</translation>
+    </message>
+    <message>
+        <source>Apply live</source>
+        <translation>即時套用</translation>
+    </message>
+    <message>
+        <source>Use for &amp;next session</source>
+        <translation>用於下一療程(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Use for next session</source>
+        <translation>用於下一療程</translation>
+    </message>
+    <message>
+        <source>The next session starts with this controller and these values; the change is recorded in the audit log.</source>
+        <translation>下一療程將以此控制器與這些數值開始；變更會記錄於稽核日誌。</translation>
+    </message>
+    <message>
+        <source>&amp;Revert</source>
+        <translation>還原(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>還原</translation>
+    </message>
+    <message>
+        <source>Puts the values in effect back into the editors.</source>
+        <translation>將目前生效的數值放回編輯欄。</translation>
+    </message>
+    <message>
+        <source>&amp;Defaults</source>
+        <translation>預設值(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>預設值</translation>
+    </message>
+    <message>
+        <source>Puts the controller&apos;s default values into the editors.</source>
+        <translation>將控制器的預設值填入編輯欄。</translation>
+    </message>
+    <message>
+        <source>Gain set &amp;name:</source>
+        <translation>增益組名稱(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Gain set name</source>
+        <translation>增益組名稱</translation>
+    </message>
+    <message>
+        <source>1 to 100 characters</source>
+        <translation>1 至 100 個字元</translation>
+    </message>
+    <message>
+        <source>&amp;Save gain set</source>
+        <translation>儲存增益組(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save gain set</source>
+        <translation>儲存增益組</translation>
+    </message>
+    <message>
+        <source>Sa&amp;ved sets:</source>
+        <translation>已儲存的組(&amp;V)：</translation>
+    </message>
+    <message>
+        <source>Saved gain sets</source>
+        <translation>已儲存的增益組</translation>
+    </message>
+    <message>
+        <source>&amp;Load</source>
+        <translation>載入(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Load gain set</source>
+        <translation>載入增益組</translation>
+    </message>
+    <message>
+        <source>Tuning status</source>
+        <translation>調校狀態</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::UsersPage</name>
+    <message>
+        <source>Therapist</source>
+        <translation>治療師</translation>
+    </message>
+    <message>
+        <source>Engineer</source>
+        <translation>工程師</translation>
+    </message>
+    <message>
+        <source>Administrator</source>
+        <translation>管理員</translation>
+    </message>
+    <message>
+        <source>Only administrators manage users. Log in as an administrator to add users, change roles or reset passwords.</source>
+        <translation>僅管理員可管理使用者。請以管理員身分登入以新增使用者、變更角色或重設密碼。</translation>
+    </message>
+    <message>
+        <source>Login</source>
+        <translation>帳號</translation>
+    </message>
+    <message>
+        <source>Full name</source>
+        <translation>全名</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>角色</translation>
+    </message>
+    <message>
+        <source>Active</source>
+        <translation>啟用中</translation>
+    </message>
+    <message>
+        <source>Users</source>
+        <translation>使用者</translation>
+    </message>
+    <message>
+        <source>Selected user</source>
+        <translation>所選使用者</translation>
+    </message>
+    <message>
+        <source>R&amp;ole:</source>
+        <translation>角色(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>Role of the selected user</source>
+        <translation>所選使用者的角色</translation>
+    </message>
+    <message>
+        <source>&amp;Change role</source>
+        <translation>變更角色(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Change role</source>
+        <translation>變更角色</translation>
+    </message>
+    <message>
+        <source>&amp;Deactivate</source>
+        <translation>停用(&amp;D)</translation>
+    </message>
+    <message>
+        <source>New pass&amp;word:</source>
+        <translation>新密碼(&amp;W)：</translation>
+    </message>
+    <message>
+        <source>New password of the selected user</source>
+        <translation>所選使用者的新密碼</translation>
+    </message>
+    <message>
+        <source>At least 8 characters</source>
+        <translation>至少 8 個字元</translation>
+    </message>
+    <message>
+        <source>Rep&amp;eat:</source>
+        <translation>確認(&amp;E)：</translation>
+    </message>
+    <message>
+        <source>New password again</source>
+        <translation>再次輸入新密碼</translation>
+    </message>
+    <message>
+        <source>Reset password</source>
+        <translation>重設密碼</translation>
+    </message>
+    <message>
+        <source>New user</source>
+        <translation>新使用者</translation>
+    </message>
+    <message>
+        <source>&amp;Login:</source>
+        <translation>帳號(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>1 to 64 characters: letters, digits, dot, underscore, hyphen</source>
+        <translation>1 至 64 個字元：字母、數字、句點、底線、連字號</translation>
+    </message>
+    <message>
+        <source>Full &amp;name:</source>
+        <translation>全名(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Role of the new user</source>
+        <translation>新使用者的角色</translation>
+    </message>
+    <message>
+        <source>&amp;Password:</source>
+        <translation>密碼(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>密碼</translation>
+    </message>
+    <message>
+        <source>Password &amp;again:</source>
+        <translation>確認密碼(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>Password again</source>
+        <translation>確認密碼</translation>
+    </message>
+    <message>
+        <source>Add user</source>
+        <translation>新增使用者</translation>
+    </message>
+    <message>
+        <source>User management message</source>
+        <translation>使用者管理訊息</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>Log in as an administrator to add users.</source>
+        <translation>請以管理員身分登入以新增使用者。</translation>
+    </message>
+    <message>
+        <source>Password and Password again differ: type the same password twice.</source>
+        <translation>密碼與確認密碼不一致：請輸入相同的密碼兩次。</translation>
+    </message>
+    <message>
+        <source>User %1 added.</source>
+        <translation>已新增使用者 %1。</translation>
+    </message>
+    <message>
+        <source>%1 is now: %2.</source>
+        <translation>%1 的角色現在是：%2。</translation>
+    </message>
+    <message>
+        <source>%1 deactivated: they can no longer log in.</source>
+        <translation>已停用 %1：此使用者無法再登入。</translation>
+    </message>
+    <message>
+        <source>%1 activated.</source>
+        <translation>已啟用 %1。</translation>
+    </message>
+    <message>
+        <source>New password and Repeat differ: type the same password twice.</source>
+        <translation>新密碼與確認密碼不一致：請輸入相同的密碼兩次。</translation>
+    </message>
+    <message>
+        <source>Password of %1 reset.</source>
+        <translation>已重設 %1 的密碼。</translation>
+    </message>
+    <message>
+        <source>Acti&amp;vate</source>
+        <translation>啟用(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Re&amp;set password</source>
+        <translation>重設密碼(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Role:</source>
+        <translation>角色(&amp;R)：</translation>
+    </message>
+    <message>
+        <source>Add &amp;user</source>
+        <translation>新增使用者(&amp;U)</translation>
+    </message>
+</context>
+</TS>
