@@ -40,3 +40,5 @@ if(SOFTCPM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/Packaging.cmake)

@@ -17,6 +17,7 @@ target_link_libraries(softcpm_app PUBLIC softcpm_ui softcpm_devices softcpm_sim 
 
 add_executable(softcpm-cli cli_main.cpp)
 target_link_libraries(softcpm-cli PRIVATE softcpm_app)
+target_compile_definitions(softcpm-cli PRIVATE SOFTCPM_VERSION="${PROJECT_VERSION}")
 install(TARGETS softcpm-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(softcpm gui_main.cpp)
@@ -29,3 +30,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 target_link_libraries(softcpm-hil PRIVATE softcpm_app PkgConfig::MODBUS)
 install(TARGETS softcpm-hil RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Desktop integration (cmake/Packaging.cmake has the rest of the packaging).
+install(FILES softcpm.desktop DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/applications)
+install(FILES softcpm.svg DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/icons/hicolor/scalable/apps)
