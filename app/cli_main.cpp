@@ -61,6 +61,8 @@ int main(int argc, char* argv[]) {
     } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
     }
+    // The same names as the GUI: both find the same default database and settings.
+    QCoreApplication::setOrganizationName(QStringLiteral("SoftCPM"));
     QCoreApplication::setApplicationName(QStringLiteral("SoftCPM"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
     if (args.isEmpty() || args.front() == QLatin1String("--help") ||

@@ -125,3 +125,11 @@ if(SOFTCPM_WITH_QT)
             -P ${PROJECT_SOURCE_DIR}/cmake/CheckInstall.cmake)
   set_tests_properties(test_install PROPERTIES TIMEOUT 120)
 endif()
+
+# --- translations: every tr() string of ui/ and app/ translated in en, de and zh_TW ------------
+if(SOFTCPM_WITH_QT)
+  add_test(NAME test_translations_complete
+    COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations_check
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTranslations.cmake)
+endif()

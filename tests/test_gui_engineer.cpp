@@ -164,7 +164,10 @@ private:
 
     bool auditHas(const QString& entity, const QString& field, const QString& login) {
         for (const AuditEntry& e : ctx().records()->auditLog(m_admin)) {
-            if (e.entity == entity && e.field == field && e.login == login) {
+            // Gain changes name the controller and the mode: "ASTFC.eta (live)".
+            if (e.entity == entity && e.login == login &&
+                (e.field == field ||
+                 e.field.contains(QLatin1Char('.') + field + QLatin1Char(' ')))) {
                 return true;
             }
         }

@@ -976,7 +976,8 @@ TEST_P(StoreTest, GainsAndCalibrationAreAuditedPerParameter) {
             ++sigmaChanges;
         if (e.entity == "gain_set" && e.field == "eta" && !e.oldValue.isEmpty())
             ADD_FAILURE() << "unchanged parameter audited";
-        if (e.entity == "gains" && e.field == "eta" && e.oldValue == "800" && e.newValue == "650.5")
+        if (e.entity == "gains" && e.field == "ASTFC.eta (live)" && e.oldValue == "800" &&
+            e.newValue == "650.5")
             eta = true;
         if (e.entity == "calibration" && e.field == "angle" && e.oldValue.contains("\"gain\":1") &&
             e.newValue.contains("1.02"))

@@ -28,7 +28,7 @@ namespace softcpm {
 ///   "stiff"     stiff joint: passive stiffness and damping raised
 ///   "spastic"   bursts of resisting torque that come and go
 ///   "resisting" the patient resists the motion steadily (reverse-on-load reacts)
-inline const QStringList kSimulatedPatients = {"typical", "light", "heavy",
+inline const QStringList kSimulatedPatients = {"typical", "light",   "heavy",
                                                "stiff",   "spastic", "resisting"};
 
 /// One session as the GUI asks for it. Values validated by the setup page already (the engine
@@ -38,18 +38,19 @@ struct SessionRequest {
     QString controllerKind = QStringLiteral("ASTFC");
     /// Parameters that differ from the controller's defaults, by name.
     std::vector<std::pair<std::string, double>> gains;
-    QString gainSetName;                          ///< empty unless loaded from a named set
+    QString gainSetName;  ///< empty unless loaded from a named set
+    QString jointSide;    ///< "left" or "right" (recorded with the settings); empty: not given
     QString simulatedPatient = QStringLiteral("typical");  ///< one of kSimulatedPatients
     std::uint64_t seed = 1;
 };
 
 /// The concrete parts of one session. The host owns them for the session's lifetime.
 struct SessionRig {
-    std::unique_ptr<JointDevice> device;       ///< not yet configured or activated
-    std::unique_ptr<Controller> controller;    ///< gains applied, not yet configured
+    std::unique_ptr<JointDevice> device;     ///< not yet configured or activated
+    std::unique_ptr<Controller> controller;  ///< gains applied, not yet configured
     std::unique_ptr<LoadEstimator> load;
-    SupervisorLimits limits;                   ///< from the session's prescription and machine
-    QJsonObject calibration;                   ///< the calibration in use ({} in simulation)
+    SupervisorLimits limits;  ///< from the session's prescription and machine
+    QJsonObject calibration;  ///< the calibration in use ({} in simulation)
 };
 
 /// Thread: the GUI thread, except makeRig(), which SessionHost may call on a worker thread.

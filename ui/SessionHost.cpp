@@ -147,6 +147,11 @@ void SessionHost::prepare(SessionRequest request) {
         p->session = std::make_unique<CpmSession>(request.session);
         SupervisorLimits limits = p->rig.limits;
         limits.heartbeatRequired = true;  // the GUI beats every frame; a frozen GUI is a fault
+        if (m_options.lockStep) {
+            // Virtual time: how long a device call takes on the wall clock means nothing here,
+            // and the GUI thread that runs the ticks may be preempted on a loaded machine.
+            limits.deviceTimeoutS = std::max(limits.deviceTimeoutS, 1.0);
+        }
         p->supervisor = std::make_unique<SafetySupervisor>(limits);
         EngineConfig config;
         config.periodS = kPeriodS;
@@ -205,6 +210,9 @@ void SessionHost::onPrepared() {
         record.simulation = p->device->isSimulation();
         record.station = Database::stationName();
         record.cpmSettings = cpmSettingsToJson(m_request.session);
+        if (!m_request.jointSide.isEmpty()) {
+            record.cpmSettings.insert(QStringLiteral("joint_side"), m_request.jointSide);
+        }
         record.controllerKind = m_request.controllerKind;
         record.gains = controllerGainsToJson(*p->rig.controller);
         record.gainSetName = m_request.gainSetName;

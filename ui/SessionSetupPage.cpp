@@ -874,6 +874,7 @@ SessionRequest SessionSetupPage::request() const {
         }
     }
     r.gainSetName = m_ctx.gainSetName(r.controllerKind);
+    r.jointSide = m_side->currentData().toString();
     const QString patient = m_ctx.settings().value(QStringLiteral("training/patient")).toString();
     r.simulatedPatient = kSimulatedPatients.contains(patient) ? patient : QStringLiteral("typical");
     return r;

@@ -996,12 +996,14 @@ void RecordStore::recordGainChange(const User& actor, qint64 sessionId,
             QCoreApplication::translate("softcpm::Records", "%1 must be a finite number.")
                 .arg(parameter));
     }
-    Q_UNUSED(controllerKind);
-    Q_UNUSED(live);
+    // The audit row has no columns for these, so the field says them: "ASTFC.eta (live)".
+    const QString field = QStringLiteral("%1.%2 (%3)")
+                              .arg(controllerKind, parameter,
+                                   live ? QStringLiteral("live") : QStringLiteral("next session"));
     SqlTransaction transaction(
         m_db.sql(), m_db.isPostgres(),
         QCoreApplication::translate("softcpm::Records", "recording the gain change"));
-    audit(m_db, verified, QStringLiteral("gains"), sessionId, parameter, numberText(oldValue),
+    audit(m_db, verified, QStringLiteral("gains"), sessionId, field, numberText(oldValue),
           numberText(newValue));
     transaction.commit();
 }

@@ -71,7 +71,8 @@ public:
     qint64 saveGainSet(const User& actor, const GainSet& gains);
     std::vector<GainSet> gainSets(const QString& controllerKind = QString());
     /// A gain changed live or for the next session: who, when, old and new (audit log;
-    /// entity "gains", field = parameter name, entityId = the session id or 0).
+    /// entity "gains", field "KIND.parameter (live)" or "(next session)", entityId = the session or
+    /// 0).
     void recordGainChange(const User& actor, qint64 sessionId, const QString& controllerKind,
                           const QString& parameter, double oldValue, double newValue, bool live);
     /// A calibration change of one channel ("angle", "pressure_a", ...): old and new
@@ -88,8 +89,7 @@ public:
     void finishSession(qint64 sessionId, SessionStatus status, const QJsonObject& metrics);
     /// Adds an event that does not come from the engine (e.g. "recording failed: disk full",
     /// "parameter sigma 60 -> 80 by anna"), at session time @p timeS.
-    void addSessionNote(qint64 sessionId, double timeS, const QString& kind,
-                        const QString& detail);
+    void addSessionNote(qint64 sessionId, double timeS, const QString& kind, const QString& detail);
     std::optional<SessionRecord> session(qint64 id);
     /// A patient's sessions, oldest first (the progress view); patientId 0: training sessions.
     std::vector<SessionRecord> sessions(qint64 patientId);

@@ -170,6 +170,8 @@ struct SessionRecorder::Impl {
         connectionTried = true;
         try {
             db = Database::open(location);
+            // A CLI or GUI started beside this one must not mark our live session interrupted.
+            db->holdRunningSession(sessionId);
             if (options.connectionSetup) {
                 options.connectionSetup(*db);
             }
