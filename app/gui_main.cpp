@@ -123,7 +123,7 @@ DemoUsers createDemoRecords(RecordStore& store) {
 /// The --screenshots run: returns the exit code.
 int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, const QDir& dir) {
     bool ok = true;
-    window.resize(1440, 960);
+    window.resize(1680, 1050);  // a common clinic monitor
     ctx.setUser(demo.engineer);
     settle(200);
 

@@ -1343,6 +1343,14 @@
         <source>SAFE STOP: %1. The joint is held where it is; find the cause, then acknowledge.</source>
         <translation>SICHERHEITSSTOPP: %1. Das Gelenk wird in seiner Position gehalten; Ursache klären, dann quittieren.</translation>
     </message>
+    <message>
+        <source>Latency p99: — (virtual time)</source>
+        <translation>Latenz p99: — (virtuelle Zeit)</translation>
+    </message>
+    <message>
+        <source>Loop: virtual time</source>
+        <translation>Regelkreis: virtuelle Zeit</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::MotionPreview</name>

@@ -1342,6 +1342,14 @@
         <source>SAFE STOP: %1. The joint is held where it is; find the cause, then acknowledge.</source>
         <translation>安全停止：%1。關節保持在目前位置；請找出原因後再確認。</translation>
     </message>
+    <message>
+        <source>Latency p99: — (virtual time)</source>
+        <translation>延遲 p99：—（虛擬時間）</translation>
+    </message>
+    <message>
+        <source>Loop: virtual time</source>
+        <translation>迴圈：虛擬時間</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::MotionPreview</name>

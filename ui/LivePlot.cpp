@@ -387,7 +387,7 @@ void LivePlot::setLimitLines(const std::vector<LimitLine>& lines) {
         labelFont.setPointSizeF(labelFont.pointSizeF() * 0.85);
         label.setFont(labelFont);
         line->setLabel(label);
-        line->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
+        line->setLabelAlignment(spec.labelAlignment);
         line->setZ(50.0);
         line->attach(this);
         m_limitLines.push_back(line);

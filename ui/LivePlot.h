@@ -31,6 +31,8 @@ struct LimitLine {
     QString label;
     QColor color = Qt::darkRed;
     Qt::PenStyle style = Qt::DashLine;
+    /// Where the label sits on the line; two lines at the same value need different corners.
+    Qt::Alignment labelAlignment = Qt::AlignLeft | Qt::AlignTop;
 };
 
 /// Scrolling time plot. The x axis shows the newest windowS() seconds (0..windowS() until that

@@ -820,8 +820,14 @@ void MainWindow::updateStatus() {
         m_rateTicks = stats.ticks;
         m_rateClock.restart();
     }
-    m_rateLabel->setText(tr("Loop: %1 ticks/s").arg(number(m_loopRateHz, 0)));
-    m_latencyLabel->setText(tr("Latency p99: %1 µs").arg(number(stats.latencyP99Us, 0)));
+    if (m_context.session().isLockStep()) {
+        // Virtual time: no real tick rate and no wake-up latency to show.
+        m_rateLabel->setText(tr("Loop: virtual time"));
+        m_latencyLabel->setText(tr("Latency p99: — (virtual time)"));
+    } else {
+        m_rateLabel->setText(tr("Loop: %1 ticks/s").arg(number(m_loopRateHz, 0)));
+        m_latencyLabel->setText(tr("Latency p99: %1 µs").arg(number(stats.latencyP99Us, 0)));
+    }
     m_overrunsLabel->setText(tr("Overruns: %1").arg(stats.overruns));
     setStyleIfChanged(m_overrunsLabel,
                       stats.overruns > 0 ? badgeStyle("#FFB300", "#1A1A1A") : QString());

@@ -267,7 +267,7 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
                 [this, plot](double t0, double t1) { syncTimeRange(plot, t0, t1); });
         return plot;
     };
-    m_anglePlot = makePlot("anglePlot", 3, 9);
+    m_anglePlot = makePlot("anglePlot", 3, 7);
     m_anglePlot->addCurve(QString(), kReferenceColor, kLiveWidth, true);
     m_anglePlot->addCurve(QString(), kMeasuredColor, kLiveWidth);
     m_anglePlot->showLegend();
@@ -275,12 +275,12 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
     m_anglePlot->setValueUnit(QStringLiteral("°"));
     m_anglePlot->setEventLabelsVisible(true);
 
-    m_errorPlot = makePlot("errorPlot", 2, 7);
+    m_errorPlot = makePlot("errorPlot", 2, 5);
     m_errorPlot->addCurve(QString(), kErrorColor, kLiveWidth);
     m_errorPlot->setSymmetricAutoYRange(1.0);
     m_errorPlot->setValueUnit(QStringLiteral("°"));
 
-    m_pressurePlot = makePlot("pressurePlot", 3, 8);
+    m_pressurePlot = makePlot("pressurePlot", 3, 6);
     m_pressurePlot->addCurve(QString(), kMuscleAColor, kLiveWidth, true);
     m_pressurePlot->addCurve(QString(), kMuscleAColor, kLiveWidth);
     m_pressurePlot->addCurve(QString(), kMuscleBColor, kLiveWidth, true);
@@ -289,23 +289,23 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
     m_pressurePlot->setFixedYRange(0.0, kMaxPressureAxisBar);
     m_pressurePlot->setValueUnit(QStringLiteral(" bar"));
 
-    m_controlPlot = makePlot("controlPlot", 2, 7);
+    m_controlPlot = makePlot("controlPlot", 3, 8);  // also carries the time axis
     m_controlPlot->addCurve(QString(), kControlColor, kLiveWidth);
     m_controlPlot->setSymmetricAutoYRange(1.0);
     m_controlPlot->setValueUnit(QStringLiteral(" bar"));
 
-    m_slidingPlot = makePlot("slidingPlot", 2, 7);
+    m_slidingPlot = makePlot("slidingPlot", 2, 5);
     m_slidingPlot->addCurve(QString(), kSlidingColor, kLiveWidth);
     m_slidingPlot->addCurve(QString(), kBoundaryColor, kLiveWidth, true);
     m_slidingPlot->addCurve(QString(), kBoundaryColor, kLiveWidth, true);
     m_slidingPlot->showLegend();
     m_slidingPlot->setSymmetricAutoYRange(1.0);
 
-    m_fHatPlot = makePlot("fHatPlot", 2, 7);
+    m_fHatPlot = makePlot("fHatPlot", 2, 5);
     m_fHatPlot->addCurve(QString(), kFHatColor, kLiveWidth);
     m_fHatPlot->setSymmetricAutoYRange(1.0);
 
-    m_activationPlot = makePlot("activationPlot", 2, 7);
+    m_activationPlot = makePlot("activationPlot", 2, 5);
     m_activationPlot->setAxisScaleDraw(QwtAxis::YLeft, new FuzzySetScaleDraw());
     m_activationPlot->setFixedYRange(-0.5, kFuzzySetCount - 0.5, 6.0);  // NVB, ZO, PVB
     m_activationPlot->setAxisMaxMinor(QwtAxis::YLeft, 0);
@@ -496,14 +496,15 @@ void PlotPanel::setRangeLimits(const CpmSessionConfig& config) {
     const QLocale locale;
     auto deg = [&](double v) { return locale.toString(v, 'f', 1); };
     m_anglePlot->setLimitLines({
+        // Session range labelled on the right, the prescription on the left: they often coincide.
         {config.lowerDeg, tr("Lower %1°").arg(deg(config.lowerDeg)), kSessionRangeColor,
-         Qt::DashLine},
+         Qt::DashLine, Qt::AlignRight | Qt::AlignBottom},
         {config.upperDeg, tr("Upper %1°").arg(deg(config.upperDeg)), kSessionRangeColor,
-         Qt::DashLine},
+         Qt::DashLine, Qt::AlignRight | Qt::AlignTop},
         {config.prescribedLowerDeg, tr("Prescribed min %1°").arg(deg(config.prescribedLowerDeg)),
-         kPrescriptionColor, Qt::DashDotLine},
+         kPrescriptionColor, Qt::DashDotLine, Qt::AlignLeft | Qt::AlignBottom},
         {config.prescribedUpperDeg, tr("Prescribed max %1°").arg(deg(config.prescribedUpperDeg)),
-         kPrescriptionColor, Qt::DashDotLine},
+         kPrescriptionColor, Qt::DashDotLine, Qt::AlignLeft | Qt::AlignTop},
     });
 }
 

@@ -81,6 +81,8 @@ public:
     HostPhase phase() const;
     SessionState state() const;  ///< of the newest sample seen
     bool isSimulation() const;
+    /// True when sessions run in virtual time (tests, screenshots): no real-time figures.
+    bool isLockStep() const { return m_options.lockStep; }
     QString deviceName() const;
     EngineStats stats() const;  ///< zeros when no engine
     qint64 sessionId() const;   ///< 0 when not recorded
