@@ -291,6 +291,17 @@ std::optional<User> loadUser(Database& db, qint64 id) {
         {id}, userFromRow, QCoreApplication::translate("softcpm::Records", "reading users"));
 }
 
+/// The user with @p id; InvalidRecord when there is none.
+User existingUser(Database& db, qint64 id) {
+    std::optional<User> user = loadUser(db, id);
+    if (!user) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
+                .arg(id));
+    }
+    return *user;
+}
+
 /// The actor as the database knows it now (role and active flag), so a stale or forged User
 /// value cannot do more than the stored account allows.
 User verifiedActor(Database& db, const User& actor, Role needed, const QString& what) {
@@ -468,11 +479,7 @@ void RecordStore::setUserRole(const User& actor, qint64 userId, Role role) {
     SqlTransaction transaction(
         m_db.sql(), m_db.isPostgres(),
         QCoreApplication::translate("softcpm::Records", "changing the user's role"));
-    const std::optional<User> target = loadUser(m_db, userId);
-    if (!target)
-        throw InvalidRecord(
-            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
-                .arg(userId));
+    const std::optional<User> target = existingUser(m_db, userId);
     if (target->role == role) {
         transaction.commit();
         return;
@@ -506,11 +513,7 @@ void RecordStore::setUserActive(const User& actor, qint64 userId, bool active) {
     SqlTransaction transaction(
         m_db.sql(), m_db.isPostgres(),
         QCoreApplication::translate("softcpm::Records", "changing the user's state"));
-    const std::optional<User> target = loadUser(m_db, userId);
-    if (!target)
-        throw InvalidRecord(
-            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
-                .arg(userId));
+    const std::optional<User> target = existingUser(m_db, userId);
     if (target->active == active) {
         transaction.commit();
         return;
@@ -546,10 +549,7 @@ void RecordStore::setPassword(const User& actor, qint64 userId, const QString& n
     SqlTransaction transaction(
         m_db.sql(), m_db.isPostgres(),
         QCoreApplication::translate("softcpm::Records", "changing the password"));
-    if (!loadUser(m_db, userId))
-        throw InvalidRecord(
-            QCoreApplication::translate("softcpm::Records", "There is no user with id %1.")
-                .arg(userId));
+    existingUser(m_db, userId);
     const QString what = QCoreApplication::translate("softcpm::Records", "changing the password");
     QSqlQuery query = prepareSql(
         m_db.sql(), QStringLiteral("UPDATE users SET password_hash = ? WHERE id = ?"), what);
