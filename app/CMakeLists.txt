@@ -12,6 +12,7 @@ add_library(softcpm_app STATIC
   SimulatedPatients.h SimulatedPatients.cpp
   AppRigFactory.h AppRigFactory.cpp
   RecordsCommands.h RecordsCommands.cpp
+  ApplicationLog.h ApplicationLog.cpp
 )
 target_link_libraries(softcpm_app PUBLIC softcpm_ui softcpm_devices softcpm_sim softcpm_core Qt6::Core)
 

@@ -27,6 +27,7 @@
 #include <memory>
 
 #include "app/AppRigFactory.h"
+#include "app/ApplicationLog.h"
 #include "ui/AppContext.h"
 #include "ui/InactivityWatcher.h"
 #include "ui/LanguageManager.h"
@@ -208,6 +209,9 @@ int main(int argc, char* argv[]) {
     QApplication::setOrganizationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
+    softcpm::installApplicationLog();
+    qInfo().noquote() << "SoftCPM" << QStringLiteral(SOFTCPM_VERSION) << "started, pid"
+                      << QCoreApplication::applicationPid();
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -296,6 +300,7 @@ int main(int argc, char* argv[]) {
             QDir().mkpath(QFileInfo(location.sqlitePath).absolutePath());
         }
         database = Database::open(location);
+        qInfo().noquote() << "records database:" << location.displayName();
         const int interrupted = database->markInterruptedSessions();
         if (interrupted > 0) {
             printError(QCoreApplication::translate(
