@@ -66,4 +66,6 @@ endif()
 # Loaded at run time as plugins, so dpkg-shlibdeps cannot see them: the X11/Wayland platform
 # plugins and the SQLite driver of the records.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libqt6sql6-sqlite")
+# Qt's own German and Chinese texts (standard dialog buttons); the program works without them.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, libqt6sql6-psql")
 include(CPack)
