@@ -29,8 +29,8 @@ namespace softcpm {
 /// Controller internals of one tick, for the engineer's live view (zero while the controller is
 /// not active). Floats: the GUI draws them, nothing computes with them.
 struct ControllerInternals {
-    double boundaryLayer = 0.0;  ///< phi, same unit as s
-    double robustTerm = 0.0;     ///< eta*sat(s/phi), deg/s^2
+    double boundaryLayer = 0.0;                       ///< phi, same unit as s
+    double robustTerm = 0.0;                          ///< eta*sat(s/phi), deg/s^2
     std::array<float, kFuzzySetCount> activations{};  ///< xi(s)
     std::array<float, kFuzzySetCount> consequents{};  ///< C
 };
@@ -79,8 +79,8 @@ struct EngineStats {
     std::uint64_t guiDropped = 0;  ///< samples not published because the ring was full
     std::uint64_t loggerDropped = 0;
     std::uint64_t eventsDropped = 0;
-    std::uint64_t readErrors = 0;   ///< device reads that failed, whole session
-    std::uint64_t writeErrors = 0;  ///< device writes that failed, whole session
+    std::uint64_t readErrors = 0;     ///< device reads that failed, whole session
+    std::uint64_t writeErrors = 0;    ///< device writes that failed, whole session
     bool realtimeScheduling = false;  ///< SCHED_FIFO obtained
 };
 

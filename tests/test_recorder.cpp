@@ -4,6 +4,8 @@
 // while both rings keep being drained, and leave an intact database.
 #include <gtest/gtest.h>
 
+#include "RecordsTestSupport.h"
+
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QFile>
@@ -129,34 +131,8 @@ QVariant scalar(QSqlDatabase& db, const QString& sql, const QVariantList& values
     return q.next() ? q.value(0) : QVariant();
 }
 
-/// A user of its own (a PostgreSQL test database may hold others) and a running session.
 qint64 beginTestSession(Database& db) {
-    const QString login = QStringLiteral("recorder-%1-%2")
-                              .arg(QDateTime::currentMSecsSinceEpoch())
-                              .arg(QRandomGenerator::global()->generate());
-    QSqlQuery q =
-        mustExec(db.sql(),
-                 QStringLiteral("INSERT INTO users (login, full_name, role, password_hash, active, "
-                                "created_at) VALUES (?, ?, ?, ?, 1, ?) RETURNING id"),
-                 {login, QStringLiteral("Recorder Test"), QStringLiteral("therapist"),
-                  QStringLiteral("pbkdf2-sha256$1$AA==$AA=="),
-                  QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)});
-    EXPECT_TRUE(q.next());
-    User actor;
-    actor.id = q.value(0).toLongLong();
-    actor.login = login;
-    actor.fullName = QStringLiteral("Recorder Test");
-    actor.role = Role::Therapist;
-    q.finish();
-
-    SessionRecord r;
-    r.device = QStringLiteral("SIMULATION");
-    r.simulation = true;
-    r.station = Database::stationName();
-    r.controllerKind = QStringLiteral("ASTFC");
-    r.programVersion = QStringLiteral("test");
-    RecordStore store(db);
-    return store.beginSession(actor, r);
+    return test_support::beginScratchSession(db, QStringLiteral("test"));
 }
 
 /// What a fully recorded session must look like in the database.

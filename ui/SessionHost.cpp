@@ -52,7 +52,6 @@ struct SessionHost::Prepared {
 struct SessionHost::Active {
     std::unique_ptr<Prepared> parts;
     std::unique_ptr<SessionRecorder> recorder;
-    SessionMetrics metrics;  // from the GUI ring: the status when nothing is recorded
     bool realTime = false;
 
     ControlEngine& engine() { return *parts->engine; }
@@ -112,9 +111,7 @@ bool SessionHost::start(const SessionRequest& request, const User& user, qint64 
     m_leftIdle = false;
     m_recordingFailed = false;
     m_elapsedS = 0.0;
-    m_cyclesDone = 0;
-    m_haveRange = false;
-    m_rangeLowDeg = m_rangeHighDeg = 0.0;
+    m_metrics = SessionMetrics();
     m_finalRecorderStats.reset();
     m_lastError.clear();
     m_gains.clear();
@@ -383,20 +380,11 @@ void SessionHost::processFrame() {
 
     const SessionState before = m_state;
     for (const EngineSample& s : m_frame) {
-        m_active->metrics.add(s);
+        m_metrics.add(s);  // cycles and range reached, for the progress panel
         m_state = s.state;
-        m_cyclesDone = s.cyclesDone;
         m_elapsedS = s.loop.timeS;
         if (s.state != SessionState::Idle) {
             m_leftIdle = true;
-        }
-        if (s.state == SessionState::Running) {
-            if (!m_haveRange) {
-                m_rangeLowDeg = m_rangeHighDeg = s.loop.angleDeg;
-                m_haveRange = true;
-            }
-            m_rangeLowDeg = std::min(m_rangeLowDeg, s.loop.angleDeg);
-            m_rangeHighDeg = std::max(m_rangeHighDeg, s.loop.angleDeg);
         }
     }
     if (!m_frame.empty()) {
@@ -406,7 +394,7 @@ void SessionHost::processFrame() {
 
     SessionEvent event;
     while (m_active && engine.guiEventRing().tryPop(event)) {
-        m_active->metrics.addEvent(event);
+        m_metrics.addEvent(event);
         emit eventArrived(event);
     }
     if (!m_active) {
@@ -451,13 +439,13 @@ void SessionHost::endSession() {
     m_elapsedS = engine.timeS();
     EngineSample sample;
     while (engine.guiRing().tryPop(sample)) {
-        active->metrics.add(sample);  // the last ticks, e.g. the destructor's emergency stop
+        m_metrics.add(sample);  // the last ticks, e.g. the destructor's emergency stop
     }
     SessionEvent event;
     while (engine.guiEventRing().tryPop(event)) {
-        active->metrics.addEvent(event);
+        m_metrics.addEvent(event);
     }
-    SessionStatus status = sessionStatusFor(active->metrics, m_request.session);
+    SessionStatus status = sessionStatusFor(m_metrics, m_request.session);
     if (active->recorder) {
         m_finalRecorderStats = active->recorder->finish();
         const SessionMetrics metrics = active->recorder->metrics();
@@ -497,9 +485,9 @@ double SessionHost::elapsedS() const {
     return m_active ? m_active->parts->engine->timeS() : m_elapsedS;
 }
 
-int SessionHost::cyclesDone() const { return m_cyclesDone; }
-double SessionHost::rangeReachedLowDeg() const { return m_rangeLowDeg; }
-double SessionHost::rangeReachedHighDeg() const { return m_rangeHighDeg; }
+int SessionHost::cyclesDone() const { return m_metrics.cyclesDone(); }
+double SessionHost::rangeReachedLowDeg() const { return m_metrics.minAngleDeg(); }
+double SessionHost::rangeReachedHighDeg() const { return m_metrics.maxAngleDeg(); }
 
 std::optional<RecorderStats> SessionHost::recorderStats() const {
     if (m_active && m_active->recorder) {

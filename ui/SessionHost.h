@@ -27,6 +27,7 @@
 #include "ui/RigFactory.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
+#include "ui/records/SessionMetrics.h"
 #include "ui/records/SessionRecorder.h"
 
 namespace softcpm {
@@ -150,10 +151,9 @@ private:
     std::vector<EngineSample> m_frame;      // reused every frame
     std::map<std::string, double> m_gains;  // present value of every controller parameter
     double m_elapsedS = 0.0;
-    int m_cyclesDone = 0;
-    double m_rangeLowDeg = 0.0;
-    double m_rangeHighDeg = 0.0;
-    bool m_haveRange = false;
+    /// From the GUI ring: progress, and the status when nothing is recorded (the recorder
+    /// computes the same from the logger ring for the record).
+    SessionMetrics m_metrics;
     std::optional<RecorderStats> m_finalRecorderStats;
     QString m_lastError;
 };

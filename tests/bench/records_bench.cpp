@@ -9,6 +9,8 @@
 // Both run on SQLite in /tmp; with SOFTCPM_TEST_POSTGRES_URL set, also on PostgreSQL.
 #include <benchmark/benchmark.h>
 
+#include "../RecordsTestSupport.h"
+
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QRandomGenerator>
@@ -96,35 +98,7 @@ struct BenchDatabase {
     }
     /// A user of its own and a running session to record into.
     qint64 beginSession() {
-        QSqlQuery q(db->sql());
-        q.prepare(
-            QStringLiteral("INSERT INTO users (login, full_name, role, password_hash, "
-                           "active, created_at) VALUES (?, ?, ?, ?, 1, ?) RETURNING id"));
-        const QString login = QStringLiteral("bench-%1-%2")
-                                  .arg(QDateTime::currentMSecsSinceEpoch())
-                                  .arg(QRandomGenerator::global()->generate());
-        q.addBindValue(login);
-        q.addBindValue(QStringLiteral("Benchmark"));
-        q.addBindValue(QStringLiteral("therapist"));
-        q.addBindValue(QStringLiteral("pbkdf2-sha256$1$AA==$AA=="));
-        q.addBindValue(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
-        if (!q.exec() || !q.next()) {
-            throw RecordsError(QStringLiteral("bench user: ") + q.lastError().text());
-        }
-        User actor;
-        actor.id = q.value(0).toLongLong();
-        actor.login = login;
-        actor.fullName = QStringLiteral("Benchmark");
-        actor.role = Role::Therapist;
-        q.finish();
-        SessionRecord r;
-        r.device = QStringLiteral("SIMULATION");
-        r.simulation = true;
-        r.station = Database::stationName();
-        r.controllerKind = QStringLiteral("ASTFC");
-        r.programVersion = QStringLiteral("bench");
-        RecordStore store(*db);
-        return store.beginSession(actor, r);
+        return test_support::beginScratchSession(*db, QStringLiteral("bench"));
     }
     QTemporaryDir dir;
     DatabaseLocation server;

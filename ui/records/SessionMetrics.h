@@ -36,6 +36,9 @@ public:
     int cyclesDone() const { return m_cyclesDone; }
     double runningS() const { return m_runningS; }
     double rangeReachedDeg() const { return m_haveAngle ? m_maxAngle - m_minAngle : 0.0; }
+    /// Smallest and largest angle while Running (0 before Running). deg.
+    double minAngleDeg() const { return m_haveAngle ? m_minAngle : 0.0; }
+    double maxAngleDeg() const { return m_haveAngle ? m_maxAngle : 0.0; }
     double rmsErrorDeg() const;
     int faults() const { return m_faults; }
     int patientStops() const { return m_patientStops; }
