@@ -44,38 +44,11 @@
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionRecorder.h"
 
+#include "StubRigFactory.h"
+
 using namespace softcpm;
 
 namespace {
-
-/// Enough of a RigFactory for pages that never start a session.
-class StubRigFactory final : public RigFactory {
-public:
-    QString deviceName() const override {
-        return m_spec == QLatin1String("sim") ? QStringLiteral("SIMULATION")
-                                              : QStringLiteral("STUB ") + m_spec;
-    }
-    bool isSimulation() const override { return m_spec == QLatin1String("sim"); }
-    QString deviceSpec() const override { return m_spec; }
-    QString setDeviceSpec(const QString& spec) override {
-        m_spec = spec;
-        return {};
-    }
-    QStringList controllerKinds() const override { return {"ASTFC", "FSMC", "PID"}; }
-    std::unique_ptr<Controller> makeController(const QString&) const override { return nullptr; }
-    SessionRig makeRig(const SessionRequest&) const override {
-        throw std::runtime_error("no sessions in this test");
-    }
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override {
-        throw std::runtime_error("no device in this test");
-    }
-    JointCalibration calibration() const override { return {}; }
-    QString calibrationPath() const override { return {}; }
-    QString saveCalibration(const JointCalibration&) override { return "not in this test"; }
-
-private:
-    QString m_spec = QStringLiteral("sim");
-};
 
 /// Saves @p widget as PNG into $SOFTCPM_SCREENSHOT_DIR when that is set (to look at them).
 void screenshot(QWidget& widget, const char* name) {
@@ -138,8 +111,8 @@ void TestGuiRecords::initTestCase() {
     QSettings().clear();
     m_dbPath = m_dir.filePath("records.sqlite");
     std::unique_ptr<Database> db = Database::open(DatabaseLocation::parse(m_dbPath));
-    m_context =
-        std::make_unique<AppContext>(std::move(db), std::make_unique<StubRigFactory>(), true);
+    m_context = std::make_unique<AppContext>(
+        std::move(db), std::make_unique<test_support::StubRigFactory>(), true);
     m_admin = store().createFirstAdministrator("admin", "Ada Admin", "admin-password");
     m_therapist = store().createUser(m_admin, "thea", "Thea Therapist", Role::Therapist,
                                      "therapist-password");

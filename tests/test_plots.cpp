@@ -28,29 +28,11 @@
 #include "ui/RingSeriesData.h"
 #include "ui/SessionHost.h"
 
+#include "StubRigFactory.h"
+
 using namespace softcpm;
 
 namespace {
-
-/// A factory that is never asked for a rig: the plots are fed directly.
-class NoRigFactory final : public RigFactory {
-public:
-    QString deviceName() const override { return QStringLiteral("SIMULATION"); }
-    bool isSimulation() const override { return true; }
-    QString deviceSpec() const override { return QStringLiteral("sim"); }
-    QString setDeviceSpec(const QString&) override { return QStringLiteral("not in this test"); }
-    QStringList controllerKinds() const override { return {QStringLiteral("ASTFC")}; }
-    std::unique_ptr<Controller> makeController(const QString&) const override { return nullptr; }
-    SessionRig makeRig(const SessionRequest&) const override {
-        throw std::runtime_error("no rig in the plot tests");
-    }
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override {
-        throw std::runtime_error("no device in the plot tests");
-    }
-    JointCalibration calibration() const override { return {}; }
-    QString calibrationPath() const override { return {}; }
-    QString saveCalibration(const JointCalibration&) override { return QStringLiteral("no"); }
-};
 
 constexpr double kPeriodS = 0.001;
 
@@ -135,7 +117,8 @@ private:
 
     PlotPanel& freshPanel() {
         m_panel.reset();
-        m_ctx = std::make_unique<AppContext>(nullptr, std::make_unique<NoRigFactory>(), true);
+        m_ctx = std::make_unique<AppContext>(
+            nullptr, std::make_unique<test_support::StubRigFactory>(), true);
         m_panel = std::make_unique<PlotPanel>(*m_ctx);
         m_panel->resize(1400, 1000);
         m_panel->show();

@@ -38,28 +38,11 @@
 #include "ui/RingSeriesData.h"
 #include "ui/SessionHost.h"
 
+#include "../StubRigFactory.h"
+
 using namespace softcpm;
 
 namespace {
-
-class NoRigFactory final : public RigFactory {
-public:
-    QString deviceName() const override { return QStringLiteral("SIMULATION"); }
-    bool isSimulation() const override { return true; }
-    QString deviceSpec() const override { return QStringLiteral("sim"); }
-    QString setDeviceSpec(const QString&) override { return QStringLiteral("no"); }
-    QStringList controllerKinds() const override { return {QStringLiteral("ASTFC")}; }
-    std::unique_ptr<Controller> makeController(const QString&) const override { return nullptr; }
-    SessionRig makeRig(const SessionRequest&) const override {
-        throw std::runtime_error("no rig in the plot benchmark");
-    }
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override {
-        throw std::runtime_error("no device in the plot benchmark");
-    }
-    JointCalibration calibration() const override { return {}; }
-    QString calibrationPath() const override { return {}; }
-    QString saveCalibration(const JointCalibration&) override { return QStringLiteral("no"); }
-};
 
 /// Synthetic tick @p k at 1 kHz: a CPM sine with ripple, noise-like error, pressures, internals.
 EngineSample syntheticSample(std::uint64_t k) {
@@ -117,7 +100,8 @@ struct Fixture {
     std::uint64_t next = 0;
 
     explicit Fixture(bool engineer) {
-        ctx = std::make_unique<AppContext>(nullptr, std::make_unique<NoRigFactory>(), true);
+        ctx = std::make_unique<AppContext>(nullptr,
+                                           std::make_unique<test_support::StubRigFactory>(), true);
         if (engineer) {
             User user;
             user.id = 1;
