@@ -13,6 +13,8 @@ add_library(softcpm_app STATIC
   AppRigFactory.h AppRigFactory.cpp
   RecordsCommands.h RecordsCommands.cpp
   ApplicationLog.h ApplicationLog.cpp
+  ModbusTcpFramer.h ModbusTcpFramer.cpp
+  ModbusRequestHandler.h ModbusRequestHandler.cpp
 )
 target_link_libraries(softcpm_app PUBLIC softcpm_ui softcpm_devices softcpm_sim softcpm_core Qt6::Core)
 
@@ -27,9 +29,7 @@ target_compile_definitions(softcpm PRIVATE SOFTCPM_VERSION="${PROJECT_VERSION}")
 install(TARGETS softcpm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(softcpm-hil hil_main.cpp HilServer.h HilServer.cpp)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
-target_link_libraries(softcpm-hil PRIVATE softcpm_app PkgConfig::MODBUS)
+target_link_libraries(softcpm-hil PRIVATE softcpm_app)
 install(TARGETS softcpm-hil RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Desktop integration (cmake/Packaging.cmake has the rest of the packaging).

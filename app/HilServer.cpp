@@ -2,7 +2,6 @@
 
 #include <arpa/inet.h>
 #include <fcntl.h>
-#include <modbus/modbus.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
@@ -26,17 +25,10 @@ namespace {
 using namespace modbusmap;
 using Clock = std::chrono::steady_clock;
 
-// Modbus function codes that write holding registers.
-constexpr int kWriteSingleRegister = 0x06;
-constexpr int kWriteMultipleRegisters = 0x10;
-constexpr int kWriteReadRegisters = 0x17;
-
 std::int64_t nowNs() noexcept {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
         .count();
 }
-
-int bigEndian16(const std::uint8_t* p) noexcept { return (p[0] << 8) | p[1]; }
 
 void log(const char* format, ...) __attribute__((format(printf, 1, 2)));
 void log(const char* format, ...) {
@@ -127,16 +119,28 @@ bool HilServer::start(std::string* error) {
     }
     // Loopback only: the simulator must never be reachable from another machine, where it
     // could be mistaken for the real joint.
-    m_ctx = modbus_new_tcp("127.0.0.1", m_config.port);
-    if (m_ctx == nullptr) {
-        return fail(std::string("cannot create a Modbus TCP context: ") + modbus_strerror(errno));
-    }
-    m_listenSocket = modbus_tcp_listen(m_ctx, 1);
+    const auto socketFailure = [&](const char* what) {
+        return fail("cannot listen on 127.0.0.1:" + std::to_string(m_config.port) + ": " + what +
+                    ": " + std::strerror(errno));
+    };
+    m_listenSocket = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
     if (m_listenSocket < 0) {
-        return fail("cannot listen on 127.0.0.1:" + std::to_string(m_config.port) + ": " +
-                    modbus_strerror(errno));
+        return socketFailure("socket");
     }
-    fcntl(m_listenSocket, F_SETFD, FD_CLOEXEC);
+    const int on = 1;
+    setsockopt(m_listenSocket, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(m_config.port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::bind(m_listenSocket, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
+        return socketFailure("bind");
+    }
+    // A normal backlog: clients that connect while another is served queue up and are then
+    // accepted (and refused with a clear close) instead of timing out in SYN retries.
+    if (::listen(m_listenSocket, SOMAXCONN) != 0) {
+        return socketFailure("listen");
+    }
     sockaddr_in bound{};
     socklen_t length = sizeof bound;
     if (getsockname(m_listenSocket, reinterpret_cast<sockaddr*>(&bound), &length) != 0 ||
@@ -145,23 +149,19 @@ bool HilServer::start(std::string* error) {
     }
     m_boundPort = ntohs(bound.sin_port);
 
-    m_mapping = modbus_mapping_new_start_address(0, 0, 0, 0, 0, kHoldingRegisterCount, 0,
-                                                 kInputRegisterCount);
-    if (m_mapping == nullptr) {
-        return fail(std::string("cannot allocate the register map: ") + modbus_strerror(errno));
-    }
     // Holding registers read back what is in force before any client writes: the initial
     // holding commands and the default watchdog.
     const PlantState& initial = m_device.plant()->state();
-    m_mapping->tab_registers[kHoldValveA] = pressureToRegister(initial.commandABar);
-    m_mapping->tab_registers[kHoldValveB] = pressureToRegister(initial.commandBBar);
-    m_mapping->tab_registers[kHoldWatchdogTimeoutMs] = kDefaultWatchdogTimeoutMs;
+    m_image.holding[kHoldValveA] = pressureToRegister(initial.commandABar);
+    m_image.holding[kHoldValveB] = pressureToRegister(initial.commandBBar);
+    m_image.holding[kHoldWatchdogTimeoutMs] = kDefaultWatchdogTimeoutMs;
 
     // The first image is published before anyone can connect, so the first read sees "ready".
     JointReading reading;
     m_device.read(reading);
     publish(reading, 0, false);
     m_plantThread = std::thread([this] { plantLoop(); });
+    m_started = true;
     return true;
 }
 
@@ -178,21 +178,14 @@ void HilServer::shutdown() noexcept {
     if (m_plantThread.joinable()) {
         m_plantThread.join();
     }
-    if (m_ctx != nullptr) {
-        if (m_clientSocket >= 0) {
-            modbus_close(m_ctx);
-            m_clientSocket = -1;
-        }
-        modbus_free(m_ctx);
-        m_ctx = nullptr;
+    if (m_clientSocket >= 0) {
+        ::close(m_clientSocket);
+        m_clientSocket = -1;
     }
+    m_started = false;
     if (m_listenSocket >= 0) {
         ::close(m_listenSocket);
         m_listenSocket = -1;
-    }
-    if (m_mapping != nullptr) {
-        modbus_mapping_free(m_mapping);
-        m_mapping = nullptr;
     }
     for (int& fd : m_wakePipe) {
         if (fd >= 0) {
@@ -211,6 +204,8 @@ HilServerStats HilServer::stats() const noexcept {
     s.clientsRejected = m_counters.rejected.load(std::memory_order_relaxed);
     s.watchdogTrips = m_counters.watchdogTrips.load(std::memory_order_relaxed);
     s.resyncs = m_counters.resyncs.load(std::memory_order_relaxed);
+    s.exceptions = m_counters.exceptions.load(std::memory_order_relaxed);
+    s.framesDropped = m_counters.dropped.load(std::memory_order_relaxed);
     return s;
 }
 
@@ -295,7 +290,7 @@ void HilServer::publish(const JointReading& reading, std::uint64_t step, bool ve
 // --- Modbus thread ---------------------------------------------------------------------------
 
 bool HilServer::serve(std::string* error) {
-    if (m_ctx == nullptr) {
+    if (!m_started) {
         if (error != nullptr) {
             *error = "serve() before a successful start()";
         }
@@ -339,7 +334,7 @@ bool HilServer::serve(std::string* error) {
             break;
         }
         if (m_clientSocket >= 0 && FD_ISSET(m_clientSocket, &readable)) {
-            handleRequest();
+            receiveRequests();
         }
         if (FD_ISSET(m_listenSocket, &readable)) {
             acceptClient();
@@ -364,9 +359,9 @@ void HilServer::acceptClient() {
         }
         return;
     }
-    const int s = modbus_tcp_accept(m_ctx, &m_listenSocket);
+    const int s = accept4(m_listenSocket, nullptr, nullptr, SOCK_CLOEXEC);
     if (s < 0) {
-        log("accept: %s", modbus_strerror(errno));
+        log("accept: %s", std::strerror(errno));
         return;
     }
     // Replies are small single segments: do not let Nagle hold one back.
@@ -379,81 +374,89 @@ void HilServer::acceptClient() {
 
 void HilServer::closeClient(const char* why) {
     log("client %s disconnected (%s)", peerName(m_clientSocket).c_str(), why);
-    modbus_close(m_ctx);  // closes the client socket (the context's current socket)
+    ::close(m_clientSocket);
     m_clientSocket = -1;
+    m_framer.next();  // a partial frame of the old client must not prefix the next one's
 }
 
-void HilServer::handleRequest() {
-    std::uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
-    const int length = modbus_receive(m_ctx, query);
-    if (length < 0) {
-        closeClient(errno == ECONNRESET ? "closed by the client" : modbus_strerror(errno));
+void HilServer::receiveRequests() {
+    std::array<std::uint8_t, 4096> received;
+    const ssize_t n = ::recv(m_clientSocket, received.data(), received.size(), MSG_DONTWAIT);
+    if (n == 0) {
+        closeClient(m_framer.midFrame() ? "closed by the client in the middle of a frame"
+                                        : "closed by the client");
         return;
     }
-    if (length == 0) {
-        return;  // not addressed to this server
+    if (n < 0) {
+        if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) {
+            return;
+        }
+        closeClient(errno == ECONNRESET ? "closed by the client" : std::strerror(errno));
+        return;
     }
+    // Several requests may arrive in one segment (a pipelining client): each gets its reply,
+    // in order.
+    std::size_t used = 0;
+    while (used < static_cast<std::size_t>(n)) {
+        used += m_framer.consume(received.data() + used, static_cast<std::size_t>(n) - used);
+        if (!m_framer.frameReady()) {
+            break;
+        }
+        if (!answerFrame()) {
+            return;
+        }
+        m_framer.next();
+    }
+}
+
+bool HilServer::answerFrame() {
     if (m_config.replyDelayMs > 0) {
         // Waiting on the wake-up pipe rather than sleeping keeps SIGTERM prompt even with a
         // long delay and a backlog of requests.
         pollfd wake{m_wakePipe[0], POLLIN, 0};
         const int woken = ::poll(&wake, 1, m_config.replyDelayMs);
         if (woken != 0 || m_stop.load(std::memory_order_acquire)) {
-            return;  // stopping (the pipe, or EINTR from the signal): serve() sees it next
+            return false;  // stopping (the pipe, or EINTR from the signal): serve() sees it next
         }
     }
     // The freshest complete plant step, taken after the delay as a slow module would.
-    InputRegisters registers;
-    m_inputs.load(registers);
-    registers[kInWriteCounterEcho] = m_writeCounterEcho;
-    std::copy(registers.begin(), registers.end(), m_mapping->tab_input_registers);
-    if (modbus_reply(m_ctx, query, length, m_mapping) < 0) {
-        closeClient(modbus_strerror(errno));
-        return;
+    m_inputs.load(m_image.inputs);
+    m_image.inputs[kInWriteCounterEcho] = m_image.holding[kHoldWriteCounter];
+    const ModbusAnswer answer = answerModbusRequest(m_framer.frame(), m_image, m_reply);
+    if (answer.dropped != nullptr) {
+        m_counters.dropped.fetch_add(1, std::memory_order_relaxed);
+        log("dropped a frame from %s: %s", peerName(m_clientSocket).c_str(), answer.dropped);
+        return true;
+    }
+    if (answer.exception != 0) {
+        m_counters.exceptions.fetch_add(1, std::memory_order_relaxed);
+    }
+    std::size_t sent = 0;
+    while (sent < static_cast<std::size_t>(answer.replyLength)) {
+        const ssize_t n = ::send(m_clientSocket, m_reply.data() + sent,
+                                 static_cast<std::size_t>(answer.replyLength) - sent, MSG_NOSIGNAL);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            closeClient(n < 0 ? std::strerror(errno) : "send returned 0");
+            return false;
+        }
+        sent += static_cast<std::size_t>(n);
     }
     m_counters.requests.fetch_add(1, std::memory_order_relaxed);
-    noteWrite(query, length);
+    noteWrite(answer.writeAddress, answer.writeCount);
+    return true;
 }
 
-void HilServer::noteWrite(const std::uint8_t* query, int length) noexcept {
-    const int header = modbus_get_header_length(m_ctx);
-    if (length < header + 5) {
-        return;
-    }
-    const std::uint8_t* pdu = query + header;
-    int address = 0;
-    int count = 0;
-    switch (pdu[0]) {
-        case kWriteSingleRegister:
-            address = bigEndian16(pdu + 1);
-            count = 1;
-            break;
-        case kWriteMultipleRegisters:
-            address = bigEndian16(pdu + 1);
-            count = bigEndian16(pdu + 3);
-            break;
-        case kWriteReadRegisters:
-            if (length < header + 9) {
-                return;
-            }
-            address = bigEndian16(pdu + 5);
-            count = bigEndian16(pdu + 7);
-            break;
-        default:
-            return;
-    }
-    // libmodbus answered anything outside the map with an exception and wrote nothing.
-    if (count < 1 || count > MODBUS_MAX_WRITE_REGISTERS ||
-        address + count > kHoldingRegisterCount) {
+void HilServer::noteWrite(int address, int count) noexcept {
+    if (count == 0) {
         return;
     }
     const auto covers = [&](int reg) { return reg >= address && reg < address + count; };
-    const std::uint16_t* holding = m_mapping->tab_registers;
+    const std::uint16_t* holding = m_image.holding.data();
     if (covers(kHoldWatchdogTimeoutMs)) {
         m_watchdogTimeoutMs.store(holding[kHoldWatchdogTimeoutMs], std::memory_order_relaxed);
-    }
-    if (covers(kHoldWriteCounter)) {
-        m_writeCounterEcho = holding[kHoldWriteCounter];
     }
     if (covers(kHoldValveA) || covers(kHoldValveB)) {
         // Only a valve write moves the watchdog's deadline, with the timeout in force now:

@@ -6,6 +6,9 @@
 /// ModbusJointDevice and the whole control station can be tested against "hardware" that
 /// answers late, freezes or disappears. See docs/modbus-hil.md.
 ///
+/// Requests are framed by ModbusTcpFramer and answered by answerModbusRequest(), which follow
+/// the Modbus specification (exception codes, quantity limits, MBAP protocol id).
+///
 /// Two threads: the plant thread (absolute deadlines, never blocks on the network) and the
 /// Modbus thread, the caller of serve(). They share only atomics: the plant thread publishes
 /// the input registers through a seqlock; the Modbus thread passes the valve commands and the
@@ -18,11 +21,10 @@
 #include <string>
 #include <thread>
 
+#include "app/ModbusRequestHandler.h"
+#include "app/ModbusTcpFramer.h"
 #include "devices/ModbusRegisterMap.h"
 #include "devices/SimulatedJointDevice.h"
-
-typedef struct _modbus modbus_t;
-typedef struct _modbus_mapping_t modbus_mapping_t;
 
 namespace softcpm {
 
@@ -45,6 +47,8 @@ struct HilServerStats {
     std::uint64_t clientsRejected = 0;  ///< connections refused because a client was active
     std::uint64_t watchdogTrips = 0;    ///< times the watchdog vented both valves
     std::uint64_t resyncs = 0;          ///< plant thread > 100 ms late: it skipped ahead
+    std::uint64_t exceptions = 0;       ///< requests answered with a Modbus exception
+    std::uint64_t framesDropped = 0;    ///< frames not answered (not Modbus, no function code)
 };
 
 class HilServer {
@@ -91,8 +95,10 @@ private:
     void plantLoop() noexcept;
     void publish(const JointReading& reading, std::uint64_t step, bool vented) noexcept;
     void acceptClient();
-    void handleRequest();
-    void noteWrite(const std::uint8_t* query, int length) noexcept;
+    void receiveRequests();
+    /// Answers the framer's complete frame; false when the connection had to be closed.
+    bool answerFrame();
+    void noteWrite(int address, int count) noexcept;
     void closeClient(const char* why);
     void shutdown() noexcept;
 
@@ -100,13 +106,14 @@ private:
     SimulatedJointDevice m_device;
 
     // Modbus side (Modbus thread only).
-    modbus_t* m_ctx = nullptr;
-    modbus_mapping_t* m_mapping = nullptr;
+    ModbusRegisterImage m_image;
+    ModbusTcpFramer m_framer;
+    std::array<std::uint8_t, modbustcp::kMaxAduLength> m_reply{};
+    bool m_started = false;
     int m_listenSocket = -1;
     int m_clientSocket = -1;
     int m_boundPort = 0;
     int m_wakePipe[2] = {-1, -1};
-    std::uint16_t m_writeCounterEcho = 0;
     std::uint64_t m_loggedTrips = 0;
 
     // Shared between the threads.
@@ -121,7 +128,7 @@ private:
 
     struct Counters {
         std::atomic<std::uint64_t> steps{0}, requests{0}, accepted{0}, rejected{0};
-        std::atomic<std::uint64_t> watchdogTrips{0}, resyncs{0};
+        std::atomic<std::uint64_t> watchdogTrips{0}, resyncs{0}, exceptions{0}, dropped{0};
     } m_counters;
 
     std::thread m_plantThread;

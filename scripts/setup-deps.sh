@@ -27,6 +27,7 @@ packages=(
   libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfuzzylite-dev
   libmodbus-dev libcomedi-dev rt-tests
+  python3-pymodbus python3-serial-asyncio
   xvfb xauth
 )
 

@@ -60,6 +60,24 @@ if(SOFTCPM_WITH_QT)
   add_dependencies(test_cli softcpm-hil)
 endif()
 
+# --- Modbus against an independent implementation: Debian's python3-pymodbus ----------------
+# Python scripts run by ctest; exit 77 (skipped) where pymodbus is missing on a developer
+# machine, a failure in CI (.ci/run sets SOFTCPM_REQUIRE_PYMODBUS=1). Debian's pymodbus is
+# installed for /usr/bin/python3, so that interpreter comes first.
+find_program(SOFTCPM_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SOFTCPM_SYSTEM_PYTHON3 NAMES python3)
+if(SOFTCPM_WITH_QT AND SOFTCPM_SYSTEM_PYTHON3)
+  # softcpm_add_python_test(NAME SCRIPT ARGS...): serial, since the scripts time replies.
+  function(softcpm_add_python_test name script)
+    add_test(NAME ${name}
+      COMMAND ${SOFTCPM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 120
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endfunction()
+  softcpm_add_python_test(Pymodbus.HilConformance hil_modbus_conformance.py
+    $<TARGET_FILE:softcpm-hil>)
+endif()
+
 # --- benchmarks (run by scripts/run-benchmarks.sh, never as timed tests) ------------------
 if(SOFTCPM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -31,6 +31,8 @@
 // The allocation counter replaces the global operator new of this executable; included rather
 // than listed in tests/CMakeLists.txt so that this test stays one source file.
 #include "AllocationCounter.h"
+#include "app/ModbusRequestHandler.h"
+#include "app/ModbusTcpFramer.h"
 #include "devices/ModbusJointDevice.h"
 #include "devices/ModbusRegisterMap.h"
 
@@ -351,6 +353,112 @@ TEST(ModbusRegisterMap, RoundTripsEveryInputAndHoldingField) {
 }
 
 // --- configure() and the lifecycle without a server -----------------------------------------
+
+// --- softcpm-hil's framing and answers, without sockets ---------------------------------------
+
+std::vector<std::uint8_t> requestAdu(std::uint16_t tid, std::vector<std::uint8_t> pdu,
+                                     std::uint16_t protocol = 0) {
+    const auto length = static_cast<std::uint16_t>(pdu.size() + 1);
+    std::vector<std::uint8_t> adu{static_cast<std::uint8_t>(tid >> 8),
+                                  static_cast<std::uint8_t>(tid),
+                                  static_cast<std::uint8_t>(protocol >> 8),
+                                  static_cast<std::uint8_t>(protocol),
+                                  static_cast<std::uint8_t>(length >> 8),
+                                  static_cast<std::uint8_t>(length),
+                                  0x11};
+    for (const std::uint8_t byte : pdu) {
+        adu.push_back(byte);  // (insert() trips a false -Warray-bounds in GCC 12)
+    }
+    return adu;
+}
+
+/// The reply's PDU (after the 7-byte MBAP header) to @p pdu, against a fresh image.
+std::vector<std::uint8_t> answerPdu(std::vector<std::uint8_t> pdu, ModbusAnswer* out = nullptr) {
+    ModbusTcpFramer framer;
+    const std::vector<std::uint8_t> adu = requestAdu(7, std::move(pdu));
+    EXPECT_EQ(framer.consume(adu.data(), adu.size()), adu.size());
+    EXPECT_TRUE(framer.frameReady());
+    ModbusRegisterImage image;
+    image.inputs[9] = 0xABCD;
+    std::array<std::uint8_t, modbustcp::kMaxAduLength> reply{};
+    const ModbusAnswer answer = answerModbusRequest(framer.frame(), image, reply);
+    if (out != nullptr) {
+        *out = answer;
+    }
+    if (answer.replyLength < modbustcp::kMbapLength) {
+        return {};
+    }
+    EXPECT_EQ(reply[0], 0);
+    EXPECT_EQ(reply[1], 7);  // transaction id echoed
+    EXPECT_EQ(reply[6], 0x11);  // unit id echoed
+    EXPECT_EQ((reply[4] << 8 | reply[5]), answer.replyLength - 6);
+    return {reply.begin() + modbustcp::kMbapLength, reply.begin() + answer.replyLength};
+}
+
+using Bytes = std::vector<std::uint8_t>;
+
+TEST(HilModbusAnswers, FollowTheSpecificationsExceptionCodes) {
+    EXPECT_EQ(answerPdu({0x04, 0, 9, 0, 1}), (Bytes{0x04, 2, 0xAB, 0xCD}));
+    for (const std::uint8_t unsupported : {0x01, 0x02, 0x05, 0x0F, 0x16, 0x2B, 0x41}) {
+        EXPECT_EQ(answerPdu({unsupported, 0, 0, 0, 1}),
+                  (Bytes{static_cast<std::uint8_t>(unsupported | 0x80), 0x01}))
+            << int(unsupported);
+    }
+    // Codes >= 0x80 keep the high bit: never wrapped into a normal function code.
+    EXPECT_EQ(answerPdu({0x81, 0, 0}), (Bytes{0x81, 0x01}));
+    EXPECT_EQ(answerPdu({0x04, 0, 0, 0, 0}), (Bytes{0x84, 0x03}));     // count 0
+    EXPECT_EQ(answerPdu({0x04, 0, 0, 0, 126}), (Bytes{0x84, 0x03}));   // count 126
+    EXPECT_EQ(answerPdu({0x04, 0, 15, 0, 2}), (Bytes{0x84, 0x02}));    // beyond the map
+    EXPECT_EQ(answerPdu({0x03, 0, 0, 0}), (Bytes{0x83, 0x03}));        // short PDU
+    EXPECT_EQ(answerPdu({0x10, 0, 0, 0, 2, 2, 0, 1}), (Bytes{0x90, 0x03}));  // byte count
+    EXPECT_EQ(answerPdu({0x06, 0, 4, 0, 1}), (Bytes{0x86, 0x02}));
+    ModbusAnswer answer;
+    EXPECT_EQ(answerPdu({0x10, 0, 1, 0, 2, 4, 0, 5, 0, 6}, &answer), (Bytes{0x10, 0, 1, 0, 2}));
+    EXPECT_EQ(answer.writeAddress, 1);
+    EXPECT_EQ(answer.writeCount, 2);
+    EXPECT_EQ(answer.exception, 0);
+}
+
+TEST(HilModbusAnswers, FramesSurviveSplitsOverlongLengthsAndForeignProtocols) {
+    // Byte by byte, two frames in a row: the same frames as in one piece.
+    Bytes stream = requestAdu(1, {0x04, 0, 0, 0, 16});
+    const Bytes second = requestAdu(2, {0x03, 0, 0, 0, 4}, 5);
+    stream.insert(stream.end(), second.begin(), second.end());
+    ModbusTcpFramer framer;
+    std::vector<ModbusTcpFrame> frames;
+    for (const std::uint8_t byte : stream) {
+        EXPECT_EQ(framer.consume(&byte, 1), 1u);
+        if (framer.frameReady()) {
+            frames.push_back(framer.frame());
+            framer.next();
+        }
+    }
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(frames[0].transactionId, 1);
+    EXPECT_EQ(frames[0].pduLength, 5);
+    EXPECT_EQ(frames[1].protocolId, 5);
+    ModbusRegisterImage image;
+    std::array<std::uint8_t, modbustcp::kMaxAduLength> reply{};
+    const ModbusAnswer foreign = answerModbusRequest(frames[1], image, reply);
+    EXPECT_EQ(foreign.replyLength, 0);
+    ASSERT_NE(foreign.dropped, nullptr);
+
+    // An FC16 of 301 declared bytes: truncated, the stream stays in step, exception 03.
+    Bytes overlong = requestAdu(3, Bytes(300, 0));
+    overlong[7] = 0x10;
+    const Bytes after = requestAdu(4, {0x04, 0, 0, 0, 1});
+    overlong.insert(overlong.end(), after.begin(), after.end());
+    std::size_t used = framer.consume(overlong.data(), overlong.size());
+    ASSERT_TRUE(framer.frameReady());
+    EXPECT_TRUE(framer.frame().truncated);
+    EXPECT_EQ(framer.frame().pduLength, modbustcp::kMaxPduLength);
+    EXPECT_EQ(answerModbusRequest(framer.frame(), image, reply).exception, 0x03);
+    framer.next();
+    used += framer.consume(overlong.data() + used, overlong.size() - used);
+    EXPECT_EQ(used, overlong.size());
+    ASSERT_TRUE(framer.frameReady());
+    EXPECT_EQ(framer.frame().transactionId, 4);
+}
 
 TEST(ModbusJointDevice, ConfigureRefusesBadSettingsNamingThem) {
     struct Case {
