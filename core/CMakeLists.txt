@@ -18,6 +18,7 @@ add_library(softcpm_core STATIC
   PidController.h PidController.cpp
   ControllerFactory.h ControllerFactory.cpp
   SafetyTypes.h SafetyTypes.cpp
+  EngineSample.h
   SafetySupervisor.h SafetySupervisor.cpp
   MotionGenerator.h MotionGenerator.cpp
   CpmSession.h CpmSession.cpp

@@ -8,31 +8,12 @@
 #include <vector>
 
 #include "core/Controller.h"
+#include "core/EngineSample.h"
 #include "core/PressureMapping.h"
 #include "core/Trajectory.h"
 #include "devices/JointDevice.h"
 
 namespace softcpm {
-
-/// Everything recorded about one tick. Angles deg, pressures bar, torque N*m.
-struct ClosedLoopSample {
-    double timeS = 0.0;
-    double referenceDeg = 0.0;
-    double referenceVelocityDegPerS = 0.0;
-    double angleDeg = 0.0;      ///< measured
-    double trueAngleDeg = 0.0;  ///< simulator ground truth (NaN on hardware)
-    double errorDeg = 0.0;      ///< measured angle - reference
-    double pressureABar = 0.0;  ///< measured
-    double pressureBBar = 0.0;
-    double commandABar = 0.0;  ///< valve commands sent
-    double commandBBar = 0.0;
-    double controlBar = 0.0;  ///< dp
-    double slidingVariable = 0.0;
-    double fHat = 0.0;
-    double fuzzyTerm = 0.0;
-    double disturbanceNm = 0.0;
-    bool saturated = false;
-};
 
 /// Timing and pressure mapping of a loop.
 struct ClosedLoopOptions {

@@ -17,6 +17,7 @@
 
 #include "core/Controller.h"
 #include "core/CpmSession.h"
+#include "core/EngineSample.h"
 #include "core/SafetySupervisor.h"
 #include "core/SpscRing.h"
 #include "core/VelocityEstimator.h"
@@ -25,28 +26,6 @@
 #include "devices/LoadEstimator.h"
 
 namespace softcpm {
-
-/// Controller internals of one tick, for the engineer's live view (zero while the controller is
-/// not active). Floats: the GUI draws them, nothing computes with them.
-struct ControllerInternals {
-    double boundaryLayer = 0.0;                       ///< phi, same unit as s
-    double robustTerm = 0.0;                          ///< eta*sat(s/phi), deg/s^2
-    std::array<float, kFuzzySetCount> activations{};  ///< xi(s)
-    std::array<float, kFuzzySetCount> consequents{};  ///< C
-};
-
-/// One published tick. The sequence number lets every consumer count what it missed.
-struct EngineSample {
-    std::uint64_t sequence = 0;
-    ClosedLoopSample loop;
-    SessionState state = SessionState::Idle;
-    bool controllerActive = false;
-    double loadTorqueNm = 0.0;
-    double wakeLatencyUs = 0.0;  ///< how late the tick started after its deadline
-    double computeUs = 0.0;      ///< time from wake-up to the end of the tick's work
-    int cyclesDone = 0;
-    ControllerInternals internals;
-};
 
 /// A controller gain change queued for the control thread (index into parameterSpecs()).
 struct ControllerParameterChange {

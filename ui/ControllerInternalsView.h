@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/ControlTypes.h"
-#include "devices/ControlEngine.h"
+#include "core/EngineSample.h"
 
 class QLabel;
 class QwtPlot;

@@ -10,7 +10,7 @@
 
 #include "core/CpmSession.h"
 #include "core/SafetyTypes.h"
-#include "devices/ControlEngine.h"
+#include "core/EngineSample.h"
 
 class QAction;
 class QCheckBox;

@@ -16,5 +16,5 @@ find_package(Threads REQUIRED)
 # binding costs more than SQLite's insert); Qt's SQLite plugin links this same system library.
 find_package(SQLite3 REQUIRED)
 target_include_directories(softcpm_records PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(softcpm_records PUBLIC softcpm_devices softcpm_core Qt6::Core Qt6::Sql
+target_link_libraries(softcpm_records PUBLIC softcpm_core Qt6::Core Qt6::Sql
   Qt6::Network Threads::Threads SQLite::SQLite3)

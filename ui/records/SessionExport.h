@@ -17,7 +17,7 @@
 
 #include "core/Controller.h"
 #include "core/CpmSession.h"
-#include "devices/ControlEngine.h"
+#include "core/EngineSample.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
 

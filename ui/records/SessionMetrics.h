@@ -8,7 +8,7 @@
 
 #include "core/CpmSession.h"
 #include "core/SafetyTypes.h"
-#include "devices/ControlEngine.h"
+#include "core/EngineSample.h"
 #include "ui/records/RecordTypes.h"
 
 namespace softcpm {

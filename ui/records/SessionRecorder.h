@@ -31,7 +31,7 @@
 
 #include "core/SafetyTypes.h"
 #include "core/SpscRing.h"
-#include "devices/ControlEngine.h"
+#include "core/EngineSample.h"
 #include "ui/records/Database.h"
 #include "ui/records/SessionMetrics.h"
 
