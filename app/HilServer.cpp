@@ -23,6 +23,8 @@ namespace softcpm {
 namespace {
 
 using namespace modbusmap;
+
+constexpr std::uint8_t kReadInputRegisters = 0x04;
 using Clock = std::chrono::steady_clock;
 
 std::int64_t nowNs() noexcept {
@@ -105,9 +107,12 @@ bool HilServer::start(std::string* error) {
         return fail("reply delay " + std::to_string(m_config.replyDelayMs) +
                     " ms is outside 0..60000 ms");
     }
-    if (m_config.freezeAfterS &&
-        !(*m_config.freezeAfterS >= 0.0 && std::isfinite(*m_config.freezeAfterS))) {
-        return fail("freeze time must be a finite number of seconds >= 0");
+    for (const auto& [time, what] : {std::pair{m_config.freezeAfterS, "freeze"},
+                                     std::pair{m_config.exceptionAfterS, "exception"},
+                                     std::pair{m_config.faultBitAfterS, "fault bit"}}) {
+        if (time && !(*time >= 0.0 && std::isfinite(*time))) {
+            return fail(std::string(what) + " time must be a finite number of seconds >= 0");
+        }
     }
     std::string why;
     if (!m_device.configure(&why) || !m_device.activate(&why)) {
@@ -275,8 +280,10 @@ void HilServer::publish(const JointReading& reading, std::uint64_t step, bool ve
     v.sampleCounter = static_cast<std::uint16_t>(step);
     const bool finite = std::isfinite(reading.angleDeg) && std::isfinite(reading.pressureABar) &&
                         std::isfinite(reading.pressureBBar);
+    const bool injectedFault = m_config.faultBitAfterS && state.timeS >= *m_config.faultBitAfterS;
     v.status = static_cast<std::uint16_t>(
-        kStatusSimulated | (finite ? kStatusReady : kStatusFault) | (vented ? kStatusVented : 0));
+        kStatusSimulated | (finite ? kStatusReady : kStatusFault) |
+        (injectedFault ? kStatusFault : 0) | (vented ? kStatusVented : 0));
     v.serverTimeMs = static_cast<std::uint32_t>(std::llround(state.timeS * 1000.0));
     v.appliedValveABar = state.commandABar;
     v.appliedValveBBar = state.commandBBar;
@@ -422,7 +429,15 @@ bool HilServer::answerFrame() {
     // The freshest complete plant step, taken after the delay as a slow module would.
     m_inputs.load(m_image.inputs);
     m_image.inputs[kInWriteCounterEcho] = m_image.holding[kHoldWriteCounter];
-    const ModbusAnswer answer = answerModbusRequest(m_framer.frame(), m_image, m_reply);
+    const ModbusTcpFrame& frame = m_framer.frame();
+    const double serverTimeS =
+        joinWords(m_image.inputs[kInServerTimeHigh], m_image.inputs[kInServerTimeLow]) * 1e-3;
+    const bool failReads = m_config.exceptionAfterS && serverTimeS >= *m_config.exceptionAfterS &&
+                           frame.protocolId == 0 && frame.pduLength >= 1 &&
+                           frame.pdu[0] == kReadInputRegisters;
+    const ModbusAnswer answer =
+        failReads ? modbusExceptionReply(frame, modbusexception::kServerDeviceFailure, m_reply)
+                  : answerModbusRequest(frame, m_image, m_reply);
     if (answer.dropped != nullptr) {
         m_counters.dropped.fetch_add(1, std::memory_order_relaxed);
         log("dropped a frame from %s: %s", peerName(m_clientSocket).c_str(), answer.dropped);

@@ -37,6 +37,11 @@ struct HilServerConfig {
     /// Fault injection: the input registers (and the sample counter) stop changing once the
     /// simulated time reaches this; the plant itself keeps running.
     std::optional<double> freezeAfterS;
+    /// Fault injection: from this simulated time on, every read of the input registers (FC04)
+    /// is answered with Modbus exception 04 (server device failure).
+    std::optional<double> exceptionAfterS;
+    /// Fault injection: from this simulated time on, the status word has the fault bit set.
+    std::optional<double> faultBitAfterS;
 };
 
 /// Live counters. Any thread.

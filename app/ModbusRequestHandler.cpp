@@ -180,6 +180,13 @@ ModbusAnswer readWriteMultiple(const ModbusTcpFrame& frame, ModbusRegisterImage&
 
 }  // namespace
 
+ModbusAnswer modbusExceptionReply(
+    const ModbusTcpFrame& frame, std::uint8_t code,
+    std::array<std::uint8_t, modbustcp::kMaxAduLength>& reply) noexcept {
+    ReplyWriter out(frame, reply);
+    return out.exception(code);
+}
+
 ModbusAnswer answerModbusRequest(
     const ModbusTcpFrame& frame, ModbusRegisterImage& image,
     std::array<std::uint8_t, modbustcp::kMaxAduLength>& reply) noexcept {

@@ -26,6 +26,7 @@ namespace modbusexception {
 inline constexpr std::uint8_t kIllegalFunction = 0x01;
 inline constexpr std::uint8_t kIllegalDataAddress = 0x02;
 inline constexpr std::uint8_t kIllegalDataValue = 0x03;
+inline constexpr std::uint8_t kServerDeviceFailure = 0x04;
 }  // namespace modbusexception
 
 /// What answering one frame did. Plain data.
@@ -40,6 +41,12 @@ struct ModbusAnswer {
 
 /// Answers @p frame against @p image: writes holding registers when the request does and
 /// builds the reply ADU in @p reply. Any thread; no allocation.
+/// The exception reply @p code to @p frame (fault injection: a server that fails on purpose).
+/// Any thread; no allocation.
+ModbusAnswer modbusExceptionReply(
+    const ModbusTcpFrame& frame, std::uint8_t code,
+    std::array<std::uint8_t, modbustcp::kMaxAduLength>& reply) noexcept;
+
 ModbusAnswer answerModbusRequest(
     const ModbusTcpFrame& frame, ModbusRegisterImage& image,
     std::array<std::uint8_t, modbustcp::kMaxAduLength>& reply) noexcept;

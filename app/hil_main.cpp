@@ -30,6 +30,10 @@ const char* const kUsage =
     "  --delay-ms D             fault injection: delay every reply by D ms, 0..60000\n"
     "  --freeze-after-s T       fault injection: input registers stop changing after T s of\n"
     "                           simulated time, 0..1000000\n"
+    "  --exception-after-s T    fault injection: from T s of simulated time on, reads of the\n"
+    "                           input registers get Modbus exception 04, 0..1000000\n"
+    "  --fault-bit-after-s T    fault injection: from T s of simulated time on, the status\n"
+    "                           word reports a fault (bit 1), 0..1000000\n"
     "  --help                   this text\n"
     "exit codes: 0 stopped by a signal, 1 could not serve (e.g. port in use), 2 bad arguments\n";
 
@@ -96,7 +100,8 @@ bool parseArguments(int argc, char* argv[], softcpm::HilServerConfig& config) {
         }
         if (option.rfind("--", 0) != 0 ||
             (option != "--port" && option != "--plant" && option != "--seed" &&
-             option != "--disturbance" && option != "--delay-ms" && option != "--freeze-after-s")) {
+             option != "--disturbance" && option != "--delay-ms" && option != "--freeze-after-s" &&
+             option != "--exception-after-s" && option != "--fault-bit-after-s")) {
             refuse(option, "unknown option (see --help)");
         }
         if (i + 1 >= argc) {
@@ -123,6 +128,10 @@ bool parseArguments(int argc, char* argv[], softcpm::HilServerConfig& config) {
             config.replyDelayMs = static_cast<int>(parseInteger(option, value, 0, 60000));
         } else if (option == "--freeze-after-s") {
             config.freezeAfterS = parseNumber(option, value, 0.0, 1.0e6);
+        } else if (option == "--exception-after-s") {
+            config.exceptionAfterS = parseNumber(option, value, 0.0, 1.0e6);
+        } else if (option == "--fault-bit-after-s") {
+            config.faultBitAfterS = parseNumber(option, value, 0.0, 1.0e6);
         }
     }
     if (!havePort) {

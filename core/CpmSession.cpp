@@ -455,7 +455,8 @@ bool CpmSession::command(SessionCommand command, double timeS) noexcept {
     return false;
 }
 
-void CpmSession::fault(const FaultReport& report, double timeS) noexcept {
+void CpmSession::fault(const FaultReport& report, double timeS,
+                       const FaultDetail& detail) noexcept {
     if (report.kind == FaultKind::None) {
         return;
     }
@@ -467,6 +468,7 @@ void CpmSession::fault(const FaultReport& report, double timeS) noexcept {
     e.value = report.value;
     e.limit = report.limit;
     e.channel = report.channel;
+    e.detail = detail;
     pushEvent(e);
     if (report.kind == FaultKind::PressureLimit) {
         m_holdEqualise = true;  // also when already in SafeStop: the held pressures are suspect

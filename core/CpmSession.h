@@ -218,9 +218,10 @@ public:
     bool command(SessionCommand command, double timeS) noexcept;
 
     /// A fault found by the supervisor (or the device layer): SafeStop now, from any state,
-    /// with a Fault event carrying cause, value, limit and channel. A report of kind None is
-    /// ignored. The following update() already returns the safe state. Control thread.
-    void fault(const FaultReport& report, double timeS) noexcept;
+    /// with a Fault event carrying cause, value, limit and channel, and @p detail (a device
+    /// failure's particulars). A report of kind None is ignored. The following update() already
+    /// returns the safe state. Control thread.
+    void fault(const FaultReport& report, double timeS, const FaultDetail& detail = {}) noexcept;
 
     /// Advances the session by one tick. Control thread.
     SessionOutput update(const SessionInput& input) noexcept;

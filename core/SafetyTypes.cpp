@@ -1,5 +1,8 @@
 #include "core/SafetyTypes.h"
 
+#include <cstdio>
+#include <cstring>
+
 namespace softcpm {
 
 const char* sessionStateName(SessionState state) noexcept {
@@ -78,6 +81,16 @@ const char* faultKindName(FaultKind fault) noexcept {
             return "emergency_stop";
         case FaultKind::ChecksFailed:
             return "checks_failed";
+        case FaultKind::DeviceModbusException:
+            return "device_modbus_exception";
+        case FaultKind::DeviceReplyTimeout:
+            return "device_reply_timeout";
+        case FaultKind::DeviceConnectionLost:
+            return "device_connection_lost";
+        case FaultKind::DeviceFaultBit:
+            return "device_fault_bit";
+        case FaultKind::DeviceComediError:
+            return "device_comedi_error";
     }
     return "unknown";
 }
@@ -106,6 +119,78 @@ const char* eventKindName(EventKind kind) noexcept {
             return "command_refused";
     }
     return "unknown";
+}
+
+}  // namespace softcpm
+
+namespace softcpm {
+
+void setFaultDetailText(FaultDetail& detail, const char* text) noexcept {
+    int i = 0;
+    for (; text != nullptr && text[i] != '\0' && i < FaultDetail::kTextSize - 1; ++i) {
+        detail.text[i] = text[i];
+    }
+    detail.text[i] = '\0';
+}
+
+namespace {
+
+/// The names of the Modbus Application Protocol V1.1b3, section 7.
+const char* modbusExceptionName(int code) noexcept {
+    switch (code) {
+        case 0x01:
+            return "illegal function";
+        case 0x02:
+            return "illegal data address";
+        case 0x03:
+            return "illegal data value";
+        case 0x04:
+            return "server device failure";
+        case 0x05:
+            return "acknowledge";
+        case 0x06:
+            return "server device busy";
+        case 0x08:
+            return "memory parity error";
+        case 0x0A:
+            return "gateway path unavailable";
+        case 0x0B:
+            return "gateway target device failed to respond";
+        default:
+            return "unknown exception code";
+    }
+}
+
+}  // namespace
+
+std::string faultDetailText(FaultKind fault, const FaultDetail& detail) {
+    const std::string text(detail.text, ::strnlen(detail.text, FaultDetail::kTextSize));
+    const std::string on = text.empty() ? std::string() : " on " + text;
+    char buffer[160];
+    switch (fault) {
+        case FaultKind::DeviceModbusException:
+            std::snprintf(buffer, sizeof buffer, "Modbus exception %02X (%s)%s", detail.code,
+                          modbusExceptionName(detail.code), on.c_str());
+            return buffer;
+        case FaultKind::DeviceReplyTimeout:
+            std::snprintf(buffer, sizeof buffer, "no reply within %g ms%s", detail.number,
+                          on.c_str());
+            return buffer;
+        case FaultKind::DeviceConnectionLost:
+            std::snprintf(buffer, sizeof buffer, "connection lost%s (%s)", on.c_str(),
+                          detail.code != 0 ? std::strerror(detail.code) : "closed by the peer");
+            return buffer;
+        case FaultKind::DeviceFaultBit:
+            std::snprintf(buffer, sizeof buffer,
+                          "the device reports a fault (status word 0x%04X)%s",
+                          static_cast<unsigned>(detail.code) & 0xFFFFu, on.c_str());
+            return buffer;
+        case FaultKind::DeviceComediError:
+            return "comedi: " + (text.empty() ? std::string("unknown error") : text) +
+                   (detail.code != 0 ? " (comedi errno " + std::to_string(detail.code) + ")" : "");
+        default:
+            return text;
+    }
 }
 
 }  // namespace softcpm

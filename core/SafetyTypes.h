@@ -5,6 +5,7 @@
 /// allocation, so events can cross threads through lock-free rings.
 
 #include <cstdint>
+#include <string>
 
 namespace softcpm {
 
@@ -49,7 +50,29 @@ enum class FaultKind : std::uint8_t {
     PatientStop,    ///< the patient's stop button, when set to stop
     EmergencyStop,  ///< the operator's emergency stop
     ChecksFailed,   ///< pre-start checks did not pass
+    // A failed device read or write whose cause the device names (JointDevice::lastFailure):
+    // the engine reports these instead of DeviceReadError/DeviceWriteError, with a FaultDetail.
+    DeviceModbusException,  ///< the server answered with a Modbus exception (detail.code)
+    DeviceReplyTimeout,     ///< no reply within the response timeout (detail.number: ms)
+    DeviceConnectionLost,   ///< the connection closed or broke (detail.code: errno)
+    DeviceFaultBit,         ///< the device's status word reports a fault (detail.code: the word)
+    DeviceComediError,      ///< a Comedi call failed (detail.text: comedi's message)
 };
+
+/// The particulars of a fault that a device names: a code, a number and a short text, fixed
+/// size so that the control thread carries them through the event rings without allocating.
+/// faultDetailText() puts them in words. Plain data.
+struct FaultDetail {
+    static constexpr int kTextSize = 56;
+    std::int32_t code = 0;  ///< Modbus exception code, errno, status word or comedi errno
+    double number = 0.0;    ///< a time in ms (the reply timeout), else 0
+    /// NUL-terminated: the operation ("read", "write") or the device's own message.
+    char text[kTextSize] = {};
+};
+
+/// Copies @p text into @p detail.text, cut to fit and NUL-terminated. Control thread safe
+/// (no allocation).
+void setFaultDetailText(FaultDetail& detail, const char* text) noexcept;
 
 /// What happened; one event per record in events.csv and the session log.
 enum class EventKind : std::uint8_t {
@@ -76,7 +99,8 @@ struct SessionEvent {
     double value = 0.0;
     double limit = 0.0;
     std::uint8_t channel =
-        0;  ///< sensor/valve channel for per-channel faults (0 angle, 1 p_a, 2 p_b)
+        0;               ///< sensor/valve channel for per-channel faults (0 angle, 1 p_a, 2 p_b)
+    FaultDetail detail;  ///< for the Device* faults a device names; empty otherwise
 };
 
 /// Stable lower-case names for files and logs. Any thread.
@@ -84,5 +108,10 @@ const char* sessionStateName(SessionState state) noexcept;
 const char* sessionCommandName(SessionCommand command) noexcept;
 const char* faultKindName(FaultKind fault) noexcept;
 const char* eventKindName(EventKind kind) noexcept;
+
+/// @p detail of a @p fault in English words for files, records and the PDF, e.g. "Modbus
+/// exception 02 (illegal data address) on read"; empty when the fault carries no detail.
+/// Off the loop (allocates). Any thread.
+std::string faultDetailText(FaultKind fault, const FaultDetail& detail);
 
 }  // namespace softcpm

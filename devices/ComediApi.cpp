@@ -266,6 +266,15 @@ bool LibComediApi::readDigital(unsigned subdevice, unsigned channel, bool& bit) 
     return true;
 }
 
+const char* LibComediApi::lastErrorText() const noexcept {
+    if (m_ownError != nullptr) {
+        return m_ownError;
+    }
+    // comedi_strerror() indexes a static table: no allocation.
+    const char* text = m_errno != 0 ? comedi_strerror(m_errno) : nullptr;
+    return text != nullptr ? text : "unknown error";
+}
+
 std::string LibComediApi::lastError() const {
     if (m_ownError != nullptr) {
         return m_ownError;

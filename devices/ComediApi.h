@@ -117,6 +117,12 @@ public:
 
     /// Why the last failed call failed ("No such device"). Off the loop (builds a string).
     virtual std::string lastError() const = 0;
+    /// The same words without building a string: a static or member text, valid until the
+    /// next call. Control thread (no allocation).
+    virtual const char* lastErrorText() const noexcept = 0;
+    /// libcomedi's error number of the last failure, 0 when unknown or the failure was ours.
+    /// Control thread.
+    virtual int lastErrorNumber() const noexcept = 0;
 };
 
 /// ComediApi over the real libcomedi. Same threading rules as ComediApi.
@@ -146,6 +152,8 @@ public:
                      std::uint32_t counts) noexcept override;
     bool readDigital(unsigned subdevice, unsigned channel, bool& bit) noexcept override;
     std::string lastError() const override;
+    const char* lastErrorText() const noexcept override;
+    int lastErrorNumber() const noexcept override { return m_ownError != nullptr ? 0 : m_errno; }
 
 private:
     comedi_t_struct* m_device = nullptr;

@@ -408,6 +408,7 @@ bool ComediJointDevice::readVolts(const Channel& ch, double& volts) noexcept {
     std::uint32_t counts = 0;
     if (!m_api->readAnalog(ch.subdevice, ch.channel, ch.range, ch.aref,
                            static_cast<unsigned>(m_config.inputSettleNs), counts)) {
+        m_apiFailed = true;
         return false;
     }
     volts = countsToVolts(std::min(counts, ch.maxData), ch.volts, ch.maxData);
@@ -415,8 +416,22 @@ bool ComediJointDevice::readVolts(const Channel& ch, double& volts) noexcept {
 }
 
 bool ComediJointDevice::writeVolts(const Channel& ch, double volts) noexcept {
-    return m_api->writeAnalog(ch.subdevice, ch.channel, ch.range, ch.aref,
-                              voltsToCounts(volts, ch.volts, ch.maxData));
+    if (!m_api->writeAnalog(ch.subdevice, ch.channel, ch.range, ch.aref,
+                            voltsToCounts(volts, ch.volts, ch.maxData))) {
+        m_apiFailed = true;
+        return false;
+    }
+    return true;
+}
+
+FaultKind ComediJointDevice::lastFailure(FaultDetail& detail) const noexcept {
+    if (!m_apiFailed) {
+        return FaultKind::None;
+    }
+    detail = FaultDetail{};
+    detail.code = m_api->lastErrorNumber();
+    setFaultDetailText(detail, m_api->lastErrorText());
+    return FaultKind::DeviceComediError;
 }
 
 bool ComediJointDevice::writeSafeOutputs() noexcept {
@@ -441,6 +456,7 @@ bool ComediJointDevice::read(JointReading& reading) noexcept {
         bool bit = false;
         if (!m_api->readDigital(static_cast<unsigned>(m_config.digitalInputSubdevice),
                                 static_cast<unsigned>(m_config.stopButtonChannel), bit)) {
+            m_apiFailed = true;
             return false;
         }
         stop = bit == m_config.stopButtonActiveHigh;
@@ -481,6 +497,7 @@ bool ComediJointDevice::write(const JointCommand& command) noexcept {
     if (!std::isfinite(command.pressureABar) || !std::isfinite(command.pressureBBar)) {
         // A broken controller must not leave the valves at its last value.
         writeSafeOutputs();
+        m_apiFailed = false;  // not the card's failure
         return false;
     }
     // voltsToCounts clamps to the output range.

@@ -91,6 +91,10 @@ public:
     /// The volts of the three inputs, one conversion each (no calibration). False on a read
     /// error or when not active. Control thread, or off the loop with the loop stopped.
     bool readRaw(JointRawReading& raw) noexcept override;
+    /// DeviceComediError with comedi's message (and errno as code) after a failed read() or
+    /// write() call to the card; None after a refused non-finite command or before any
+    /// failure. Control thread; no allocation.
+    FaultKind lastFailure(FaultDetail& detail) const noexcept override;
 
     /// Empty when @p config is usable, else what is wrong, naming the file key and the allowed
     /// range ("angle_channel 300 is out of range (0..255)"). Any thread.
@@ -144,6 +148,8 @@ private:
     std::array<Channel, 2> m_outputs;     ///< indexed by ComediOutput
     std::array<double, 2> m_safeVolts{};  ///< safe_pressure_bar through each valve's line
     bool m_hasStopButton = false;
+    /// The last failed read()/write() was a failed call to the card. Control thread.
+    bool m_apiFailed = false;
     std::array<std::atomic<double>, 3> m_lastVolts;
     static_assert(std::atomic<double>::is_always_lock_free);
 };

@@ -259,9 +259,17 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
                             std::min(tickIndex, tm.heartbeatTick.load(std::memory_order_relaxed))) *
         dt;
     si.referenceSpeedDegPerS = std::abs(m_lastReferenceSpeed);
-    const FaultReport fault = m_supervisor.check(si);
+    FaultReport fault = m_supervisor.check(si);
+    FaultDetail detail;  // the device's words, also when it names no cause
+    if (fault.kind == FaultKind::DeviceReadError || fault.kind == FaultKind::DeviceWriteError) {
+        // The supervisor knows that calls failed; the device may know why.
+        const FaultKind cause = m_device.lastFailure(detail);
+        if (cause != FaultKind::None) {
+            fault.kind = cause;
+        }
+    }
     if (fault.kind != FaultKind::None && stateBefore != SessionState::SafeStop) {
-        m_session.fault(fault, t);
+        m_session.fault(fault, t, detail);
     }
 
     // 4. Session: reference, mode, stiffness.

@@ -15,6 +15,7 @@ bool FaultInjectingDevice::read(JointReading& reading) noexcept {
     const InjectedFault fault = m_fault.load(std::memory_order_acquire);
     const double parameter = m_parameter.load(std::memory_order_relaxed);
     if (fault == InjectedFault::ReadError) {
+        m_lastFailureInjected = true;
         return false;
     }
     if (fault == InjectedFault::SlowRead) {
@@ -25,6 +26,7 @@ bool FaultInjectingDevice::read(JointReading& reading) noexcept {
         }
     }
     if (!m_inner.read(reading)) {
+        m_lastFailureInjected = false;
         return false;
     }
     switch (fault) {
@@ -60,6 +62,7 @@ bool FaultInjectingDevice::read(JointReading& reading) noexcept {
 bool FaultInjectingDevice::write(const JointCommand& command) noexcept {
     const InjectedFault fault = m_fault.load(std::memory_order_acquire);
     if (fault == InjectedFault::WriteError) {
+        m_lastFailureInjected = true;
         return false;
     }
     if (fault == InjectedFault::PressureAStuckValve) {
@@ -67,10 +70,23 @@ bool FaultInjectingDevice::write(const JointCommand& command) noexcept {
             m_frozenCommand = command;
             m_haveFrozenCommand = true;
         }
-        return m_inner.write({m_frozenCommand.pressureABar, command.pressureBBar});
+        return innerWrite({m_frozenCommand.pressureABar, command.pressureBBar});
     }
     m_haveFrozenCommand = false;
-    return m_inner.write(command);
+    return innerWrite(command);
+}
+
+bool FaultInjectingDevice::innerWrite(const JointCommand& command) noexcept {
+    const bool ok = m_inner.write(command);
+    if (!ok) {
+        m_lastFailureInjected = false;
+    }
+    return ok;
+}
+
+FaultKind FaultInjectingDevice::lastFailure(FaultDetail& detail) const noexcept {
+    // An injected read or write error has no device cause: the supervisor's kind stands.
+    return m_lastFailureInjected ? FaultKind::None : m_inner.lastFailure(detail);
 }
 
 }  // namespace softcpm

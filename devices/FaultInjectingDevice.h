@@ -43,13 +43,18 @@ public:
     bool read(JointReading& reading) noexcept override;
     bool write(const JointCommand& command) noexcept override;
     void deactivate() noexcept override { m_inner.deactivate(); }
+    /// The inner device's cause, unless the last failure was injected here. Control thread.
+    FaultKind lastFailure(FaultDetail& detail) const noexcept override;
     bool readRaw(JointRawReading& raw) noexcept override { return m_inner.readRaw(raw); }
     bool setTrainingTorqueNm(double torqueNm) noexcept override {
         return m_inner.setTrainingTorqueNm(torqueNm);
     }
 
 private:
+    bool innerWrite(const JointCommand& command) noexcept;
+
     JointDevice& m_inner;
+    bool m_lastFailureInjected = false;  ///< control thread
     std::atomic<InjectedFault> m_fault{InjectedFault::None};
     std::atomic<double> m_parameter{0.0};
     double m_lastAngleDeg = 0.0;

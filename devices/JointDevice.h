@@ -7,6 +7,8 @@
 #include <limits>
 #include <string>
 
+#include "core/SafetyTypes.h"
+
 namespace softcpm {
 
 /// One reading of the joint's sensors, in engineering units.
@@ -62,6 +64,18 @@ public:
     /// Writes both valve commands; for a lock-step simulator this also advances the plant by
     /// one sample period. False on a write error. Control thread.
     virtual bool write(const JointCommand& command) noexcept = 0;
+
+    /// Names the cause of the most recent failed read() or write(), when the device knows
+    /// it: one of the FaultKind::Device* causes (DeviceModbusException, DeviceReplyTimeout,
+    /// DeviceConnectionLost, DeviceFaultBit, DeviceComediError) with its particulars in
+    /// @p detail. None when there was no failure or the device cannot name a cause (it may
+    /// still put its words in @p detail.text); the engine then reports the supervisor's
+    /// DeviceReadError/DeviceWriteError with that detail. Control thread, after the failed
+    /// call; no allocation.
+    virtual FaultKind lastFailure(FaultDetail& detail) const noexcept {
+        (void)detail;
+        return FaultKind::None;
+    }
 
     /// Brings the outputs to the safe state and releases the device. Off the loop.
     virtual void deactivate() noexcept = 0;

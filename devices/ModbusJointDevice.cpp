@@ -412,6 +412,56 @@ std::string ModbusJointDevice::lastError() const {
     return text;
 }
 
+FaultKind ModbusJointDevice::lastFailure(FaultDetail& detail) const noexcept {
+    const std::uint64_t packed = m_lastError.load(std::memory_order_acquire);
+    const auto kind = static_cast<ErrorKind>(packed & 0xFF);
+    const auto op = static_cast<Operation>((packed >> 8) & 0xFF);
+    const auto errnum = static_cast<int>(static_cast<std::uint32_t>(packed >> 32));
+    const char* operation = op == Operation::Read    ? "read"
+                            : op == Operation::Write ? "write"
+                                                     : "deactivate";
+    detail = FaultDetail{};
+    setFaultDetailText(detail, operation);
+    switch (kind) {
+        case ErrorKind::ServerException:
+            detail.code = errnum - MODBUS_ENOBASE;  // EMBXILFUN is MODBUS_ENOBASE + 1, ...
+            return FaultKind::DeviceModbusException;
+        case ErrorKind::Timeout:
+            detail.number = m_config.responseTimeoutS * 1000.0;
+            return FaultKind::DeviceReplyTimeout;
+        case ErrorKind::ConnectionLost:
+            detail.code = errnum;
+            return FaultKind::DeviceConnectionLost;
+        case ErrorKind::ServerFault:
+            detail.code = errnum;  // the status word
+            return FaultKind::DeviceFaultBit;
+        case ErrorKind::ServerNotReady:
+            setFaultDetailText(detail, op == Operation::Read ? "read: the server is not ready"
+                                                             : "the server is not ready");
+            detail.code = errnum;
+            return FaultKind::None;
+        case ErrorKind::Frozen:
+            setFaultDetailText(detail, "read: values frozen (sample counter unchanged)");
+            return FaultKind::None;
+        case ErrorKind::BadReply:
+            setFaultDetailText(detail, op == Operation::Read ? "read: bad or out-of-order reply"
+                                                             : "write: bad or out-of-order reply");
+            detail.code = errnum;
+            return FaultKind::None;
+        case ErrorKind::NotActive:
+            setFaultDetailText(detail, "not connected");
+            return FaultKind::None;
+        case ErrorKind::Io:
+            detail.code = errnum;
+            return FaultKind::None;
+        case ErrorKind::None:
+        case ErrorKind::Setup:
+            break;
+    }
+    detail = FaultDetail{};
+    return FaultKind::None;
+}
+
 ModbusJointStats ModbusJointDevice::stats() const noexcept {
     const auto get = [](const auto& a) { return a.load(std::memory_order_relaxed); };
     ModbusJointStats s;

@@ -104,6 +104,12 @@ public:
     /// (timeout)"; empty if none yet. Kept until the next error. Off the loop (allocates);
     /// safe while the control thread runs.
     std::string lastError() const;
+    /// The last error as a cause: DeviceModbusException (code: the exception code),
+    /// DeviceReplyTimeout (number: the timeout in ms), DeviceConnectionLost (code: errno) or
+    /// DeviceFaultBit (code: the status word), with the operation ("read", "write") as text.
+    /// Other errors (bad reply, frozen values, not ready) return None with the problem in
+    /// words in @p detail. Control thread (any thread may call it); no allocation.
+    FaultKind lastFailure(FaultDetail& detail) const noexcept override;
     /// Counters and the last server state. Any thread.
     ModbusJointStats stats() const noexcept;
     const ModbusJointConfig& config() const noexcept { return m_config; }

@@ -372,6 +372,7 @@ struct ModbusFault {
     std::vector<std::string> serverArgs;
     bool killServer;
     const char* expectedCause;
+    const char* expectedDetail;  ///< the failure in words, in the events.csv detail column
 };
 
 class CliModbusFault : public Cli, public ::testing::WithParamInterface<ModbusFault> {};
@@ -403,14 +404,34 @@ TEST_P(CliModbusFault, EndsInTheSafeStateWithTheCauseRecorded) {
         << mf.name << ":\n"
         << events << readFile(m_dir / "log.txt");
     EXPECT_NE(events.find("safe_stop"), std::string::npos) << events;
+    EXPECT_NE(events.find(mf.expectedDetail), std::string::npos) << mf.name << ":\n" << events;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, CliModbusFault,
     ::testing::Values(
-        ModbusFault{"server_killed", {}, true, "device_"},  // read or write: both fail
-        ModbusFault{"replies_delayed", {"--delay-ms", "20"}, false, "device_"},
-        ModbusFault{"values_frozen", {"--freeze-after-s", "3"}, false, "device_read_error"}),
+        // Each failure its own cause, with its particulars in words.
+        ModbusFault{"server_killed", {}, true, "device_connection_lost", "connection lost on "},
+        ModbusFault{"replies_delayed",
+                    {"--delay-ms", "20"},
+                    false,
+                    "device_reply_timeout",
+                    "no reply within 5 ms on read"},
+        ModbusFault{"exception",
+                    {"--exception-after-s", "3"},
+                    false,
+                    "device_modbus_exception",
+                    "Modbus exception 04 (server device failure) on read"},
+        ModbusFault{"fault_bit",
+                    {"--fault-bit-after-s", "3"},
+                    false,
+                    "device_fault_bit",
+                    "the device reports a fault (status word 0x000B) on read"},
+        ModbusFault{"values_frozen",
+                    {"--freeze-after-s", "3"},
+                    false,
+                    "device_read_error",
+                    "read: values frozen (sample counter unchanged)"}),
     [](const ::testing::TestParamInfo<ModbusFault>& info) { return std::string(info.param.name); });
 
 TEST_F(Cli, SessionOverModbusWithNothingListeningIsRefusedAndRecorded) {

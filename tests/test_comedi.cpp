@@ -94,6 +94,7 @@ struct FakeCard {
     bool failWrites = false;
     int failWriteChannel = -1;  ///< fail writes to this channel only
     bool failDioConfig = false;
+    int errorNumber = 0;  ///< what lastErrorNumber() reports
     std::string error = "No such file or directory";
 
     // Inputs, per subdevice and channel.
@@ -242,6 +243,8 @@ public:
         return true;
     }
     std::string lastError() const override { return m_card.error; }
+    const char* lastErrorText() const noexcept override { return m_card.error.c_str(); }
+    int lastErrorNumber() const noexcept override { return m_card.errorNumber; }
 
 private:
     bool valid(unsigned s) const noexcept { return m_card.open && s < m_card.subdevices.size(); }
@@ -666,6 +669,32 @@ TEST_F(ComediDeviceTest, ReadReturnsFalseOnApiErrorsAndLeavesTheReading) {
     card.failDigitalReads = false;
     EXPECT_TRUE(device->read(r));
     EXPECT_DOUBLE_EQ(r.angleDeg, -102.0);
+}
+
+TEST_F(ComediDeviceTest, AFailedCallIsNamedAsAComediErrorWithComedisMessage) {
+    ASSERT_EQ(start(), "");
+    FaultDetail detail;
+    EXPECT_EQ(device->lastFailure(detail), FaultKind::None) << "no failure yet";
+    JointReading r;
+    card.error = "Input/output error";
+    card.errorNumber = 5;
+    card.failAnalogReadChannel = 2;
+    EXPECT_FALSE(device->read(r));
+    ASSERT_EQ(device->lastFailure(detail), FaultKind::DeviceComediError);
+    EXPECT_EQ(detail.code, 5);
+    EXPECT_STREQ(detail.text, "Input/output error");
+    EXPECT_EQ(faultDetailText(FaultKind::DeviceComediError, detail),
+              "comedi: Input/output error (comedi errno 5)");
+    card.failAnalogReadChannel = -1;
+    card.error = "Device or resource busy";
+    card.failWriteChannel = 1;
+    EXPECT_FALSE(device->write({2.0, 2.0}));
+    ASSERT_EQ(device->lastFailure(detail), FaultKind::DeviceComediError);
+    EXPECT_STREQ(detail.text, "Device or resource busy");
+    // A non-finite command is refused by the device, not failed by the card.
+    card.failWriteChannel = -1;
+    EXPECT_FALSE(device->write({std::nan(""), 2.0}));
+    EXPECT_EQ(device->lastFailure(detail), FaultKind::None);
 }
 
 TEST_F(ComediDeviceTest, ReadRawGivesTheVoltsBeforeCalibration) {

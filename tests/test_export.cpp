@@ -157,6 +157,24 @@ protected:
     static inline qint64 s_sessionId = 0;
 };
 
+TEST(RecordedEvents, ADeviceFailureKeepsItsCauseAndItsWordsInEventsCsv) {
+    SessionEvent e;
+    e.timeS = 3.25;
+    e.kind = EventKind::Fault;
+    e.fault = FaultKind::DeviceReplyTimeout;
+    e.value = 3;
+    e.limit = 3;
+    e.detail.number = 5.0;
+    setFaultDetailText(e.detail, "read");
+    const RecordedEvent r = toRecordedEvent(e);
+    EXPECT_EQ(r.cause, QStringLiteral("device_reply_timeout"));
+    EXPECT_EQ(r.detail, QStringLiteral("no reply within 5 ms on read"));
+    QByteArray csv;
+    appendEventsCsvRow(csv, r);
+    EXPECT_TRUE(csv.contains("device_reply_timeout")) << csv.constData();
+    EXPECT_TRUE(csv.contains("no reply within 5 ms on read")) << csv.constData();
+}
+
 TEST_F(Export, TheSessionIsRecordedCompletedWithEveryTick) {
     ASSERT_GT(s_sessionId, 0) << s_sessionRun.all().toStdString();
     EXPECT_EQ(s_sessionRun.exitCode, 0);

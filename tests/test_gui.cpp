@@ -275,6 +275,27 @@ private slots:
         QCOMPARE(sessionStatusInDb(id), QStringLiteral("aborted"));
     }
 
+    void deviceFailuresAreNamedInWordsInTheEventList() {
+        SessionEvent e;
+        e.timeS = 12.5;
+        e.kind = EventKind::Fault;
+        e.fault = FaultKind::DeviceModbusException;
+        e.detail.code = 2;
+        setFaultDetailText(e.detail, "read");
+        e.value = 3;
+        e.limit = 3;
+        emit host().eventArrived(e);
+        auto* events = m_window->findChild<QTreeWidget*>(QStringLiteral("safetyEvents"));
+        QVERIFY(events != nullptr && events->topLevelItemCount() >= 1);
+        const QString text = events->topLevelItem(events->topLevelItemCount() - 1)->text(2);
+        QVERIFY2(
+            text.contains(QStringLiteral("Modbus exception")) &&
+                text.contains(QStringLiteral("Modbus exception 02 (illegal data address) on read")),
+            qPrintable(text));
+        QVERIFY2(m_window->message().contains(QStringLiteral("Modbus exception")),
+                 qPrintable(m_window->message()));
+    }
+
     void escapeIsAnEmergencyStopFromAnyPage() {
         startRunning();
         QVERIFY(m_window->showPage(QStringLiteral("patientsPage")));

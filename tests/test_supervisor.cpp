@@ -3,8 +3,10 @@
 // a realistic CPM stream, reset(), validate() and real-time safety.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <ostream>
@@ -960,4 +962,52 @@ TEST(RealTimeSafety, CheckNeverAllocates) {
     }
     EXPECT_EQ(allocations, 0u);
     EXPECT_GT(faults, 0);
+}
+
+// --- device failures named in words (issue 12) ----------------------------------------------
+
+TEST(FaultDetail, EachDeviceFailureKindHasItsNameAndItsWords) {
+    EXPECT_STREQ(faultKindName(FaultKind::DeviceModbusException), "device_modbus_exception");
+    EXPECT_STREQ(faultKindName(FaultKind::DeviceReplyTimeout), "device_reply_timeout");
+    EXPECT_STREQ(faultKindName(FaultKind::DeviceConnectionLost), "device_connection_lost");
+    EXPECT_STREQ(faultKindName(FaultKind::DeviceFaultBit), "device_fault_bit");
+    EXPECT_STREQ(faultKindName(FaultKind::DeviceComediError), "device_comedi_error");
+
+    FaultDetail d;
+    setFaultDetailText(d, "read");
+    d.code = 2;
+    EXPECT_EQ(faultDetailText(FaultKind::DeviceModbusException, d),
+              "Modbus exception 02 (illegal data address) on read");
+    d.code = 0x0B;
+    EXPECT_EQ(faultDetailText(FaultKind::DeviceModbusException, d),
+              "Modbus exception 0B (gateway target device failed to respond) on read");
+    d.code = 0;
+    d.number = 5.0;
+    EXPECT_EQ(faultDetailText(FaultKind::DeviceReplyTimeout, d), "no reply within 5 ms on read");
+    d.code = ECONNRESET;
+    EXPECT_EQ(faultDetailText(FaultKind::DeviceConnectionLost, d),
+              std::string("connection lost on read (") + std::strerror(ECONNRESET) + ")");
+    d.code = 0x000B;
+    EXPECT_EQ(faultDetailText(FaultKind::DeviceFaultBit, d),
+              "the device reports a fault (status word 0x000B) on read");
+    // Without a detail, the supervisor's own faults have no words to add.
+    EXPECT_EQ(faultDetailText(FaultKind::VelocityLimit, FaultDetail{}), "");
+}
+
+TEST(FaultDetail, TextIsCutToFitAndAlwaysTerminated) {
+    FaultDetail d;
+    const std::string longText(200, 'x');
+    setFaultDetailText(d, longText.c_str());
+    EXPECT_EQ(std::strlen(d.text), static_cast<std::size_t>(FaultDetail::kTextSize - 1));
+    setFaultDetailText(d, nullptr);
+    EXPECT_STREQ(d.text, "");
+    std::size_t allocations = 0;
+    {
+        softcpm::testing::AllocationScope scope;
+        for (int i = 0; i < 1000; ++i) {
+            setFaultDetailText(d, "Connection reset by peer");
+        }
+        allocations = scope.count();
+    }
+    EXPECT_EQ(allocations, 0u);
 }

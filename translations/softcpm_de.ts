@@ -940,6 +940,26 @@
         <translation>Druck folgt dem Befehl nicht (Leck oder klemmendes Ventil)</translation>
     </message>
     <message>
+        <source>the device refused a request (Modbus exception)</source>
+        <translation>das Gerät hat eine Anfrage abgelehnt (Modbus-Ausnahme)</translation>
+    </message>
+    <message>
+        <source>no reply from the device in time</source>
+        <translation>keine rechtzeitige Antwort des Geräts</translation>
+    </message>
+    <message>
+        <source>connection to the device lost</source>
+        <translation>Verbindung zum Gerät verloren</translation>
+    </message>
+    <message>
+        <source>the device reports a fault</source>
+        <translation>das Gerät meldet einen Fehler</translation>
+    </message>
+    <message>
+        <source>DAQ card error (Comedi)</source>
+        <translation>Fehler der Messkarte (Comedi)</translation>
+    </message>
+    <message>
         <source>device read error</source>
         <translation>Lesefehler des Geräts</translation>
     </message>

@@ -939,6 +939,26 @@
         <translation>壓力未跟隨指令（洩漏或閥門卡住）</translation>
     </message>
     <message>
+        <source>the device refused a request (Modbus exception)</source>
+        <translation>裝置拒絕了請求（Modbus 例外）</translation>
+    </message>
+    <message>
+        <source>no reply from the device in time</source>
+        <translation>裝置未及時回應</translation>
+    </message>
+    <message>
+        <source>connection to the device lost</source>
+        <translation>與裝置的連線中斷</translation>
+    </message>
+    <message>
+        <source>the device reports a fault</source>
+        <translation>裝置回報故障</translation>
+    </message>
+    <message>
+        <source>DAQ card error (Comedi)</source>
+        <translation>資料擷取卡錯誤（Comedi）</translation>
+    </message>
+    <message>
         <source>device read error</source>
         <translation>裝置讀取錯誤</translation>
     </message>

@@ -104,6 +104,16 @@ QString faultText(FaultKind fault) {
             return MainWindow::tr("emergency stop by the operator");
         case FaultKind::ChecksFailed:
             return MainWindow::tr("pre-start checks failed");
+        case FaultKind::DeviceModbusException:
+            return MainWindow::tr("the device refused a request (Modbus exception)");
+        case FaultKind::DeviceReplyTimeout:
+            return MainWindow::tr("no reply from the device in time");
+        case FaultKind::DeviceConnectionLost:
+            return MainWindow::tr("connection to the device lost");
+        case FaultKind::DeviceFaultBit:
+            return MainWindow::tr("the device reports a fault");
+        case FaultKind::DeviceComediError:
+            return MainWindow::tr("DAQ card error (Comedi)");
     }
     return {};
 }
@@ -845,6 +855,10 @@ void MainWindow::addSafetyEvent(const SessionEvent& event) {
                               "then acknowledge.")
                                .arg(detail),
                            true);
+            }
+            if (const std::string words = faultDetailText(event.fault, event.detail);
+                !words.empty()) {
+                detail += QStringLiteral(": ") + QString::fromStdString(words);
             }
             if (std::isfinite(event.value) && event.fault != FaultKind::EmergencyStop) {
                 detail +=

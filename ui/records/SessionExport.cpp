@@ -253,6 +253,9 @@ RecordedEvent toRecordedEvent(const SessionEvent& e) {
     if (e.kind == EventKind::CommandRefused && std::isfinite(e.value)) {
         r.detail = QString::fromLatin1(
             sessionCommandName(static_cast<SessionCommand>(static_cast<int>(e.value))));
+    } else if (e.kind == EventKind::Fault) {
+        // A device failure in words: "Modbus exception 02 (illegal data address) on read".
+        r.detail = QString::fromStdString(faultDetailText(e.fault, e.detail));
     }
     return r;
 }

@@ -1,5 +1,7 @@
 #include "ui/records/SessionRecorder.h"
 
+#include "ui/records/SessionExport.h"
+
 #include <pthread.h>
 #include <sqlite3.h>
 
@@ -396,11 +398,8 @@ struct SessionRecorder::Impl {
             return false;
         }
         for (const SessionEvent& e : eventBuffer) {
-            QString detail = QStringLiteral("");
-            if (e.kind == EventKind::CommandRefused && std::isfinite(e.value)) {
-                detail = QString::fromLatin1(
-                    sessionCommandName(static_cast<SessionCommand>(static_cast<int>(e.value))));
-            }
+            // Empty, not NULL: the text columns are NOT NULL DEFAULT ''.
+            const QString detail = toRecordedEvent(e).detail;
             q->bindValue(0, sessionId);
             q->bindValue(1, e.timeS);
             q->bindValue(2, QString::fromLatin1(eventKindName(e.kind)));
@@ -413,7 +412,7 @@ struct SessionRecorder::Impl {
             q->bindValue(6, real(e.value));
             q->bindValue(7, real(e.limit));
             q->bindValue(8, static_cast<int>(e.channel));
-            q->bindValue(9, detail);
+            q->bindValue(9, detail.isNull() ? QStringLiteral("") : detail);
             if (!q->exec()) {
                 *error = q->lastError();
                 return false;
