@@ -188,6 +188,38 @@ ComediDeviceConfig deviceConfigFromJson(const QJsonObject& object, const QString
     return c;
 }
 
+ModbusJointConfig modbusDeviceConfigFromJson(const QJsonObject& object, const QString& file) {
+    ModbusJointConfig c;
+    JsonObjectReader top(object, file, QString());
+    top.choice(QStringLiteral("type"), {QStringLiteral("modbus")});
+    if (object.contains(kDescription) && !object.value(kDescription).isString()) {
+        top.fail(kDescription, QStringLiteral("must be a string"));
+    }
+    const QString ms = QStringLiteral("ms");
+    c.responseTimeoutS = top.number(QStringLiteral("response_timeout_ms"), 0.1, 1000.0,
+                                    c.responseTimeoutS * 1000.0, ms) /
+                         1000.0;
+    c.setupTimeoutS =
+        top.number(QStringLiteral("setup_timeout_ms"), 1.0, 60000.0, c.setupTimeoutS * 1000.0, ms) /
+        1000.0;
+    c.unitId = static_cast<int>(top.integer(QStringLiteral("unit_id"), 0, 255, c.unitId));
+    c.reconnectAttempts = static_cast<int>(
+        top.integer(QStringLiteral("reconnect_attempts"), 0, 10, c.reconnectAttempts));
+    c.reconnectTimeoutS = top.number(QStringLiteral("reconnect_timeout_ms"), 0.5, 1000.0,
+                                     c.reconnectTimeoutS * 1000.0, ms) /
+                          1000.0;
+    c.watchdogTimeoutMs = static_cast<int>(
+        top.integer(QStringLiteral("watchdog_timeout_ms"), 0, 65535, c.watchdogTimeoutMs));
+    c.frozenTicks =
+        static_cast<int>(top.integer(QStringLiteral("frozen_reads"), 0, 1000000, c.frozenTicks));
+    top.finish({kDescription});
+    return c;
+}
+
+ModbusJointConfig loadModbusDeviceConfig(const QString& path) {
+    return modbusDeviceConfigFromJson(readJsonObjectFile(path), path);
+}
+
 ComediDeviceConfig loadDeviceConfig(const QString& path) {
     return deviceConfigFromJson(readJsonObjectFile(path), path);
 }

@@ -9,6 +9,7 @@
 #include <QString>
 
 #include "devices/ComediJointDevice.h"
+#include "devices/ModbusJointDevice.h"
 
 namespace softcpm {
 
@@ -19,6 +20,14 @@ ComediDeviceConfig loadDeviceConfig(const QString& path);
 /// The same from an already parsed object; @p file names it in messages. Throws InputError.
 /// Off the loop.
 ComediDeviceConfig deviceConfigFromJson(const QJsonObject& object, const QString& file);
+
+/// A Modbus device file ({"type": "modbus", ...}, docs/modbus-hil.md): timeouts, unit id,
+/// reconnect policy, watchdog and frozen-value detection. Host and port come from the
+/// --device modbus://HOST:PORT argument. Throws InputError naming the file, the key and the
+/// allowed range. Off the loop.
+ModbusJointConfig loadModbusDeviceConfig(const QString& path);
+/// The same from an already parsed object. Throws InputError. Off the loop.
+ModbusJointConfig modbusDeviceConfigFromJson(const QJsonObject& object, const QString& file);
 
 /// Every key of the device file for @p config; calibrations as gain and offset. Off the loop.
 QJsonObject deviceConfigToJson(const ComediDeviceConfig& config);

@@ -109,7 +109,8 @@ bool HilServer::start(std::string* error) {
     }
     for (const auto& [time, what] : {std::pair{m_config.freezeAfterS, "freeze"},
                                      std::pair{m_config.exceptionAfterS, "exception"},
-                                     std::pair{m_config.faultBitAfterS, "fault bit"}}) {
+                                     std::pair{m_config.faultBitAfterS, "fault bit"},
+                                     std::pair{m_config.dropConnectionAfterS, "drop"}}) {
         if (time && !(*time >= 0.0 && std::isfinite(*time))) {
             return fail(std::string(what) + " time must be a finite number of seconds >= 0");
         }
@@ -432,6 +433,12 @@ bool HilServer::answerFrame() {
     const ModbusTcpFrame& frame = m_framer.frame();
     const double serverTimeS =
         joinWords(m_image.inputs[kInServerTimeHigh], m_image.inputs[kInServerTimeLow]) * 1e-3;
+    if (m_config.dropConnectionAfterS && !m_connectionDropped &&
+        serverTimeS >= *m_config.dropConnectionAfterS) {
+        m_connectionDropped = true;
+        closeClient("fault injection: connection dropped");
+        return false;
+    }
     const bool failReads = m_config.exceptionAfterS && serverTimeS >= *m_config.exceptionAfterS &&
                            frame.protocolId == 0 && frame.pduLength >= 1 &&
                            frame.pdu[0] == kReadInputRegisters;

@@ -42,6 +42,9 @@ struct HilServerConfig {
     std::optional<double> exceptionAfterS;
     /// Fault injection: from this simulated time on, the status word has the fault bit set.
     std::optional<double> faultBitAfterS;
+    /// Fault injection: once this simulated time has passed, the server closes the client's
+    /// connection at its next request (once); a reconnecting client is served again.
+    std::optional<double> dropConnectionAfterS;
 };
 
 /// Live counters. Any thread.
@@ -115,6 +118,7 @@ private:
     ModbusTcpFramer m_framer;
     std::array<std::uint8_t, modbustcp::kMaxAduLength> m_reply{};
     bool m_started = false;
+    bool m_connectionDropped = false;  ///< the injected drop has happened
     int m_listenSocket = -1;
     int m_clientSocket = -1;
     int m_boundPort = 0;

@@ -194,9 +194,32 @@ struct ConsumerCount {
     }
 };
 
-std::unique_ptr<JointDevice> makeModbusJointDevice(const std::string& host, int port,
-                                                   double safePressureBar) {
-    ModbusJointConfig c;
+/// --device-config for Modbus: the file's settings, checked against the supervisor's device
+/// timeout, which bounds every read (a reconnect included). Throws InputError naming the file,
+/// the keys and the limit.
+ModbusJointConfig modbusConfig(const QString& deviceConfigPath, const SupervisorLimits& limits) {
+    if (deviceConfigPath.isEmpty()) {
+        return {};
+    }
+    ModbusJointConfig c = loadModbusDeviceConfig(deviceConfigPath);  // throws InputError
+    const double budgetMs = limits.deviceTimeoutS * 1000.0;
+    const double worstMs =
+        (c.responseTimeoutS + (c.reconnectAttempts > 0 ? c.reconnectTimeoutS : 0.0)) * 1000.0;
+    if (worstMs >= budgetMs) {
+        throw InputError(
+            QStringLiteral("%1: 'response_timeout_ms' + 'reconnect_timeout_ms' (%2 ms) must stay "
+                           "below the supervisor's device_timeout_s (%3 ms): raise "
+                           "supervisor.device_timeout_s in the scenario or shorten the timeouts")
+                .arg(deviceConfigPath)
+                .arg(worstMs)
+                .arg(budgetMs)
+                .toStdString());
+    }
+    return c;
+}
+
+std::unique_ptr<JointDevice> makeModbusJointDevice(ModbusJointConfig c, const std::string& host,
+                                                   int port, double safePressureBar) {
     c.host = host;
     c.port = port;
     c.safePressureBar = safePressureBar;
@@ -236,7 +259,8 @@ DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
     }
     static const QRegularExpression modbus(QStringLiteral("^modbus://([^:/]+):(\\d{1,5})$"));
     if (const auto m = modbus.match(spec); m.hasMatch()) {
-        b.device = makeModbusJointDevice(m.captured(1).toStdString(), m.captured(2).toInt(),
+        b.device = makeModbusJointDevice(modbusConfig(deviceConfig, s.supervisor),
+                                         m.captured(1).toStdString(), m.captured(2).toInt(),
                                          s.session.nominalPressureBar);
         b.realTime = true;
         return b;

@@ -34,6 +34,8 @@ const char* const kUsage =
     "                           input registers get Modbus exception 04, 0..1000000\n"
     "  --fault-bit-after-s T    fault injection: from T s of simulated time on, the status\n"
     "                           word reports a fault (bit 1), 0..1000000\n"
+    "  --drop-connection-after-s T  fault injection: after T s of simulated time, close the\n"
+    "                           client's connection once, 0..1000000\n"
     "  --help                   this text\n"
     "exit codes: 0 stopped by a signal, 1 could not serve (e.g. port in use), 2 bad arguments\n";
 
@@ -101,7 +103,8 @@ bool parseArguments(int argc, char* argv[], softcpm::HilServerConfig& config) {
         if (option.rfind("--", 0) != 0 ||
             (option != "--port" && option != "--plant" && option != "--seed" &&
              option != "--disturbance" && option != "--delay-ms" && option != "--freeze-after-s" &&
-             option != "--exception-after-s" && option != "--fault-bit-after-s")) {
+             option != "--exception-after-s" && option != "--fault-bit-after-s" &&
+             option != "--drop-connection-after-s")) {
             refuse(option, "unknown option (see --help)");
         }
         if (i + 1 >= argc) {
@@ -132,6 +135,8 @@ bool parseArguments(int argc, char* argv[], softcpm::HilServerConfig& config) {
             config.exceptionAfterS = parseNumber(option, value, 0.0, 1.0e6);
         } else if (option == "--fault-bit-after-s") {
             config.faultBitAfterS = parseNumber(option, value, 0.0, 1.0e6);
+        } else if (option == "--drop-connection-after-s") {
+            config.dropConnectionAfterS = parseNumber(option, value, 0.0, 1.0e6);
         }
     }
     if (!havePort) {

@@ -76,6 +76,12 @@ bool ModbusJointDevice::configure(std::string* error) {
     } else if (c.watchdogTimeoutMs < 0 || c.watchdogTimeoutMs > 65535) {
         problem = "watchdog timeout " + std::to_string(c.watchdogTimeoutMs) +
                   " ms is outside 0..65535 ms (0 disables)";
+    } else if (c.reconnectAttempts < 0 || c.reconnectAttempts > 10) {
+        problem = "reconnect attempts " + std::to_string(c.reconnectAttempts) +
+                  " is outside 0..10 (0 never reconnects)";
+    } else if (!(c.reconnectTimeoutS >= 0.0005 && c.reconnectTimeoutS <= 1.0)) {
+        problem =
+            "reconnect timeout " + formatNumber(c.reconnectTimeoutS) + " s is outside 0.0005..1 s";
     } else if (!(c.safePressureBar >= 0.0 && c.safePressureBar <= kMaxPressureBar)) {
         problem = "safe pressure " + formatNumber(c.safePressureBar) + " bar is outside 0.." +
                   formatNumber(kMaxPressureBar) + " bar";
@@ -180,6 +186,8 @@ bool ModbusJointDevice::activate(std::string* error) {
     m_lastCounter = in.sampleCounter;
     m_unchangedReads = 0;
     m_needsFlush = false;
+    m_connectionLost = false;
+    m_reconnectsInARow = 0;
     m_writeCounter = in.writeCounterEcho;
     m_serverIsSimulation.store((in.status & kStatusSimulated) != 0, std::memory_order_relaxed);
     m_counters.lastSampleCounter.store(in.sampleCounter, std::memory_order_relaxed);
@@ -191,6 +199,10 @@ bool ModbusJointDevice::activate(std::string* error) {
 bool ModbusJointDevice::read(JointReading& reading) noexcept {
     if (!m_connected) {
         recordError(Operation::Read, ErrorKind::NotActive, 0);
+        m_counters.readErrors.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
+    if (!reconnectIfLost(Operation::Read)) {
         m_counters.readErrors.fetch_add(1, std::memory_order_relaxed);
         return false;
     }
@@ -257,6 +269,10 @@ bool ModbusJointDevice::read(JointReading& reading) noexcept {
 bool ModbusJointDevice::write(const JointCommand& command) noexcept {
     if (!m_connected) {
         recordError(Operation::Write, ErrorKind::NotActive, 0);
+        m_counters.writeErrors.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
+    if (!reconnectIfLost(Operation::Write)) {
         m_counters.writeErrors.fetch_add(1, std::memory_order_relaxed);
         return false;
     }
@@ -333,7 +349,38 @@ void ModbusJointDevice::recordModbusError(Operation op, int errnum) noexcept {
     }
     // After a timeout or a bad reply the real answer may still arrive; drop it next time.
     m_needsFlush = kind == ErrorKind::Timeout || kind == ErrorKind::BadReply;
+    if (kind == ErrorKind::ConnectionLost && op != Operation::Deactivate) {
+        m_connectionLost = true;
+    }
     recordError(op, kind, errnum);
+}
+
+bool ModbusJointDevice::reconnectIfLost(Operation op) noexcept {
+    if (!m_connectionLost) {
+        return true;
+    }
+    if (m_reconnectsInARow >= m_config.reconnectAttempts) {
+        recordError(op, ErrorKind::ConnectionLost, ENOTCONN);
+        m_counters.connectionErrors.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
+    ++m_reconnectsInARow;
+    // A fresh socket: libmodbus's connect waits at most the response timeout in force.
+    modbus_close(m_ctx);
+    setTimeout(m_ctx, m_config.reconnectTimeoutS);
+    const int rc = modbus_connect(m_ctx);
+    const int e = errno;
+    setTimeout(m_ctx, m_config.responseTimeoutS);
+    if (rc == -1) {
+        recordError(op, ErrorKind::ConnectionLost, e);
+        m_counters.connectionErrors.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
+    m_connectionLost = false;
+    m_reconnectsInARow = 0;
+    m_needsFlush = false;
+    m_counters.reconnects.fetch_add(1, std::memory_order_relaxed);
+    return true;
 }
 
 void ModbusJointDevice::recordSetupError(const std::string& message, std::string* error) {
@@ -475,6 +522,7 @@ ModbusJointStats ModbusJointDevice::stats() const noexcept {
     s.frozenReads = get(m_counters.frozenReads);
     s.serverFaults = get(m_counters.serverFaults);
     s.ventedReads = get(m_counters.ventedReads);
+    s.reconnects = get(m_counters.reconnects);
     s.lastSampleCounter = get(m_counters.lastSampleCounter);
     s.unchangedReads = get(m_counters.unchangedReads);
     s.serverTimeMs = get(m_counters.serverTimeMs);

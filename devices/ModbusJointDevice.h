@@ -45,6 +45,15 @@ struct ModbusJointConfig {
     /// keeps p0/p0 after the client has gone. false: the watchdog stays armed and vents both
     /// valves one timeout after the client has gone.
     bool holdSafePressureAfterDeactivate = true;
+    /// After a lost connection, each following read()/write() first tries to connect again,
+    /// at most this many calls in a row (0: never); a success resets the count. Two attempts
+    /// fit in the supervisor's three failed reads, so a server that drops the connection is
+    /// back before the session faults, and a server that is gone costs two short attempts.
+    int reconnectAttempts = 2;
+    /// One reconnect attempt (a TCP connect) may take this long. A call that reconnects takes
+    /// up to reconnectTimeoutS + responseTimeoutS, which must stay inside the supervisor's
+    /// device timeout (10 ms by default): 3 ms + 5 ms.
+    double reconnectTimeoutS = 0.003;
 };
 
 /// Counters since construction; a snapshot of relaxed atomics, so any thread may take one.
@@ -59,6 +68,7 @@ struct ModbusJointStats {
     std::uint64_t frozenReads = 0;        ///< of those: sample counter did not move
     std::uint64_t serverFaults = 0;       ///< of those: server not ready or reporting a fault
     std::uint64_t ventedReads = 0;        ///< successful reads with the server's vented bit set
+    std::uint64_t reconnects = 0;         ///< lost connections connected again by read()/write()
     std::uint16_t lastSampleCounter = 0;  ///< the server's sample counter at the last reply
     std::uint32_t unchangedReads = 0;     ///< consecutive replies with that same counter
     std::uint32_t serverTimeMs = 0;       ///< the server's clock at the last reply
@@ -133,6 +143,9 @@ private:
     enum class Operation : std::uint8_t { None, Read, Write, Deactivate };
 
     void recordError(Operation op, ErrorKind kind, int errnum) noexcept;
+    /// After a lost connection: one bounded connect attempt (reconnectTimeoutS), if attempts
+    /// are left. False (error recorded) when the connection is still lost. Control thread.
+    bool reconnectIfLost(Operation op) noexcept;
     /// Classifies errno after a failed libmodbus call, counts it and records it.
     void recordModbusError(Operation op, int errnum) noexcept;
     void recordSetupError(const std::string& message, std::string* error);
@@ -144,7 +157,9 @@ private:
     bool m_configured = false;
     modbus_t* m_ctx = nullptr;
     bool m_connected = false;
-    bool m_needsFlush = false;  ///< a reply may still be on its way: drop it before the next
+    bool m_needsFlush = false;      ///< a reply may still be on its way: drop it before the next
+    bool m_connectionLost = false;  ///< the last call lost the connection
+    int m_reconnectsInARow = 0;     ///< failed reconnect attempts since the loss
 
     // Control-thread state: preallocated so read()/write() never allocate.
     modbusmap::InputRegisters m_inputs{};
@@ -161,7 +176,7 @@ private:
     struct Counters {
         std::atomic<std::uint64_t> reads{0}, writes{0}, readErrors{0}, writeErrors{0};
         std::atomic<std::uint64_t> timeouts{0}, connectionErrors{0}, badReplies{0};
-        std::atomic<std::uint64_t> frozenReads{0}, serverFaults{0}, ventedReads{0};
+        std::atomic<std::uint64_t> frozenReads{0}, serverFaults{0}, ventedReads{0}, reconnects{0};
         std::atomic<std::uint16_t> lastSampleCounter{0};
         std::atomic<std::uint32_t> unchangedReads{0};
         std::atomic<std::uint32_t> serverTimeMs{0};

@@ -434,6 +434,29 @@ INSTANTIATE_TEST_SUITE_P(
                     "read: values frozen (sample counter unchanged)"}),
     [](const ::testing::TestParamInfo<ModbusFault>& info) { return std::string(info.param.name); });
 
+TEST_F(Cli, ModbusDeviceConfigIsValidatedBeforeAnythingIsWritten) {
+    const fs::path session = write("session.json", kSession);
+    const fs::path out = m_dir / "out";
+    const auto run = [&](const std::string& configText) {
+        const fs::path config = write("modbus.json", configText);
+        return runCli("session --device modbus://127.0.0.1:1 --scenario " + session.string() +
+                      " --device-config " + config.string() + " --out " + out.string());
+    };
+    Result r = run(R"({"type": "modbus", "unit_id": 300})");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("modbus.json"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("'unit_id' must be a whole number between 0 and 255"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "nothing written for bad input";
+    // A response timeout the supervisor's 10 ms device timeout would cut short.
+    r = run(R"({"type": "modbus", "response_timeout_ms": 9})");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("device_timeout_s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("12 ms"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(Cli, SessionOverModbusWithNothingListeningIsRefusedAndRecorded) {
     int freePort = 0;
     {

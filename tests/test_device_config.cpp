@@ -81,6 +81,65 @@ ComediDeviceConfig unusualConfig() {
 
 }  // namespace
 
+TEST_F(DeviceConfigFileTest, ModbusFileSetsTimeoutsUnitAndReconnectPolicy) {
+    const QString file = write(R"({"type": "modbus", "description": "remote I/O on rig 2",
+        "response_timeout_ms": 4, "setup_timeout_ms": 2000, "unit_id": 17,
+        "reconnect_attempts": 1, "reconnect_timeout_ms": 2.5, "watchdog_timeout_ms": 80,
+        "frozen_reads": 40})");
+    const ModbusJointConfig c = loadModbusDeviceConfig(file);
+    EXPECT_DOUBLE_EQ(c.responseTimeoutS, 0.004);
+    EXPECT_DOUBLE_EQ(c.setupTimeoutS, 2.0);
+    EXPECT_EQ(c.unitId, 17);
+    EXPECT_EQ(c.reconnectAttempts, 1);
+    EXPECT_DOUBLE_EQ(c.reconnectTimeoutS, 0.0025);
+    EXPECT_EQ(c.watchdogTimeoutMs, 80);
+    EXPECT_EQ(c.frozenTicks, 40);
+    // Only the type: the documented defaults.
+    const ModbusJointConfig d = loadModbusDeviceConfig(write(R"({"type": "modbus"})"));
+    EXPECT_DOUBLE_EQ(d.responseTimeoutS, 0.005);
+    EXPECT_EQ(d.unitId, 255);
+    EXPECT_EQ(d.reconnectAttempts, 2);
+    EXPECT_DOUBLE_EQ(d.reconnectTimeoutS, 0.003);
+}
+
+TEST_F(DeviceConfigFileTest, ModbusFileRefusesBadValuesNamingFileKeyAndRange) {
+    struct Case {
+        const char* keys;
+        const char* expected;
+    };
+    const Case cases[] = {
+        {R"("unit_id": 256)", "'unit_id' must be a whole number between 0 and 255"},
+        {R"("response_timeout_ms": 0)", "'response_timeout_ms' must be between 0.1 and 1000 ms"},
+        {R"("reconnect_attempts": 11)",
+         "'reconnect_attempts' must be a whole number between 0 and 10"},
+        {R"("reconnect_timeout_ms": 0.1)",
+         "'reconnect_timeout_ms' must be between 0.5 and 1000 ms"},
+        {R"("watchdog_timeout_ms": -1)",
+         "'watchdog_timeout_ms' must be a whole number between 0 and 65535"},
+        {R"("responce_timeout_ms": 5)", "responce_timeout_ms"},
+    };
+    for (const Case& k : cases) {
+        const QString file = write("{\"type\": \"modbus\", " + QByteArray(k.keys) + "}");
+        std::string error;
+        try {
+            loadModbusDeviceConfig(file);
+        } catch (const InputError& e) {
+            error = e.what();
+        }
+        EXPECT_CONTAINS(error, path().toStdString() + ": ");
+        EXPECT_CONTAINS(error, k.expected);
+    }
+    // A Comedi file is not a Modbus file.
+    std::string error;
+    try {
+        loadModbusDeviceConfig(write(R"({"type": "comedi"})"));
+    } catch (const InputError& e) {
+        error = e.what();
+    }
+    EXPECT_CONTAINS(error, "type");
+    EXPECT_CONTAINS(error, "modbus");
+}
+
 TEST_F(DeviceConfigFileTest, SaveThenLoadGivesTheSameConfig) {
     for (const ComediDeviceConfig& c : {ComediDeviceConfig{}, unusualConfig()}) {
         QString error;

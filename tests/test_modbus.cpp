@@ -5,6 +5,7 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -389,7 +391,7 @@ std::vector<std::uint8_t> answerPdu(std::vector<std::uint8_t> pdu, ModbusAnswer*
         return {};
     }
     EXPECT_EQ(reply[0], 0);
-    EXPECT_EQ(reply[1], 7);  // transaction id echoed
+    EXPECT_EQ(reply[1], 7);     // transaction id echoed
     EXPECT_EQ(reply[6], 0x11);  // unit id echoed
     EXPECT_EQ((reply[4] << 8 | reply[5]), answer.replyLength - 6);
     return {reply.begin() + modbustcp::kMbapLength, reply.begin() + answer.replyLength};
@@ -406,10 +408,10 @@ TEST(HilModbusAnswers, FollowTheSpecificationsExceptionCodes) {
     }
     // Codes >= 0x80 keep the high bit: never wrapped into a normal function code.
     EXPECT_EQ(answerPdu({0x81, 0, 0}), (Bytes{0x81, 0x01}));
-    EXPECT_EQ(answerPdu({0x04, 0, 0, 0, 0}), (Bytes{0x84, 0x03}));     // count 0
-    EXPECT_EQ(answerPdu({0x04, 0, 0, 0, 126}), (Bytes{0x84, 0x03}));   // count 126
-    EXPECT_EQ(answerPdu({0x04, 0, 15, 0, 2}), (Bytes{0x84, 0x02}));    // beyond the map
-    EXPECT_EQ(answerPdu({0x03, 0, 0, 0}), (Bytes{0x83, 0x03}));        // short PDU
+    EXPECT_EQ(answerPdu({0x04, 0, 0, 0, 0}), (Bytes{0x84, 0x03}));           // count 0
+    EXPECT_EQ(answerPdu({0x04, 0, 0, 0, 126}), (Bytes{0x84, 0x03}));         // count 126
+    EXPECT_EQ(answerPdu({0x04, 0, 15, 0, 2}), (Bytes{0x84, 0x02}));          // beyond the map
+    EXPECT_EQ(answerPdu({0x03, 0, 0, 0}), (Bytes{0x83, 0x03}));              // short PDU
     EXPECT_EQ(answerPdu({0x10, 0, 0, 0, 2, 2, 0, 1}), (Bytes{0x90, 0x03}));  // byte count
     EXPECT_EQ(answerPdu({0x06, 0, 4, 0, 1}), (Bytes{0x86, 0x02}));
     ModbusAnswer answer;
@@ -693,6 +695,213 @@ TEST_F(ModbusHil, DelayedRepliesTimeOut) {
     EXPECT_FALSE(device.write(JointCommand{2.94, 2.94}));
     EXPECT_LT(msSince(t1), 50.0);
     EXPECT_GE(device.stats().timeouts, 2u);
+}
+
+/// A Modbus server of its own (independent of libmodbus and softcpm-hil) that answers every
+/// read of the input block with the request's transaction id as the angle (tid deg) and the
+/// sample counter, and answers one chosen read late: a stale reply then arrives while the
+/// client waits for a later request.
+class LateReplyServer {
+public:
+    explicit LateReplyServer(int lateRead, std::chrono::milliseconds lateBy)
+        : m_lateRead(lateRead), m_lateBy(lateBy) {
+        m_listen = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        socklen_t length = sizeof address;
+        if (::bind(m_listen, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
+            ::listen(m_listen, 4) == 0 &&
+            ::getsockname(m_listen, reinterpret_cast<sockaddr*>(&address), &length) == 0) {
+            m_port = ntohs(address.sin_port);
+        }
+        m_thread = std::thread([this] { serve(); });
+    }
+    ~LateReplyServer() {
+        m_stop = true;
+        ::shutdown(m_listen, SHUT_RDWR);
+        if (m_client >= 0) {
+            ::shutdown(m_client, SHUT_RDWR);
+        }
+        m_thread.join();
+        ::close(m_listen);
+    }
+    int port() const { return m_port; }
+    /// Transaction ids of the FC04 requests, in the order received.
+    std::vector<int> readTids() {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        return m_readTids;
+    }
+
+private:
+    bool readExactly(std::uint8_t* data, std::size_t n) {
+        std::size_t got = 0;
+        while (got < n) {
+            const ssize_t r = ::recv(m_client, data + got, n - got, 0);
+            if (r <= 0) {
+                return false;
+            }
+            got += static_cast<std::size_t>(r);
+        }
+        return true;
+    }
+    void serve() {
+        m_client = ::accept4(m_listen, nullptr, nullptr, SOCK_CLOEXEC);
+        if (m_client < 0) {
+            return;
+        }
+        const int on = 1;
+        setsockopt(m_client, IPPROTO_TCP, TCP_NODELAY, &on, sizeof on);
+        std::uint8_t request[260];
+        int reads = 0;
+        while (!m_stop && readExactly(request, 7)) {
+            const int tid = request[0] << 8 | request[1];
+            const int length = request[4] << 8 | request[5];
+            if (length < 2 || length > 254 || !readExactly(request + 7, length - 1)) {
+                break;
+            }
+            std::vector<std::uint8_t> reply(request, request + 7);
+            if (request[7] == 0x04) {
+                {
+                    std::lock_guard<std::mutex> lock(m_mutex);
+                    m_readTids.push_back(tid);
+                }
+                if (reads++ == m_lateRead) {
+                    std::this_thread::sleep_for(m_lateBy);
+                }
+                modbusmap::InputValues v;
+                v.angleDeg = tid;
+                v.sampleCounter = static_cast<std::uint16_t>(tid);
+                v.status = modbusmap::kStatusReady;
+                modbusmap::InputRegisters registers{};
+                modbusmap::encodeInputs(v, registers);
+                reply.push_back(0x04);
+                reply.push_back(2 * modbusmap::kInputRegisterCount);
+                for (const std::uint16_t r : registers) {
+                    reply.push_back(static_cast<std::uint8_t>(r >> 8));
+                    reply.push_back(static_cast<std::uint8_t>(r));
+                }
+            } else {
+                // FC06/FC16: echo function, address and value or quantity.
+                reply.insert(reply.end(), request + 7, request + 12);
+            }
+            const int pduLength = static_cast<int>(reply.size()) - 7;
+            reply[4] = static_cast<std::uint8_t>((pduLength + 1) >> 8);
+            reply[5] = static_cast<std::uint8_t>(pduLength + 1);
+            if (::send(m_client, reply.data(), reply.size(), MSG_NOSIGNAL) < 0) {
+                break;
+            }
+        }
+    }
+
+    int m_lateRead;
+    std::chrono::milliseconds m_lateBy;
+    int m_listen = -1;
+    std::atomic<int> m_client{-1};
+    int m_port = 0;
+    std::atomic<bool> m_stop{false};
+    std::mutex m_mutex;
+    std::vector<int> m_readTids;
+    std::thread m_thread;
+};
+
+TEST(ModbusJointDevice, ALateReplyIsNeverTakenAsTheAnswerToALaterRequest) {
+    // Read 0 is activate()'s; read 2 (the loop's second) is answered 20 ms late, while the
+    // client, with its 5 ms timeout, has moved on to later requests.
+    LateReplyServer server(2, 20ms);
+    ASSERT_GT(server.port(), 0);
+    ModbusJointConfig config;
+    config.port = server.port();
+    config.frozenTicks = 0;
+    ModbusJointDevice device(config);
+    std::string error;
+    ASSERT_TRUE(device.configure(&error)) << error;
+    ASSERT_TRUE(device.activate(&error)) << error;
+    struct Call {
+        bool ok;
+        double angleDeg;
+    };
+    std::vector<Call> calls;
+    const auto start = Clock::now();
+    for (int i = 0; i < 60; ++i) {
+        std::this_thread::sleep_until(start + i * kPeriod);
+        JointReading reading;
+        reading.angleDeg = -1.0;
+        const bool ok = device.read(reading);
+        calls.push_back({ok, reading.angleDeg});
+    }
+    device.deactivate();
+    const std::vector<int> tids = server.readTids();
+    ASSERT_EQ(tids.size(), calls.size() + 1) << "every read reached the server";
+    int failed = 0;
+    for (std::size_t i = 0; i < calls.size(); ++i) {
+        if (!calls[i].ok) {
+            ++failed;
+            continue;
+        }
+        // The i-th loop read is the server's (i + 1)-th: its answer carries that request's id.
+        EXPECT_EQ(calls[i].angleDeg, tids[i + 1]) << "read " << i << " took another reply";
+    }
+    EXPECT_FALSE(calls[1].ok) << "the late read itself times out";
+    EXPECT_GE(failed, 1);
+    EXPECT_LE(failed, 30) << "the client is back in step once the stale reply is gone";
+    EXPECT_TRUE(calls.back().ok);
+    std::printf(
+        "[ late     ] %d of %zu reads failed around one reply 20 ms late; every "
+        "successful read had its own reply\n",
+        failed, calls.size());
+}
+
+TEST_F(ModbusHil, ALostConnectionIsReconnectedWithinTheSupervisorsBudget) {
+    ASSERT_TRUE(m_hil.start({"--drop-connection-after-s", "0.3"}));
+    ModbusJointDevice device(clientConfig());
+    ASSERT_TRUE(bringUp(device));
+    JointReading reading;
+    int failedInARow = 0;
+    int worstInARow = 0;
+    int failed = 0;
+    double slowestCallMs = 0.0;
+    paced(1000, [&](int) {
+        const auto t0 = Clock::now();
+        const bool ok = device.read(reading) && device.write(JointCommand{2.94, 2.94});
+        slowestCallMs = std::max(slowestCallMs, msSince(t0));
+        failed += ok ? 0 : 1;
+        failedInARow = ok ? 0 : failedInARow + 1;
+        worstInARow = std::max(worstInARow, failedInARow);
+        return true;
+    });
+    const ModbusJointStats stats = device.stats();
+    std::printf(
+        "[ reconnect] %llu reconnect(s), %d failed pair(s), at most %d in a row, "
+        "slowest pair %.2f ms\n",
+        static_cast<unsigned long long>(stats.reconnects), failed, worstInARow, slowestCallMs);
+    EXPECT_EQ(stats.reconnects, 1u) << device.lastError();
+    EXPECT_GE(stats.connectionErrors, 1u);
+    EXPECT_LT(worstInARow, 3) << "the supervisor faults at 3 failed reads in a row";
+    device.deactivate();
+}
+
+TEST_F(ModbusHil, WithoutReconnectAttemptsALostConnectionStaysLost) {
+    ASSERT_TRUE(m_hil.start({"--drop-connection-after-s", "0.1"}));
+    ModbusJointConfig config = clientConfig();
+    config.reconnectAttempts = 0;
+    ModbusJointDevice device(config);
+    ASSERT_TRUE(bringUp(device));
+    JointReading reading;
+    int okAfterLoss = 0;
+    bool lost = false;
+    paced(400, [&](int) {
+        const bool ok = device.read(reading);
+        lost = lost || !ok;
+        okAfterLoss += lost && ok ? 1 : 0;
+        return true;
+    });
+    EXPECT_TRUE(lost);
+    EXPECT_EQ(okAfterLoss, 0);
+    EXPECT_EQ(device.stats().reconnects, 0u);
+    FaultDetail detail;
+    EXPECT_EQ(device.lastFailure(detail), FaultKind::DeviceConnectionLost);
+    device.deactivate();
 }
 
 TEST_F(ModbusHil, FrozenValuesAreDetectedWithinTheConfiguredTicks) {
