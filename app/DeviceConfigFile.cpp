@@ -177,6 +177,9 @@ ComediDeviceConfig deviceConfigFromJson(const QJsonObject& object, const QString
     c.safePressureBar = top.number(QStringLiteral("safe_pressure_bar"), 0.0, C::kMaxSafePressureBar,
                                    c.safePressureBar, QStringLiteral("bar"));
     c.inputSettleNs = readIndex(top, "input_settle_ns", 0, C::kMaxInputSettleNs, c.inputSettleNs);
+    c.heartbeatSubdevice =
+        readIndex(top, "heartbeat_subdevice", -1, C::kMaxSubdevice, c.heartbeatSubdevice);
+    c.heartbeatChannel = readIndex(top, "heartbeat_channel", 0, C::kMaxChannel, c.heartbeatChannel);
     readCalibration(top, c.calibration);
     top.finish({kDevice, kDescription});
 
@@ -244,6 +247,8 @@ QJsonObject deviceConfigToJson(const ComediDeviceConfig& c) {
              c.stopButtonActiveHigh ? QStringLiteral("high") : QStringLiteral("low"));
     o.insert(QStringLiteral("safe_pressure_bar"), c.safePressureBar);
     o.insert(QStringLiteral("input_settle_ns"), c.inputSettleNs);
+    o.insert(QStringLiteral("heartbeat_subdevice"), c.heartbeatSubdevice);
+    o.insert(QStringLiteral("heartbeat_channel"), c.heartbeatChannel);
     QJsonObject calibration;
     for (const LineSpec& spec : kLines) {
         const LinearCalibration& line = c.calibration.*spec.member;

@@ -59,6 +59,16 @@ const char* comediArefName(ComediAref aref) noexcept {
     return "unknown";
 }
 
+/// An analog read with a settling wait takes three comedi instructions (select, wait, convert).
+struct LibComediApi::InstructionStorage {
+    static constexpr int kMaxInsns = 3 * ComediApi::kMaxInstructions;
+    comedi_insn insns[kMaxInsns];
+    lsampl_t data[kMaxInsns];
+    int resultIndex[ComediApi::kMaxInstructions];  ///< which data word holds a read's value
+};
+
+LibComediApi::LibComediApi() : m_storage(std::make_unique<InstructionStorage>()) {}
+
 LibComediApi::~LibComediApi() { close(); }
 
 bool LibComediApi::open(const std::string& deviceFile) {
@@ -212,8 +222,88 @@ bool LibComediApi::configureDigitalInput(unsigned subdevice, unsigned channel) {
     return true;
 }
 
-// The three calls below run at 1 kHz. libcomedi builds its instructions on the stack and makes
-// one ioctl, so they neither allocate nor lock in user space.
+bool LibComediApi::configureDigitalOutput(unsigned subdevice, unsigned channel) {
+    if (m_device == nullptr) {
+        m_ownError = "device not open";
+        return false;
+    }
+    if (comedi_dio_config(m_device, subdevice, channel, COMEDI_OUTPUT) < 0) {
+        m_errno = comedi_errno();
+        m_ownError = nullptr;
+        return false;
+    }
+    return true;
+}
+
+bool LibComediApi::runInstructions(ComediInstruction* list, int count) noexcept {
+    if (m_device == nullptr) {
+        m_ownError = "device not open";
+        return false;
+    }
+    if (count < 1 || count > kMaxInstructions) {
+        m_ownError = "instruction list empty or too long";
+        return false;
+    }
+    InstructionStorage& s = *m_storage;
+    int n = 0;
+    const auto add = [&](unsigned insn, unsigned samples, unsigned subdevice, unsigned chanspec,
+                         lsampl_t value) {
+        comedi_insn& i = s.insns[n];
+        i = comedi_insn{};
+        i.insn = insn;
+        i.n = samples;
+        i.data = &s.data[n];
+        i.subdev = subdevice;
+        i.chanspec = chanspec;
+        s.data[n] = value;
+        return n++;
+    };
+    for (int k = 0; k < count; ++k) {
+        const ComediInstruction& in = list[k];
+        const unsigned analog = CR_PACK(in.channel, in.range, static_cast<unsigned>(in.aref));
+        const unsigned digital = CR_PACK(in.channel, 0, 0);
+        switch (in.kind) {
+            case ComediInstruction::Kind::ReadAnalog:
+                if (in.settleNs > 0) {
+                    // As comedi_data_read_delayed: select the channel, wait, then convert.
+                    add(INSN_READ, 0, in.subdevice, analog, 0);
+                    add(INSN_WAIT, 1, 0, 0, in.settleNs);
+                }
+                s.resultIndex[k] = add(INSN_READ, 1, in.subdevice, analog, 0);
+                break;
+            case ComediInstruction::Kind::WriteAnalog:
+                s.resultIndex[k] = add(INSN_WRITE, 1, in.subdevice, analog, in.value);
+                break;
+            case ComediInstruction::Kind::ReadDigital:
+                // The comedi core serves single-channel reads of digital subdevices from their
+                // bit instruction.
+                s.resultIndex[k] = add(INSN_READ, 1, in.subdevice, digital, 0);
+                break;
+            case ComediInstruction::Kind::WriteDigital:
+                s.resultIndex[k] = add(INSN_WRITE, 1, in.subdevice, digital, in.value != 0);
+                break;
+        }
+    }
+    comedi_insnlist insnList{};
+    insnList.n_insns = static_cast<unsigned>(n);
+    insnList.insns = s.insns;
+    const int done = comedi_do_insnlist(m_device, &insnList);
+    if (done != n) {
+        m_errno = done < 0 ? comedi_errno() : 0;
+        m_ownError = done < 0 ? nullptr : "the card stopped in the middle of the instruction list";
+        return false;
+    }
+    for (int k = 0; k < count; ++k) {
+        if (list[k].kind == ComediInstruction::Kind::ReadAnalog ||
+            list[k].kind == ComediInstruction::Kind::ReadDigital) {
+            list[k].value = s.data[s.resultIndex[k]];
+        }
+    }
+    return true;
+}
+
+// The three calls below serve activate() and calibration; the loop uses runInstructions().
+// libcomedi builds their instructions on the stack and makes one ioctl each.
 
 bool LibComediApi::readAnalog(unsigned subdevice, unsigned channel, unsigned rangeIndex,
                               ComediAref aref, unsigned settleNs, std::uint32_t& counts) noexcept {

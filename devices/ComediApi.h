@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 // libcomedi's opaque device handle (comedi_t is a typedef of it); declared here so that this
@@ -70,6 +71,19 @@ inline std::uint32_t voltsToCounts(double volts, const ComediRange& range,
     return rounded >= static_cast<double>(maxData) ? maxData : static_cast<std::uint32_t>(rounded);
 }
 
+/// One instruction of a control tick's list: the part of comedi_insn the backend uses.
+/// Plain data.
+struct ComediInstruction {
+    enum class Kind : std::uint8_t { ReadAnalog, WriteAnalog, ReadDigital, WriteDigital };
+    Kind kind = Kind::ReadAnalog;
+    unsigned subdevice = 0;
+    unsigned channel = 0;
+    unsigned range = 0;                    ///< analog only
+    ComediAref aref = ComediAref::Ground;  ///< analog only
+    unsigned settleNs = 0;                 ///< ReadAnalog: multiplexer settling before converting
+    std::uint32_t value = 0;               ///< counts or bit written; counts or bit read
+};
+
 /// The libcomedi calls of the backend. One device at a time per instance. Setup calls are made
 /// off the loop; readAnalog/writeAnalog/readDigital from the control thread, and an
 /// implementation must keep them free of allocation, locks and exceptions. Not thread-safe:
@@ -104,6 +118,17 @@ public:
     virtual std::uint32_t maxData(unsigned subdevice, unsigned channel) = 0;
     /// Makes a channel of a digital input/output subdevice an input. Off the loop.
     virtual bool configureDigitalInput(unsigned subdevice, unsigned channel) = 0;
+    /// Makes a channel of a digital input/output subdevice an output (the heartbeat). Off the
+    /// loop.
+    virtual bool configureDigitalOutput(unsigned subdevice, unsigned channel) = 0;
+
+    /// The most instructions runInstructions() takes.
+    static constexpr int kMaxInstructions = 8;
+    /// Runs @p count (1..kMaxInstructions) instructions in order in one comedi_do_insnlist call:
+    /// one ioctl, and on a USB card one round trip, for all of a tick's reads and writes. Like
+    /// the kernel, stops at the first instruction that fails. True when all ran; reads fill
+    /// their value. Control thread: no allocation.
+    virtual bool runInstructions(ComediInstruction* list, int count) noexcept = 0;
 
     /// One analog sample. @p settleNs > 0 lets the multiplexer settle after switching to the
     /// channel before converting (comedi_data_read_delayed). Control thread.
@@ -128,7 +153,7 @@ public:
 /// ComediApi over the real libcomedi. Same threading rules as ComediApi.
 class LibComediApi final : public ComediApi {
 public:
-    LibComediApi() = default;
+    LibComediApi();
     ~LibComediApi() override;
     LibComediApi(const LibComediApi&) = delete;
     LibComediApi& operator=(const LibComediApi&) = delete;
@@ -146,6 +171,8 @@ public:
                ComediRange& out) override;
     std::uint32_t maxData(unsigned subdevice, unsigned channel) override;
     bool configureDigitalInput(unsigned subdevice, unsigned channel) override;
+    bool configureDigitalOutput(unsigned subdevice, unsigned channel) override;
+    bool runInstructions(ComediInstruction* list, int count) noexcept override;
     bool readAnalog(unsigned subdevice, unsigned channel, unsigned rangeIndex, ComediAref aref,
                     unsigned settleNs, std::uint32_t& counts) noexcept override;
     bool writeAnalog(unsigned subdevice, unsigned channel, unsigned rangeIndex, ComediAref aref,
@@ -157,6 +184,10 @@ public:
 
 private:
     comedi_t_struct* m_device = nullptr;
+    /// comedi_insn storage for runInstructions() (comedilib types stay out of this header),
+    /// allocated once at construction so the loop never allocates.
+    struct InstructionStorage;
+    std::unique_ptr<InstructionStorage> m_storage;
     /// libcomedi's error number after the last failure (0 = none): kept here because its own
     /// comedi_errno() is process-wide and later calls may overwrite it.
     int m_errno = 0;

@@ -120,6 +120,25 @@ std::string ComediJointDevice::validate(const ComediDeviceConfig& c) {
         c.aref != ComediAref::Differential) {
         return "aref must be one of ground, common, diff";
     }
+    if (c.heartbeatSubdevice < -1 || c.heartbeatSubdevice > C::kMaxSubdevice) {
+        return "heartbeat_subdevice " + std::to_string(c.heartbeatSubdevice) +
+               " is out of range (-1 = no heartbeat, or 0.." + std::to_string(C::kMaxSubdevice) +
+               ")";
+    }
+    if (auto e = checkIndex("heartbeat_channel", c.heartbeatChannel, 0, C::kMaxChannel);
+        !e.empty()) {
+        return e;
+    }
+    if (c.heartbeatSubdevice >= 0 && c.heartbeatSubdevice == c.digitalInputSubdevice &&
+        c.heartbeatChannel == c.stopButtonChannel) {
+        return "heartbeat_channel " + std::to_string(c.heartbeatChannel) +
+               " is the stop button's line (stop_button_channel)";
+    }
+    if (c.heartbeatSubdevice >= 0 && (c.heartbeatSubdevice == c.analogInputSubdevice ||
+                                      c.heartbeatSubdevice == c.analogOutputSubdevice)) {
+        return "heartbeat_subdevice " + std::to_string(c.heartbeatSubdevice) +
+               " is an analog subdevice of this configuration";
+    }
     if (c.inputSettleNs < 0 || c.inputSettleNs > C::kMaxInputSettleNs) {
         return "input_settle_ns " + std::to_string(c.inputSettleNs) + " is out of range (0.." +
                std::to_string(C::kMaxInputSettleNs) + " ns)";
@@ -368,6 +387,40 @@ bool ComediJointDevice::activate(std::string* error) {
         }
     }
 
+    m_hasHeartbeat = c.heartbeatSubdevice >= 0;
+    if (m_hasHeartbeat) {
+        const auto sub = static_cast<unsigned>(c.heartbeatSubdevice);
+        if (c.heartbeatSubdevice >= subdevices) {
+            return fail(c.deviceFile + " has " + std::to_string(subdevices) +
+                        " subdevices; heartbeat_subdevice " + std::to_string(c.heartbeatSubdevice) +
+                        " is out of range " + range(0, subdevices - 1));
+        }
+        ComediSubdeviceType type{};
+        if (!m_api->subdeviceType(sub, type)) {
+            return fail("cannot read the type of subdevice " +
+                        std::to_string(c.heartbeatSubdevice) +
+                        " (heartbeat_subdevice): " + m_api->lastError());
+        }
+        if (type != ComediSubdeviceType::DigitalOutput &&
+            type != ComediSubdeviceType::DigitalInputOutput) {
+            return fail("subdevice " + std::to_string(c.heartbeatSubdevice) + " is of type " +
+                        comediSubdeviceTypeName(type) +
+                        ", not digital output or digital input/output (heartbeat_subdevice)");
+        }
+        const int channels = m_api->channelCount(sub);
+        if (c.heartbeatChannel >= channels) {
+            return fail("subdevice " + std::to_string(c.heartbeatSubdevice) + " has " +
+                        std::to_string(std::max(channels, 0)) + " channels; heartbeat_channel " +
+                        std::to_string(c.heartbeatChannel) + " is out of range");
+        }
+        if (type == ComediSubdeviceType::DigitalInputOutput &&
+            !m_api->configureDigitalOutput(sub, static_cast<unsigned>(c.heartbeatChannel))) {
+            return fail("cannot make heartbeat_channel " + std::to_string(c.heartbeatChannel) +
+                        " of subdevice " + std::to_string(c.heartbeatSubdevice) +
+                        " an output: " + m_api->lastError());
+        }
+    }
+
     for (std::size_t i = 0; i < std::size(outputs); ++i) {
         if (!writeVolts(m_outputs[i], m_safeVolts[i])) {
             return fail("cannot write the safe pressure to " + std::string(outputs[i].key) + " " +
@@ -440,36 +493,64 @@ bool ComediJointDevice::writeSafeOutputs() noexcept {
     return a && b;
 }
 
+int ComediJointDevice::appendInputs(int at) noexcept {
+    int n = at;
+    for (const Channel& ch : m_inputs) {
+        ComediInstruction& in = m_list[n++];
+        in = ComediInstruction{};
+        in.kind = ComediInstruction::Kind::ReadAnalog;
+        in.subdevice = ch.subdevice;
+        in.channel = ch.channel;
+        in.range = ch.range;
+        in.aref = ch.aref;
+        in.settleNs = static_cast<unsigned>(m_config.inputSettleNs);
+    }
+    if (m_hasStopButton) {
+        ComediInstruction& in = m_list[n++];
+        in = ComediInstruction{};
+        in.kind = ComediInstruction::Kind::ReadDigital;
+        in.subdevice = static_cast<unsigned>(m_config.digitalInputSubdevice);
+        in.channel = static_cast<unsigned>(m_config.stopButtonChannel);
+    }
+    return n - at;
+}
+
+void ComediJointDevice::takeInputs(int at, JointReading& reading) noexcept {
+    const JointCalibration& cal = m_config.calibration;
+    double volts[3] = {};
+    for (std::size_t i = 0; i < m_inputs.size(); ++i) {
+        const Channel& ch = m_inputs[i];
+        volts[i] = countsToVolts(std::min(m_list[at + static_cast<int>(i)].value, ch.maxData),
+                                 ch.volts, ch.maxData);
+        m_lastVolts[i].store(volts[i], std::memory_order_relaxed);
+    }
+    const bool bit = m_hasStopButton && m_list[at + 3].value != 0;
+    reading.angleDeg = cal.angle.toPhysical(volts[0]);
+    reading.pressureABar = cal.pressureA.toPhysical(volts[1]);
+    reading.pressureBBar = cal.pressureB.toPhysical(volts[2]);
+    reading.patientStop = m_hasStopButton && bit == m_config.stopButtonActiveHigh;
+    reading.trueAngleDeg = kNaN;  // hardware has no ground truth
+    reading.disturbanceNm = kNaN;
+}
+
 bool ComediJointDevice::read(JointReading& reading) noexcept {
     if (!m_active) {
         return false;
     }
-    const JointCalibration& cal = m_config.calibration;
-    double volts[3] = {};
-    for (std::size_t i = 0; i < m_inputs.size(); ++i) {
-        if (!readVolts(m_inputs[i], volts[i])) {
-            return false;
-        }
+    if (m_prefetched) {
+        // Converted by the previous write()'s list, right after the valve outputs.
+        m_prefetched = false;
+        takeInputs(m_inputsAt, reading);
+        return true;
     }
-    bool stop = false;
-    if (m_hasStopButton) {
-        bool bit = false;
-        if (!m_api->readDigital(static_cast<unsigned>(m_config.digitalInputSubdevice),
-                                static_cast<unsigned>(m_config.stopButtonChannel), bit)) {
-            m_apiFailed = true;
-            return false;
-        }
-        stop = bit == m_config.stopButtonActiveHigh;
+    // No write() since the last read() (the first tick, or after a failed write): a list of
+    // the inputs alone.
+    const int n = appendInputs(0);
+    if (!m_api->runInstructions(m_list.data(), n)) {
+        m_apiFailed = true;
+        return false;
     }
-    for (std::size_t i = 0; i < m_inputs.size(); ++i) {
-        m_lastVolts[i].store(volts[i], std::memory_order_relaxed);
-    }
-    reading.angleDeg = cal.angle.toPhysical(volts[0]);
-    reading.pressureABar = cal.pressureA.toPhysical(volts[1]);
-    reading.pressureBBar = cal.pressureB.toPhysical(volts[2]);
-    reading.patientStop = stop;
-    reading.trueAngleDeg = kNaN;  // hardware has no ground truth
-    reading.disturbanceNm = kNaN;
+    takeInputs(0, reading);
     return true;
 }
 
@@ -494,17 +575,51 @@ bool ComediJointDevice::write(const JointCommand& command) noexcept {
     if (!m_active) {
         return false;
     }
+    m_prefetched = false;
     if (!std::isfinite(command.pressureABar) || !std::isfinite(command.pressureBBar)) {
         // A broken controller must not leave the valves at its last value.
         writeSafeOutputs();
         m_apiFailed = false;  // not the card's failure
         return false;
     }
-    // voltsToCounts clamps to the output range.
+    // One list for the tick: both valves (voltsToCounts clamps to the output range), the
+    // heartbeat, then the next tick's inputs.
     const JointCalibration& cal = m_config.calibration;
-    const bool a = writeVolts(m_outputs[0], cal.valveA.toRaw(command.pressureABar));
-    const bool b = writeVolts(m_outputs[1], cal.valveB.toRaw(command.pressureBBar));
-    return a && b;
+    const double valveVolts[2] = {cal.valveA.toRaw(command.pressureABar),
+                                  cal.valveB.toRaw(command.pressureBBar)};
+    int n = 0;
+    for (std::size_t i = 0; i < m_outputs.size(); ++i) {
+        const Channel& ch = m_outputs[i];
+        ComediInstruction& out = m_list[n++];
+        out = ComediInstruction{};
+        out.kind = ComediInstruction::Kind::WriteAnalog;
+        out.subdevice = ch.subdevice;
+        out.channel = ch.channel;
+        out.range = ch.range;
+        out.aref = ch.aref;
+        out.value = voltsToCounts(valveVolts[i], ch.volts, ch.maxData);
+    }
+    const bool toggle = m_hasHeartbeat && m_healthy;
+    if (toggle) {
+        ComediInstruction& beat = m_list[n++];
+        beat = ComediInstruction{};
+        beat.kind = ComediInstruction::Kind::WriteDigital;
+        beat.subdevice = static_cast<unsigned>(m_config.heartbeatSubdevice);
+        beat.channel = static_cast<unsigned>(m_config.heartbeatChannel);
+        beat.value = m_heartbeatLevel ? 0u : 1u;
+    }
+    const int inputsAt = n;
+    n += appendInputs(n);
+    if (!m_api->runInstructions(m_list.data(), n)) {
+        m_apiFailed = true;
+        return false;
+    }
+    if (toggle) {
+        m_heartbeatLevel = !m_heartbeatLevel;
+    }
+    m_inputsAt = inputsAt;
+    m_prefetched = true;
+    return true;
 }
 
 void ComediJointDevice::deactivate() noexcept {
@@ -512,6 +627,16 @@ void ComediJointDevice::deactivate() noexcept {
         return;
     }
     writeSafeOutputs();
+    m_prefetched = false;
+    if (m_hasHeartbeat) {
+        // Released: the watchdog relay drops out (it would anyway once the toggling stops).
+        ComediInstruction low;
+        low.kind = ComediInstruction::Kind::WriteDigital;
+        low.subdevice = static_cast<unsigned>(m_config.heartbeatSubdevice);
+        low.channel = static_cast<unsigned>(m_config.heartbeatChannel);
+        m_api->runInstructions(&low, 1);
+        m_heartbeatLevel = false;
+    }
     m_api->close();
     m_active = false;
 }

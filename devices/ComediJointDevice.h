@@ -47,7 +47,11 @@ struct ComediDeviceConfig {
     /// safe_pressure_bar: both valves at activate(), deactivate() and on a non-finite command.
     /// The nominal p0, not 0: venting both muscles drops the limb.
     double safePressureBar = 2.94;
-    int inputSettleNs = 0;         ///< input_settle_ns: multiplexer settling before each conversion
+    int inputSettleNs = 0;  ///< input_settle_ns: multiplexer settling before each conversion
+    /// heartbeat_subdevice: digital-output or DIO subdevice of the watchdog heartbeat line,
+    /// toggled on every write() while the session is healthy (docs/comedi.md); -1 = none.
+    int heartbeatSubdevice = -1;
+    int heartbeatChannel = 0;      ///< heartbeat_channel
     JointCalibration calibration;  ///< calibration: volts <-> deg / bar
 
     friend bool operator==(const ComediDeviceConfig&, const ComediDeviceConfig&) = default;
@@ -79,15 +83,24 @@ public:
     /// the stop-button channel to input, writes the safe pressure to both valves and reads
     /// every input once. On failure the card is closed again. Off the loop.
     bool activate(std::string* error) override;
-    /// counts -> volts -> deg/bar through the calibration, and the stop button. False (and
-    /// @p reading untouched) on any read error or when not active. Control thread.
+    /// counts -> volts -> deg/bar through the calibration, and the stop button. The
+    /// conversions come from the previous write()'s instruction list (taken right after the
+    /// valve outputs, one call per tick); without one (the first tick, after a failed write) a
+    /// list of the inputs alone. False (and @p reading untouched) on any read error or when not
+    /// active. Control thread.
     bool read(JointReading& reading) noexcept override;
-    /// bar -> volts through the valve calibration, clamped to the output range, -> counts.
+    /// bar -> volts through the valve calibration, clamped to the output range, -> counts, in
+    /// one comedi_do_insnlist with the heartbeat toggle and the next tick's input conversions.
     /// A non-finite command writes the safe pressure instead and returns false. False on any
-    /// write error (both valves are still attempted). Control thread.
+    /// error (the list stops at the first failed instruction, as the kernel does). Control
+    /// thread.
     bool write(const JointCommand& command) noexcept override;
-    /// Writes the safe pressure to both valves and closes the card. Off the loop.
+    /// Writes the safe pressure to both valves, drops the heartbeat line to 0 and closes the
+    /// card. Off the loop.
     void deactivate() noexcept override;
+    /// false stops the heartbeat (the line keeps its level, so the external watchdog relay
+    /// drops out); true toggles it again from the next write(). Control thread.
+    void setHealthy(bool healthy) noexcept override { m_healthy = healthy; }
     /// The volts of the three inputs, one conversion each (no calibration). False on a read
     /// error or when not active. Control thread, or off the loop with the loop stopped.
     bool readRaw(JointRawReading& raw) noexcept override;
@@ -136,6 +149,10 @@ private:
                        const char* channelKey, const char* subdeviceKey, const char* rangeKey,
                        Channel& out, std::string& error);
     bool readVolts(const Channel& channel, double& volts) noexcept;
+    /// Puts the input instructions (three conversions, the stop button) at @p at of m_list.
+    int appendInputs(int at) noexcept;
+    /// Converts the inputs at @p at of m_list into @p reading.
+    void takeInputs(int at, JointReading& reading) noexcept;
     bool writeVolts(const Channel& channel, double volts) noexcept;
     bool writeSafeOutputs() noexcept;
 
@@ -148,6 +165,14 @@ private:
     std::array<Channel, 2> m_outputs;     ///< indexed by ComediOutput
     std::array<double, 2> m_safeVolts{};  ///< safe_pressure_bar through each valve's line
     bool m_hasStopButton = false;
+    bool m_hasHeartbeat = false;
+    bool m_heartbeatLevel = false;  ///< the level written last
+    bool m_healthy = true;          ///< control thread
+    /// The tick's instruction list: write() sends the valve outputs, the heartbeat and the
+    /// next tick's input conversions in one call; read() then uses those conversions.
+    std::array<ComediInstruction, ComediApi::kMaxInstructions> m_list{};
+    int m_inputsAt = 0;         ///< where write() put the input instructions in m_list
+    bool m_prefetched = false;  ///< m_list's inputs hold conversions not yet returned by read()
     /// The last failed read()/write() was a failed call to the card. Control thread.
     bool m_apiFailed = false;
     std::array<std::atomic<double>, 3> m_lastVolts;

@@ -316,7 +316,8 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
                   tm.lastCommandBBar};  // no reading: hold until the fault lands
     }
 
-    // 6. Actuators.
+    // 6. Actuators. A fault stops the device's watchdog heartbeat, if it has one.
+    m_device.setHealthy(out.state != SessionState::SafeStop);
     tm.lastWriteOk = m_device.write({valves.pressureABar, valves.pressureBBar});
     if (!tm.lastWriteOk) {
         tm.writeErrors.fetch_add(1, std::memory_order_relaxed);

@@ -43,6 +43,12 @@ public:
     bool read(JointReading& reading) noexcept override;
     bool write(const JointCommand& command) noexcept override;
     void deactivate() noexcept override { m_inner.deactivate(); }
+    void setHealthy(bool healthy) noexcept override {
+        m_healthy.store(healthy, std::memory_order_relaxed);
+        m_inner.setHealthy(healthy);
+    }
+    /// What the engine last passed to setHealthy(), for the fault-injection tests. Any thread.
+    bool lastHealthy() const noexcept { return m_healthy.load(std::memory_order_relaxed); }
     /// The inner device's cause, unless the last failure was injected here. Control thread.
     FaultKind lastFailure(FaultDetail& detail) const noexcept override;
     bool readRaw(JointRawReading& raw) noexcept override { return m_inner.readRaw(raw); }
@@ -55,6 +61,7 @@ private:
 
     JointDevice& m_inner;
     bool m_lastFailureInjected = false;  ///< control thread
+    std::atomic<bool> m_healthy{true};
     std::atomic<InjectedFault> m_fault{InjectedFault::None};
     std::atomic<double> m_parameter{0.0};
     double m_lastAngleDeg = 0.0;

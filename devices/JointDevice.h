@@ -77,6 +77,11 @@ public:
         return FaultKind::None;
     }
 
+    /// The engine's verdict before each write(): false while the session is in its safe state
+    /// after a fault. A device with a watchdog heartbeat output stops toggling it, so external
+    /// hardware can cut the valves' supply. Control thread; no allocation.
+    virtual void setHealthy(bool healthy) noexcept { (void)healthy; }
+
     /// Brings the outputs to the safe state and releases the device. Off the loop.
     virtual void deactivate() noexcept = 0;
 

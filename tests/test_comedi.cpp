@@ -112,6 +112,9 @@ struct FakeCard {
     ComediAref lastReadAref = ComediAref::Ground;
     unsigned lastReadSettleNs = 99;
     std::vector<std::pair<unsigned, unsigned>> dioInputs;
+    std::vector<std::pair<unsigned, unsigned>> dioOutputs;
+    int instructionLists = 0;  ///< runInstructions() calls: comedi_do_insnlist on a real card
+    int digitalWrites = 0;
     std::array<Write, kMaxWrites> writes{};  // fixed: recording must not allocate
     std::size_t writeCount = 0;
 
@@ -206,6 +209,51 @@ public:
             return false;
         }
         m_card.dioInputs.emplace_back(s, c);
+        return true;
+    }
+    bool configureDigitalOutput(unsigned s, unsigned c) override {
+        if (!valid(s, c) || m_card.failDioConfig ||
+            m_card.subdevices[s].type != ComediSubdeviceType::DigitalInputOutput) {
+            return false;
+        }
+        m_card.dioOutputs.emplace_back(s, c);
+        return true;
+    }
+    /// As the kernel runs a list: in order, stopping at the first failing instruction.
+    bool runInstructions(ComediInstruction* list, int count) noexcept override {
+        ++m_card.instructionLists;
+        if (count < 1 || count > kMaxInstructions) {
+            return false;
+        }
+        for (int i = 0; i < count; ++i) {
+            ComediInstruction& in = list[i];
+            bool ok = false;
+            switch (in.kind) {
+                case ComediInstruction::Kind::ReadAnalog:
+                    ok = readAnalog(in.subdevice, in.channel, in.range, in.aref, in.settleNs,
+                                    in.value);
+                    break;
+                case ComediInstruction::Kind::WriteAnalog:
+                    ok = writeAnalog(in.subdevice, in.channel, in.range, in.aref, in.value);
+                    break;
+                case ComediInstruction::Kind::ReadDigital: {
+                    bool bit = false;
+                    ok = readDigital(in.subdevice, in.channel, bit);
+                    in.value = bit ? 1u : 0u;
+                    break;
+                }
+                case ComediInstruction::Kind::WriteDigital:
+                    ok = valid(in.subdevice, in.channel) && !m_card.failWrites;
+                    if (ok) {
+                        m_card.bits[in.subdevice][in.channel] = in.value != 0;
+                        ++m_card.digitalWrites;
+                    }
+                    break;
+            }
+            if (!ok) {
+                return false;
+            }
+        }
         return true;
     }
     bool readAnalog(unsigned s, unsigned c, unsigned r, ComediAref aref, unsigned settleNs,
@@ -697,6 +745,76 @@ TEST_F(ComediDeviceTest, AFailedCallIsNamedAsAComediErrorWithComedisMessage) {
     EXPECT_EQ(device->lastFailure(detail), FaultKind::None);
 }
 
+TEST_F(ComediDeviceTest, EachTickIsOneInstructionListForAllReadsAndWrites) {
+    ComediDeviceConfig config = wiredConfig();
+    config.heartbeatSubdevice = 2;  // the DIO subdevice, beside the stop button
+    config.heartbeatChannel = 5;
+    ASSERT_EQ(start(config), "");
+    EXPECT_EQ(card.dioOutputs, (std::vector<std::pair<unsigned, unsigned>>{{2, 5}}));
+    const int listsBefore = card.instructionLists;
+    JointReading r;
+    card.counts[0][0] = 32768;
+    constexpr int kTicks = 200;
+    for (int tick = 0; tick < kTicks; ++tick) {
+        ASSERT_TRUE(device->read(r)) << tick;
+        ASSERT_TRUE(device->write({2.0 + 0.001 * tick, 3.0}));
+    }
+    // The first read has no list of a previous write to take its inputs from.
+    EXPECT_EQ(card.instructionLists - listsBefore, kTicks + 1);
+    EXPECT_NEAR(r.angleDeg, 34.0 * (32768.0 / 65535.0 * 10.0) - 170.0, 1e-9);
+    // A changed input shows at the next read (converted right after the last write).
+    card.counts[0][0] = 0;
+    ASSERT_TRUE(device->write({2.0, 3.0}));
+    ASSERT_TRUE(device->read(r));
+    EXPECT_DOUBLE_EQ(r.angleDeg, -170.0);
+    EXPECT_EQ(card.lastCounts(1, 0), expectedCounts(2.0 / 0.6));
+}
+
+TEST_F(ComediDeviceTest, HeartbeatTogglesEveryTickWhileHealthyAndStopsOnAFault) {
+    ComediDeviceConfig config = wiredConfig();
+    config.heartbeatSubdevice = 2;
+    config.heartbeatChannel = 5;
+    ASSERT_EQ(start(config), "");
+    JointReading r;
+    std::vector<bool> levels;
+    for (int tick = 0; tick < 6; ++tick) {
+        ASSERT_TRUE(device->read(r));
+        ASSERT_TRUE(device->write({2.94, 2.94}));
+        levels.push_back(card.bits[2][5]);
+    }
+    EXPECT_EQ(levels, (std::vector<bool>{true, false, true, false, true, false}));
+    // A fault: the engine reports it; the line keeps its level from then on.
+    device->setHealthy(false);
+    const int writesBefore = card.digitalWrites;
+    for (int tick = 0; tick < 20; ++tick) {
+        ASSERT_TRUE(device->read(r));
+        ASSERT_TRUE(device->write({2.94, 2.94}));
+    }
+    EXPECT_EQ(card.digitalWrites, writesBefore) << "no heartbeat while not healthy";
+    // Acknowledged: it toggles again.
+    device->setHealthy(true);
+    ASSERT_TRUE(device->write({2.94, 2.94}));
+    EXPECT_TRUE(card.bits[2][5]);
+    // Released: the line goes low.
+    device->deactivate();
+    EXPECT_FALSE(card.bits[2][5]);
+}
+
+TEST_F(ComediDeviceTest, HeartbeatLineIsChecked) {
+    ComediDeviceConfig config = wiredConfig();
+    config.heartbeatSubdevice = 0;
+    EXPECT_CONTAINS(configureError(config), "heartbeat_subdevice 0 is an analog subdevice");
+    config.heartbeatSubdevice = 2;
+    config.heartbeatChannel = 3;
+    EXPECT_CONTAINS(configureError(config), "heartbeat_channel 3 is the stop button's line");
+    config.heartbeatSubdevice = 4;  // the counter
+    config.heartbeatChannel = 0;
+    EXPECT_CONTAINS(start(config), "heartbeat_subdevice");
+    config.heartbeatSubdevice = 2;
+    config.heartbeatChannel = 9;  // DIO 2 has 8 channels
+    EXPECT_CONTAINS(start(config), "heartbeat_channel 9 is out of range");
+}
+
 TEST_F(ComediDeviceTest, ReadRawGivesTheVoltsBeforeCalibration) {
     ASSERT_EQ(start(), "");
     JointRawReading raw;
@@ -760,12 +878,20 @@ TEST_F(ComediDeviceTest, WriteUsesEachValvesCalibration) {
     EXPECT_EQ(card.lastCounts(1, 1), expectedCounts(2.0));
 }
 
-TEST_F(ComediDeviceTest, WriteReturnsFalseOnApiErrorsButStillTriesTheOtherValve) {
+TEST_F(ComediDeviceTest, WriteReturnsFalseWhenTheCardFailsAnInstructionOfTheList) {
     ASSERT_EQ(start(), "");
-    card.failWriteChannel = 0;
+    // The list runs in order, as the kernel runs it: valve a is written before b fails...
+    card.failWriteChannel = 1;
     EXPECT_FALSE(device->write(JointCommand{2.4, 1.2}));
-    EXPECT_EQ(card.lastCounts(1, 1), 13107u) << "valve b must still get its command";
+    EXPECT_EQ(card.lastCounts(1, 0), 26214u) << "valve a ran before valve b failed";
+    FaultDetail detail;
+    EXPECT_EQ(device->lastFailure(detail), FaultKind::DeviceComediError);
+    // ... and a failure stops the list: the next read() has no conversions from it.
     card.failWriteChannel = -1;
+    const int lists = card.instructionLists;
+    JointReading r;
+    EXPECT_TRUE(device->read(r));
+    EXPECT_EQ(card.instructionLists, lists + 1) << "read() ran its own list";
     card.failWrites = true;
     EXPECT_FALSE(device->write(JointCommand{2.4, 1.2}));
     card.failWrites = false;

@@ -105,6 +105,21 @@ struct Rig {
 
 }  // namespace
 
+TEST(ControlEngineHeartbeat, AFaultTellsTheDeviceToStopItsHeartbeatUntilAcknowledged) {
+    Rig rig;
+    rig.startAndRunUntilRunning();
+    EXPECT_TRUE(rig.device.lastHealthy());
+    rig.device.inject(InjectedFault::ReadError);
+    rig.engine->runTicks(10);
+    ASSERT_EQ(rig.session.state(), SessionState::SafeStop);
+    EXPECT_FALSE(rig.device.lastHealthy()) << "the watchdog heartbeat must stop in the safe state";
+    rig.device.inject(InjectedFault::None);
+    rig.engine->post(SessionCommand::Acknowledge);
+    rig.engine->runTicks(5);
+    EXPECT_EQ(rig.session.state(), SessionState::Idle);
+    EXPECT_TRUE(rig.device.lastHealthy());
+}
+
 TEST(ControlEngine, RunsAWholeSessionInLockStep) {
     Rig rig;
     rig.engine->post(SessionCommand::Start);
