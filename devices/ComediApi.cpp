@@ -209,12 +209,13 @@ std::uint32_t LibComediApi::maxData(unsigned subdevice, unsigned channel) {
     return m;
 }
 
-bool LibComediApi::configureDigitalInput(unsigned subdevice, unsigned channel) {
+bool LibComediApi::configureDigital(unsigned subdevice, unsigned channel, bool output) {
     if (m_device == nullptr) {
         m_ownError = "device not open";
         return false;
     }
-    if (comedi_dio_config(m_device, subdevice, channel, COMEDI_INPUT) < 0) {
+    if (comedi_dio_config(m_device, subdevice, channel, output ? COMEDI_OUTPUT : COMEDI_INPUT) <
+        0) {
         m_errno = comedi_errno();
         m_ownError = nullptr;
         return false;
@@ -222,17 +223,12 @@ bool LibComediApi::configureDigitalInput(unsigned subdevice, unsigned channel) {
     return true;
 }
 
+bool LibComediApi::configureDigitalInput(unsigned subdevice, unsigned channel) {
+    return configureDigital(subdevice, channel, false);
+}
+
 bool LibComediApi::configureDigitalOutput(unsigned subdevice, unsigned channel) {
-    if (m_device == nullptr) {
-        m_ownError = "device not open";
-        return false;
-    }
-    if (comedi_dio_config(m_device, subdevice, channel, COMEDI_OUTPUT) < 0) {
-        m_errno = comedi_errno();
-        m_ownError = nullptr;
-        return false;
-    }
-    return true;
+    return configureDigital(subdevice, channel, true);
 }
 
 bool LibComediApi::runInstructions(ComediInstruction* list, int count) noexcept {

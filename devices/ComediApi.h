@@ -183,6 +183,8 @@ public:
     int lastErrorNumber() const noexcept override { return m_ownError != nullptr ? 0 : m_errno; }
 
 private:
+    bool configureDigital(unsigned subdevice, unsigned channel, bool output);
+
     comedi_t_struct* m_device = nullptr;
     /// comedi_insn storage for runInstructions() (comedilib types stay out of this header),
     /// allocated once at construction so the loop never allocates.

@@ -493,24 +493,37 @@ bool ComediJointDevice::writeSafeOutputs() noexcept {
     return a && b;
 }
 
+ComediInstruction ComediJointDevice::analogInstruction(ComediInstruction::Kind kind,
+                                                       const Channel& ch) noexcept {
+    ComediInstruction in;
+    in.kind = kind;
+    in.subdevice = ch.subdevice;
+    in.channel = ch.channel;
+    in.range = ch.range;
+    in.aref = ch.aref;
+    return in;
+}
+
+ComediInstruction ComediJointDevice::digitalInstruction(ComediInstruction::Kind kind, int subdevice,
+                                                        int channel) noexcept {
+    ComediInstruction in;
+    in.kind = kind;
+    in.subdevice = static_cast<unsigned>(subdevice);
+    in.channel = static_cast<unsigned>(channel);
+    return in;
+}
+
 int ComediJointDevice::appendInputs(int at) noexcept {
     int n = at;
     for (const Channel& ch : m_inputs) {
         ComediInstruction& in = m_list[n++];
-        in = ComediInstruction{};
-        in.kind = ComediInstruction::Kind::ReadAnalog;
-        in.subdevice = ch.subdevice;
-        in.channel = ch.channel;
-        in.range = ch.range;
-        in.aref = ch.aref;
+        in = analogInstruction(ComediInstruction::Kind::ReadAnalog, ch);
         in.settleNs = static_cast<unsigned>(m_config.inputSettleNs);
     }
     if (m_hasStopButton) {
-        ComediInstruction& in = m_list[n++];
-        in = ComediInstruction{};
-        in.kind = ComediInstruction::Kind::ReadDigital;
-        in.subdevice = static_cast<unsigned>(m_config.digitalInputSubdevice);
-        in.channel = static_cast<unsigned>(m_config.stopButtonChannel);
+        m_list[n++] =
+            digitalInstruction(ComediInstruction::Kind::ReadDigital, m_config.digitalInputSubdevice,
+                               m_config.stopButtonChannel);
     }
     return n - at;
 }
@@ -591,21 +604,14 @@ bool ComediJointDevice::write(const JointCommand& command) noexcept {
     for (std::size_t i = 0; i < m_outputs.size(); ++i) {
         const Channel& ch = m_outputs[i];
         ComediInstruction& out = m_list[n++];
-        out = ComediInstruction{};
-        out.kind = ComediInstruction::Kind::WriteAnalog;
-        out.subdevice = ch.subdevice;
-        out.channel = ch.channel;
-        out.range = ch.range;
-        out.aref = ch.aref;
+        out = analogInstruction(ComediInstruction::Kind::WriteAnalog, ch);
         out.value = voltsToCounts(valveVolts[i], ch.volts, ch.maxData);
     }
     const bool toggle = m_hasHeartbeat && m_healthy;
     if (toggle) {
         ComediInstruction& beat = m_list[n++];
-        beat = ComediInstruction{};
-        beat.kind = ComediInstruction::Kind::WriteDigital;
-        beat.subdevice = static_cast<unsigned>(m_config.heartbeatSubdevice);
-        beat.channel = static_cast<unsigned>(m_config.heartbeatChannel);
+        beat = digitalInstruction(ComediInstruction::Kind::WriteDigital,
+                                  m_config.heartbeatSubdevice, m_config.heartbeatChannel);
         beat.value = m_heartbeatLevel ? 0u : 1u;
     }
     const int inputsAt = n;
@@ -630,10 +636,9 @@ void ComediJointDevice::deactivate() noexcept {
     m_prefetched = false;
     if (m_hasHeartbeat) {
         // Released: the watchdog relay drops out (it would anyway once the toggling stops).
-        ComediInstruction low;
-        low.kind = ComediInstruction::Kind::WriteDigital;
-        low.subdevice = static_cast<unsigned>(m_config.heartbeatSubdevice);
-        low.channel = static_cast<unsigned>(m_config.heartbeatChannel);
+        ComediInstruction low =
+            digitalInstruction(ComediInstruction::Kind::WriteDigital, m_config.heartbeatSubdevice,
+                               m_config.heartbeatChannel);
         m_api->runInstructions(&low, 1);
         m_heartbeatLevel = false;
     }

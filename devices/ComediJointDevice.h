@@ -149,6 +149,10 @@ private:
                        const char* channelKey, const char* subdeviceKey, const char* rangeKey,
                        Channel& out, std::string& error);
     bool readVolts(const Channel& channel, double& volts) noexcept;
+    static ComediInstruction analogInstruction(ComediInstruction::Kind kind,
+                                               const Channel& channel) noexcept;
+    static ComediInstruction digitalInstruction(ComediInstruction::Kind kind, int subdevice,
+                                                int channel) noexcept;
     /// Puts the input instructions (three conversions, the stop button) at @p at of m_list.
     int appendInputs(int at) noexcept;
     /// Converts the inputs at @p at of m_list into @p reading.
