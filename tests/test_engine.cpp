@@ -375,6 +375,12 @@ TEST(ControlEngine, TenMinuteSessionLosesNoSampleWithTheGuiDrainedAt30Hz) {
     EXPECT_EQ(nextLog, st.ticks);
     EXPECT_LT(highWater, 16384u);
     EXPECT_NE(rig.session.state(), SessionState::SafeStop);
+    for (const SessionEvent& e : rig.drainEvents()) {
+        if (e.kind == EventKind::Fault) {
+            ADD_FAILURE() << "fault " << faultKindName(e.fault) << " at " << e.timeS << " s, value "
+                          << e.value << ", limit " << e.limit << ", channel " << int(e.channel);
+        }
+    }
 }
 
 TEST(ControlEngine, RealTimeThreadKeepsTheMillisecondPeriod) {
