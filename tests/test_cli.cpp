@@ -449,11 +449,11 @@ TEST_F(Cli, ModbusDeviceConfigIsValidatedBeforeAnythingIsWritten) {
               std::string::npos)
         << r.output;
     EXPECT_FALSE(fs::exists(out)) << "nothing written for bad input";
-    // A response timeout the supervisor's 10 ms device timeout would cut short.
-    r = run(R"({"type": "modbus", "response_timeout_ms": 9})");
+    // A response timeout the scenario's 50 ms device timeout would cut short (48 + 3 ms).
+    r = run(R"({"type": "modbus", "response_timeout_ms": 48})");
     EXPECT_EQ(r.exitCode, 2) << r.output;
-    EXPECT_NE(r.output.find("device_timeout_s"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("12 ms"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("device_timeout_s (50 ms)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(51 ms)"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out));
 }
 
