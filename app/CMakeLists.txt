@@ -3,6 +3,8 @@
 add_library(softcpm_app STATIC
   JsonReader.h JsonReader.cpp
   Scenario.h Scenario.cpp
+  PlantFamily.h PlantFamily.cpp
+  Evaluation.h Evaluation.cpp
   ScenarioRunner.h ScenarioRunner.cpp
   RunOutputs.h RunOutputs.cpp
   PaperReproduction.h PaperReproduction.cpp
@@ -16,7 +18,9 @@ add_library(softcpm_app STATIC
   ModbusTcpFramer.h ModbusTcpFramer.cpp
   ModbusRequestHandler.h ModbusRequestHandler.cpp
 )
-target_link_libraries(softcpm_app PUBLIC softcpm_ui softcpm_devices softcpm_sim softcpm_core Qt6::Core)
+find_package(Threads REQUIRED)
+target_link_libraries(softcpm_app PUBLIC softcpm_ui softcpm_devices softcpm_sim softcpm_core Qt6::Core
+  Threads::Threads)
 
 add_executable(softcpm-cli cli_main.cpp)
 target_link_libraries(softcpm-cli PRIVATE softcpm_app)

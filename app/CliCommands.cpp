@@ -5,8 +5,11 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMap>
+#include <thread>
 #include <cstdio>
 
+#include "app/Evaluation.h"
 #include "app/JsonReader.h"
 #include "app/PaperReproduction.h"
 #include "app/RunOutputs.h"
@@ -27,6 +30,7 @@ struct ParsedArgs {
     QStringList positional;
     QString out;
     QString plant;
+    QMap<QString, QString> values;  ///< every option given, by name
 };
 
 ParsedArgs parseArgs(const QStringList& args, const QStringList& allowedOptions) {
@@ -42,7 +46,15 @@ ParsedArgs parseArgs(const QStringList& args, const QStringList& allowedOptions)
             if (i + 1 >= args.size()) {
                 throw InputError(QStringLiteral("option %1 needs a value").arg(a).toStdString());
             }
-            (a == QLatin1String("--out") ? parsed.out : parsed.plant) = args[++i];
+            if (parsed.values.contains(a)) {
+                throw InputError(QStringLiteral("option %1 given twice").arg(a).toStdString());
+            }
+            parsed.values[a] = args[++i];
+            if (a == QLatin1String("--out")) {
+                parsed.out = parsed.values[a];
+            } else if (a == QLatin1String("--plant")) {
+                parsed.plant = parsed.values[a];
+            }
         } else {
             parsed.positional << a;
         }
@@ -154,6 +166,67 @@ int reproducePaperCommand(const QStringList& args) {
         printError(error);
         return 1;
     }
+    return 0;
+}
+
+int evaluateCommand(const QStringList& args) {
+    const char* const usage =
+        "usage: softcpm-cli evaluate --plants FAMILY.json --scenarios DIR --out DIR "
+        "[--controllers KIND[:name=value...],...] [--gains GAINS.json] [--threads N]";
+    EvaluationPlan plan;
+    QString outDir;
+    int threads = 1;
+    try {
+        const ParsedArgs parsed =
+            parseArgs(args, {QStringLiteral("--plants"), QStringLiteral("--scenarios"),
+                             QStringLiteral("--out"), QStringLiteral("--controllers"),
+                             QStringLiteral("--gains"), QStringLiteral("--threads")});
+        const QString plants = parsed.values.value(QStringLiteral("--plants"));
+        const QString scenarios = parsed.values.value(QStringLiteral("--scenarios"));
+        if (!parsed.positional.isEmpty() || plants.isEmpty() || scenarios.isEmpty() ||
+            parsed.out.isEmpty()) {
+            throw InputError(usage);
+        }
+        std::vector<ControllerSetup> controllers;
+        const QString list =
+            parsed.values.value(QStringLiteral("--controllers"), QStringLiteral("ASTFC,FSMC,PID"));
+        for (const QString& item : list.split(QLatin1Char(','))) {
+            controllers.push_back(parseControllerSetup(item.trimmed()));
+        }
+        if (parsed.values.contains(QStringLiteral("--gains"))) {
+            applyGains(loadGainsFile(parsed.values.value(QStringLiteral("--gains"))), controllers);
+        }
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        if (parsed.values.contains(QStringLiteral("--threads"))) {
+            bool ok = false;
+            threads = parsed.values.value(QStringLiteral("--threads")).toInt(&ok);
+            if (!ok || threads < 1 || threads > 64) {
+                throw InputError("--threads must be a whole number between 1 and 64");
+            }
+        } else {
+            threads = static_cast<int>(cores);
+        }
+        plan = loadEvaluationPlan(plants, scenarios, std::move(controllers));
+        outDir = parsed.out;
+        prepareOutputDir(outDir);
+    } catch (const InputError& e) {
+        printError(QString::fromStdString(e.what()));
+        return 2;
+    }
+    const std::vector<EvaluationRow> rows = runEvaluation(plan, threads);
+    QString error;
+    const QString commandLine = QStringLiteral("softcpm-cli evaluate ") + args.join(QLatin1Char(' '));
+    if (!writeFileAtomically(
+            QDir(outDir).filePath(QStringLiteral("evaluation.json")),
+            QJsonDocument(evaluationToJson(plan, rows)).toJson(QJsonDocument::Indented), &error) ||
+        !writeFileAtomically(QDir(outDir).filePath(QStringLiteral("evaluation.md")),
+                             evaluationToMarkdown(plan, rows, commandLine), &error)) {
+        printError(error);
+        return 1;
+    }
+    std::printf("%zu cases (%zu plants x %zu scenarios x %zu controllers) -> %s\n", rows.size(),
+                plan.family.plants.size(), plan.scenarioNames.size(), plan.controllers.size(),
+                outDir.toLocal8Bit().constData());
     return 0;
 }
 

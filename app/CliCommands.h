@@ -13,6 +13,10 @@ int runScenarioCommand(const QStringList& args);
 /// softcpm-cli plant-params: every plant parameter with unit, default and range as JSON.
 int plantParamsCommand(const QStringList& args);
 
+/// softcpm-cli evaluate --plants FAMILY.json --scenarios DIR --out DIR [--controllers LIST]
+/// [--gains GAINS.json] [--threads N]: every (plant, scenario, controller) on the simulator.
+int evaluateCommand(const QStringList& args);
+
 /// softcpm-cli reproduce-paper --out DIR
 int reproducePaperCommand(const QStringList& args);
 

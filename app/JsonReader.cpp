@@ -154,6 +154,22 @@ QString JsonObjectReader::choice(const QString& key, const QStringList& allowed,
     return v.toString();
 }
 
+QString JsonObjectReader::text(const QString& key, int maxLength,
+                               std::optional<QString> fallback) {
+    const QJsonValue& v = valueOf(key);
+    const QString allowed = QStringLiteral("a string of 1 to %1 characters").arg(maxLength);
+    if (v.isUndefined()) {
+        if (fallback) {
+            return *fallback;
+        }
+        fail(key, QStringLiteral("is required: %1").arg(allowed));
+    }
+    if (!v.isString() || v.toString().isEmpty() || v.toString().size() > maxLength) {
+        fail(key, QStringLiteral("must be %1").arg(allowed));
+    }
+    return v.toString();
+}
+
 QJsonObject JsonObjectReader::object(const QString& key, bool required) {
     const QJsonValue& v = valueOf(key);
     if (v.isUndefined() && !required) {

@@ -48,6 +48,9 @@ public:
     /// A string that must be one of @p allowed.
     QString choice(const QString& key, const QStringList& allowed,
                    std::optional<QString> fallback = std::nullopt);
+    /// A non-empty string of at most @p maxLength characters; the default when absent
+    /// (nullopt = required).
+    QString text(const QString& key, int maxLength, std::optional<QString> fallback = std::nullopt);
     /// A nested object (empty when absent and optional).
     QJsonObject object(const QString& key, bool required = false);
     /// A nested array (empty when absent and optional).

@@ -75,8 +75,14 @@ void readControllerSection(JsonObjectReader& top, std::string& kind,
     kind = reader.choice(QStringLiteral("type"), controllerKindNames()).toStdString();
     const QJsonObject params = reader.object(QStringLiteral("parameters"));
     reader.finish();
+    readControllerParameters(reader, params, QStringLiteral("parameters"), kind, parameters);
+}
+
+void readControllerParameters(JsonObjectReader& parent, const QJsonObject& params,
+                              const QString& key, const std::string& kind,
+                              std::vector<std::pair<std::string, double>>& parameters) {
     auto controller = makeController(kind);
-    JsonObjectReader paramReader(params, top.file(), QStringLiteral("controller.parameters"));
+    JsonObjectReader paramReader(params, parent.file(), parent.childPath(key));
     for (const QString& name : params.keys()) {
         const ParameterSpec* spec =
             findParameterSpec(controller->parameterSpecs(), name.toStdString());
@@ -225,15 +231,24 @@ void applyPlantFile(const QString& plantPath, PlantParameters& plant) {
 }
 
 Scenario loadScenario(const QString& scenarioPath, const QString& plantPath) {
-    Scenario s;
+    PlantParameters plant = referencePlantParameters();
     if (!plantPath.isEmpty()) {
-        applyPlantFile(plantPath, s.plant);
+        applyPlantFile(plantPath, plant);
     }
+    return loadScenarioOnPlant(scenarioPath, plant, ControllerSection::Required);
+}
+
+Scenario loadScenarioOnPlant(const QString& scenarioPath, const PlantParameters& basePlant,
+                             ControllerSection controller) {
+    Scenario s;
+    s.plant = basePlant;
     JsonObjectReader top(readJsonObjectFile(scenarioPath), scenarioPath, QString());
     // Duration first: the sine trajectory and the metrics window are checked against it.
     const bool cpmWithoutDuration = !top.has(QStringLiteral("duration_s"));
     s.durationS = top.number(QStringLiteral("duration_s"), 1.0e-3, kMaxDurationS, 0.0, "s");
-    readControllerSection(top, s.controllerKind, s.controllerParameters);
+    if (controller == ControllerSection::Required || top.has(QStringLiteral("controller"))) {
+        readControllerSection(top, s.controllerKind, s.controllerParameters);
+    }
     readTrajectory(top, s);
     if (cpmWithoutDuration) {
         if (s.trajectoryKind == TrajectoryKind::Sine) {

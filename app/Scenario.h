@@ -53,6 +53,12 @@ QString toFileKeys(const std::string& message);
 void readControllerSection(JsonObjectReader& top, std::string& kind,
                            std::vector<std::pair<std::string, double>>& parameters);
 
+/// Reads a controller's parameter overrides (@p params, found under @p key of @p parent),
+/// each checked against the spec of that name of a @p kind controller. Throws InputError.
+void readControllerParameters(JsonObjectReader& parent, const QJsonObject& params,
+                              const QString& key, const std::string& kind,
+                              std::vector<std::pair<std::string, double>>& parameters);
+
 /// Reads the optional "disturbance" object of @p top. Throws InputError.
 void readDisturbanceSection(JsonObjectReader& top, DisturbanceConfig& disturbance);
 
@@ -64,6 +70,15 @@ void readPlantOverrides(JsonObjectReader& parent, const QJsonObject& object, con
 /// Reads and validates a scenario file and, if given, a plant file whose values apply before
 /// the scenario's own "plant" overrides. Throws InputError naming file, key and allowed range.
 Scenario loadScenario(const QString& scenarioPath, const QString& plantPath = {});
+
+/// Whether a scenario file must name its controller. `evaluate` runs every scenario with each
+/// of its own controllers, so there the section is optional (and ignored when present).
+enum class ControllerSection { Required, Optional };
+
+/// Reads and validates a scenario file on @p basePlant (the scenario's "plant" overrides apply
+/// on top). Throws InputError naming file, key and allowed range. Off the loop.
+Scenario loadScenarioOnPlant(const QString& scenarioPath, const PlantParameters& basePlant,
+                             ControllerSection controller);
 
 /// Applies a plant file (a JSON object of plant parameter names to numbers) to @p plant.
 /// Throws InputError naming the file, the key and the allowed range.

@@ -19,6 +19,10 @@ const char* const kUsage =
     "                                                     DIR/samples.csv and DIR/metrics.json\n"
     "  reproduce-paper --out DIR                          the paper's experiments with ASTFC,\n"
     "                                                     FSMC and PID; writes results.md, plots\n"
+    "  evaluate --plants FAMILY.json --scenarios DIR --out DIR\n"
+    "          [--controllers KIND[:name=value...],...] [--gains GAINS.json] [--threads N]\n"
+    "                                                     every plant x scenario x controller;\n"
+    "                                                     writes evaluation.md and .json\n"
     "  session --device sim|sim-realtime|modbus://HOST:PORT|comedi:/dev/comediN\n"
     "          --scenario SESSION.json [--out DIR] [--db DB --user LOGIN [--patient R]]\n"
     "          [--device-config DEVICE.json] [--cpu N]\n"
@@ -73,6 +77,9 @@ int main(int argc, char* argv[]) {
     const QString command = args.takeFirst();
     if (command == QLatin1String("run")) {
         return softcpm::runScenarioCommand(args);
+    }
+    if (command == QLatin1String("evaluate")) {
+        return softcpm::evaluateCommand(args);
     }
     if (command == QLatin1String("session")) {
         return softcpm::sessionCommand(args);

@@ -174,6 +174,7 @@ void DisturbanceSource::reset() noexcept {
     m_normal.reset();
     m_randomValueNm = 0.0;
     m_randomTimeS = 0.0;
+    m_randomElapsedS = -1.0;
 }
 
 double DisturbanceSource::torqueNm(double tS) noexcept {
@@ -221,10 +222,13 @@ double DisturbanceSource::randomTorqueNm(double tS) noexcept {
     // Exact discretisation of the Ornstein-Uhlenbeck process: the stationary deviation is
     // sigma for any query spacing, so the plant's substep size does not change the torque's
     // statistics.
-    const double correlationTimeS = 1.0 / (2.0 * kPi * m_config.randomBandwidthHz);
-    const double decay = std::exp(-elapsedS / correlationTimeS);
-    const double innovation = m_config.randomSigmaNm * std::sqrt(1.0 - decay * decay);
-    m_randomValueNm = m_randomValueNm * decay + innovation * m_normal(m_generator);
+    if (elapsedS != m_randomElapsedS) {
+        const double correlationTimeS = 1.0 / (2.0 * kPi * m_config.randomBandwidthHz);
+        m_randomDecay = std::exp(-elapsedS / correlationTimeS);
+        m_randomInnovationNm = m_config.randomSigmaNm * std::sqrt(1.0 - m_randomDecay * m_randomDecay);
+        m_randomElapsedS = elapsedS;
+    }
+    m_randomValueNm = m_randomValueNm * m_randomDecay + m_randomInnovationNm * m_normal(m_generator);
     m_randomTimeS = tS;
     return m_randomValueNm;
 }
@@ -232,9 +236,13 @@ double DisturbanceSource::randomTorqueNm(double tS) noexcept {
 double DisturbanceSource::paperTorqueNm(double tS) const noexcept {
     const double wave =
         m_config.paperWaveAmplitudeNm * std::sin(2.0 * kPi * m_config.paperWaveFrequencyHz * tS);
+    return wave + paperPulseNm(tS);
+}
+
+double DisturbanceSource::paperPulseNm(double tS) const noexcept {
     const double sinceFirstS = tS - m_config.paperFirstPulseS;
     if (sinceFirstS < 0.0) {
-        return wave;
+        return 0.0;
     }
     const double period = m_config.paperPulsePeriodS;
     const double inPulseS = sinceFirstS - period * std::floor(sinceFirstS / period);
@@ -245,7 +253,47 @@ double DisturbanceSource::paperTorqueNm(double tS) const noexcept {
         // Rising edge from the start, falling edge ending exactly at the pulse's end.
         shape = smoothRise(inPulseS, rise) * smoothRise(duration - inPulseS, rise);
     }
-    return wave + m_config.paperPulseAmplitudeNm * shape;
+    return m_config.paperPulseAmplitudeNm * shape;
+}
+
+void DisturbanceSource::fillSine(double offset, double amplitude, double frequencyHz,
+                                 double phaseRad, double startS, double stepS, int count,
+                                 double* out) noexcept {
+    // sin(a + i*d) by the angle-addition rotation: one sin/cos pair per call, not per time.
+    const double omega = 2.0 * kPi * frequencyHz;
+    double sine = std::sin(omega * startS + phaseRad);
+    double cosine = std::cos(omega * startS + phaseRad);
+    const double stepSine = std::sin(omega * stepS);
+    const double stepCosine = std::cos(omega * stepS);
+    for (int i = 0; i < count; ++i) {
+        out[i] = offset + amplitude * sine;
+        const double next = sine * stepCosine + cosine * stepSine;
+        cosine = cosine * stepCosine - sine * stepSine;
+        sine = next;
+    }
+}
+
+void DisturbanceSource::torquesNm(double startS, double stepS, int count, double* out) noexcept {
+    switch (m_config.kind) {
+        case DisturbanceKind::Sine:
+            fillSine(m_config.sineOffsetNm, m_config.sineAmplitudeNm, m_config.sineFrequencyHz,
+                     degToRad(m_config.sinePhaseDeg), startS, stepS, count, out);
+            return;
+        case DisturbanceKind::Paper:
+            fillSine(0.0, m_config.paperWaveAmplitudeNm, m_config.paperWaveFrequencyHz, 0.0,
+                     startS, stepS, count, out);
+            for (int i = 0; i < count; ++i) {
+                out[i] += paperPulseNm(startS + i * stepS);
+            }
+            return;
+        case DisturbanceKind::None:
+        case DisturbanceKind::Steps:
+        case DisturbanceKind::Random:
+            break;
+    }
+    for (int i = 0; i < count; ++i) {
+        out[i] = torqueNm(startS + i * stepS);
+    }
 }
 
 }  // namespace softcpm

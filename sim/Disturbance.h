@@ -77,6 +77,12 @@ public:
     /// unchanged). Control thread: no allocation, lock or exception.
     double torqueNm(double tS) noexcept;
 
+    /// Torques at the @p count times startS + i*stepS (i = 0..count-1) into @p out, the same
+    /// values (to rounding) as count calls of torqueNm: the plant asks once per step for all its
+    /// substeps. Sinusoids advance by an exact rotation instead of a sin per time; the random
+    /// kind reuses its decay factor for equal spacing. Control thread: no allocation.
+    void torquesNm(double startS, double stepS, int count, double* out) noexcept;
+
     /// Restarts from time 0 with the original seed, so a rerun repeats the same torque.
     /// Control thread or off the loop.
     void reset() noexcept;
@@ -89,6 +95,10 @@ private:
     double sineTorqueNm(double tS) const noexcept;
     double randomTorqueNm(double tS) noexcept;
     double paperTorqueNm(double tS) const noexcept;
+    double paperPulseNm(double tS) const noexcept;
+    /// offset + amplitude*sin(2*pi*f*t + phase) at count equally spaced times.
+    static void fillSine(double offset, double amplitude, double frequencyHz, double phaseRad,
+                         double startS, double stepS, int count, double* out) noexcept;
 
     DisturbanceConfig m_config;
     std::uint64_t m_seed;
@@ -96,6 +106,9 @@ private:
     std::normal_distribution<double> m_normal;
     double m_randomValueNm = 0.0;
     double m_randomTimeS = 0.0;
+    double m_randomElapsedS = -1.0;  ///< spacing the two factors below were computed for
+    double m_randomDecay = 0.0;
+    double m_randomInnovationNm = 0.0;
 };
 
 }  // namespace softcpm

@@ -38,6 +38,10 @@ softcpm_add_test(test_controllers SOURCES test_controllers.cpp AllocationCounter
 # --- closed loop: core against sim ------------------------------------------------------
 if(SOFTCPM_WITH_QT)
   softcpm_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS softcpm_app)
+  softcpm_add_test(test_evaluation SOURCES test_evaluation.cpp LIBS softcpm_app)
+  target_compile_definitions(test_evaluation PRIVATE SOFTCPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
+  add_dependencies(test_evaluation softcpm-cli)
 
   # --- softcpm-cli end to end ------------------------------------------------------------
   softcpm_add_test(test_cli SERIAL SOURCES test_cli.cpp LIBS)
