@@ -6,8 +6,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMap>
-#include <thread>
 #include <cstdio>
+#include <thread>
 
 #include "app/Evaluation.h"
 #include "app/JsonReader.h"
@@ -215,7 +215,8 @@ int evaluateCommand(const QStringList& args) {
     }
     const std::vector<EvaluationRow> rows = runEvaluation(plan, threads);
     QString error;
-    const QString commandLine = QStringLiteral("softcpm-cli evaluate ") + args.join(QLatin1Char(' '));
+    const QString commandLine =
+        QStringLiteral("softcpm-cli evaluate ") + args.join(QLatin1Char(' '));
     if (!writeFileAtomically(
             QDir(outDir).filePath(QStringLiteral("evaluation.json")),
             QJsonDocument(evaluationToJson(plan, rows)).toJson(QJsonDocument::Indented), &error) ||

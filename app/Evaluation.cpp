@@ -40,8 +40,8 @@ double checkedParameter(const std::string& kind, const std::string& name, double
     auto controller = makeController(kind);
     const std::string error = controller->setParameter(name, value);
     if (!error.empty()) {
-        throw InputError(QStringLiteral("%1: %2").arg(where, QString::fromStdString(error))
-                             .toStdString());
+        throw InputError(
+            QStringLiteral("%1: %2").arg(where, QString::fromStdString(error)).toStdString());
     }
     return value;
 }
@@ -168,8 +168,8 @@ CaseFigures evaluateRun(const Scenario& scenario, const RunResult& result) {
     }
 
     // Convergence: the earliest time from which the measured error stays inside the band.
-    f.convergenceBandDeg = std::max(kConvergenceBandMinDeg,
-                                    kConvergenceBandFraction * (referenceMax - referenceMin));
+    f.convergenceBandDeg =
+        std::max(kConvergenceBandMinDeg, kConvergenceBandFraction * (referenceMax - referenceMin));
     std::size_t firstInside = samples.size();
     while (firstInside > 0 && std::abs(samples[firstInside - 1].errorDeg) <= f.convergenceBandDeg) {
         --firstInside;
@@ -197,7 +197,8 @@ CaseFigures evaluateRun(const Scenario& scenario, const RunResult& result) {
         f.limitCycleRmsDeg = std::numeric_limits<double>::infinity();
         for (int q = 0; q < 4; ++q) {
             const std::size_t from = begin + q * quarter;
-            f.limitCycleRmsDeg = std::min(f.limitCycleRmsDeg, rmsOf(highPass, from, from + quarter));
+            f.limitCycleRmsDeg =
+                std::min(f.limitCycleRmsDeg, rmsOf(highPass, from, from + quarter));
         }
     }
     f.limitCycle = f.limitCycleRmsDeg >= kLimitCycleRmsDeg;
@@ -211,8 +212,8 @@ EvaluationPlan loadEvaluationPlan(const QString& familyPath, const QString& scen
     plan.family = loadPlantFamily(familyPath);
     const QDir dir(scenarioDir);
     if (!QFileInfo(scenarioDir).isDir()) {
-        throw InputError(QStringLiteral("--scenarios %1: not a directory").arg(scenarioDir)
-                             .toStdString());
+        throw InputError(
+            QStringLiteral("--scenarios %1: not a directory").arg(scenarioDir).toStdString());
     }
     const QStringList files = dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
     if (files.isEmpty()) {
@@ -282,8 +283,8 @@ QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonVal
 /// The evaluation's targets (issue 9), counted per controller.
 struct ControllerSummary {
     int cases = 0;
-    int ppWithin = 0;      ///< after learning, p-p error <= 0.5 %
-    int lagWithin = 0;     ///< after learning, |lag| <= 0.1 deg
+    int ppWithin = 0;   ///< after learning, p-p error <= 0.5 %
+    int lagWithin = 0;  ///< after learning, |lag| <= 0.1 deg
     int bothWithin = 0;
     int diverged = 0;
     int limitCycles = 0;
@@ -441,9 +442,10 @@ QByteArray evaluationToMarkdown(const EvaluationPlan& plan, const std::vector<Ev
                                 const QString& commandLine) {
     QString md;
     md += QStringLiteral("# Evaluation\n\n`%1`\n\n").arg(commandLine);
-    md += QStringLiteral("%1 plants x %2 scenarios x %3 controllers. Figures after learning "
-                         "(from each scenario's metrics_start_s) unless marked \"from t = 0\"; "
-                         "definitions in docs/evaluation.md.\n\n")
+    md += QStringLiteral(
+              "%1 plants x %2 scenarios x %3 controllers. Figures after learning "
+              "(from each scenario's metrics_start_s) unless marked \"from t = 0\"; "
+              "definitions in docs/evaluation.md.\n\n")
               .arg(plan.family.plants.size())
               .arg(plan.scenarioNames.size())
               .arg(plan.controllers.size());
@@ -455,15 +457,16 @@ QByteArray evaluationToMarkdown(const EvaluationPlan& plan, const std::vector<Ev
     const auto summaries = summarise(plan, rows);
     for (std::size_t c = 0; c < summaries.size(); ++c) {
         const ControllerSummary& s = summaries[c];
-        md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 | %8 | %9 | %10 | %11 | %12 | "
-                             "%13 | %14 |\n")
+        md += QStringLiteral(
+                  "| %1 | %2 | %3 | %4 | %5 | %6 | %7 | %8 | %9 | %10 | %11 | %12 | "
+                  "%13 | %14 |\n")
                   .arg(QString::fromStdString(plan.controllers[c].label), pct(s.ppWithin, s.cases),
                        pct(s.lagWithin, s.cases), pct(s.bothWithin, s.cases),
                        pct(s.rmsAtOrBelowPid, s.pidCompared), pct(s.diverged, s.cases),
                        pct(s.limitCycles, s.cases), fmt(median(s.rms), 3),
                        fmt(median(s.rmsFromStart), 3))
-                  .arg(fmt(median(s.maxError), 3), fmt(worst(s.maxError), 2),
-                       fmt(median(s.pp), 3), fmt(median(s.lag), 4), fmt(median(s.ripple), 4));
+                  .arg(fmt(median(s.maxError), 3), fmt(worst(s.maxError), 2), fmt(median(s.pp), 3),
+                       fmt(median(s.lag), 4), fmt(median(s.ripple), 4));
     }
     md += QStringLiteral(
         "\n## Every case\n\n"

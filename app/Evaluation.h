@@ -44,7 +44,7 @@ void applyGains(
 
 /// Figures of one run. Angles in deg, pressures in bar, times in s. NaN = not computable.
 struct CaseFigures {
-    TrackingMetrics fromStart;     ///< worst cycle from t = 0, RMS and max over the whole run
+    TrackingMetrics fromStart;      ///< worst cycle from t = 0, RMS and max over the whole run
     TrackingMetrics afterLearning;  ///< the same from the scenario's metrics_start_s on
     double commandRippleBar = 0.0;  ///< RMS of dp minus its 50 ms average, after learning
     double convergenceTimeS = 0.0;  ///< first t after which |e| stays within the band; NaN: never
@@ -78,8 +78,8 @@ CaseFigures evaluateRun(const Scenario& scenario, const RunResult& result);
 /// on every plant up front, so a bad entry is refused before anything runs.
 struct EvaluationPlan {
     PlantFamily family;
-    std::vector<std::string> scenarioNames;          ///< file names without .json
-    std::vector<std::vector<Scenario>> scenarios;    ///< [plant][scenario]
+    std::vector<std::string> scenarioNames;        ///< file names without .json
+    std::vector<std::vector<Scenario>> scenarios;  ///< [plant][scenario]
     std::vector<ControllerSetup> controllers;
 };
 

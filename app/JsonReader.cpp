@@ -154,8 +154,7 @@ QString JsonObjectReader::choice(const QString& key, const QStringList& allowed,
     return v.toString();
 }
 
-QString JsonObjectReader::text(const QString& key, int maxLength,
-                               std::optional<QString> fallback) {
+QString JsonObjectReader::text(const QString& key, int maxLength, std::optional<QString> fallback) {
     const QJsonValue& v = valueOf(key);
     const QString allowed = QStringLiteral("a string of 1 to %1 characters").arg(maxLength);
     if (v.isUndefined()) {

@@ -14,16 +14,16 @@ PlantFamily loadPlantFamily(const QString& path) {
     const QJsonArray plants = top.array(QStringLiteral("plants"), true);
     top.finish();
     if (plants.isEmpty() || plants.size() > kMaxFamilyPlants) {
-        top.fail(QStringLiteral("plants"),
-                 QStringLiteral("must hold 1 to %1 plants (got %2)")
-                     .arg(kMaxFamilyPlants)
-                     .arg(plants.size()));
+        top.fail(QStringLiteral("plants"), QStringLiteral("must hold 1 to %1 plants (got %2)")
+                                               .arg(kMaxFamilyPlants)
+                                               .arg(plants.size()));
     }
     QSet<QString> names;
     for (int i = 0; i < plants.size(); ++i) {
         const QString key = QStringLiteral("plants[%1]").arg(i);
         if (!plants[i].isObject()) {
-            top.fail(key, QStringLiteral("must be an object {\"name\": ..., \"parameters\": {...}}"));
+            top.fail(key,
+                     QStringLiteral("must be an object {\"name\": ..., \"parameters\": {...}}"));
         }
         JsonObjectReader entry(plants[i].toObject(), path, key);
         FamilyPlant plant;

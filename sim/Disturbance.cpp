@@ -225,10 +225,12 @@ double DisturbanceSource::randomTorqueNm(double tS) noexcept {
     if (elapsedS != m_randomElapsedS) {
         const double correlationTimeS = 1.0 / (2.0 * kPi * m_config.randomBandwidthHz);
         m_randomDecay = std::exp(-elapsedS / correlationTimeS);
-        m_randomInnovationNm = m_config.randomSigmaNm * std::sqrt(1.0 - m_randomDecay * m_randomDecay);
+        m_randomInnovationNm =
+            m_config.randomSigmaNm * std::sqrt(1.0 - m_randomDecay * m_randomDecay);
         m_randomElapsedS = elapsedS;
     }
-    m_randomValueNm = m_randomValueNm * m_randomDecay + m_randomInnovationNm * m_normal(m_generator);
+    m_randomValueNm =
+        m_randomValueNm * m_randomDecay + m_randomInnovationNm * m_normal(m_generator);
     m_randomTimeS = tS;
     return m_randomValueNm;
 }
@@ -280,8 +282,8 @@ void DisturbanceSource::torquesNm(double startS, double stepS, int count, double
                      degToRad(m_config.sinePhaseDeg), startS, stepS, count, out);
             return;
         case DisturbanceKind::Paper:
-            fillSine(0.0, m_config.paperWaveAmplitudeNm, m_config.paperWaveFrequencyHz, 0.0,
-                     startS, stepS, count, out);
+            fillSine(0.0, m_config.paperWaveAmplitudeNm, m_config.paperWaveFrequencyHz, 0.0, startS,
+                     stepS, count, out);
             for (int i = 0; i < count; ++i) {
                 out[i] += paperPulseNm(startS + i * stepS);
             }

@@ -18,8 +18,8 @@
 #include "app/Evaluation.h"
 #include "app/JsonReader.h"
 #include "app/PlantFamily.h"
-#include "app/Scenario.h"
 #include "app/RunOutputs.h"
+#include "app/Scenario.h"
 #include "app/ScenarioRunner.h"
 
 namespace softcpm {
@@ -61,8 +61,7 @@ TEST(ShippedFamilies, CoverTheIssueRangesWithThirtyOrMoreDisjointPlants) {
     for (const FamilyPlant& p : tuning.plants) {
         tuningNames.insert(p.name);
     }
-    double minTau = 1.0, maxTau = 0.0, minDead = 1.0, maxDead = 0.0, minMass = 99.0,
-           maxMass = 0.0;
+    double minTau = 1.0, maxTau = 0.0, minDead = 1.0, maxDead = 0.0, minMass = 99.0, maxMass = 0.0;
     for (const PlantFamily* family : {&tuning, &evaluation}) {
         for (const FamilyPlant& plant : family->plants) {
             const PlantParameters& p = plant.parameters;
@@ -160,7 +159,6 @@ TEST_F(FamilyFile, UnknownKeysDuplicateNamesAndEmptyListsAreRefused) {
               std::string::npos);
 }
 
-
 // --- softcpm-cli evaluate -------------------------------------------------------------------
 
 struct CliResult {
@@ -239,9 +237,9 @@ protected:
 };
 
 TEST_F(Evaluate, EveryCaseHoldsWhatADirectRunGives) {
-    const CliResult r = evaluate({QStringLiteral("--controllers"),
-                                  QStringLiteral("PID,ASTFC,ASTFC:fa_gain_per_s=0")},
-                                 out(QStringLiteral("eval")));
+    const CliResult r = evaluate(
+        {QStringLiteral("--controllers"), QStringLiteral("PID,ASTFC,ASTFC:fa_gain_per_s=0")},
+        out(QStringLiteral("eval")));
     ASSERT_EQ(r.exitCode, 0) << r.output.toStdString();
     const QJsonObject json = readJson(out(QStringLiteral("eval/evaluation.json")));
     const QJsonArray cases = json[QStringLiteral("cases")].toArray();
@@ -265,8 +263,9 @@ TEST_F(Evaluate, EveryCaseHoldsWhatADirectRunGives) {
               direct.metrics.whole.maxAbsErrorDeg);
     const CaseFigures figures = evaluateRun(scenario, direct);
     EXPECT_EQ(c[QStringLiteral("command_ripple_bar")].toDouble(), figures.commandRippleBar);
-    EXPECT_EQ(c[QStringLiteral("from_start")].toObject()[QStringLiteral("rms_error_deg")].toDouble(),
-              figures.fromStart.rmsErrorDeg);
+    EXPECT_EQ(
+        c[QStringLiteral("from_start")].toObject()[QStringLiteral("rms_error_deg")].toDouble(),
+        figures.fromStart.rmsErrorDeg);
     EXPECT_GT(figures.fromStart.rmsErrorDeg, 0.0);
     EXPECT_FALSE(c[QStringLiteral("diverged")].toBool());
 
@@ -274,7 +273,8 @@ TEST_F(Evaluate, EveryCaseHoldsWhatADirectRunGives) {
     const QJsonObject ablated = cases[8].toObject();
     EXPECT_EQ(ablated[QStringLiteral("controller")].toString(),
               QStringLiteral("ASTFC:fa_gain_per_s=0"));
-    EXPECT_NE(ablated[QStringLiteral("after_learning")].toObject()[QStringLiteral("rms_error_deg")]
+    EXPECT_NE(ablated[QStringLiteral("after_learning")]
+                  .toObject()[QStringLiteral("rms_error_deg")]
                   .toDouble(),
               after[QStringLiteral("rms_error_deg")].toDouble());
 
@@ -286,12 +286,14 @@ TEST_F(Evaluate, EveryCaseHoldsWhatADirectRunGives) {
 }
 
 TEST_F(Evaluate, TheResultDoesNotDependOnTheThreadCount) {
-    ASSERT_EQ(evaluate({QStringLiteral("--threads"), QStringLiteral("1")}, out(QStringLiteral("one")))
-                  .exitCode,
-              0);
-    ASSERT_EQ(evaluate({QStringLiteral("--threads"), QStringLiteral("2")}, out(QStringLiteral("two")))
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        evaluate({QStringLiteral("--threads"), QStringLiteral("1")}, out(QStringLiteral("one")))
+            .exitCode,
+        0);
+    ASSERT_EQ(
+        evaluate({QStringLiteral("--threads"), QStringLiteral("2")}, out(QStringLiteral("two")))
+            .exitCode,
+        0);
     QFile one(out(QStringLiteral("one/evaluation.json")));
     QFile two(out(QStringLiteral("two/evaluation.json")));
     ASSERT_TRUE(one.open(QIODevice::ReadOnly) && two.open(QIODevice::ReadOnly));
@@ -342,20 +344,20 @@ TEST(EvaluationFlags, AJointAtTheStopDivergesAndAnOscillationIsALimitCycle) {
 }
 
 TEST_F(Evaluate, BadInputIsRefusedNamingFileKeyAndRangeAndWritesNothing) {
-    const QString badFamily = write(
-        QStringLiteral("bad-family.json"),
-        R"({"plants": [{"name": "x", "parameters": {"valve_time_constant_s": 5}}]})");
-    expectRefused({QStringLiteral("--plants"), badFamily, QStringLiteral("--scenarios"), m_scenarios},
-                  {"bad-family.json", "plants[0].parameters.valve_time_constant_s", "between"});
+    const QString badFamily =
+        write(QStringLiteral("bad-family.json"),
+              R"({"plants": [{"name": "x", "parameters": {"valve_time_constant_s": 5}}]})");
+    expectRefused(
+        {QStringLiteral("--plants"), badFamily, QStringLiteral("--scenarios"), m_scenarios},
+        {"bad-family.json", "plants[0].parameters.valve_time_constant_s", "between"});
 
     // A scenario that fits the reference plant's 5.88 bar supply but not a 4 bar plant.
     QDir(m_dir.path()).mkdir(QStringLiteral("pressure"));
     write(QStringLiteral("pressure/p.json"),
           R"({"trajectory": {"type": "sine", "amplitude_deg": 5, "frequency_hz": 0.5},
               "duration_s": 2, "nominal_pressure_bar": 4.5})");
-    const QString lowSupply = write(
-        QStringLiteral("low-supply.json"),
-        R"({"plants": [{"name": "ref", "parameters": {}},
+    const QString lowSupply = write(QStringLiteral("low-supply.json"),
+                                    R"({"plants": [{"name": "ref", "parameters": {}},
                        {"name": "four-bar", "parameters": {"supply_pressure_bar": 4}}]})");
     expectRefused({QStringLiteral("--plants"), lowSupply, QStringLiteral("--scenarios"),
                    m_dir.filePath(QStringLiteral("pressure"))},
