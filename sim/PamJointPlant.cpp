@@ -49,11 +49,14 @@ PamJointPlant::PamJointPlant(const PlantParameters& params, const DisturbanceCon
       m_supplyPa(barToPa(m_params.supplyPressureBar)),
       m_hardStopRad(degToRad(m_params.hardStopAngleDeg)),
       m_coulombScaleRadPerS(degToRad(m_params.coulombVelocityScaleDegPerS)),
+      m_travelRatio(m_params.pulleyRadiusM / m_params.muscleRestLengthM),
+      m_gravityTorqueNm(-m_params.linkMassKg * kGravity * m_params.linkComDistanceM),
       m_substeps(static_cast<int>(m_params.integrationSubsteps)),
       m_angleStepDeg(m_params.angleSensorSpanDeg / std::exp2(m_params.angleAdcBits)),
       m_angleMaxCode(std::exp2(m_params.angleAdcBits) - 1.0),
       m_pressureStepBar(m_params.pressureSensorRangeBar / std::exp2(m_params.pressureAdcBits)),
       m_pressureMaxCode(std::exp2(m_params.pressureAdcBits) - 1.0),
+      m_substepTorquesNm(static_cast<std::size_t>(m_substeps)),
       m_commandHistory(kCommandHistoryCapacity) {
     reset(0.0, 0.0, 0.0);
 }
@@ -133,12 +136,13 @@ const PamJointPlant::TimedCommand& PamJointPlant::delayedCommand(double tS) noex
     return m_commandHistory[m_historyOldest];
 }
 
-PamJointPlant::TorqueTerms PamJointPlant::evaluateTorque(double angleRad, double velocityRadPerS,
-                                                         double pressureAPa, double pressureBPa,
-                                                         double disturbanceNm) const noexcept {
+// Inlined into the substep loop, its hot caller (the only other one is off the loop).
+[[gnu::always_inline]] inline PamJointPlant::TorqueTerms PamJointPlant::evaluateTorque(
+    double angleRad, double cosAngle, double velocityRadPerS, double pressureAPa,
+    double pressureBPa, double disturbanceNm) const noexcept {
     const PlantParameters& p = m_params;
     const double r = p.pulleyRadiusM;
-    const double travelRatio = r / p.muscleRestLengthM;  // d(eps)/d(theta)
+    const double travelRatio = m_travelRatio;  // d(eps)/d(theta) = r/L0
 
     // Muscle a shortens as theta rises, muscle b lengthens.
     const double contractionA = p.musclePreContraction + travelRatio * angleRad;
@@ -162,12 +166,17 @@ PamJointPlant::TorqueTerms PamJointPlant::evaluateTorque(double angleRad, double
             (p.muscleDampingB0NsPerM + p.muscleDampingB1NsPerMPerBar * pressureBBar) * r * r;
     }
 
-    const double friction = std::tanh(velocityRadPerS / m_coulombScaleRadPerS);
+    // tanh(x) rounds to +/-1 exactly for |x| >= 20 (1 - tanh(20) = 8.5e-18 < half an ulp):
+    // at working speeds the library call is skipped without changing a bit.
+    const double frictionArgument = velocityRadPerS / m_coulombScaleRadPerS;
+    const double friction = frictionArgument >= 20.0    ? 1.0
+                            : frictionArgument <= -20.0 ? -1.0
+                                                        : std::tanh(frictionArgument);
     const double coulombNm = p.coulombFrictionNm * friction;
     const double coulombSlope =
         p.coulombFrictionNm * (1.0 - friction * friction) / m_coulombScaleRadPerS;
 
-    const double gravityNm = -p.linkMassKg * kGravity * p.linkComDistanceM * std::cos(angleRad);
+    const double gravityNm = m_gravityTorqueNm * cosAngle;
 
     // One-sided stops: spring-damper in contact, but never pulling the joint into the stop.
     double stopNm = 0.0;
@@ -203,6 +212,30 @@ PamJointPlant::TorqueTerms PamJointPlant::evaluateTorque(double angleRad, double
     return terms;
 }
 
+namespace {
+
+/// Rotates (cos a, sin a) to (cos(a + d), sin(a + d)). The joint turns by about 1e-3 rad per
+/// substep at most (10 rad/s at 0.1 ms); below |d| = 0.01 the Taylor series here is exact to
+/// double precision (the first omitted term, d^7/5040, is under 2e-18); larger turns take the
+/// library functions.
+void rotate(double& cosAngle, double& sinAngle, double d) noexcept {
+    double cosD;
+    double sinD;
+    if (std::abs(d) < 1.0e-2) {
+        const double d2 = d * d;
+        cosD = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+        sinD = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0)));
+    } else {
+        cosD = std::cos(d);
+        sinD = std::sin(d);
+    }
+    const double nextCos = cosAngle * cosD - sinAngle * sinD;
+    sinAngle = sinAngle * cosD + cosAngle * sinD;
+    cosAngle = nextCos;
+}
+
+}  // namespace
+
 void PamJointPlant::step(double dtS) noexcept {
     if (!(dtS > 0.0) || !std::isfinite(dtS)) {
         return;
@@ -211,12 +244,16 @@ void PamJointPlant::step(double dtS) noexcept {
     const double lagFactor = std::exp(-h / m_params.valveTimeConstantS);
     const double maxPressureChangePa = barToPa(m_params.valveRateLimitBarPerS) * h;
     const double startS = m_timeS;
-    double disturbanceNm = 0.0;
+    // One disturbance query and one sin/cos pair per step; the substeps advance both.
+    m_disturbance.torquesNm(startS, h, m_substeps, m_substepTorquesNm.data());
+    double cosAngle = std::cos(m_angleRad);
+    double sinAngle = std::sin(m_angleRad);
 
     for (int i = 0; i < m_substeps; ++i) {
-        disturbanceNm = m_disturbance.torqueNm(m_timeS) + m_extraTorqueNm;
-        const TorqueTerms terms = evaluateTorque(m_angleRad, m_velocityRadPerS, m_pressureAPa,
-                                                 m_pressureBPa, disturbanceNm);
+        const double disturbanceNm =
+            m_substepTorquesNm[static_cast<std::size_t>(i)] + m_extraTorqueNm;
+        const TorqueTerms terms = evaluateTorque(m_angleRad, cosAngle, m_velocityRadPerS,
+                                                 m_pressureAPa, m_pressureBPa, disturbanceNm);
 
         // Linearly implicit in the stiff terms (friction, damping, stop contact), explicit in
         // the rest; then the angle uses the new velocity (symplectic Euler ordering).
@@ -225,7 +262,9 @@ void PamJointPlant::step(double dtS) noexcept {
         const double velocityChange =
             h * (terms.torqueNm + h * terms.dTorqueDAngle * m_velocityRadPerS) / effectiveInertia;
         m_velocityRadPerS += velocityChange;
-        m_angleRad += h * m_velocityRadPerS;
+        const double turn = h * m_velocityRadPerS;
+        m_angleRad += turn;
+        rotate(cosAngle, sinAngle, turn);
 
         // Valves: exact first-order lag towards the delayed command, then the flow limit.
         const TimedCommand& command = delayedCommand(m_timeS);
@@ -245,8 +284,16 @@ void PamJointPlant::step(double dtS) noexcept {
 }
 
 void PamJointPlant::refreshState(double disturbanceNm) noexcept {
-    const TorqueTerms terms =
-        evaluateTorque(m_angleRad, m_velocityRadPerS, m_pressureAPa, m_pressureBPa, disturbanceNm);
+    // Only the tensions are reported: no need for the friction and gravity terms here.
+    const PlantParameters& p = m_params;
+    const double travelRatio = p.pulleyRadiusM / p.muscleRestLengthM;
+    const double contractionRate = travelRatio * m_velocityRadPerS;
+    m_state.muscleForceAN =
+        muscleTensionN(p, m_muscle, paToBar(m_pressureAPa),
+                       p.musclePreContraction + travelRatio * m_angleRad, contractionRate);
+    m_state.muscleForceBN =
+        muscleTensionN(p, m_muscle, paToBar(m_pressureBPa),
+                       p.musclePreContraction - travelRatio * m_angleRad, -contractionRate);
     m_state.angleDeg = radToDeg(m_angleRad);
     m_state.velocityDegPerS = radToDeg(m_velocityRadPerS);
     m_state.pressureABar = paToBar(m_pressureAPa);
@@ -254,8 +301,6 @@ void PamJointPlant::refreshState(double disturbanceNm) noexcept {
     m_state.commandABar = paToBar(m_commandAPa);
     m_state.commandBBar = paToBar(m_commandBPa);
     m_state.disturbanceNm = disturbanceNm;
-    m_state.muscleForceAN = terms.tensionAN;
-    m_state.muscleForceBN = terms.tensionBN;
     m_state.timeS = m_timeS;
     m_state.atHardStop = std::abs(m_angleRad) > m_hardStopRad;
 }
@@ -296,7 +341,8 @@ double PamJointPlant::equilibriumPressureDifferenceBar(double angleDeg,
     }
     const double angleRad = degToRad(angleDeg);
     auto staticTorque = [&](double dpBar) {
-        return evaluateTorque(angleRad, 0.0, barToPa(nominalPressureBar + dpBar),
+        return evaluateTorque(angleRad, std::cos(angleRad), 0.0,
+                              barToPa(nominalPressureBar + dpBar),
                               barToPa(nominalPressureBar - dpBar), 0.0)
             .torqueNm;
     };

@@ -105,8 +105,10 @@ private:
         double tensionBN = 0.0;
     };
 
-    TorqueTerms evaluateTorque(double angleRad, double velocityRadPerS, double pressureAPa,
-                               double pressureBPa, double disturbanceNm) const noexcept;
+    /// @p cosAngle is cos(angleRad), passed in because step() advances it by rotation.
+    TorqueTerms evaluateTorque(double angleRad, double cosAngle, double velocityRadPerS,
+                               double pressureAPa, double pressureBPa,
+                               double disturbanceNm) const noexcept;
     void pushCommand(double pressureAPa, double pressureBPa) noexcept;
     const TimedCommand& delayedCommand(double tS) noexcept;
     void refreshState(double disturbanceNm) noexcept;
@@ -123,6 +125,8 @@ private:
     double m_supplyPa;
     double m_hardStopRad;
     double m_coulombScaleRadPerS;
+    double m_travelRatio;      ///< r/L0 = d(eps)/d(theta)
+    double m_gravityTorqueNm;  ///< -M*g*l, times cos(theta)
     int m_substeps;
     double m_angleStepDeg;
     double m_angleMaxCode;
@@ -137,6 +141,9 @@ private:
     double m_pressureBPa = 0.0;
     double m_commandAPa = 0.0;
     double m_commandBPa = 0.0;
+
+    // Disturbance torque of each substep of the current step (sized at construction).
+    std::vector<double> m_substepTorquesNm;
 
     // Commands waiting out the dead time: fixed ring, allocated at construction.
     std::vector<TimedCommand> m_commandHistory;

@@ -247,37 +247,10 @@ double muscleStaticForceN(const PlantParameters& params, double pressureBar,
     return muscleStaticForceN(params, muscleCoefficients(params), pressureBar, contraction);
 }
 
-double muscleStaticForceN(const PlantParameters& params, const MuscleCoefficients& coefficients,
-                          double pressureBar, double contraction) noexcept {
-    // Past eps_max the quadratic would rise again (at eps > 1/k); physically the muscle is
-    // fully contracted and slack, so cut it off there instead of at the sign change alone.
-    if (!(pressureBar > 0.0) || contraction >= coefficients.maxContraction) {
-        return 0.0;
-    }
-    const double shape = 1.0 - params.muscleEndCorrection * contraction;
-    const double force = coefficients.areaM2 * barToPa(pressureBar) *
-                         (coefficients.a * shape * shape - coefficients.b);
-    return std::max(0.0, force);
-}
-
 double muscleTensionN(const PlantParameters& params, double pressureBar, double contraction,
                       double contractionRatePerS) noexcept {
     return muscleTensionN(params, muscleCoefficients(params), pressureBar, contraction,
                           contractionRatePerS);
-}
-
-double muscleTensionN(const PlantParameters& params, const MuscleCoefficients& coefficients,
-                      double pressureBar, double contraction, double contractionRatePerS) noexcept {
-    const double pressure = std::max(0.0, pressureBar);
-    const double stiffness =
-        params.muscleStiffnessK0NPerM + params.muscleStiffnessK1NPerMPerBar * pressure;
-    const double damping =
-        params.muscleDampingB0NsPerM + params.muscleDampingB1NsPerMPerBar * pressure;
-    const double lengthFromRest = params.muscleRestLengthM * contraction;          // L0 - L
-    const double shorteningRate = params.muscleRestLengthM * contractionRatePerS;  // -L'
-    const double tension = muscleStaticForceN(params, coefficients, pressure, contraction) -
-                           stiffness * lengthFromRest - damping * shorteningRate;
-    return std::max(0.0, tension);
 }
 
 double nominalControlGainDegPerS2PerBar(const PlantParameters& params, double nominalPressureBar) {

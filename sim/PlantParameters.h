@@ -8,7 +8,10 @@
 #include <string_view>
 #include <vector>
 
+#include <algorithm>
+
 #include "core/ParameterSpec.h"
+#include "core/Units.h"
 
 namespace softcpm {
 
@@ -115,13 +118,37 @@ double muscleStaticForceN(const PlantParameters& params, double pressureBar,
 double muscleTensionN(const PlantParameters& params, double pressureBar, double contraction,
                       double contractionRatePerS) noexcept;
 
-/// muscleStaticForceN with precomputed coefficients. Any thread, real-time safe.
-double muscleStaticForceN(const PlantParameters& params, const MuscleCoefficients& coefficients,
-                          double pressureBar, double contraction) noexcept;
+/// muscleStaticForceN with precomputed coefficients. Any thread, real-time safe. Inline: the
+/// plant calls it twice per 0.1 ms substep.
+inline double muscleStaticForceN(const PlantParameters& params,
+                                 const MuscleCoefficients& coefficients, double pressureBar,
+                                 double contraction) noexcept {
+    // Past eps_max the quadratic would rise again (at eps > 1/k); physically the muscle is
+    // fully contracted and slack, so cut it off there instead of at the sign change alone.
+    if (!(pressureBar > 0.0) || contraction >= coefficients.maxContraction) {
+        return 0.0;
+    }
+    const double shape = 1.0 - params.muscleEndCorrection * contraction;
+    const double force = coefficients.areaM2 * barToPa(pressureBar) *
+                         (coefficients.a * shape * shape - coefficients.b);
+    return std::max(0.0, force);
+}
 
-/// muscleTensionN with precomputed coefficients. Any thread, real-time safe.
-double muscleTensionN(const PlantParameters& params, const MuscleCoefficients& coefficients,
-                      double pressureBar, double contraction, double contractionRatePerS) noexcept;
+/// muscleTensionN with precomputed coefficients. Any thread, real-time safe. Inline, as above.
+inline double muscleTensionN(const PlantParameters& params, const MuscleCoefficients& coefficients,
+                             double pressureBar, double contraction,
+                             double contractionRatePerS) noexcept {
+    const double pressure = std::max(0.0, pressureBar);
+    const double stiffness =
+        params.muscleStiffnessK0NPerM + params.muscleStiffnessK1NPerMPerBar * pressure;
+    const double damping =
+        params.muscleDampingB0NsPerM + params.muscleDampingB1NsPerMPerBar * pressure;
+    const double lengthFromRest = params.muscleRestLengthM * contraction;          // L0 - L
+    const double shorteningRate = params.muscleRestLengthM * contractionRatePerS;  // -L'
+    const double tension = muscleStaticForceN(params, coefficients, pressure, contraction) -
+                           stiffness * lengthFromRest - damping * shorteningRate;
+    return std::max(0.0, tension);
+}
 
 /// Linearised control gain b = d(theta'')/d(dp) at theta = 0, at rest, with p_a = p0 + dp and
 /// p_b = p0 - dp, in deg/s^2 per bar. Derived from the muscle force model (including the

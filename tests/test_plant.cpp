@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -496,6 +498,38 @@ TEST(Disturbance, RandomHasRequestedSigmaAndBandwidthAndIsSeeded) {
     source.reset();
     EXPECT_EQ(source.torqueNm(0.0), 0.0);
     EXPECT_EQ(source.torqueNm(stepS), values[1]);  // reset replays the same sequence
+}
+
+TEST(Disturbance, BatchedSubstepTorquesEqualSingleQueries) {
+    // The plant asks for a whole step's substep torques at once; sinusoids then advance by
+    // rotation, which may differ from a sin per time only by rounding.
+    DisturbanceConfig sine;
+    sine.kind = DisturbanceKind::Sine;
+    sine.sineAmplitudeNm = 1.5;
+    sine.sineFrequencyHz = 0.7;
+    sine.sinePhaseDeg = 30.0;
+    sine.sineOffsetNm = 0.2;
+    DisturbanceConfig paper;
+    paper.kind = DisturbanceKind::Paper;
+    DisturbanceConfig random;
+    random.kind = DisturbanceKind::Random;
+    DisturbanceConfig steps;
+    steps.kind = DisturbanceKind::Steps;
+    steps.steps = {{0.5, 1.0}, {1.2, -0.5}};
+    for (const DisturbanceConfig& config : {sine, paper, random, steps}) {
+        SCOPED_TRACE(std::string(disturbanceKindName(config.kind)));
+        DisturbanceSource batched(config, 7);
+        DisturbanceSource single(config, 7);
+        std::array<double, 10> torques{};
+        for (int step = 0; step < 20000; ++step) {
+            const double start = step * 1.0e-3;
+            batched.torquesNm(start, 1.0e-4, 10, torques.data());
+            for (int i = 0; i < 10; ++i) {
+                ASSERT_NEAR(torques[i], single.torqueNm(start + i * 1.0e-4), 1e-12)
+                    << "t = " << start + i * 1.0e-4;
+            }
+        }
+    }
 }
 
 TEST(Disturbance, PaperProfileHasSmoothPulsesOnASlowWave) {
