@@ -26,14 +26,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// a 5 Hz, 81 % of a 6.5 Hz and all of a 10 Hz oscillation, but only 2 % of a 0.8 Hz error.
 constexpr double kLimitCycleWindowS = 0.1;
 
-QStringList controllerKindList() {
-    QStringList names;
-    for (const auto kind : controllerKinds()) {
-        names << QString::fromLatin1(kind.data(), static_cast<int>(kind.size()));
-    }
-    return names;
-}
-
 /// Checks one override against the controller's spec; returns the value or throws.
 double checkedParameter(const std::string& kind, const std::string& name, double value,
                         const QString& where) {
@@ -78,7 +70,7 @@ std::vector<double> centredAverage(const std::vector<double>& x, std::size_t hal
 ControllerSetup parseControllerSetup(const QString& text) {
     const QStringList parts = text.split(QLatin1Char(':'));
     const QString where = QStringLiteral("--controllers '%1'").arg(text);
-    const QStringList kinds = controllerKindList();
+    const QStringList kinds = controllerKindNames();
     if (!kinds.contains(parts.front())) {
         throw InputError(QStringLiteral("%1: '%2' is not a controller (allowed: %3)")
                              .arg(where, parts.front(), kinds.join(QStringLiteral(", ")))
@@ -106,7 +98,7 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>
     const QJsonObject object = readJsonObjectFile(path);
     JsonObjectReader top(object, path, QString());
     std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> gains;
-    for (const QString& kind : controllerKindList()) {
+    for (const QString& kind : controllerKindNames()) {
         if (!top.has(kind)) {
             continue;
         }
@@ -120,7 +112,7 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>
     top.finish({QStringLiteral("description")});
     if (gains.empty()) {
         top.fail(QString(), QStringLiteral("names no controller (allowed keys: %1)")
-                                .arg(controllerKindList().join(QStringLiteral(", "))));
+                                .arg(controllerKindNames().join(QStringLiteral(", "))));
     }
     return gains;
 }

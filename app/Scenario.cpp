@@ -13,6 +13,8 @@ namespace {
 constexpr double kMaxDurationS = 24.0 * 3600.0;
 constexpr double kMaxTorqueNm = 50.0;
 
+}  // namespace
+
 QStringList controllerKindNames() {
     QStringList names;
     for (const auto kind : controllerKinds()) {
@@ -20,8 +22,6 @@ QStringList controllerKindNames() {
     }
     return names;
 }
-
-}  // namespace
 
 /// Core validators name struct fields (offsetDeg); files use snake_case keys (offset_deg).
 QString toFileKeys(const std::string& message) {

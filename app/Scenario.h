@@ -6,6 +6,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -47,6 +48,9 @@ class JsonObjectReader;
 /// Rewrites a core validator message (struct field names like offsetDeg) into the file's keys
 /// (offset_deg). Any thread.
 QString toFileKeys(const std::string& message);
+
+/// "ASTFC", "FSMC", "PID": every controller type a file may name. Any thread.
+QStringList controllerKindNames();
 
 /// Reads the "controller" object of @p top (type and parameter overrides, checked against the
 /// controller's parameter specs). Throws InputError. Shared by every file that names a controller.

@@ -79,6 +79,23 @@ ParameterTable<AstfcParams> makeTable() {
           "1 freezes W and C while the valves saturate in the direction adaptation would push",
           "the paper's proof assumes no actuator limits", true},
          &P::antiWindup},
+        {{"mode", "1", 1.0, 0.0, 1.0,
+          "0 = the paper's law (no error integral in s, no learning phase lead); 1 = extended",
+          "docs/controller.md lists both departures and the evaluation behind them", true, false},
+         &P::mode},
+        {{"integral_gain_per_s2", "1/s^2", 0.0, 0.0, 1.0e5,
+          "sigma_i: weight of the error integral in s = e' + sigma*e + sigma_i*int(e) (mode 1)",
+          "grid search on the tuning family (docs/evaluation.md); 0 = the paper's surface"},
+         &P::integralGainPerS2},
+        {{"integral_limit_deg_per_s", "deg/s", 20.0, 0.0, 1.0e4,
+          "bound on |sigma_i*int(e)|, so a long transient cannot wind the surface up",
+          "about the largest |s| of steady tracking plus a load step"},
+         &P::integralLimitDegPerS},
+        {{"fa_phase_lead_s", "s", 0.0, 0.0, 0.5,
+          "L: the Fourier weights learn from Z(t - L)*s, compensating the loop's delay at each "
+          "harmonic (mode 1; robust repetitive control's phase lead)",
+          "about the valve lag plus dead time; 0 = the paper's W' = q*Z*s", false, false},
+         &P::faPhaseLeadS},
     });
 }
 
@@ -109,7 +126,17 @@ void AstfcController::configure(const ControllerContext& context) {
     m_omega = 2.0 * kPi / m_basePeriod;
     m_terms = 2 * static_cast<int>(m_params.faHarmonics) + 1;
     m_basis.setZero(m_terms);
+    m_learningBasis.setZero(m_terms);
     m_weights.setZero(m_terms);
+    m_leadCos.setZero(m_terms);
+    m_leadSin.setZero(m_terms);
+    const double lead = m_params.mode >= 0.5 ? m_params.faPhaseLeadS : 0.0;
+    for (int k = 0; 2 * k < m_terms; ++k) {
+        m_leadCos[k] = std::cos(k * m_omega * lead);
+        m_leadSin[k] = std::sin(k * m_omega * lead);
+    }
+    m_stepCos = std::cos(m_omega * context.samplePeriodS);
+    m_stepSin = std::sin(m_omega * context.samplePeriodS);
     m_velocity.configure(m_params.velocityBandwidthHz, context.samplePeriodS);
     reset();
 }
@@ -119,6 +146,8 @@ void AstfcController::reset() noexcept {
     m_consequents.fill(0.0);
     m_velocity.reset(0.0);
     m_velocityInitialised = false;
+    m_ticksSinceSync = -1;
+    m_errorIntegralDegS = 0.0;
     m_diag = ControllerDiagnostics{};
 }
 
@@ -128,21 +157,40 @@ void AstfcController::presetOutput(double controlBar) noexcept {
     }
 }
 
-void AstfcController::fillBasis(double timeS) noexcept {
-    // Phase taken modulo the base period so long sessions keep full precision; higher
-    // harmonics by the angle-addition recurrence (one sin/cos per tick, not 2n).
-    const double phase = m_omega * std::fmod(timeS, m_basePeriod);
-    const double c1 = std::cos(phase);
-    const double s1 = std::sin(phase);
+void AstfcController::fillBasis(double timeS, double dtS) noexcept {
+    // The first harmonic: between consecutive ticks of the nominal period a rotation by w*dt,
+    // re-synchronised with sin/cos every 1000 ticks (rounding stays near 1e-13); otherwise the
+    // phase taken modulo the base period so long sessions keep full precision.
+    constexpr int kResyncTicks = 1000;
+    const bool consecutive = m_ticksSinceSync >= 0 && m_ticksSinceSync < kResyncTicks &&
+                             dtS == m_context.samplePeriodS &&
+                             std::abs(timeS - (m_basisTimeS + dtS)) <= 1.0e-9 * dtS;
+    if (consecutive) {
+        const double nextCos = m_cos1 * m_stepCos - m_sin1 * m_stepSin;
+        m_sin1 = m_sin1 * m_stepCos + m_cos1 * m_stepSin;
+        m_cos1 = nextCos;
+        ++m_ticksSinceSync;
+    } else {
+        const double phase = m_omega * std::fmod(timeS, m_basePeriod);
+        m_cos1 = std::cos(phase);
+        m_sin1 = std::sin(phase);
+        m_ticksSinceSync = 0;
+    }
+    m_basisTimeS = timeS;
+    // Higher harmonics by the angle-addition recurrence; Z(t - L) by rotating each harmonic
+    // back by k*w*L.
     m_basis[0] = 1.0;
+    m_learningBasis[0] = 1.0;
     double ck = 1.0;
     double sk = 0.0;
     for (int k = 1; 2 * k < m_terms; ++k) {
-        const double next_c = ck * c1 - sk * s1;
-        sk = sk * c1 + ck * s1;
-        ck = next_c;
+        const double nextC = ck * m_cos1 - sk * m_sin1;
+        sk = sk * m_cos1 + ck * m_sin1;
+        ck = nextC;
         m_basis[2 * k - 1] = ck;
         m_basis[2 * k] = sk;
+        m_learningBasis[2 * k - 1] = ck * m_leadCos[k] + sk * m_leadSin[k];
+        m_learningBasis[2 * k] = sk * m_leadCos[k] - ck * m_leadSin[k];
     }
 }
 
@@ -156,9 +204,11 @@ double AstfcController::update(const ControlInput& in) noexcept {
     const double velocity = m_velocity.update(in.angleDeg, dt);
     const double e = in.angleDeg - in.reference.positionDeg;
     const double eDot = velocity - in.reference.velocityDegPerS;
-    const double s = eDot + p.slopePerS * e;
+    const bool extended = p.mode >= 0.5;
+    const double integralGain = extended ? p.integralGainPerS2 : 0.0;
+    const double s = eDot + p.slopePerS * e + integralGain * m_errorIntegralDegS;
 
-    fillBasis(in.timeS);
+    fillBasis(in.timeS, dt);
     const double fHat = m_weights.dot(m_basis);
 
     FuzzySurface13::Vector& xi = m_diag.activations;
@@ -169,9 +219,9 @@ double AstfcController::update(const ControlInput& in) noexcept {
     }
 
     const double robust = p.robustGainDegPerS2 * std::clamp(s / p.boundaryLayerDegPerS, -1.0, 1.0);
-    const double unsaturated =
-        (in.reference.accelerationDegPerS2 - p.slopePerS * eDot - fHat - robust - fuzzy) /
-        p.nominalGainDegPerS2PerBar;
+    const double unsaturated = (in.reference.accelerationDegPerS2 - p.slopePerS * eDot -
+                                integralGain * e - fHat - robust - fuzzy) /
+                               p.nominalGainDegPerS2PerBar;
     const double command = std::clamp(unsaturated, m_context.outputMinBar, m_context.outputMaxBar);
     const bool saturated = command != unsaturated;
 
@@ -180,7 +230,7 @@ double AstfcController::update(const ControlInput& in) noexcept {
                                 (unsaturated < m_context.outputMinBar && s > 0.0);
     const bool frozen = p.antiWindup >= 0.5 && pushingOutward;
     if (!frozen && std::isfinite(s)) {
-        m_weights += (dt * p.faGainPerS * s) * m_basis - (dt * p.faLeakagePerS) * m_weights;
+        m_weights += (dt * p.faGainPerS * s) * m_learningBasis - (dt * p.faLeakagePerS) * m_weights;
         const double norm = m_weights.norm();
         if (norm > p.faWeightLimitDegPerS2) {
             m_weights *= p.faWeightLimitDegPerS2 / norm;
@@ -191,6 +241,10 @@ double AstfcController::update(const ControlInput& in) noexcept {
             m_consequents[j] =
                 std::clamp(m_consequents[j] + dt * dc, -p.fuzzyConsequentLimitDegPerS2,
                            p.fuzzyConsequentLimitDegPerS2);
+        }
+        if (integralGain > 0.0 && std::isfinite(e)) {
+            const double limit = p.integralLimitDegPerS / integralGain;
+            m_errorIntegralDegS = std::clamp(m_errorIntegralDegS + dt * e, -limit, limit);
         }
     }
 

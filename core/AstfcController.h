@@ -11,6 +11,11 @@
 /// plus what the paper leaves out: |W| and |C_j| bounded by projection, optional leakage on W,
 /// adaptation frozen while the valves saturate in the direction adaptation would push
 /// (anti-windup), and e' from an alpha-beta observer on the quantised angle.
+///
+/// mode = 1 (extended, the default) adds two departures (docs/controller.md), both off in
+/// mode = 0, the paper's law:
+///   s = e' + sigma*e + sigma_i*I,  I' = e (bounded, frozen with the adaptation)
+///   W' = q * Z(t - L) * s           (learning phase lead L for the loop's own delay)
 
 #include <Eigen/Core>
 
@@ -37,6 +42,10 @@ struct AstfcParams {
     double fuzzyConsequentLimitDegPerS2;  ///< projection bound for |C_j|
     double velocityBandwidthHz;           ///< alpha-beta observer bandwidth
     double antiWindup;                    ///< 1 = freeze adaptation while saturated outward
+    double mode;                          ///< 0 = the paper's law, 1 = extended (below)
+    double integralGainPerS2;             ///< sigma_i: weight of the error integral in s
+    double integralLimitDegPerS;          ///< bound on |sigma_i * I|
+    double faPhaseLeadS;                  ///< L: Z(t - L) in the Fourier adaptation
 };
 
 class AstfcController final : public TunableController<AstfcParams> {
@@ -64,7 +73,7 @@ public:
     const FuzzySurface13::Vector& fuzzyConsequents() const noexcept { return m_consequents; }
 
 private:
-    void fillBasis(double timeS) noexcept;
+    void fillBasis(double timeS, double dtS) noexcept;
 
     ControllerContext m_context;
     VelocityEstimator m_velocity;
@@ -73,7 +82,18 @@ private:
     double m_omega = 0.0;
     double m_basePeriod = 1.0;
     Basis m_basis;
+    Basis m_learningBasis;  ///< Z(t - L), what the adaptation correlates with s
     Basis m_weights;
+    Basis m_leadCos;  ///< cos(k*w*L) per harmonic k (index k)
+    Basis m_leadSin;  ///< sin(k*w*L)
+    // First harmonic advanced by rotation between consecutive ticks (one sin/cos per 1000).
+    double m_basisTimeS = 0.0;
+    double m_cos1 = 1.0;
+    double m_sin1 = 0.0;
+    double m_stepCos = 1.0;
+    double m_stepSin = 0.0;
+    int m_ticksSinceSync = -1;  ///< -1: the next tick computes sin/cos afresh
+    double m_errorIntegralDegS = 0.0;
     FuzzySurface13::Vector m_consequents{};
     ControllerDiagnostics m_diag;
 };

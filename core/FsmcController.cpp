@@ -26,6 +26,12 @@ ParameterTable<FsmcParams> makeTable() {
           "bandwidth of the alpha-beta observer that estimates velocity from the angle",
           "same observer as the ASTFC, so the comparison is about the control law", false, false},
          &P::velocityBandwidthHz},
+        {{"incremental_gain_per_s", "1/s", 0.0, 0.0, 1000.0,
+          "K_I: integral of the fuzzy output, u_I' = K_I*Gu*phi(GS*s); 0 = the paper's "
+          "positional Eq. 16",
+          "set by the same grid search as the other controllers for the incremental baseline "
+          "(docs/controller.md)"},
+         &P::incrementalGainPerS},
     });
 }
 }  // namespace
@@ -51,8 +57,15 @@ void FsmcController::configure(const ControllerContext& context) {
     reset();
 }
 
+void FsmcController::presetOutput(double controlBar) noexcept {
+    if (std::isfinite(controlBar) && m_params.incrementalGainPerS > 0.0) {
+        m_integralBar = std::clamp(controlBar, m_context.outputMinBar, m_context.outputMaxBar);
+    }
+}
+
 void FsmcController::reset() noexcept {
     m_velocityInitialised = false;
+    m_integralBar = 0.0;
     m_diag = ControllerDiagnostics{};
     m_diag.consequents = kRules;
 }
@@ -71,8 +84,19 @@ double FsmcController::update(const ControlInput& in) noexcept {
 
     FuzzySurface13::activations(scaled, m_diag.activations);
     const double fuzzy = FuzzySurface13::infer(scaled, kRules);
-    const double unsaturated = m_params.outputScaleBar * fuzzy;
+    const double positional = m_params.outputScaleBar * fuzzy;
+    const double unsaturated = positional + m_integralBar;
     const double command = std::clamp(unsaturated, m_context.outputMinBar, m_context.outputMaxBar);
+    if (m_params.incrementalGainPerS > 0.0 && std::isfinite(positional)) {
+        // Conditional integration: never wind further into a limit the command is cut at.
+        const double change = dt * m_params.incrementalGainPerS * positional;
+        const bool intoLimit = (unsaturated > m_context.outputMaxBar && change > 0.0) ||
+                               (unsaturated < m_context.outputMinBar && change < 0.0);
+        if (!intoLimit) {
+            m_integralBar =
+                std::clamp(m_integralBar + change, m_context.outputMinBar, m_context.outputMaxBar);
+        }
+    }
 
     m_diag.errorDeg = e;
     m_diag.errorRateDegPerS = eDot;

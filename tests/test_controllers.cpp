@@ -206,6 +206,128 @@ TEST(Astfc, NeedsABasePeriodForAnAperiodicMotion) {
     EXPECT_NO_THROW(astfc.configure(c));
 }
 
+TEST(Astfc, PaperModeIgnoresTheExtensions) {
+    // mode 0 is the paper's law even when the extended gains are set.
+    AstfcController paper;
+    paper.setParameter("mode", 0.0);
+    paper.setParameter("integral_gain_per_s2", 900.0);
+    paper.setParameter("fa_phase_lead_s", 0.03);
+    paper.configure(context());
+    AstfcController plain;
+    plain.setParameter("mode", 0.0);
+    plain.setParameter("integral_gain_per_s2", 0.0);
+    plain.configure(context());
+    for (int k = 0; k < 3000; ++k) {
+        const double t = k * 0.001;
+        const ControlInput in = input(t, 0.3 + 0.1 * std::sin(3.0 * t), 0.0);
+        ASSERT_EQ(paper.update(in), plain.update(in)) << "tick " << k;
+    }
+}
+
+TEST(Astfc, IntegralSurfaceGrowsWithAPersistentErrorAndStaysBounded) {
+    AstfcController astfc;
+    astfc.setParameter("mode", 1.0);
+    astfc.setParameter("integral_gain_per_s2", 400.0);
+    astfc.setParameter("integral_limit_deg_per_s", 20.0);
+    astfc.setParameter("fa_gain_per_s", 0.0);
+    astfc.setParameter("fuzzy_gain_per_s2", 0.0);
+    astfc.setParameter("anti_windup", 0.0);
+    astfc.configure(context());
+    const auto& p = astfc.params();
+    // A constant 0.01 deg error: s = sigma*e + sigma_i*int(e) rises by sigma_i*e per second.
+    astfc.update(input(0.0, 0.01, 0.0));
+    const double s0 = astfc.diagnostics().slidingVariable;
+    for (int k = 1; k <= 1000; ++k) {
+        astfc.update(input(k * 0.001, 0.01, 0.0));
+    }
+    EXPECT_NEAR(astfc.diagnostics().slidingVariable - s0, 400.0 * 0.01 * 1.0, 0.05);
+    // A large error saturates the integral part at its limit.
+    for (int k = 0; k < 20000; ++k) {
+        astfc.update(input(1.0 + k * 0.001, 5.0, 0.0));
+    }
+    const double e = astfc.diagnostics().errorDeg;
+    EXPECT_NEAR(astfc.diagnostics().slidingVariable,
+                astfc.diagnostics().errorRateDegPerS + p.slopePerS * e + 20.0, 1e-6);
+}
+
+TEST(Astfc, PhaseLeadShiftsWhatTheFourierWeightsLearn) {
+    // Same error history, with and without a learning lead: the learnt weights differ, the
+    // constant term (no phase) does not.
+    auto learn = [](double lead) {
+        AstfcController astfc;
+        astfc.setParameter("mode", 1.0);
+        astfc.setParameter("integral_gain_per_s2", 0.0);
+        astfc.setParameter("fa_phase_lead_s", lead);
+        astfc.setParameter("anti_windup", 0.0);
+        astfc.configure(context(1.0));
+        for (int k = 0; k < 2000; ++k) {
+            const double t = k * 0.001;
+            astfc.update(input(t, 0.05 * std::sin(2.0 * M_PI * t), 0.0));
+        }
+        return AstfcController::Basis(astfc.faWeights());
+    };
+    const auto none = learn(0.0);
+    const auto lead = learn(0.05);
+    EXPECT_GT((none - lead).norm(), 1e-3 * none.norm());
+    EXPECT_NEAR(none[0], lead[0], 1e-9 * std::max(1.0, std::abs(none[0])));
+}
+
+TEST(Astfc, BasisByRotationMatchesSinAndCosOverALongRun) {
+    // Consecutive ticks advance the Fourier basis by rotation (re-synchronised every 1000).
+    // With the joint at rest at a constant error, s = sigma*e exactly, so the weights must be
+    // q*s*dt times the sums of cos(k*w*t) and sin(k*w*t) over the ticks.
+    AstfcController astfc;
+    astfc.setParameter("anti_windup", 0.0);
+    astfc.setParameter("fuzzy_gain_per_s2", 0.0);
+    astfc.configure(context(2.0));
+    const int ticks = 20000;
+    for (int k = 0; k < ticks; ++k) {
+        astfc.update(input(k * 0.001, 0.01, 0.0));
+    }
+    const auto& p = astfc.params();
+    const double s = p.slopePerS * 0.01;
+    const double w = 2.0 * M_PI / 2.0;
+    const auto& weights = astfc.faWeights();
+    for (int h = 1; h <= static_cast<int>(p.faHarmonics); ++h) {
+        double sumCos = 0.0;
+        double sumSin = 0.0;
+        for (int k = 0; k < ticks; ++k) {
+            sumCos += std::cos(h * w * std::fmod(k * 0.001, 2.0));
+            sumSin += std::sin(h * w * std::fmod(k * 0.001, 2.0));
+        }
+        const double scale = p.faGainPerS * s * 0.001;
+        EXPECT_NEAR(weights[2 * h - 1], scale * sumCos, 1e-9 * scale * ticks) << "harmonic " << h;
+        EXPECT_NEAR(weights[2 * h], scale * sumSin, 1e-9 * scale * ticks) << "harmonic " << h;
+    }
+}
+
+TEST(Fsmc, IncrementalFormIntegratesTheFuzzyOutputWithinTheLimits) {
+    FsmcController positional;
+    positional.configure(context());
+    FsmcController incremental;
+    incremental.setParameter("incremental_gain_per_s", 5.0);
+    incremental.configure(context());
+    double first = 0.0;
+    double last = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+        const ControlInput in = input(k * 0.001, 0.05, 0.0);
+        const double p = positional.update(in);
+        last = incremental.update(in);
+        if (k == 0) {
+            first = last;
+            EXPECT_DOUBLE_EQ(first, p);  // nothing integrated yet
+        }
+    }
+    EXPECT_LT(last, first);  // joint ahead: the integral pushes further down
+    for (int k = 0; k < 100000; ++k) {
+        last = incremental.update(input(1.0 + k * 0.001, 30.0, 0.0));
+    }
+    EXPECT_GE(last, -2.94);  // held inside the limits
+    EXPECT_NEAR(last, -2.94, 1e-9);
+    incremental.reset();
+    EXPECT_NEAR(incremental.update(input(0.0, 0.05, 0.0)), first, 1e-12);
+}
+
 TEST(Fsmc, OutputIsTheSaturatedSlidingVariableScaledByGu) {
     FsmcController fsmc;
     fsmc.configure(context());
