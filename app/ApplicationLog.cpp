@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <mutex>
 
+#include "ui/records/PrivateFiles.h"
+
 namespace softcpm {
 
 namespace {
@@ -42,6 +44,11 @@ void writeLogLine(QtMsgType type, const QMessageLogContext& context, const QStri
         QFile file(QDir(g_logDir).filePath(
             QStringLiteral("softcpm-%1.log").arg(now.date().toString(Qt::ISODate))));
         if (file.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::Text)) {
+            // Messages may name patients: owner-only, also for a file of an older version.
+            if (file.pos() == 0 ||
+                file.permissions() != (QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
+                file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+            }
             file.write(
                 QStringLiteral("%1 %2: %3\n")
                     .arg(now.toString(Qt::ISODateWithMs), QLatin1String(levelName(type)), message)
@@ -60,9 +67,10 @@ void writeLogLine(QtMsgType type, const QMessageLogContext& context, const QStri
 QString installApplicationLog() {
     const QString base = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
     const QString dir = QDir(base).filePath(QStringLiteral("logs"));
-    if (!QDir().mkpath(dir)) {
+    if (!makePrivateDirectory(dir, nullptr)) {
         return QString();
     }
+    makeOwnerOnly(dir);  // a folder of an older version was 0755
     const QDate oldest = QDate::currentDate().addDays(-kKeepDays);
     for (const QFileInfo& info :
          QDir(dir).entryInfoList({QStringLiteral("softcpm-*.log")}, QDir::Files)) {

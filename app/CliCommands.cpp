@@ -13,6 +13,7 @@
 #include "app/Scenario.h"
 #include "app/ScenarioRunner.h"
 #include "sim/PlantParameters.h"
+#include "ui/records/PrivateFiles.h"
 
 namespace softcpm {
 
@@ -57,9 +58,9 @@ void prepareOutputDir(const QString& dir) {
         throw InputError(
             QStringLiteral("--out %1: exists and is not a directory").arg(dir).toStdString());
     }
-    if (!QDir().mkpath(dir)) {
-        throw InputError(
-            QStringLiteral("--out %1: cannot create the directory").arg(dir).toStdString());
+    QString error;
+    if (!makePrivateDirectory(dir, &error)) {
+        throw InputError(QStringLiteral("--out: %1").arg(error).toStdString());
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include <QDate>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QMap>
 #include <QSet>
@@ -10,6 +11,7 @@
 
 #include "app/JsonReader.h"
 #include "ui/SessionReport.h"
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionExport.h"
 
@@ -114,6 +116,36 @@ int guarded(Body body) {
     }
 }
 
+/// Removes a database file that this command created, with its -wal/-shm and the folders
+/// created for it, unless keep() is called: a failed command leaves nothing behind.
+class NewDatabaseCleanup {
+public:
+    explicit NewDatabaseCleanup(const QString& path) : m_path(path) {
+        QString folder = QFileInfo(path).absolutePath();
+        while (!QFileInfo::exists(folder)) {
+            m_folders << folder;
+            const QString parent = QFileInfo(folder).absolutePath();
+            if (parent == folder) break;
+            folder = parent;
+        }
+    }
+    ~NewDatabaseCleanup() {
+        if (m_keep) return;
+        for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+            QFile::remove(m_path + QLatin1String(suffix));
+        }
+        for (const QString& folder : m_folders) QDir().rmdir(folder);  // only when empty
+    }
+    NewDatabaseCleanup(const NewDatabaseCleanup&) = delete;
+    NewDatabaseCleanup& operator=(const NewDatabaseCleanup&) = delete;
+    void keep() { m_keep = true; }
+
+private:
+    QString m_path;
+    QStringList m_folders;  ///< innermost first
+    bool m_keep = false;
+};
+
 Prescription prescriptionFromOptions(const Options& o) {
     Prescription p;
     p.lowerDeg = o.number(QStringLiteral("--lower"), -40, 40, QStringLiteral("deg"));
@@ -177,7 +209,8 @@ CliRecords openRecordsAs(const QString& dbText, const QString& login, const QStr
                                   .arg(loginOption, login)));
     }
     CliRecords records;
-    records.db = Database::open(location);  // RecordsError: cannot open, foreign, newer schema
+    // DatabaseMissing (exit 2, nothing created), read-only, cannot open, foreign, newer schema.
+    records.db = Database::open(location, Database::OpenMode::OpenExisting);
     const int interrupted = records.db->markInterruptedSessions();
     if (interrupted > 0) {
         std::fprintf(stderr,
@@ -233,11 +266,17 @@ int userCommand(const QStringList& args) {
         } catch (const InvalidRecord& e) {
             throw InputError(text(QStringLiteral("--db: %1").arg(e.message())));
         }
+        // A new SQLite file (and the folders it needs) is removed again when the command fails.
+        std::optional<NewDatabaseCleanup> cleanup;
+        if (location.kind == DatabaseLocation::Kind::Sqlite &&
+            !QFileInfo::exists(location.sqlitePath)) {
+            cleanup.emplace(location.sqlitePath);
+        }
         std::unique_ptr<Database> db;
         User created;
         {
             // Probe whether this is the first user before asking for an administrator's login.
-            db = Database::open(location);
+            db = Database::open(location, Database::OpenMode::CreateIfMissing);
             db->markInterruptedSessions();
             RecordStore store(*db);
             if (!store.hasUsers()) {
@@ -262,6 +301,8 @@ int userCommand(const QStringList& args) {
                 created = adminStore.createUser(records.user, login, name, *role, newPassword);
             }
         }
+        db.reset();
+        if (cleanup) cleanup->keep();
         std::printf("user %s (%s) created with id %lld\n", created.login.toUtf8().constData(),
                     roleName(created.role).toUtf8().constData(),
                     static_cast<long long>(created.id));
@@ -437,9 +478,9 @@ int exportCommand(const QStringList& args) {
                                       .arg(sessionId)
                                       .arg(records.db->location().displayName())));
         }
-        if (!QDir().mkpath(outDir)) {
-            std::fprintf(stderr, "softcpm-cli: --out %s: cannot create the directory\n",
-                         outDir.toLocal8Bit().constData());
+        QString dirError;
+        if (!makePrivateDirectory(outDir, &dirError)) {
+            std::fprintf(stderr, "softcpm-cli: --out: %s\n", dirError.toLocal8Bit().constData());
             return 1;
         }
         if (!pdfOnly) {

@@ -1,9 +1,10 @@
 #include "app/RunOutputs.h"
 
 #include <QJsonArray>
-#include <QSaveFile>
 #include <cmath>
 #include <cstdio>
+
+#include "ui/records/PrivateFiles.h"
 
 namespace softcpm {
 
@@ -75,14 +76,7 @@ QJsonObject runMetricsToJson(const RunMetrics& metrics) {
 }
 
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        if (error != nullptr) {
-            *error = QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString());
-        }
-        return false;
-    }
-    return true;
+    return writePrivateFile(path, bytes, error);
 }
 
 QByteArray samplesToCsv(const std::vector<ClosedLoopSample>& samples, int decimation) {

@@ -26,7 +26,8 @@ QJsonObject metricsToJson(const TrackingMetrics& m);
 /// Whole-run keys at the top level plus "mean" and a "cycles" list with the same keys.
 QJsonObject runMetricsToJson(const RunMetrics& metrics);
 
-/// Writes @p bytes to @p path atomically; false with a message on failure.
+/// Writes @p bytes to @p path owner-only and atomically (writePrivateFile: write, fsync,
+/// rename); false with a message naming the OS error, the old file then unchanged.
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error);
 
 /// samples.csv: one row per tick, header names every column with its unit. Every

@@ -27,6 +27,7 @@
 #include "devices/ModbusJointDevice.h"
 #include "devices/MuscleLoadEstimator.h"
 #include "devices/SimulatedJointDevice.h"
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionMetrics.h"
@@ -258,14 +259,14 @@ DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
 }
 
 /// Streams samples.csv as the samples are drained, so a long session needs no memory for its
-/// samples. It writes samples.csv.partial and renames it when the session is over: a crash
-/// leaves a file that says it is incomplete, never a samples.csv that looks whole. The layout
-/// is the records' export layout (kSamplesCsvHeader), so importSamplesCsv() reads both.
+/// samples. It writes samples.csv.partial (owner-only) and renames it over samples.csv when the
+/// session is over: a crash leaves a file that says it is incomplete, never a samples.csv that
+/// looks whole, and a failed write leaves the previous samples.csv as it was. The layout is
+/// the records' export layout (kSamplesCsvHeader), so importSamplesCsv() reads both.
 class SampleCsvWriter {
 public:
-    explicit SampleCsvWriter(const QString& path) : m_path(path), m_file(path + ".partial") {
-        m_ok = m_file.open(QIODevice::WriteOnly | QIODevice::Truncate) &&
-               m_file.write(QByteArray(kSamplesCsvHeader) + '\n') > 0;
+    explicit SampleCsvWriter(const QString& path) : m_file(path) {
+        m_file.write(QByteArray(kSamplesCsvHeader) + '\n');
         m_buffer.reserve(1 << 20);
     }
     void append(const EngineSample& e) {
@@ -275,26 +276,19 @@ public:
         }
     }
     void flush() {
-        m_ok = m_ok && m_file.write(m_buffer) == m_buffer.size();
+        m_file.write(m_buffer);
         m_buffer.clear();
     }
-    /// Flushes, closes and renames; false with a message when anything failed on the way.
+    /// Flushes, fsyncs and renames; false with a message naming the OS error when anything
+    /// failed on the way.
     bool finish(QString* error) {
         flush();
-        m_file.close();
-        QFile::remove(m_path);
-        if (!m_ok || !QFile::rename(m_path + ".partial", m_path)) {
-            *error = m_path + ": cannot be written: " + m_file.errorString();
-            return false;
-        }
-        return true;
+        return m_file.commit(error);
     }
 
 private:
-    QString m_path;
-    QFile m_file;
+    PrivateFileWriter m_file;
     QByteArray m_buffer;
-    bool m_ok = false;
 };
 
 QByteArray eventsCsv(const std::vector<SessionEvent>& events,
@@ -448,10 +442,9 @@ int sessionCommand(const QStringList& args) {
             }
         }
         if (!outDir.isEmpty()) {
-            const QFileInfo info(outDir);
-            if ((info.exists() && !info.isDir()) || !QDir().mkpath(outDir)) {
-                throw InputError(
-                    ("--out " + outDir + ": cannot create the directory").toStdString());
+            QString error;
+            if (!makePrivateDirectory(outDir, &error)) {
+                throw InputError(("--out: " + error).toStdString());
             }
         }
     } catch (const InputError& e) {

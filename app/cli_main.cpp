@@ -7,6 +7,7 @@
 #include "app/CliCommands.h"
 #include "app/RecordsCommands.h"
 #include "app/SessionCommandLine.h"
+#include "ui/records/PrivateFiles.h"
 
 #ifndef SOFTCPM_VERSION
 #define SOFTCPM_VERSION "unknown"
@@ -26,10 +27,12 @@ const char* const kUsage =
     "                                                     --out writes samples.csv, events.csv,\n"
     "                                                     timing.json; --db records it\n"
     "  plant-params                                       every plant parameter as JSON\n"
-    "records (DB: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB; the acting user's\n"
-    "password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
+    "records (DB: an existing SQLite file or postgresql://USER@HOST:PORT/DB, whose password\n"
+    "comes from PGPASSWORD, ~/.pgpass (mode 0600) or a service file, never from DB; the acting\n"
+    "user's password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
     "  user add --db DB --login L --name NAME --role therapist|engineer|administrator\n"
-    "           [--as ADMIN]                              (the first user: an administrator)\n"
+    "           [--as ADMIN]                              (the first user: an administrator;\n"
+    "                                                     creates DB when it does not exist)\n"
     "  patient add --db DB --as LOGIN --record-number R --name NAME --born YYYY-MM-DD\n"
     "           --joint knee --side left|right --lower DEG --upper DEG --max-speed DEG/S\n"
     "           --minutes MIN [--notes TEXT]              a patient and their prescription\n"
@@ -43,6 +46,7 @@ const char* const kUsage =
 }  // namespace
 
 int main(int argc, char* argv[]) {
+    softcpm::useOwnerOnlyUmask();  // patient data: whatever this process creates is owner-only
     // Our options as given: QApplication takes some of its own out of argv (it would eat
     // "--session ID" of export as a session-management option).
     QStringList args;

@@ -36,6 +36,7 @@
 #include "ui/SessionHost.h"
 #include "ui/SessionSetupPage.h"
 #include "ui/records/Database.h"
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 
 namespace {
@@ -205,10 +206,15 @@ int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, c
 }  // namespace
 
 int main(int argc, char* argv[]) {
+    softcpm::useOwnerOnlyUmask();  // patient data: whatever this process creates is owner-only
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
+    {
+        const QSettings settings;
+        softcpm::makeSettingsFileOwnerOnly(settings);  // one of an older version was 0644
+    }
     softcpm::installApplicationLog();
     qInfo().noquote() << "SoftCPM" << QStringLiteral(SOFTCPM_VERSION) << "started, pid"
                       << QCoreApplication::applicationPid();
@@ -222,10 +228,16 @@ int main(int argc, char* argv[]) {
         QStringLiteral("db"),
         QCoreApplication::translate(
             "main",
-            "Records database: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB "
-            "(default: the setting records/location, else %1).")
+            "Records database: an existing SQLite file or postgresql://USER@HOST:PORT/DB, the "
+            "password from PGPASSWORD, ~/.pgpass or a service file (default: the setting "
+            "records/location, else %1).")
             .arg(DatabaseLocation::defaultLocation().displayName()),
         QCoreApplication::translate("main", "location"));
+    const QCommandLineOption createOption(
+        QStringLiteral("create"),
+        QCoreApplication::translate("main",
+                                    "Create the SQLite file given with --db when it does not "
+                                    "exist (otherwise a missing file is refused)."));
     const QCommandLineOption deviceOption(
         QStringLiteral("device"),
         QCoreApplication::translate(
@@ -263,8 +275,8 @@ int main(int argc, char* argv[]) {
             "Demo database and simulated session; save every main screen into <dir> and exit."),
         QCoreApplication::translate("main", "dir"));
     for (const QCommandLineOption* o :
-         {&dbOption, &deviceOption, &deviceConfigOption, &lockStepOption, &userOption,
-          &screenshotOption, &afterOption, &screenshotsOption}) {
+         {&dbOption, &createOption, &deviceOption, &deviceConfigOption, &lockStepOption,
+          &userOption, &screenshotOption, &afterOption, &screenshotsOption}) {
         parser.addOption(*o);
     }
     parser.process(app);
@@ -279,6 +291,9 @@ int main(int argc, char* argv[]) {
     QTemporaryDir demoDir;
     DatabaseLocation location;
     std::unique_ptr<Database> database;
+    // Only the default file is created on a first start (or --db with --create): a mistyped
+    // --db or a setting that points at a missing disk must not become a new, empty record.
+    Database::OpenMode openMode = Database::OpenMode::OpenExisting;
     try {
         if (screenshots) {
             if (!demoDir.isValid()) {
@@ -287,19 +302,19 @@ int main(int argc, char* argv[]) {
                 return 1;
             }
             location = DatabaseLocation::parse(demoDir.filePath(QStringLiteral("demo.sqlite")));
+            openMode = Database::OpenMode::CreateIfMissing;
         } else if (parser.isSet(dbOption)) {
             location = DatabaseLocation::parse(parser.value(dbOption));
+            if (parser.isSet(createOption)) openMode = Database::OpenMode::CreateIfMissing;
         } else if (const QString saved =
                        QSettings().value(QStringLiteral("records/location")).toString();
                    !saved.isEmpty()) {
             location = DatabaseLocation::parse(saved);  // chosen in the settings dialog
         } else {
             location = DatabaseLocation::defaultLocation();
+            openMode = Database::OpenMode::CreateIfMissing;
         }
-        if (location.kind == DatabaseLocation::Kind::Sqlite) {
-            QDir().mkpath(QFileInfo(location.sqlitePath).absolutePath());
-        }
-        database = Database::open(location);
+        database = Database::open(location, openMode);
         qInfo().noquote() << "records database:" << location.displayName();
         const int interrupted = database->markInterruptedSessions();
         if (interrupted > 0) {

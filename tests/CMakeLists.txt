@@ -99,14 +99,19 @@ if(SOFTCPM_WITH_QT)
 endif()
 
 # --- records (issue 5) ------------------------------------------------------------------------
-# PostgreSQL tests run against SOFTCPM_TEST_POSTGRES_URL (postgresql://USER:PASS@HOST:PORT/DB),
-# which .ci/run sets after it has started a local server; without it they are skipped.
+# PostgreSQL tests run against SOFTCPM_TEST_POSTGRES_URL (postgresql://USER@HOST:PORT/DB, the
+# password in PGPASSWORD or PGPASSFILE), which .ci/run sets after it has started a local
+# server; without it they are skipped.
 if(SOFTCPM_WITH_QT)
   softcpm_add_test(test_records SOURCES test_records.cpp LIBS softcpm_records)
   softcpm_add_test(test_recorder SOURCES test_recorder.cpp LIBS softcpm_app)
   softcpm_add_test(test_export SOURCES test_export.cpp LIBS softcpm_app)
   target_compile_definitions(test_export PRIVATE SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
   add_dependencies(test_export softcpm-cli)
+  # Private files, credentials, nothing created by a failing command (issue 13).
+  softcpm_add_test(test_privacy SOURCES test_privacy.cpp LIBS softcpm_records)
+  target_compile_definitions(test_privacy PRIVATE SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
+  add_dependencies(test_privacy softcpm-cli)
   softcpm_add_test(test_crash SERIAL SOURCES test_crash.cpp LIBS softcpm_app)
   target_compile_definitions(test_crash PRIVATE SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
   add_dependencies(test_crash softcpm-cli)

@@ -3,11 +3,15 @@
 // dialog and the run-time language switch. Each test case works on one temporary SQLite
 // database with real RecordStore and SessionRecorder code; only the rig factory is a stub
 // (no session is started here).
+#include <sys/stat.h>
+#include <sys/types.h>
+
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
 #include <QDir>
+#include <QDirIterator>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -29,6 +33,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "app/ApplicationLog.h"
 #include "core/SpscRing.h"
 #include "ui/AppContext.h"
 #include "ui/AuditPage.h"
@@ -81,6 +86,7 @@ private slots:
     void progressViewHasOnePointPerSession();
     void exportRunsOffTheGuiThreadAndWritesFiles();
     void pdfReportIsWritten();
+    void filesTheGuiWritesAreOwnerOnlyWhateverTheUmask();
     void replayImportOpensPlotWindow();
     void malformedCsvShowsLineAndColumn();
     void settingsDialogValidatesAndStores();
@@ -502,6 +508,68 @@ void TestGuiRecords::pdfReportIsWritten() {
     QCOMPARE(pdf.read(5), QByteArray("%PDF-"));
 }
 
+void TestGuiRecords::filesTheGuiWritesAreOwnerOnlyWhateverTheUmask() {
+    QVERIFY(!m_sessionIds.empty());
+    const mode_t oldUmask = ::umask(022);  // what a clinic's desktop usually has
+    QTemporaryDir root;
+    QVERIFY(root.isValid());
+    // The GUI's own log (installed by main(); here under a data folder of this test).
+    const QByteArray oldDataHome = qgetenv("XDG_DATA_HOME");
+    qputenv("XDG_DATA_HOME", QFile::encodeName(root.filePath("data")));
+    const QString logDir = installApplicationLog();
+    qInfo("a line for the log of this test");
+    qputenv("XDG_DATA_HOME", oldDataHome);
+    QVERIFY(logDir.startsWith(root.path()));
+
+    m_context->setUser(m_therapist);
+    m_context->setPatientId(m_patientId);
+    SessionsPage page(*m_context);
+    page.show();
+    QVERIFY(page.selectSession(m_sessionIds.front()));
+    const QString exportDir = root.filePath("exports/session-1");  // folders that do not exist
+    QSignalSpy finished(&page, &SessionsPage::jobFinished);
+    QVERIFY(page.exportSelected(exportDir));
+    QVERIFY(finished.wait(30000));
+    QVERIFY2(finished.last().first().toBool(), qPrintable(page.statusText()));
+    // The status line says where the files went.
+    QVERIFY2(page.statusText().contains(QDir::toNativeSeparators(exportDir)),
+             qPrintable(page.statusText()));
+    const QString report = root.filePath("exports/session-1/report.pdf");
+    QVERIFY(page.writeReport(report));
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(finished.last().first().toBool(), qPrintable(page.statusText()));
+    QVERIFY2(page.statusText().contains(QDir::toNativeSeparators(report)),
+             qPrintable(page.statusText()));
+    // The settings, written through the settings dialog's QSettings.
+    m_context->settings().setValue(QStringLiteral("test/owner_only"), true);
+    m_context->settings().sync();
+    ::umask(oldUmask);
+
+    auto modeOf = [](const QString& path) {
+        struct stat st {};
+        return ::lstat(QFile::encodeName(path).constData(), &st) == 0 ? int(st.st_mode & 07777)
+                                                                      : -1;
+    };
+    QStringList checked;
+    QDirIterator it(root.path(), QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot,
+                    QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString path = it.next();
+        if (path.startsWith(root.filePath("data")) && !path.startsWith(logDir)) continue;
+        const int expected = QFileInfo(path).isDir() ? 0700 : 0600;
+        QVERIFY2(modeOf(path) == expected,
+                 qPrintable(QStringLiteral("%1: %2").arg(path).arg(modeOf(path), 0, 8)));
+        checked << QFileInfo(path).fileName();
+    }
+    for (const char* name : {"samples.csv", "events.csv", "session.json", "report.pdf", "logs"}) {
+        QVERIFY2(checked.contains(QString::fromLatin1(name)), name);
+    }
+    QVERIFY2(checked.filter(QRegularExpression("^softcpm-.*\\.log$")).size() == 1,
+             qPrintable(checked.join(' ')));
+    QCOMPARE(modeOf(m_context->settings().fileName()), 0600);
+    QCOMPARE(modeOf(m_context->database()->location().sqlitePath), 0600);
+}
+
 void TestGuiRecords::replayImportOpensPlotWindow() {
     const QString csv = m_dir.filePath("export/samples.csv");
     QVERIFY(QFile::exists(csv));
@@ -583,7 +651,9 @@ void TestGuiRecords::settingsDialogValidatesAndStores() {
     child<QSpinBox>(dialog, "postgresPort")->setValue(5433);
     child<QLineEdit>(dialog, "postgresDatabase")->setText("softcpm");
     child<QLineEdit>(dialog, "postgresUser")->setText("station1");
-    child<QLineEdit>(dialog, "postgresPassword")->setText("p@ss:word/1");
+    // No password field: the note says where PostgreSQL takes it from instead.
+    QVERIFY(dialog.findChild<QLineEdit*>("postgresPassword") == nullptr);
+    QVERIFY(child<QLabel>(dialog, "postgresPasswordNote")->text().contains("PGPASSWORD"));
 
     child<QSpinBox>(dialog, "autoLogoff")->setValue(300);  // clamped by the field
     QCOMPARE(child<QSpinBox>(dialog, "autoLogoff")->value(), 240);
@@ -601,7 +671,12 @@ void TestGuiRecords::settingsDialogValidatesAndStores() {
     QCOMPARE(location.kind, DatabaseLocation::Kind::Postgres);
     QCOMPARE(location.host, QString("db.clinic.example"));
     QCOMPARE(location.port, 5433);
-    QCOMPARE(location.password, QString("p@ss:word/1"));  // special characters survive
+    QCOMPARE(location.user, QString("station1"));
+    // The settings file holds no secret and only its owner may read it.
+    QVERIFY(!settings.value(SettingsDialog::kLocationKey).toString().contains(':' + QString("@")));
+    struct stat settingsStat {};
+    QCOMPARE(::stat(QFile::encodeName(settings.fileName()).constData(), &settingsStat), 0);
+    QCOMPARE(int(settingsStat.st_mode & 0777), 0600);
     QVERIFY(dialog.appliedText().contains("next start"));
     screenshot(dialog, "settings");
 

@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 
+#include "RecordsTestSupport.h"
 #include "ui/records/Database.h"
 #include "ui/records/PasswordHasher.h"
 #include "ui/records/RecordStore.h"
@@ -72,8 +73,7 @@ void withRawPostgres(const DatabaseLocation& location,
         db.setHostName(location.host);
         db.setPort(location.port);
         db.setUserName(location.user);
-        db.setPassword(location.password);
-        db.setDatabaseName(location.databaseName);
+        db.setDatabaseName(location.databaseName);  // the password: PGPASSWORD or PGPASSFILE
         ASSERT_TRUE(db.open()) << db.lastError().text().toStdString();
         body(db);
         db.close();
@@ -104,17 +104,74 @@ TEST(DatabaseLocation, ParsesPathsAndSqliteUrls) {
 }
 
 TEST(DatabaseLocation, ParsesPostgresUrlWithPercentDecoding) {
-    auto pg = DatabaseLocation::parse(QStringLiteral(
-        "postgresql://clinic%20user:p%40ss%3Aw%2Frd@db.example.org:6543/cpm_records"));
+    auto pg = DatabaseLocation::parse(
+        QStringLiteral("postgresql://clinic%20user%40ward@db.example.org:6543/cpm_records"));
     EXPECT_EQ(pg.kind, DatabaseLocation::Kind::Postgres);
-    EXPECT_EQ(pg.user, QStringLiteral("clinic user"));
-    EXPECT_EQ(pg.password, QStringLiteral("p@ss:w/rd"));
+    EXPECT_EQ(pg.user, QStringLiteral("clinic user@ward"));
     EXPECT_EQ(pg.host, QStringLiteral("db.example.org"));
     EXPECT_EQ(pg.port, 6543);
     EXPECT_EQ(pg.databaseName, QStringLiteral("cpm_records"));
-    EXPECT_FALSE(pg.displayName().contains(QStringLiteral("p@ss")));
-    auto defaultPort = DatabaseLocation::parse(QStringLiteral("postgresql://u:p@host/db"));
+    EXPECT_TRUE(pg.service.isEmpty());
+    auto defaultPort = DatabaseLocation::parse(QStringLiteral("postgresql://u@host/db"));
     EXPECT_EQ(defaultPort.port, 5432);
+    EXPECT_EQ(defaultPort.displayName(), QStringLiteral("postgresql://u@host:5432/db"));
+}
+
+TEST(DatabaseLocation, ServiceFileLocationNeedsNoHostUserOrDatabase) {
+    auto service = DatabaseLocation::parse(QStringLiteral("postgresql://?service=clinic_cpm"));
+    EXPECT_EQ(service.kind, DatabaseLocation::Kind::Postgres);
+    EXPECT_EQ(service.service, QStringLiteral("clinic_cpm"));
+    EXPECT_TRUE(service.host.isEmpty());
+    EXPECT_EQ(service.port, 0);  // the service file's, or libpq's default
+    EXPECT_EQ(service.displayName(), QStringLiteral("postgresql://?service=clinic_cpm"));
+    auto withHost = DatabaseLocation::parse(QStringLiteral("postgresql://u@h/db?service=s1"));
+    EXPECT_EQ(withHost.service, QStringLiteral("s1"));
+    EXPECT_EQ(withHost.port, 0);  // with a service, only a port given in the URL is used
+}
+
+TEST(DatabaseLocation, RefusesAPasswordInTheLocationSayingHowInstead) {
+    ensureApp();
+    for (const char* text : {"postgresql://station:Secr3tPw@db.example.org:5432/cpm",
+                             "postgres://station:Secr3tPw@db.example.org/cpm",
+                             "postgresql://station:@db.example.org/cpm",
+                             "postgresql://station:Secr3tPw@db.example.org:99999/cpm"}) {
+        QString message = QStringLiteral("(accepted)");
+        try {
+            DatabaseLocation::parse(QString::fromUtf8(text));
+        } catch (const InvalidRecord& e) {
+            message = e.message();
+        }
+        EXPECT_FALSE(message.contains(QStringLiteral("Secr3tPw"))) << text;
+        if (QString::fromUtf8(text).contains(QStringLiteral("99999"))) continue;  // port first
+        EXPECT_TRUE(message.contains(QStringLiteral("contains a password")))
+            << message.toStdString();
+        EXPECT_TRUE(message.contains(QStringLiteral("PGPASSWORD"))) << message.toStdString();
+        EXPECT_TRUE(message.contains(QStringLiteral(".pgpass"))) << message.toStdString();
+        EXPECT_TRUE(message.contains(QStringLiteral("service"))) << message.toStdString();
+    }
+}
+
+TEST(DatabaseLocation, MalformedPostgresUrlIsRefusedNeverTakenAsAPath) {
+    ensureApp();
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString before = QDir::currentPath();
+    ASSERT_TRUE(QDir::setCurrent(dir.path()));
+    for (const char* text : {"postgresql:station:Secr3tPw@db/cpm", "postgresql:/station@db/cpm",
+                             "POSTGRES:station@db/cpm"}) {
+        QString message = QStringLiteral("(accepted)");
+        try {
+            const DatabaseLocation location = DatabaseLocation::parse(QString::fromUtf8(text));
+            Database::open(location);
+        } catch (const RecordsError& e) {
+            message = e.message();
+        }
+        EXPECT_TRUE(message.contains(QStringLiteral("postgresql://"))) << message.toStdString();
+        EXPECT_FALSE(message.contains(QStringLiteral("Secr3tPw"))) << text;
+    }
+    EXPECT_TRUE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty())
+        << "nothing may be created for a malformed location";
+    QDir::setCurrent(before);
 }
 
 TEST(DatabaseLocation, RejectsMalformedLocationsNamingTheProblem) {
@@ -129,10 +186,12 @@ TEST(DatabaseLocation, RejectsMalformedLocationsNamingTheProblem) {
     EXPECT_TRUE(message("").contains(QStringLiteral("empty")));
     EXPECT_TRUE(message("sqlite:").contains(QStringLiteral("no file path")));
     EXPECT_TRUE(message("mysql://u:p@h/db").contains(QStringLiteral("mysql")));
-    EXPECT_TRUE(message("postgresql://u:p@:5432/db").contains(QStringLiteral("host")));
+    EXPECT_TRUE(message("postgresql://u@:5432/db").contains(QStringLiteral("host")));
     EXPECT_TRUE(message("postgresql://h:5432/db").contains(QStringLiteral("user")));
-    EXPECT_TRUE(message("postgresql://u:p@h:5432/").contains(QStringLiteral("database name")));
-    EXPECT_TRUE(message("postgresql://u:p@h:99999/db").contains(QStringLiteral("port")));
+    EXPECT_TRUE(message("postgresql://u@h:5432/").contains(QStringLiteral("database name")));
+    EXPECT_TRUE(message("postgresql://u@h:99999/db").contains(QStringLiteral("port")));
+    EXPECT_TRUE(message("postgresql://u@h/db?sslmode=disable").contains(QStringLiteral("service")));
+    EXPECT_TRUE(message("postgresql://?service=a;b").contains(QStringLiteral("service name")));
     EXPECT_FALSE(
         message("postgresql://u:secretpw@h:99999/db").contains(QStringLiteral("secretpw")));
 }
@@ -418,12 +477,12 @@ protected:
     void SetUp() override {
         ensureApp();
         if (postgres()) {
-            const QByteArray url = qgetenv("SOFTCPM_TEST_POSTGRES_URL");
-            if (url.isEmpty()) {
+            const std::optional<DatabaseLocation> server = test_support::postgresTestServer();
+            if (!server) {
                 GTEST_SKIP() << "SOFTCPM_TEST_POSTGRES_URL is not set: PostgreSQL tests skipped "
                                 "(.ci/run starts a local server and sets it)";
             }
-            m_server = DatabaseLocation::parse(QString::fromUtf8(url));
+            m_server = *server;
             m_location = m_server;
             m_location.databaseName =
                 QStringLiteral("softcpm_t_%1_%2")

@@ -30,10 +30,6 @@
         <translation>SoftCPM-Steuerstation.</translation>
     </message>
     <message>
-        <source>Records database: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB (default: the setting records/location, else %1).</source>
-        <translation>Aufzeichnungsdatenbank: eine SQLite-Datei oder postgresql://USER:PASS@HOST:PORT/DB (Standard: die Einstellung records/location, sonst %1).</translation>
-    </message>
-    <message>
         <source>location</source>
         <translation>Speicherort</translation>
     </message>
@@ -117,6 +113,14 @@
         <source>--after-ms needs a number of milliseconds &gt;= 0</source>
         <translation>--after-ms erwartet eine Anzahl Millisekunden &gt;= 0</translation>
     </message>
+    <message>
+        <source>Records database: an existing SQLite file or postgresql://USER@HOST:PORT/DB, the password from PGPASSWORD, ~/.pgpass or a service file (default: the setting records/location, else %1).</source>
+        <translation>Aktendatenbank: eine vorhandene SQLite-Datei oder postgresql://BENUTZER@HOST:PORT/DB, das Passwort aus PGPASSWORD, ~/.pgpass oder einer Service-Datei (Standard: die Einstellung records/location, sonst %1).</translation>
+    </message>
+    <message>
+        <source>Create the SQLite file given with --db when it does not exist (otherwise a missing file is refused).</source>
+        <translation>Die mit --db angegebene SQLite-Datei anlegen, wenn es sie nicht gibt (sonst wird eine fehlende Datei abgelehnt).</translation>
+    </message>
 </context>
 <context>
     <name>softcpm</name>
@@ -143,10 +147,6 @@
     <message>
         <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
         <translation>der PDF-Bericht benötigt eine QApplication (Qwt-Diagramme sind Widgets)</translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation>%1: kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>SoftCPM session %1</source>
@@ -2145,32 +2145,8 @@
         <translation>Der PostgreSQL-Port muss zwischen 1 und 65535 liegen (erhalten: %1).</translation>
     </message>
     <message>
-        <source>The PostgreSQL location is malformed; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE, with special characters in the user name or password percent-encoded (%40 for @, %3A for :, %2F for /).</source>
-        <translation>Der PostgreSQL-Speicherort ist fehlerhaft; erwartet wird postgresql://USER:PASSWORD@HOST:PORT/DATABASE, mit Sonderzeichen in Benutzername oder Passwort prozentkodiert (%40 für @, %3A für :, %2F für /).</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location has no host; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</source>
-        <translation>Der PostgreSQL-Speicherort hat keinen Host; erwartet wird postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location has no user name; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</source>
-        <translation>Beim PostgreSQL-Speicherort fehlt der Benutzername; erwartet: postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location needs one database name after the host (postgresql://USER:PASSWORD@HOST:PORT/DATABASE).</source>
-        <translation>Der PostgreSQL-Speicherort braucht nach dem Host genau einen Datenbanknamen (postgresql://USER:PASSWORD@HOST:PORT/DATABASE).</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location must not have options after the database name (&quot;?...&quot; or &quot;#...&quot;).</source>
-        <translation>Der PostgreSQL-Speicherort darf nach dem Datenbanknamen keine Optionen haben („?...“ oder „#...“).</translation>
-    </message>
-    <message>
         <source>This system has no folder for application data.</source>
         <translation>Dieses System hat keinen Ordner für Anwendungsdaten.</translation>
-    </message>
-    <message>
-        <source>Cannot create the folder %1 for the records.</source>
-        <translation>Der Ordner %1 für die Akten kann nicht erstellt werden.</translation>
     </message>
     <message>
         <source>The database location has no file path.</source>
@@ -2179,10 +2155,6 @@
     <message>
         <source>%1 is not a file. It was not changed.</source>
         <translation>%1 ist keine Datei und wurde nicht geändert.</translation>
-    </message>
-    <message>
-        <source>Cannot connect to %1: %2</source>
-        <translation>Keine Verbindung zu %1: %2</translation>
     </message>
     <message>
         <source>setting up the connection</source>
@@ -2619,6 +2591,70 @@
     <message>
         <source>Error while %1: no id was returned.</source>
         <translation>Fehler beim %1: Es wurde keine ID zurückgegeben.</translation>
+    </message>
+    <message>
+        <source>The password comes from libpq: the environment variable PGPASSWORD, a password file (~/.pgpass or the file named by PGPASSFILE, mode 0600, lines HOST:PORT:DATABASE:USER:PASSWORD) or a service file (PGSERVICEFILE or ~/.pg_service.conf, chosen with postgresql://?service=NAME).</source>
+        <translation>Das Passwort kommt von libpq: aus der Umgebungsvariablen PGPASSWORD, einer Passwortdatei (~/.pgpass oder die in PGPASSFILE genannte Datei, Modus 0600, Zeilen HOST:PORT:DATENBANK:BENUTZER:PASSWORT) oder einer Service-Datei (PGSERVICEFILE oder ~/.pg_service.conf, gewählt mit postgresql://?service=NAME).</translation>
+    </message>
+    <message>
+        <source> The password file %1 has mode %2: libpq ignores it until only its owner may read it (chmod 600 %1).</source>
+        <translation> Die Passwortdatei %1 hat den Modus %2: libpq ignoriert sie, bis nur ihr Besitzer sie lesen darf (chmod 600 %1).</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location contains a password; SoftCPM refuses it there (a command line is readable by every user of this machine, and settings are kept in a file). Give %1 without the password. %2</source>
+        <translation>Der PostgreSQL-Ort enthält ein Passwort; SoftCPM lehnt es dort ab (eine Befehlszeile kann jeder Benutzer dieses Rechners lesen, und Einstellungen liegen in einer Datei). Bitte %1 ohne Passwort angeben. %2</translation>
+    </message>
+    <message>
+        <source>%1 is read-only for this user (%2); SoftCPM needs to write to its records database. It was not changed.</source>
+        <translation>%1 ist für diesen Benutzer schreibgeschützt (%2); SoftCPM muss in seine Aktendatenbank schreiben. Sie wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>The folder %1 is read-only for this user (%2); SoftCPM needs to create the database&apos;s -wal and -shm files there. %3 was not changed.</source>
+        <translation>Der Ordner %1 ist für diesen Benutzer schreibgeschützt (%2); SoftCPM muss dort die -wal- und -shm-Dateien der Datenbank anlegen. %3 wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location must start with postgresql:// (two slashes); expected %1.</source>
+        <translation>Der PostgreSQL-Ort muss mit postgresql:// (zwei Schrägstriche) beginnen; erwartet: %1.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location is not a valid URL; expected %1, with special characters in the user name percent-encoded (%40 for @, %3A for :, %2F for /).</source>
+        <translation>Der PostgreSQL-Ort ist keine gültige URL; erwartet: %1, Sonderzeichen im Benutzernamen prozentkodiert (%40 für @, %3A für :, %2F für /).</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location must not end with &quot;#...&quot;.</source>
+        <translation>Der PostgreSQL-Ort darf nicht mit „#...“ enden.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location takes one option, ?service=NAME (a service of the PostgreSQL service file); nothing else after the database name.</source>
+        <translation>Der PostgreSQL-Ort kennt eine Option, ?service=NAME (ein Service der PostgreSQL-Service-Datei); sonst nichts nach dem Datenbanknamen.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL service name may hold letters, digits, &apos;_&apos;, &apos;.&apos; and &apos;-&apos; (1 to 63 characters).</source>
+        <translation>Der PostgreSQL-Servicename darf Buchstaben, Ziffern, „_“, „.“ und „-“ enthalten (1 bis 63 Zeichen).</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location has no host; expected %1.</source>
+        <translation>Der PostgreSQL-Ort hat keinen Host; erwartet: %1.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location has no user name; expected %1.</source>
+        <translation>Der PostgreSQL-Ort hat keinen Benutzernamen; erwartet: %1.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location needs one database name after the host (%1).</source>
+        <translation>Der PostgreSQL-Ort braucht nach dem Host einen Datenbanknamen (%1).</translation>
+    </message>
+    <message>
+        <source>Cannot create the folder for the records: %1</source>
+        <translation>Der Ordner für die Akten kann nicht angelegt werden: %1</translation>
+    </message>
+    <message>
+        <source>%1 does not exist; nothing was created (a new records database is created by &quot;softcpm-cli user add&quot; or on request).</source>
+        <translation>%1 existiert nicht; es wurde nichts angelegt (eine neue Aktendatenbank legt „softcpm-cli user add“ an oder eine ausdrückliche Anforderung).</translation>
+    </message>
+    <message>
+        <source>Cannot connect to %1: %2%3</source>
+        <translation>Keine Verbindung zu %1: %2%3</translation>
     </message>
 </context>
 <context>
@@ -3608,14 +3644,6 @@
         <translation>PostgreSQL-Benutzer</translation>
     </message>
     <message>
-        <source>Pass&amp;word:</source>
-        <translation>Pass&amp;wort:</translation>
-    </message>
-    <message>
-        <source>PostgreSQL password</source>
-        <translation>PostgreSQL-Passwort</translation>
-    </message>
-    <message>
         <source>A change of the database takes effect at the next start of SoftCPM.</source>
         <translation>Eine geänderte Datenbank wird beim nächsten Start von SoftCPM verwendet.</translation>
     </message>
@@ -3734,6 +3762,10 @@
     <message>
         <source>B&amp;rowse…</source>
         <translation>Durchsu&amp;chen…</translation>
+    </message>
+    <message>
+        <source>The password is not stored here: PostgreSQL takes it from the environment variable PGPASSWORD or from the file ~/.pgpass (readable only by you, chmod 600; one line HOST:PORT:DATABASE:USER:PASSWORD).</source>
+        <translation>Das Passwort wird hier nicht gespeichert: PostgreSQL nimmt es aus der Umgebungsvariablen PGPASSWORD oder aus der Datei ~/.pgpass (nur für Sie lesbar, chmod 600; eine Zeile HOST:PORT:DATENBANK:BENUTZER:PASSWORT).</translation>
     </message>
 </context>
 <context>

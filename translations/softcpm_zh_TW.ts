@@ -29,10 +29,6 @@
         <translation>SoftCPM 控制站。</translation>
     </message>
     <message>
-        <source>Records database: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB (default: the setting records/location, else %1).</source>
-        <translation>紀錄資料庫：SQLite 檔案或 postgresql://USER:PASS@HOST:PORT/DB（預設：設定 records/location，否則為 %1）。</translation>
-    </message>
-    <message>
         <source>location</source>
         <translation>位置</translation>
     </message>
@@ -116,6 +112,14 @@
         <source>--after-ms needs a number of milliseconds &gt;= 0</source>
         <translation>--after-ms 需要 &gt;= 0 的毫秒數</translation>
     </message>
+    <message>
+        <source>Records database: an existing SQLite file or postgresql://USER@HOST:PORT/DB, the password from PGPASSWORD, ~/.pgpass or a service file (default: the setting records/location, else %1).</source>
+        <translation>紀錄資料庫：既有的 SQLite 檔案或 postgresql://USER@HOST:PORT/DB，密碼取自 PGPASSWORD、~/.pgpass 或服務檔（預設：設定 records/location，否則 %1）。</translation>
+    </message>
+    <message>
+        <source>Create the SQLite file given with --db when it does not exist (otherwise a missing file is refused).</source>
+        <translation>若 --db 指定的 SQLite 檔案不存在則建立（否則拒絕不存在的檔案）。</translation>
+    </message>
 </context>
 <context>
     <name>softcpm</name>
@@ -142,10 +146,6 @@
     <message>
         <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
         <translation>PDF 報告需要 QApplication（Qwt 圖表為 widget）</translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation>%1：無法寫入：%2</translation>
     </message>
     <message>
         <source>SoftCPM session %1</source>
@@ -2142,32 +2142,8 @@
         <translation>PostgreSQL 連接埠必須介於 1 到 65535 之間（目前為 %1）。</translation>
     </message>
     <message>
-        <source>The PostgreSQL location is malformed; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE, with special characters in the user name or password percent-encoded (%40 for @, %3A for :, %2F for /).</source>
-        <translation>PostgreSQL 位置格式錯誤；應為 postgresql://USER:PASSWORD@HOST:PORT/DATABASE，且使用者名稱或密碼中的特殊字元須以百分比編碼（@ 為 %40，: 為 %3A，/ 為 %2F）。</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location has no host; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</source>
-        <translation>PostgreSQL 位置缺少主機；應為 postgresql://USER:PASSWORD@HOST:PORT/DATABASE。</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location has no user name; expected postgresql://USER:PASSWORD@HOST:PORT/DATABASE.</source>
-        <translation>此 PostgreSQL 位置沒有使用者名稱；應為 postgresql://USER:PASSWORD@HOST:PORT/DATABASE。</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location needs one database name after the host (postgresql://USER:PASSWORD@HOST:PORT/DATABASE).</source>
-        <translation>PostgreSQL 位置須在主機後接一個資料庫名稱（postgresql://USER:PASSWORD@HOST:PORT/DATABASE）。</translation>
-    </message>
-    <message>
-        <source>The PostgreSQL location must not have options after the database name (&quot;?...&quot; or &quot;#...&quot;).</source>
-        <translation>PostgreSQL 位置在資料庫名稱後不得有選項（&quot;?...&quot; 或 &quot;#...&quot;）。</translation>
-    </message>
-    <message>
         <source>This system has no folder for application data.</source>
         <translation>此系統沒有應用程式資料資料夾。</translation>
-    </message>
-    <message>
-        <source>Cannot create the folder %1 for the records.</source>
-        <translation>無法建立紀錄資料夾 %1。</translation>
     </message>
     <message>
         <source>The database location has no file path.</source>
@@ -2176,10 +2152,6 @@
     <message>
         <source>%1 is not a file. It was not changed.</source>
         <translation>%1 不是檔案，未做變更。</translation>
-    </message>
-    <message>
-        <source>Cannot connect to %1: %2</source>
-        <translation>無法連線至 %1：%2</translation>
     </message>
     <message>
         <source>setting up the connection</source>
@@ -2616,6 +2588,70 @@
     <message>
         <source>Error while %1: no id was returned.</source>
         <translation>%1時發生錯誤：未傳回 ID。</translation>
+    </message>
+    <message>
+        <source>The password comes from libpq: the environment variable PGPASSWORD, a password file (~/.pgpass or the file named by PGPASSFILE, mode 0600, lines HOST:PORT:DATABASE:USER:PASSWORD) or a service file (PGSERVICEFILE or ~/.pg_service.conf, chosen with postgresql://?service=NAME).</source>
+        <translation>密碼由 libpq 取得：環境變數 PGPASSWORD、密碼檔（~/.pgpass 或 PGPASSFILE 指定的檔案，權限 0600，每行 HOST:PORT:DATABASE:USER:PASSWORD）或服務檔（PGSERVICEFILE 或 ~/.pg_service.conf，以 postgresql://?service=NAME 選擇）。</translation>
+    </message>
+    <message>
+        <source> The password file %1 has mode %2: libpq ignores it until only its owner may read it (chmod 600 %1).</source>
+        <translation> 密碼檔 %1 的權限為 %2：在只有擁有者可讀之前 libpq 會忽略它（chmod 600 %1）。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location contains a password; SoftCPM refuses it there (a command line is readable by every user of this machine, and settings are kept in a file). Give %1 without the password. %2</source>
+        <translation>PostgreSQL 位置含有密碼；SoftCPM 拒絕於此處使用密碼（本機所有使用者都能讀取命令列，設定則存於檔案中）。請提供不含密碼的 %1。%2</translation>
+    </message>
+    <message>
+        <source>%1 is read-only for this user (%2); SoftCPM needs to write to its records database. It was not changed.</source>
+        <translation>%1 對此使用者為唯讀（%2）；SoftCPM 需要寫入其紀錄資料庫。檔案未被變更。</translation>
+    </message>
+    <message>
+        <source>The folder %1 is read-only for this user (%2); SoftCPM needs to create the database&apos;s -wal and -shm files there. %3 was not changed.</source>
+        <translation>資料夾 %1 對此使用者為唯讀（%2）；SoftCPM 需要在其中建立資料庫的 -wal 與 -shm 檔案。%3 未被變更。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location must start with postgresql:// (two slashes); expected %1.</source>
+        <translation>PostgreSQL 位置必須以 postgresql://（兩個斜線）開頭；應為 %1。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location is not a valid URL; expected %1, with special characters in the user name percent-encoded (%40 for @, %3A for :, %2F for /).</source>
+        <translation>PostgreSQL 位置不是有效的 URL；應為 %1，使用者名稱中的特殊字元需以百分比編碼（@ 為 %40、: 為 %3A、/ 為 %2F）。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location must not end with &quot;#...&quot;.</source>
+        <translation>PostgreSQL 位置不得以「#...」結尾。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location takes one option, ?service=NAME (a service of the PostgreSQL service file); nothing else after the database name.</source>
+        <translation>PostgreSQL 位置只接受一個選項 ?service=NAME（PostgreSQL 服務檔中的服務）；資料庫名稱之後不可有其他內容。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL service name may hold letters, digits, &apos;_&apos;, &apos;.&apos; and &apos;-&apos; (1 to 63 characters).</source>
+        <translation>PostgreSQL 服務名稱可包含字母、數字、「_」、「.」與「-」（1 至 63 個字元）。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location has no host; expected %1.</source>
+        <translation>PostgreSQL 位置沒有主機；應為 %1。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location has no user name; expected %1.</source>
+        <translation>PostgreSQL 位置沒有使用者名稱；應為 %1。</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL location needs one database name after the host (%1).</source>
+        <translation>PostgreSQL 位置在主機之後需要一個資料庫名稱（%1）。</translation>
+    </message>
+    <message>
+        <source>Cannot create the folder for the records: %1</source>
+        <translation>無法建立紀錄資料夾：%1</translation>
+    </message>
+    <message>
+        <source>%1 does not exist; nothing was created (a new records database is created by &quot;softcpm-cli user add&quot; or on request).</source>
+        <translation>%1 不存在；未建立任何內容（新的紀錄資料庫由「softcpm-cli user add」或明確要求時建立）。</translation>
+    </message>
+    <message>
+        <source>Cannot connect to %1: %2%3</source>
+        <translation>無法連線至 %1：%2%3</translation>
     </message>
 </context>
 <context>
@@ -3603,14 +3639,6 @@
         <translation>PostgreSQL 使用者</translation>
     </message>
     <message>
-        <source>Pass&amp;word:</source>
-        <translation>密碼(&amp;W)：</translation>
-    </message>
-    <message>
-        <source>PostgreSQL password</source>
-        <translation>PostgreSQL 密碼</translation>
-    </message>
-    <message>
         <source>A change of the database takes effect at the next start of SoftCPM.</source>
         <translation>資料庫的變更將於下次啟動 SoftCPM 時生效。</translation>
     </message>
@@ -3729,6 +3757,10 @@
     <message>
         <source>B&amp;rowse…</source>
         <translation>瀏覽(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>The password is not stored here: PostgreSQL takes it from the environment variable PGPASSWORD or from the file ~/.pgpass (readable only by you, chmod 600; one line HOST:PORT:DATABASE:USER:PASSWORD).</source>
+        <translation>密碼不會儲存在此：PostgreSQL 從環境變數 PGPASSWORD 或檔案 ~/.pgpass 取得（僅您可讀，chmod 600；每行 HOST:PORT:DATABASE:USER:PASSWORD）。</translation>
     </message>
 </context>
 <context>

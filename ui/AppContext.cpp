@@ -3,12 +3,14 @@
 #include <utility>
 
 #include "ui/SessionHost.h"
+#include "ui/records/PrivateFiles.h"
 
 namespace softcpm {
 
 AppContext::AppContext(std::unique_ptr<Database> database, std::unique_ptr<RigFactory> factory,
                        bool lockStep, QObject* parent)
     : QObject(parent), m_database(std::move(database)), m_factory(std::move(factory)) {
+    makeSettingsFileOwnerOnly(m_settings);  // it names the records and the devices
     if (m_database) {
         m_records = std::make_unique<RecordStore>(*m_database);
     }

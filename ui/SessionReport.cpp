@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 
 namespace softcpm {
@@ -406,8 +407,9 @@ bool renderSessionReportPdf(const SessionReportData& data, const QString& path, 
         return fail(tr("the PDF report needs a QApplication (Qwt plots are widgets)"));
     }
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        return fail(tr("%1: cannot be written: %2").arg(path, file.errorString()));
+    QString fileError;
+    if (!openPrivateSaveFile(file, &fileError)) {  // patient data: owner-only
+        return fail(fileError);
     }
     const SessionRecord& s = data.session;
     {
@@ -540,8 +542,8 @@ bool renderSessionReportPdf(const SessionReportData& data, const QString& path, 
                      {0.09, 0.15, 0.17, 0.17, 0.09, 0.09, 0.07, 0.17}, rows);
         painter.end();
     }
-    if (!file.commit()) {
-        return fail(tr("%1: cannot be written: %2").arg(path, file.errorString()));
+    if (!commitPrivateSaveFile(file, &fileError)) {
+        return fail(fileError);
     }
     return true;
 }

@@ -387,7 +387,8 @@ bool SessionsPage::exportSelected(const QString& dir) {
     const DatabaseLocation location = m_context.database()->location();
     return startJob(tr("Exporting session %1…").arg(id), [this, location, id, target] {
         {
-            const std::unique_ptr<Database> db = Database::open(location);
+            const std::unique_ptr<Database> db =
+                Database::open(location, Database::OpenMode::OpenExisting);
             exportSessionFiles(*db, id, target);
         }
         return Continuation([this, id, target] {
@@ -415,7 +416,8 @@ bool SessionsPage::writeReport(const QString& path) {
     return startJob(tr("Writing the report of session %1…").arg(id), [this, location, id, target] {
         auto data = std::make_shared<SessionReportData>();
         {
-            const std::unique_ptr<Database> db = Database::open(location);
+            const std::unique_ptr<Database> db =
+                Database::open(location, Database::OpenMode::OpenExisting);
             *data = loadSessionReportData(*db, id);
         }
         return Continuation([this, data, id, target] {

@@ -22,6 +22,7 @@
 #include "ui/LanguageManager.h"
 #include "ui/SessionHost.h"
 #include "ui/records/Database.h"
+#include "ui/records/PrivateFiles.h"
 
 namespace softcpm {
 
@@ -90,19 +91,19 @@ void SettingsDialog::buildUi() {
     m_userLabel = new QLabel(m_databaseBox);
     m_user = new QLineEdit(m_databaseBox);
     m_user->setObjectName(QStringLiteral("postgresUser"));
-    m_passwordLabel = new QLabel(m_databaseBox);
-    m_password = new QLineEdit(m_databaseBox);
-    m_password->setObjectName(QStringLiteral("postgresPassword"));
-    m_password->setEchoMode(QLineEdit::Password);
     const std::pair<QLabel*, QWidget*> rows[] = {{m_hostLabel, m_host},
                                                  {m_portLabel, m_port},
                                                  {m_databaseNameLabel, m_databaseName},
-                                                 {m_userLabel, m_user},
-                                                 {m_passwordLabel, m_password}};
+                                                 {m_userLabel, m_user}};
     for (const auto& [label, field] : rows) {
         label->setBuddy(field);
         databaseForm->addRow(label, field);
     }
+    // No password field: a password in the settings file would be readable from the disk.
+    m_passwordNote = new QLabel(m_databaseBox);
+    m_passwordNote->setObjectName(QStringLiteral("postgresPasswordNote"));
+    m_passwordNote->setWordWrap(true);
+    databaseForm->addRow(m_passwordNote);
     m_databaseNote = new QLabel(m_databaseBox);
     m_databaseNote->setWordWrap(true);
     databaseForm->addRow(m_databaseNote);
@@ -197,8 +198,10 @@ void SettingsDialog::retranslateUi() {
     m_databaseName->setAccessibleName(tr("PostgreSQL database name"));
     m_userLabel->setText(tr("&User:"));
     m_user->setAccessibleName(tr("PostgreSQL user"));
-    m_passwordLabel->setText(tr("Pass&word:"));
-    m_password->setAccessibleName(tr("PostgreSQL password"));
+    m_passwordNote->setText(
+        tr("The password is not stored here: PostgreSQL takes it from the environment "
+           "variable PGPASSWORD or from the file ~/.pgpass (readable only by you, chmod 600; "
+           "one line HOST:PORT:DATABASE:USER:PASSWORD)."));
     m_databaseNote->setText(
         tr("A change of the database takes effect at the next start of SoftCPM."));
 
@@ -258,7 +261,6 @@ void SettingsDialog::loadValues() {
         m_port->setValue(location.port);
         m_databaseName->setText(location.databaseName);
         m_user->setText(location.user);
-        m_password->setText(location.password);
     }
     updateDatabaseFields();
 
@@ -281,9 +283,9 @@ void SettingsDialog::updateDatabaseFields() {
     for (QWidget* widget :
          {static_cast<QWidget*>(m_host), static_cast<QWidget*>(m_port),
           static_cast<QWidget*>(m_databaseName), static_cast<QWidget*>(m_user),
-          static_cast<QWidget*>(m_password), static_cast<QWidget*>(m_hostLabel),
+          static_cast<QWidget*>(m_passwordNote), static_cast<QWidget*>(m_hostLabel),
           static_cast<QWidget*>(m_portLabel), static_cast<QWidget*>(m_databaseNameLabel),
-          static_cast<QWidget*>(m_userLabel), static_cast<QWidget*>(m_passwordLabel)}) {
+          static_cast<QWidget*>(m_userLabel)}) {
         widget->setEnabled(!sqlite);
     }
 }
@@ -344,9 +346,9 @@ QString SettingsDialog::locationText(QString* error) const {
         };
         // Concatenated, not arg(): the encoded values contain "%40"-style markers.
         text = QStringLiteral("postgresql://") + encode(m_user->text().trimmed()) +
-               QLatin1Char(':') + encode(m_password->text()) + QLatin1Char('@') +
-               m_host->text().trimmed() + QLatin1Char(':') + QString::number(m_port->value()) +
-               QLatin1Char('/') + encode(m_databaseName->text().trimmed());
+               QLatin1Char('@') + m_host->text().trimmed() + QLatin1Char(':') +
+               QString::number(m_port->value()) + QLatin1Char('/') +
+               encode(m_databaseName->text().trimmed());
     }
     try {
         DatabaseLocation::parse(text);
@@ -413,6 +415,7 @@ bool SettingsDialog::apply() {
                           QDir::fromNativeSeparators(m_deviceConfig->text().trimmed()));
     }
     settings.sync();
+    makeSettingsFileOwnerOnly(settings);
     if (settings.status() != QSettings::NoError) {
         showError(tr("The settings could not be saved (%1).").arg(settings.fileName()));
         return false;

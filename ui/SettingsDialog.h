@@ -98,8 +98,7 @@ private:
     QLineEdit* m_databaseName = nullptr;
     QLabel* m_userLabel = nullptr;
     QLineEdit* m_user = nullptr;
-    QLabel* m_passwordLabel = nullptr;
-    QLineEdit* m_password = nullptr;
+    QLabel* m_passwordNote = nullptr;  ///< where the password comes from (never stored here)
     QLabel* m_databaseNote = nullptr;
 
     QGroupBox* m_securityBox = nullptr;

@@ -48,8 +48,7 @@ bool postgresAdmin(const DatabaseLocation& server, const QString& sql) {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection);
         db.setHostName(server.host);
         db.setPort(server.port);
-        db.setUserName(server.user);
-        db.setPassword(server.password);
+        db.setUserName(server.user);  // the password: PGPASSWORD or PGPASSFILE
         db.setDatabaseName(server.databaseName);
         QSqlQuery q(db);
         ok = db.open() && q.exec(sql);
@@ -70,8 +69,7 @@ struct BenchDatabase {
     explicit BenchDatabase(bool postgres)
         : dir(QStringLiteral("/tmp/softcpm-records-bench-XXXXXX")) {
         if (postgres) {
-            server =
-                DatabaseLocation::parse(QString::fromUtf8(qgetenv("SOFTCPM_TEST_POSTGRES_URL")));
+            server = *test_support::postgresTestServer();  // havePostgres() checked it is set
             scratchName = QStringLiteral("softcpm_bench_%1_%2")
                               .arg(QCoreApplication::applicationPid())
                               .arg(QRandomGenerator::global()->generate());

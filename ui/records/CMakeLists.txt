@@ -5,6 +5,7 @@ add_library(softcpm_records STATIC
   RecordTypes.h RecordTypes.cpp
   PasswordHasher.h PasswordHasher.cpp
   Schema.h Schema.cpp
+  PrivateFiles.h PrivateFiles.cpp
   Database.h Database.cpp
   RecordStore.h RecordStore.cpp
   SessionMetrics.h SessionMetrics.cpp

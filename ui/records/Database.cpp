@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <unistd.h>
 
 #include <QCoreApplication>
 #include <QDir>
@@ -15,19 +16,61 @@
 #include <QStringList>
 #include <QSysInfo>
 #include <QUrl>
+#include <QUrlQuery>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <vector>
 
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/Schema.h"
 
 namespace softcpm {
 
 namespace {
 
+const QString kPostgresForm = QStringLiteral("postgresql://USER@HOST:PORT/DATABASE");
 const QString kFormatHint =
-    QStringLiteral("a file path, sqlite:PATH or postgresql://USER:PASSWORD@HOST:PORT/DATABASE");
+    QStringLiteral("a file path, sqlite:PATH or postgresql://USER@HOST:PORT/DATABASE");
+
+/// Where libpq finds the password instead (the location never holds one).
+QString passwordSourcesHint() {
+    return QCoreApplication::translate(
+        "softcpm::Records",
+        "The password comes from libpq: the environment variable PGPASSWORD, a password file "
+        "(~/.pgpass or the file named by PGPASSFILE, mode 0600, lines "
+        "HOST:PORT:DATABASE:USER:PASSWORD) or a service file (PGSERVICEFILE or "
+        "~/.pg_service.conf, chosen with postgresql://?service=NAME).");
+}
+
+/// For a refused connection that lacks or got a wrong password: where libpq looks, and a
+/// password file it ignores because others may read it. Empty for other errors.
+QString passwordProblemHint(const QString& error) {
+    if (!error.contains(QLatin1String("password"), Qt::CaseInsensitive)) return {};
+    QString hint = QStringLiteral(" ") + passwordSourcesHint();
+    QString passFile = qEnvironmentVariable("PGPASSFILE");
+    if (passFile.isEmpty()) passFile = QDir::home().filePath(QStringLiteral(".pgpass"));
+    struct stat st {};
+    if (::stat(QFile::encodeName(passFile).constData(), &st) == 0 && (st.st_mode & 077) != 0) {
+        hint += QCoreApplication::translate("softcpm::Records",
+                                            " The password file %1 has mode %2: libpq ignores "
+                                            "it until only its owner may read it (chmod 600 %1).")
+                    .arg(passFile)
+                    .arg(st.st_mode & 0777, 4, 8, QLatin1Char('0'));
+    }
+    return hint;
+}
+
+QString passwordInLocationMessage() {
+    return QCoreApplication::translate(
+               "softcpm::Records",
+               "The PostgreSQL location contains a password; SoftCPM refuses it there (a "
+               "command line is readable by every user of this machine, and settings are "
+               "kept in a file). Give %1 without the password. %2")
+        .arg(kPostgresForm, passwordSourcesHint());
+}
 
 QString newConnectionName() {
     static std::atomic<quint64> counter{0};
@@ -216,6 +259,59 @@ bool inspectExistingSqliteFile(const QString& path) {
     return true;
 }
 
+/// Refuses a database that this process may not write, or whose folder it may not write
+/// (SQLite creates the -wal and -shm files beside it), as read-only: never as damaged.
+void requireWritable(const QString& path) {
+    const QByteArray file = QFile::encodeName(path);
+    if (::access(file.constData(), F_OK) == 0 && ::access(file.constData(), R_OK | W_OK) != 0) {
+        const int error = errno;
+        throw DatabaseReadOnly(QCoreApplication::translate(
+                                   "softcpm::Records",
+                                   "%1 is read-only for this user (%2); SoftCPM needs to write "
+                                   "to its records database. It was not changed.")
+                                   .arg(path, osErrorText(error)));
+    }
+    const QString folder = QFileInfo(path).absolutePath();
+    if (::access(QFile::encodeName(folder).constData(), W_OK | X_OK) != 0) {
+        const int error = errno;
+        throw DatabaseReadOnly(
+            QCoreApplication::translate(
+                "softcpm::Records",
+                "The folder %1 is read-only for this user (%2); SoftCPM needs to create the "
+                "database's -wal and -shm files there. %3 was not changed.")
+                .arg(folder, osErrorText(error), path));
+    }
+}
+
+/// Removes the -wal and -shm files that opening created beside an existing database, unless
+/// keep() is called (the database was accepted). A -wal that holds data is never removed.
+class SidecarCleanup {
+public:
+    explicit SidecarCleanup(const QString& path) : m_path(path) {
+        for (const char* suffix : kSidecars) {
+            m_existed.push_back(QFileInfo::exists(path + QLatin1String(suffix)));
+        }
+    }
+    ~SidecarCleanup() {
+        if (m_keep) return;
+        for (std::size_t i = 0; i < std::size(kSidecars); ++i) {
+            const QString sidecar = m_path + QLatin1String(kSidecars[i]);
+            if (m_existed[i]) continue;
+            const QFileInfo info(sidecar);
+            if (info.exists() && (info.size() == 0 || i == 1)) QFile::remove(sidecar);
+        }
+    }
+    SidecarCleanup(const SidecarCleanup&) = delete;
+    SidecarCleanup& operator=(const SidecarCleanup&) = delete;
+    void keep() { m_keep = true; }
+
+private:
+    static constexpr const char* kSidecars[] = {"-wal", "-shm"};
+    QString m_path;
+    std::vector<bool> m_existed;
+    bool m_keep = false;
+};
+
 /// The advisory-lock class of "this session is being recorded" (PostgreSQL two-key locks do not
 /// overlap the single-key migration lock).
 constexpr int kSessionLockClass = 5420322;
@@ -249,6 +345,16 @@ DatabaseLocation DatabaseLocation::parse(const QString& input) {
         location.sqlitePath = QFileInfo(path).absoluteFilePath();
         return location;
     }
+    static const QRegularExpression postgresWithoutSlashes(
+        QStringLiteral("^postgres(ql)?:(?!//)"), QRegularExpression::CaseInsensitiveOption);
+    if (postgresWithoutSlashes.match(text).hasMatch()) {
+        // Never taken as a file path (that would create a folder named after the text).
+        throw InvalidRecord(QCoreApplication::translate(
+                                "softcpm::Records",
+                                "The PostgreSQL location must start with postgresql:// (two "
+                                "slashes); expected %1.")
+                                .arg(kPostgresForm));
+    }
     if (scheme.hasMatch()) {
         const QString name = scheme.captured(1).toLower();
         if (name != QLatin1String("postgresql") && name != QLatin1String("postgres")) {
@@ -258,12 +364,13 @@ DatabaseLocation DatabaseLocation::parse(const QString& input) {
                     .arg(name, kFormatHint));
         }
         // The port is checked first: QUrl only says "invalid" for an out-of-range port.
-        static const QRegularExpression portPattern(QStringLiteral("^[^/]*:(\\d+)(/|$)"));
+        static const QRegularExpression portPattern(QStringLiteral("^[^/?]*:(\\d+)(/|\\?|$)"));
         const QRegularExpressionMatch portMatch =
-            portPattern.match(text.mid(text.lastIndexOf(QLatin1Char('@')) + 1));
+            portPattern.match(text.mid(scheme.capturedLength()));
         if (portMatch.hasMatch()) {
-            const qint64 port = portMatch.captured(1).toLongLong();
-            if (port < 1 || port > 65535) {
+            bool ok = false;
+            const qint64 port = portMatch.captured(1).toLongLong(&ok);
+            if (!ok || port < 1 || port > 65535) {
                 throw InvalidRecord(QCoreApplication::translate(
                                         "softcpm::Records",
                                         "The PostgreSQL port must be between 1 and 65535 (got %1).")
@@ -272,53 +379,71 @@ DatabaseLocation DatabaseLocation::parse(const QString& input) {
         }
         const QUrl url(text, QUrl::StrictMode);
         if (!url.isValid()) {
-            // Never echo the text: it holds the password.
+            // Never echo the text: it may hold a password.
             throw InvalidRecord(QCoreApplication::translate(
-                "softcpm::Records",
-                "The PostgreSQL location is malformed; expected "
-                "postgresql://USER:PASSWORD@HOST:PORT/DATABASE, with special "
-                "characters in the user name or password percent-encoded "
-                "(%40 for @, %3A for :, %2F for /)."));
+                                    "softcpm::Records",
+                                    "The PostgreSQL location is not a valid URL; expected %1, "
+                                    "with special characters in the user name percent-encoded "
+                                    "(%40 for @, %3A for :, %2F for /).")
+                                    .arg(kPostgresForm));
+        }
+        if (!url.password(QUrl::FullyEncoded).isEmpty() || url.authority(QUrl::FullyEncoded)
+                                                               .section(QLatin1Char('@'), 0, -2)
+                                                               .contains(QLatin1Char(':'))) {
+            throw InvalidRecord(passwordInLocationMessage());
         }
         location.kind = Kind::Postgres;
         location.host = url.host(QUrl::FullyDecoded);
         location.user = url.userName(QUrl::FullyDecoded);
-        location.password = url.password(QUrl::FullyDecoded);
         QString path = url.path(QUrl::FullyDecoded);
         if (path.startsWith(QLatin1Char('/'))) path = path.mid(1);
         location.databaseName = path;
-        const int port = url.port(5432);
-        if (location.host.isEmpty()) {
-            throw InvalidRecord(
-                QCoreApplication::translate("softcpm::Records",
-                                            "The PostgreSQL location has no host; expected "
-                                            "postgresql://USER:PASSWORD@HOST:PORT/DATABASE."));
-        }
-        if (location.user.isEmpty()) {
-            throw InvalidRecord(
-                QCoreApplication::translate("softcpm::Records",
-                                            "The PostgreSQL location has no user name; expected "
-                                            "postgresql://USER:PASSWORD@HOST:PORT/DATABASE."));
-        }
-        if (location.databaseName.isEmpty() || location.databaseName.contains(QLatin1Char('/'))) {
+        if (url.hasFragment()) {
             throw InvalidRecord(QCoreApplication::translate(
-                "softcpm::Records",
-                "The PostgreSQL location needs one database name after the "
-                "host (postgresql://USER:PASSWORD@HOST:PORT/DATABASE)."));
+                "softcpm::Records", "The PostgreSQL location must not end with \"#...\"."));
         }
-        if (port < 1 || port > 65535) {
+        if (url.hasQuery()) {
+            const QUrlQuery query(url);
+            const auto items = query.queryItems(QUrl::FullyDecoded);
+            if (items.size() != 1 || items.front().first != QLatin1String("service") ||
+                items.front().second.isEmpty()) {
+                throw InvalidRecord(QCoreApplication::translate(
+                    "softcpm::Records",
+                    "The PostgreSQL location takes one option, ?service=NAME (a service of "
+                    "the PostgreSQL service file); nothing else after the database name."));
+            }
+            static const QRegularExpression serviceName(QStringLiteral("^[A-Za-z0-9_.-]{1,63}$"));
+            if (!serviceName.match(items.front().second).hasMatch()) {
+                throw InvalidRecord(QCoreApplication::translate(
+                    "softcpm::Records",
+                    "The PostgreSQL service name may hold letters, digits, '_', '.' and '-' "
+                    "(1 to 63 characters)."));
+            }
+            location.service = items.front().second;
+        }
+        // With a service, the service file may give host, port, user and database.
+        const bool service = !location.service.isEmpty();
+        location.port = url.port(service ? 0 : 5432);
+        if (location.host.isEmpty() && !service) {
+            throw InvalidRecord(
+                QCoreApplication::translate("softcpm::Records",
+                                            "The PostgreSQL location has no host; expected %1.")
+                    .arg(kPostgresForm));
+        }
+        if (location.user.isEmpty() && !service) {
             throw InvalidRecord(
                 QCoreApplication::translate(
-                    "softcpm::Records", "The PostgreSQL port must be between 1 and 65535 (got %1).")
-                    .arg(port));
+                    "softcpm::Records", "The PostgreSQL location has no user name; expected %1.")
+                    .arg(kPostgresForm));
         }
-        if (url.hasQuery() || url.hasFragment()) {
+        if ((location.databaseName.isEmpty() && !service) ||
+            location.databaseName.contains(QLatin1Char('/'))) {
             throw InvalidRecord(QCoreApplication::translate(
-                "softcpm::Records",
-                "The PostgreSQL location must not have options after the "
-                "database name (\"?...\" or \"#...\")."));
+                                    "softcpm::Records",
+                                    "The PostgreSQL location needs one database name after the "
+                                    "host (%1).")
+                                    .arg(kPostgresForm));
         }
-        location.port = port;
         return location;
     }
     location.kind = Kind::Sqlite;
@@ -332,10 +457,11 @@ DatabaseLocation DatabaseLocation::defaultLocation() {
         throw RecordsError(QCoreApplication::translate(
             "softcpm::Records", "This system has no folder for application data."));
     }
-    if (!QDir().mkpath(dir)) {
+    QString error;
+    if (!makePrivateDirectory(dir, &error)) {
         throw RecordsError(QCoreApplication::translate(
-                               "softcpm::Records", "Cannot create the folder %1 for the records.")
-                               .arg(dir));
+                               "softcpm::Records", "Cannot create the folder for the records: %1")
+                               .arg(error));
     }
     DatabaseLocation location;
     location.kind = Kind::Sqlite;
@@ -345,16 +471,20 @@ DatabaseLocation DatabaseLocation::defaultLocation() {
 
 QString DatabaseLocation::displayName() const {
     if (kind == Kind::Sqlite) return sqlitePath;
-    QString hostPart = host.contains(QLatin1Char(':')) ? QStringLiteral("[%1]").arg(host) : host;
-    return QStringLiteral("postgresql://%1@%2:%3/%4")
-        .arg(user, hostPart)
-        .arg(port)
-        .arg(databaseName);
+    QString text = QStringLiteral("postgresql://");
+    if (!user.isEmpty()) text += user + QLatin1Char('@');
+    text += host.contains(QLatin1Char(':')) ? QStringLiteral("[%1]").arg(host) : host;
+    if (port != 0) text += QLatin1Char(':') + QString::number(port);
+    if (!databaseName.isEmpty()) text += QLatin1Char('/') + databaseName;
+    if (!service.isEmpty()) text += QStringLiteral("?service=") + service;
+    return text;
 }
 
 // --- Database ----------------------------------------------------------------------------------
 
-std::unique_ptr<Database> Database::open(const DatabaseLocation& location) {
+std::unique_ptr<Database> Database::open(const DatabaseLocation& location, OpenMode mode) {
+    // Declared first, so that it runs after the connection below is closed.
+    std::optional<SidecarCleanup> sidecars;
     std::unique_ptr<Database> db(new Database);
     db->m_location = location;
     const bool postgres = location.kind == DatabaseLocation::Kind::Postgres;
@@ -374,14 +504,27 @@ std::unique_ptr<Database> Database::open(const DatabaseLocation& location) {
                                        "softcpm::Records", "%1 is not a file. It was not changed.")
                                        .arg(name));
             }
+            requireWritable(location.sqlitePath);
+            // A file refused below keeps no -wal/-shm of ours beside it.
+            sidecars.emplace(location.sqlitePath);
             creating = !inspectExistingSqliteFile(location.sqlitePath);
         } else {
-            if (!QDir().mkpath(info.absolutePath())) {
+            if (mode == OpenMode::OpenExisting) {
+                throw DatabaseMissing(QCoreApplication::translate(
+                                          "softcpm::Records",
+                                          "%1 does not exist; nothing was created (a new records "
+                                          "database is created by \"softcpm-cli user add\" or "
+                                          "on request).")
+                                          .arg(name));
+            }
+            QString error;
+            if (!makePrivateDirectory(info.absolutePath(), &error)) {
                 throw RecordsError(
                     QCoreApplication::translate("softcpm::Records",
-                                                "Cannot create the folder %1 for the records.")
-                        .arg(info.absolutePath()));
+                                                "Cannot create the folder for the records: %1")
+                        .arg(error));
             }
+            requireWritable(location.sqlitePath);
             creating = true;
         }
     } else {
@@ -404,6 +547,7 @@ std::unique_ptr<Database> Database::open(const DatabaseLocation& location) {
         throw RecordsError(newerSchemaMessage(name, db->m_schemaVersion));
     }
     if (creating) restrictToOwner(location.sqlitePath);
+    if (sidecars) sidecars->keep();
     return db;
 }
 
@@ -422,16 +566,21 @@ void Database::connect(bool creating) {
                                      m_connectionName);
     const QString name = m_location.displayName();
     if (postgres) {
+        // No password here: libpq reads PGPASSWORD, the password file or the service file.
         m_db.setHostName(m_location.host);
-        m_db.setPort(m_location.port);
+        if (m_location.port != 0) m_db.setPort(m_location.port);
         m_db.setUserName(m_location.user);
-        m_db.setPassword(m_location.password);
         m_db.setDatabaseName(m_location.databaseName);
-        m_db.setConnectOptions(QStringLiteral("connect_timeout=10"));
+        QString options = QStringLiteral("connect_timeout=10");
+        if (!m_location.service.isEmpty()) {
+            options += QStringLiteral(";service=") + m_location.service;  // parse() checked it
+        }
+        m_db.setConnectOptions(options);
         if (!m_db.open()) {
             throw RecordsError(
-                QCoreApplication::translate("softcpm::Records", "Cannot connect to %1: %2")
-                    .arg(name, m_db.lastError().text()));
+                QCoreApplication::translate("softcpm::Records", "Cannot connect to %1: %2%3")
+                    .arg(name, m_db.lastError().text().trimmed(),
+                         passwordProblemHint(m_db.lastError().text())));
         }
         execSql(m_db, QStringLiteral("SET client_min_messages TO warning"),
                 QCoreApplication::translate("softcpm::Records", "setting up the connection"));

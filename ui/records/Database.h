@@ -18,21 +18,39 @@ namespace softcpm {
 
 /// Where the records live.
 ///   "PATH" or "sqlite:PATH"              an SQLite file (created 0600 on first open)
-///   "postgresql://USER:PASS@HOST:PORT/DB" a PostgreSQL database (schema created on first open)
+///   "postgresql://USER@HOST:PORT/DB"      a PostgreSQL database (schema created on first open)
+///   "postgresql://?service=NAME"          the same, described by a PostgreSQL service file
+/// A location never holds a password: libpq finds it in PGPASSWORD, a password file (~/.pgpass
+/// or PGPASSFILE, mode 0600) or a service file, so that it is never on a command line or in
+/// the settings.
 struct DatabaseLocation {
     enum class Kind { Sqlite, Postgres };
     Kind kind = Kind::Sqlite;
     QString sqlitePath;
-    QString host, user, password, databaseName;
-    int port = 5432;
+    QString host, user, databaseName, service;
+    int port = 5432;  ///< 0: not given (the service file or libpq's default decides)
 
-    /// Parses a location; throws InvalidRecord naming the problem. Any thread.
+    /// Parses a location; throws InvalidRecord naming the problem (a location with a password,
+    /// or "postgresql:" without "//", is refused with how to do it instead). Any thread.
     static DatabaseLocation parse(const QString& text);
     /// The default SQLite file: QStandardPaths::AppDataLocation/softcpm.sqlite. Any thread
     /// after QCoreApplication exists.
     static DatabaseLocation defaultLocation();
-    /// Printable, without the password. Any thread.
+    /// Printable (it never holds a secret). Any thread.
     QString displayName() const;
+};
+
+/// The SQLite file named does not exist and was not created (Database::OpenMode::OpenExisting).
+class DatabaseMissing : public InvalidRecord {
+public:
+    using InvalidRecord::InvalidRecord;
+};
+
+/// The SQLite file, or its folder, may not be written by this process: reported as such, never
+/// as damaged. Nothing was changed.
+class DatabaseReadOnly : public InvalidRecord {
+public:
+    using InvalidRecord::InvalidRecord;
 };
 
 /// A connection, bound to the thread that opened it (Qt SQL's rule). The writer thread opens
@@ -41,12 +59,21 @@ class Database {
 public:
     static constexpr int kSchemaVersion = 2;  ///< the schema this program writes
 
-    /// Opens (creates on first use), verifies and migrates. SQLite: WAL, foreign_keys=ON,
-    /// synchronous=FULL, busy_timeout; the file and its -wal/-shm are mode 0600.
-    /// Throws RecordsError: cannot open, not a SoftCPM database, damaged, schema newer than
-    /// kSchemaVersion ("was written by a newer SoftCPM (schema N); this program knows M").
-    /// The thread that calls it owns the connection.
-    static std::unique_ptr<Database> open(const DatabaseLocation& location);
+    /// Whether open() may create a missing SQLite file (and its missing folders, 0700).
+    enum class OpenMode {
+        CreateIfMissing,  ///< first start of the GUI, "user add" on a new path, tests
+        OpenExisting,     ///< every command that works on existing records
+    };
+
+    /// Opens (creates a missing SQLite file only with CreateIfMissing), verifies and migrates.
+    /// SQLite: WAL, foreign_keys=ON, synchronous=FULL, busy_timeout; the file and its -wal/-shm
+    /// are mode 0600. Throws DatabaseMissing (OpenExisting and no file), DatabaseReadOnly (the
+    /// file or its folder may not be written), RecordsError: cannot open, not a SoftCPM
+    /// database, damaged, schema newer than kSchemaVersion ("was written by a newer SoftCPM
+    /// (schema N); this program knows M"). A refused file is left byte for byte as it was,
+    /// without -wal/-shm beside it. The thread that calls it owns the connection.
+    static std::unique_ptr<Database> open(const DatabaseLocation& location,
+                                          OpenMode mode = OpenMode::CreateIfMissing);
 
     /// A new connection to the same database for the calling thread (no migration).
     std::unique_ptr<Database> openAnother() const;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 
 namespace softcpm {
@@ -125,11 +126,8 @@ QJsonObject prescriptionJson(const Prescription& p) {
 }
 
 void writeOrThrow(const QString& path, const QByteArray& bytes) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        throw RecordsError(
-            QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString()));
-    }
+    QString error;
+    if (!writePrivateFile(path, bytes, &error)) throw RecordsError(error);
 }
 
 // --- import ---------------------------------------------------------------------------------
@@ -479,17 +477,13 @@ QJsonObject sessionSummaryJson(Database& db, qint64 sessionId) {
 
 void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir) {
     const QJsonObject summary = sessionSummaryJson(db, sessionId);  // throws if it is not there
-    if (!QDir().mkpath(dir)) {
-        throw RecordsError(QStringLiteral("%1: cannot create the directory").arg(dir));
-    }
+    QString error;
+    if (!makePrivateDirectory(dir, &error)) throw RecordsError(error);
     const QDir out(dir);
 
     const QString samplesPath = out.filePath(QStringLiteral("samples.csv"));
     QSaveFile samples(samplesPath);
-    if (!samples.open(QIODevice::WriteOnly)) {
-        throw RecordsError(
-            QStringLiteral("%1: cannot be written: %2").arg(samplesPath, samples.errorString()));
-    }
+    if (!openPrivateSaveFile(samples, &error)) throw RecordsError(error);
     QByteArray buffer = QByteArray(kSamplesCsvHeader) + '\n';
     buffer.reserve(1 << 20);
     bool writeOk = true;
@@ -501,10 +495,12 @@ void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir) {
         }
     });
     writeOk = writeOk && samples.write(buffer) == buffer.size();
-    if (!writeOk || !samples.commit()) {
-        throw RecordsError(
-            QStringLiteral("%1: cannot be written: %2").arg(samplesPath, samples.errorString()));
+    if (!writeOk) {
+        samples.cancelWriting();
+        throw RecordsError(QStringLiteral("%1: cannot be written (the old file is unchanged): %2")
+                               .arg(samplesPath, samples.errorString()));
     }
+    if (!commitPrivateSaveFile(samples, &error)) throw RecordsError(error);
 
     QByteArray events = QByteArray(kEventsCsvHeader) + '\n';
     for (const RecordedEvent& e : loadEvents(db, sessionId)) {

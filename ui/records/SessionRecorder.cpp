@@ -169,7 +169,7 @@ struct SessionRecorder::Impl {
     QString openConnection() {
         connectionTried = true;
         try {
-            db = Database::open(location);
+            db = Database::open(location, Database::OpenMode::OpenExisting);
             // A CLI or GUI started beside this one must not mark our live session interrupted.
             db->holdRunningSession(sessionId);
             if (options.connectionSetup) {
