@@ -140,18 +140,19 @@ SessionRig AppRigFactory::makeRig(const SessionRequest& request) const {
         joint.initialAngleDeg = c.restAngleDeg;
         joint.nominalPressureBar = c.nominalPressureBar;
         plant = joint.plant;
-        rig.device = std::make_unique<SimulatedJointDevice>(joint);
+        rig.device = std::make_unique<DeviceHandle>(std::make_unique<SimulatedJointDevice>(joint));
     } else if (const auto m = modbusPattern().match(m_spec); m.hasMatch()) {
         ModbusJointConfig modbus;
         modbus.host = m.captured(1).toStdString();
         modbus.port = m.captured(2).toInt();
         modbus.safePressureBar = c.nominalPressureBar;
-        rig.device = std::make_unique<ModbusJointDevice>(modbus);
+        rig.device = std::make_unique<DeviceHandle>(std::make_unique<ModbusJointDevice>(modbus));
     } else if (const auto m = comediPattern().match(m_spec); m.hasMatch()) {
         ComediDeviceConfig config = loadConfigOrDefault(m_configPath);  // throws InputError
         config.deviceFile = m.captured(1).toStdString();
         rig.calibration = calibrationJson(config);
-        rig.device = std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>());
+        rig.device = std::make_unique<DeviceHandle>(
+            std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>()));
     } else {
         throw std::invalid_argument(checkDeviceSpec(m_spec).toStdString());
     }
@@ -167,22 +168,23 @@ SessionRig AppRigFactory::makeRig(const SessionRequest& request) const {
     return rig;
 }
 
-std::unique_ptr<JointDevice> AppRigFactory::makeCalibrationDevice() const {
+std::unique_ptr<DeviceHandle> AppRigFactory::makeCalibrationDevice() const {
     if (isSimSpec(m_spec)) {
         SimulatedJointConfig joint;
         joint.samplePeriodS = kPeriodS;
-        return std::make_unique<SimulatedJointDevice>(joint);
+        return std::make_unique<DeviceHandle>(std::make_unique<SimulatedJointDevice>(joint));
     }
     if (const auto m = modbusPattern().match(m_spec); m.hasMatch()) {
         ModbusJointConfig modbus;
         modbus.host = m.captured(1).toStdString();
         modbus.port = m.captured(2).toInt();
-        return std::make_unique<ModbusJointDevice>(modbus);
+        return std::make_unique<DeviceHandle>(std::make_unique<ModbusJointDevice>(modbus));
     }
     if (const auto m = comediPattern().match(m_spec); m.hasMatch()) {
         ComediDeviceConfig config = loadConfigOrDefault(m_configPath);
         config.deviceFile = m.captured(1).toStdString();
-        return std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>());
+        return std::make_unique<DeviceHandle>(
+            std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>()));
     }
     throw std::invalid_argument(checkDeviceSpec(m_spec).toStdString());
 }

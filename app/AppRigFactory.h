@@ -38,7 +38,7 @@ public:
     /// Any thread (reads only this factory's spec and the device config file).
     SessionRig makeRig(const SessionRequest& request) const override;
 
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override;
+    std::unique_ptr<DeviceHandle> makeCalibrationDevice() const override;
     JointCalibration calibration() const override;
     QString calibrationPath() const override { return m_configPath; }
     QString saveCalibration(const JointCalibration& calibration) override;

@@ -508,6 +508,7 @@ int sessionCommand(const QStringList& args) {
     config.periodS = kPeriodS;
     config.cpu = cpu.isEmpty() ? -1 : cpu.toInt();
     ControlEngine engine(device, *controller, session, supervisor, load, config);
+    engine.setFaultInjector(&device);
 
     // --db: the session is recorded exactly as the GUI records it. The recorder is the only
     // consumer of the logger and event rings; this loop then follows the GUI rings.
@@ -573,7 +574,8 @@ int sessionCommand(const QStringList& args) {
             engine.post(scenario.commands[nextCommand++].command);
         }
         while (nextFault < scenario.faults.size() && scenario.faults[nextFault].timeS <= t) {
-            device.inject(scenario.faults[nextFault].fault, scenario.faults[nextFault].parameter);
+            engine.injectFault(scenario.faults[nextFault].fault,
+                               scenario.faults[nextFault].parameter);
             ++nextFault;
         }
     };

@@ -35,6 +35,10 @@ public:
     /// at the top of a tick. Control thread: no allocation; out-of-range indices are ignored.
     virtual void applyLiveParameter(std::size_t index, double value) noexcept = 0;
 
+    /// Current value of parameterSpecs()[index] (NaN for an out-of-range index), for the
+    /// engine's gain-change event. Control thread: no allocation.
+    virtual double liveParameter(std::size_t index) const noexcept = 0;
+
     /// Current value of a parameter; throws std::out_of_range for an unknown name. Off the loop.
     virtual double parameter(std::string_view name) const = 0;
 

@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 #include <type_traits>
 
 namespace softcpm {
 
-static_assert(std::is_trivially_copyable_v<CpmSessionConfig>,
-              "the mailbox copies CpmSessionConfig on the control thread: it must not allocate");
+static_assert(
+    std::is_trivially_copyable_v<CpmSessionConfig>,
+    "the command channel copies CpmSessionConfig on the control thread: it must not allocate");
 
 namespace {
 
@@ -227,7 +227,7 @@ CpmSession::CpmSession(const CpmSessionConfig& config) : m_config(config), m_acc
     m_ramp.start({config.restPressureBar, config.restPressureBar}, config.rampDownS);
 }
 
-std::string CpmSession::changeConfig(const CpmSessionConfig& config) {
+std::string CpmSession::acceptConfigChange(const CpmSessionConfig& config) {
     if (std::string error = validate(config); !error.empty()) {
         return error;
     }
@@ -247,19 +247,6 @@ std::string CpmSession::changeConfig(const CpmSessionConfig& config) {
         return std::string(field) + " cannot change while a session is in progress (state " +
                sessionStateName(s) + "); stop the session first";
     }
-    for (;;) {
-        std::uint8_t expected = m_mailboxState.load(std::memory_order_acquire);
-        if (expected == kMailboxReading) {
-            std::this_thread::yield();  // the control thread copies it within microseconds
-            continue;
-        }
-        if (m_mailboxState.compare_exchange_weak(expected, kMailboxWriting,
-                                                 std::memory_order_acquire)) {
-            break;
-        }
-    }
-    m_mailbox = config;
-    m_mailboxState.store(kMailboxFull, std::memory_order_release);
     m_accepted = config;
     return {};
 }
@@ -271,17 +258,11 @@ void CpmSession::publishNominalPeriod() noexcept {
     m_nominalPeriodS.store(c.pauseLowerS + c.pauseUpperS + 2.0 * stroke, std::memory_order_relaxed);
 }
 
-void CpmSession::applyPendingConfig(double timeS) noexcept {
-    std::uint8_t expected = kMailboxFull;
-    if (!m_mailboxState.compare_exchange_strong(expected, kMailboxReading,
-                                                std::memory_order_acquire)) {
-        return;  // nothing new, or being written right now: next tick
-    }
-    m_config = m_mailbox;
-    m_mailboxState.store(kMailboxEmpty, std::memory_order_release);
+void CpmSession::applyConfig(const CpmSessionConfig& config, double timeS) noexcept {
+    m_config = config;
     publishNominalPeriod();
     retarget();
-    pushSimple(EventKind::ParameterChanged, timeS, kNaN, kNaN);
+    pushSimple(EventKind::SessionConfigChanged, timeS, kNaN, kNaN);
 }
 
 /// Makes whatever is in progress follow the configuration in force.
@@ -507,8 +488,6 @@ SessionOutput CpmSession::update(const SessionInput& in) noexcept {
     }
     dt = std::min(dt, kMaxDtS);
     const CpmSessionConfig& c = m_config;
-
-    applyPendingConfig(in.timeS);
 
     const bool patientStopEdge = in.patientStop && !m_lastPatientStop;
     m_lastPatientStop = in.patientStop;

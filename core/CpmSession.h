@@ -86,7 +86,7 @@ enum class PatientStopReaction : std::uint8_t {
 
 /// Parameters of a session. Angles deg, speeds deg/s, accelerations deg/s^2, pressures bar
 /// (gauge), times s, torques N m. validate() states every allowed range. Plain data (trivially
-/// copyable, so it can go through the lock-free mailbox); any thread.
+/// copyable, so it can go through the engine's lock-free command ring); any thread.
 struct CpmSessionConfig {
     // --- profile (like CpmTrajectoryConfig, but generated online) ---
     double lowerDeg = -30.0;     ///< lower end, inside the machine range and the prescription
@@ -180,7 +180,7 @@ struct SessionOutput {
 /// One CPM session. Owned by the app; the control engine drives it on its thread.
 ///
 /// Threads: update(), command(), fault(), pollEvent() only on the control thread (they are
-/// noexcept, never allocate, lock or block). changeConfig() and validate() off the loop (any
+/// noexcept, never allocate, lock or block). acceptConfigChange() and validate() off the loop (any
 /// thread, they allocate). state() and nominalCyclePeriodS() from any thread. config() on the
 /// control thread, or anywhere while the engine is not running.
 class CpmSession {
@@ -204,13 +204,18 @@ public:
     CpmSession(const CpmSession&) = delete;
     CpmSession& operator=(const CpmSession&) = delete;
 
-    /// Validates @p config and hands it to the control thread, which applies it at the top of
-    /// its next update() (a ParameterChanged event); a later change not yet applied replaces
-    /// an earlier one. While a session is in progress (Checks to Finishing) the prescription
-    /// and the machine limit cannot change, and the new profile is checked against them. A
-    /// change mid-stroke retargets the stroke smoothly. Returns "" or the reason for the
-    /// refusal. Off the loop (allocates, may briefly wait for the control thread's copy).
-    std::string changeConfig(const CpmSessionConfig& config);
+    /// Validates @p config as a change of the running session: "" when it may be applied, else
+    /// the reason for the refusal. While a session is in progress (Checks to Finishing) the
+    /// prescription and the machine limit cannot change, and the new profile is checked
+    /// against them. An accepted config becomes the reference for the next check; the caller
+    /// then hands it to the control thread (ControlEngine's command channel), which calls
+    /// applyConfig(). Off the loop (allocates; any one thread at a time).
+    std::string acceptConfigChange(const CpmSessionConfig& config);
+
+    /// Puts a config accepted by acceptConfigChange() in force now, with a
+    /// SessionConfigChanged event; a change mid-stroke retargets the stroke smoothly.
+    /// Control thread (the engine calls it at the top of a tick, before update()).
+    void applyConfig(const CpmSessionConfig& config, double timeS) noexcept;
 
     /// Applies an operator command now (the engine calls it at the top of a tick, before
     /// update()). False when illegal in the present state: a CommandRefused event is queued
@@ -242,7 +247,7 @@ public:
         return m_nominalPeriodS.load(std::memory_order_relaxed);
     }
 
-    /// The configuration in effect (changes are applied at the next tick). Control thread, or
+    /// The configuration in effect (changes are applied by applyConfig()). Control thread, or
     /// any thread while update() is not running.
     const CpmSessionConfig& config() const noexcept { return m_config; }
 
@@ -274,12 +279,9 @@ private:
         int startCycle = 0;
     };
 
-    enum : std::uint8_t { kMailboxEmpty, kMailboxWriting, kMailboxFull, kMailboxReading };
-
     void transition(SessionState to, double timeS) noexcept;
     void pushEvent(const SessionEvent& event) noexcept;
     void pushSimple(EventKind kind, double timeS, double value, double limit) noexcept;
-    void applyPendingConfig(double timeS) noexcept;
     void enterSafeStop(double timeS) noexcept;
     void enterFinishing(double timeS) noexcept;
     void resetProfileProgress() noexcept;  ///< profile time, cycles, segment, range: to the start
@@ -342,11 +344,7 @@ private:
     std::size_t m_eventCount = 0;
     std::uint64_t m_eventsDropped = 0;
 
-    // Single-slot mailbox from changeConfig() to the control thread: the writer owns the copy
-    // only in Writing, the reader only in Reading, so neither ever sees a half-written config.
-    std::atomic<std::uint8_t> m_mailboxState{kMailboxEmpty};
-    CpmSessionConfig m_mailbox;
-    std::mutex m_changeMutex;     ///< off-loop callers of changeConfig() only
+    std::mutex m_changeMutex;     ///< off-loop callers of acceptConfigChange() only
     CpmSessionConfig m_accepted;  ///< last accepted config, guarded by m_changeMutex
 
     std::atomic<double> m_nominalPeriodS{0.0};

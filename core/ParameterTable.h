@@ -4,6 +4,7 @@
 /// validated and set by name (scenario files, the CLI, the tuning panel) without one
 /// hand-written if-chain per struct.
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -62,6 +63,12 @@ public:
         if (index < m_rows.size()) {
             p.*(m_rows[index].member) = value;
         }
+    }
+
+    /// The value of row @p index, NaN for an index out of range. Real-time safe.
+    double getByIndex(const Params& p, std::size_t index) const noexcept {
+        return index < m_rows.size() ? p.*(m_rows[index].member)
+                                     : std::numeric_limits<double>::quiet_NaN();
     }
 
     /// Reads one value by name; throws std::out_of_range for an unknown name.

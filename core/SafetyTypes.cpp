@@ -104,6 +104,12 @@ const char* eventKindName(EventKind kind) noexcept {
             return "parameter_changed";
         case EventKind::CommandRefused:
             return "command_refused";
+        case EventKind::SessionConfigChanged:
+            return "session_config_changed";
+        case EventKind::ModeEntered:
+            return "mode_entered";
+        case EventKind::ModeLeft:
+            return "mode_left";
     }
     return "unknown";
 }

@@ -61,8 +61,11 @@ enum class EventKind : std::uint8_t {
     PatientStop,
     ReverseOnLoad,
     ComfortZoneEntered,
-    ParameterChanged,
+    ParameterChanged,  ///< a controller gain changed live: channel = index, value new, limit old
     CommandRefused,
+    SessionConfigChanged,  ///< the session's settings changed live (range, speed, pauses, ...)
+    ModeEntered,           ///< an engine mode (calibration, identification) drives the valves
+    ModeLeft,  ///< the engine mode ended: value = ModeEndReason (0 finished, 1 left, 2 fault)
 };
 
 /// One event. value/limit carry the measurement that triggered it and the threshold it

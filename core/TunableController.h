@@ -20,6 +20,9 @@ public:
         return m_table.set(m_params, name, value);
     }
     double parameter(std::string_view name) const override { return m_table.get(m_params, name); }
+    double liveParameter(std::size_t index) const noexcept override {
+        return m_table.getByIndex(m_params, index);
+    }
     void applyLiveParameter(std::size_t index, double value) noexcept override {
         m_table.setByIndex(m_params, index, value);
     }

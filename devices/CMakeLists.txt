@@ -6,6 +6,11 @@ add_library(softcpm_devices STATIC
   ClosedLoop.h ClosedLoop.cpp
   LoadEstimator.h
   ControlEngine.h ControlEngine.cpp
+  EngineCommand.h
+  EngineMode.h
+  CalibrationMode.h CalibrationMode.cpp
+  DeviceHandle.h DeviceHandle.cpp
+  SimulationHooks.h
   FaultInjectingDevice.h FaultInjectingDevice.cpp
   MuscleLoadEstimator.h MuscleLoadEstimator.cpp
   ModbusRegisterMap.h

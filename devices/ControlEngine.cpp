@@ -74,8 +74,8 @@ struct ControlEngine::Timing {
     std::atomic<std::uint64_t> writeErrors{0};
     std::atomic<int> consecutiveOverruns{0};
     std::atomic<bool> realtimeScheduling{false};
-    std::atomic<std::uint64_t> heartbeatTick{0};
     // Tick-local state, control thread only.
+    std::uint64_t heartbeatTick = 0;
     double lastCommandABar = 0.0;
     double lastCommandBBar = 0.0;
     bool lastWriteOk = true;
@@ -101,7 +101,7 @@ ControlEngine::ControlEngine(JointDevice& device, Controller& controller, CpmSes
       m_eventRing(1024),
       m_guiEventRing(1024),
       m_commandRing(64),
-      m_parameterRing(64),
+      m_simulation(device.simulationHooks()),
       m_timing(std::make_unique<Timing>()) {
     if (!(config.periodS >= 1e-4 && config.periodS <= 0.1)) {
         throw std::invalid_argument("engine: 'period_s' must be between 0.0001 and 0.1 s");
@@ -122,9 +122,37 @@ ControlEngine::ControlEngine(JointDevice& device, Controller& controller, CpmSes
     m_timing->lastCommandBBar = sc.nominalPressureBar;
 }
 
+ControlEngine::ControlEngine(DeviceHandle& device, Controller& controller, CpmSession& session,
+                             SafetySupervisor& supervisor, const LoadEstimator& load,
+                             const EngineConfig& config)
+    : ControlEngine(device.m_engineSide, controller, session, supervisor, load, config) {
+    if (device.lifecycle() != DeviceLifecycle::Active) {
+        throw std::invalid_argument("engine: the device '" + device.name() +
+                                    "' must be configured and activated first");
+    }
+    m_faultInjector = &device.m_engineSide;
+}
+
 ControlEngine::~ControlEngine() { stop(); }
 
-bool ControlEngine::post(SessionCommand command) noexcept { return m_commandRing.tryPush(command); }
+bool ControlEngine::post(const EngineCommand& command) noexcept {
+    return m_commandRing.tryPush(command);
+}
+
+bool ControlEngine::post(SessionCommand command) noexcept {
+    EngineCommand c;
+    c.kind = EngineCommandKind::Session;
+    c.session = command;
+    return post(c);
+}
+
+void ControlEngine::heartbeat() noexcept {
+    if (m_commandRing.size() <= m_commandRing.capacity() / 2) {
+        EngineCommand c;
+        c.kind = EngineCommandKind::Heartbeat;
+        post(c);
+    }
+}
 
 std::string ControlEngine::requestParameterChange(std::string_view name, double value) {
     const std::vector<ParameterSpec>& specs = m_controller.parameterSpecs();
@@ -140,17 +168,93 @@ std::string ControlEngine::requestParameterChange(std::string_view name, double 
         if (std::string error = checkParameterValue(specs[i], value); !error.empty()) {
             return error;
         }
-        if (!m_parameterRing.tryPush({static_cast<std::uint16_t>(i), value})) {
-            return "too many parameter changes queued; try again";
+        EngineCommand c;
+        c.kind = EngineCommandKind::GainChange;
+        c.parameterIndex = static_cast<std::uint16_t>(i);
+        c.value = value;
+        if (!post(c)) {
+            return "too many changes queued; try again";
         }
         return {};
     }
     return "unknown " + std::string(m_controller.kind()) + " parameter '" + std::string(name) + "'";
 }
 
-void ControlEngine::heartbeat() noexcept {
-    m_timing->heartbeatTick.store(m_tickCount.load(std::memory_order_relaxed),
-                                  std::memory_order_relaxed);
+std::string ControlEngine::requestSessionConfigChange(const CpmSessionConfig& config) {
+    if (std::string refused = m_session.acceptConfigChange(config); !refused.empty()) {
+        return refused;
+    }
+    EngineCommand c;
+    c.kind = EngineCommandKind::SessionConfigChange;
+    c.config = config;
+    if (!post(c)) {
+        return "too many changes queued; try again";
+    }
+    return {};
+}
+
+bool ControlEngine::injectTrainingTorque(double torqueNm) noexcept {
+    if (m_simulation == nullptr) {
+        return false;
+    }
+    EngineCommand c;
+    c.kind = EngineCommandKind::TrainingTorque;
+    c.value = torqueNm;
+    return post(c);
+}
+
+bool ControlEngine::requestMode(EngineMode* mode, const std::array<double, 4>& args) noexcept {
+    EngineCommand c;
+    c.kind = EngineCommandKind::ModeRequest;
+    c.mode = mode;
+    c.modeArgs = args;
+    return post(c);
+}
+
+void ControlEngine::enterMode(EngineMode& mode, const std::array<double, 4>& args,
+                              double t) noexcept {
+    m_mode = &mode;
+    m_modeStartS = t;
+    m_modeMotion = false;
+    // A closed-loop mode starts from the holding torque the valves give now, as a session does.
+    m_controller.reset();
+    m_controller.presetOutput(0.5 * (m_timing->lastCommandABar - m_timing->lastCommandBBar));
+    mode.begin(args);
+    SessionEvent e;
+    e.timeS = t;
+    e.kind = EventKind::ModeEntered;
+    e.fromState = e.toState = m_session.state();
+    e.value = e.limit = std::numeric_limits<double>::quiet_NaN();
+    publishEvent(e);
+}
+
+void ControlEngine::leaveMode(ModeEndReason reason, FaultKind fault, double t) noexcept {
+    if (m_mode == nullptr) {
+        return;
+    }
+    m_mode->end(reason);
+    m_mode = nullptr;
+    m_modeMotion = false;
+    m_lastReferenceSpeed = 0.0;
+    SessionEvent e;
+    e.timeS = t;
+    e.kind = EventKind::ModeLeft;
+    e.fault = fault;
+    e.fromState = e.toState = m_session.state();
+    e.value = static_cast<double>(static_cast<int>(reason));
+    e.limit = std::numeric_limits<double>::quiet_NaN();
+    publishEvent(e);
+}
+
+bool ControlEngine::injectFault(InjectedFault fault, double parameter) noexcept {
+    if (m_faultInjector == nullptr) {
+        return false;
+    }
+    EngineCommand c;
+    c.kind = EngineCommandKind::TrainingFault;
+    c.fault = fault;
+    c.value = parameter;
+    return post(c);
 }
 
 double ControlEngine::timeS() const noexcept {
@@ -162,6 +266,67 @@ void ControlEngine::publishEvent(const SessionEvent& event) noexcept {
     m_guiEventRing.tryPush(event);
 }
 
+void ControlEngine::applyCommands(double t, std::uint64_t tickIndex) noexcept {
+    EngineCommand c;
+    while (m_commandRing.tryPop(c)) {
+        switch (c.kind) {
+            case EngineCommandKind::Session:
+                if (c.session == SessionCommand::EmergencyStop) {
+                    m_session.fault({FaultKind::EmergencyStop, 0.0, 0.0, 0}, t);
+                    leaveMode(ModeEndReason::Fault, FaultKind::EmergencyStop, t);
+                } else {
+                    leaveMode(ModeEndReason::Left, FaultKind::None, t);  // the session drives
+                    m_session.command(c.session, t);
+                }
+                break;
+            case EngineCommandKind::GainChange: {
+                // Validated off the loop by requestParameterChange().
+                SessionEvent e;
+                e.timeS = t;
+                e.kind = EventKind::ParameterChanged;
+                e.fromState = e.toState = m_session.state();
+                e.limit = m_controller.liveParameter(c.parameterIndex);
+                m_controller.applyLiveParameter(c.parameterIndex, c.value);
+                e.value = c.value;
+                e.channel = static_cast<std::uint8_t>(c.parameterIndex);
+                publishEvent(e);
+                break;
+            }
+            case EngineCommandKind::SessionConfigChange:
+                m_session.applyConfig(c.config, t);  // its event leaves with the session's
+                break;
+            case EngineCommandKind::TrainingTorque:
+                if (m_simulation != nullptr) {
+                    m_simulation->setTrainingTorqueNm(c.value);
+                }
+                break;
+            case EngineCommandKind::TrainingFault:
+                if (m_faultInjector != nullptr) {
+                    m_faultInjector->inject(c.fault, c.value);
+                }
+                break;
+            case EngineCommandKind::Heartbeat:
+                m_timing->heartbeatTick = tickIndex;
+                break;
+            case EngineCommandKind::ModeRequest:
+                if (c.mode != nullptr && m_session.state() != SessionState::Idle) {
+                    SessionEvent e;
+                    e.timeS = t;
+                    e.kind = EventKind::CommandRefused;  // a mode never takes over a session
+                    e.fromState = e.toState = m_session.state();
+                    e.value = e.limit = std::numeric_limits<double>::quiet_NaN();
+                    publishEvent(e);
+                    break;
+                }
+                leaveMode(ModeEndReason::Left, FaultKind::None, t);
+                if (c.mode != nullptr) {
+                    enterMode(*c.mode, c.modeArgs, t);
+                }
+                break;
+        }
+    }
+}
+
 void ControlEngine::tick(double wakeLatencyUs) noexcept {
     const Clock::time_point tickStart = Clock::now();
     Timing& tm = *m_timing;
@@ -169,35 +334,14 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     const double t = static_cast<double>(tickIndex) * m_config.periodS;
     const double dt = m_config.periodS;
 
-    // 1. Commands queued by the GUI take effect at the top of the tick.
-    SessionCommand command{};
-    while (m_commandRing.tryPop(command)) {
-        if (command == SessionCommand::EmergencyStop) {
-            m_session.fault({FaultKind::EmergencyStop, 0.0, 0.0, 0}, t);
-        } else {
-            m_session.command(command, t);
-        }
-    }
+    // 1. Commands queued by the GUI or the CLI take effect at the top of the tick.
+    applyCommands(t, tickIndex);
 
     if (m_session.state() == SessionState::Idle && tm.lastState != SessionState::Idle) {
         // Acknowledged: start the estimate and the supervisor's timers afresh, so the jump or
         // the freeze that caused the fault does not fault the idle machine again.
         tm.velocityInitialised = false;
         m_supervisor.reset();
-    }
-
-    // Live gains, validated off the loop by requestParameterChange().
-    ControllerParameterChange change;
-    while (m_parameterRing.tryPop(change)) {
-        m_controller.applyLiveParameter(change.index, change.value);
-        SessionEvent e;
-        e.timeS = t;
-        e.kind = EventKind::ParameterChanged;
-        e.fromState = e.toState = m_session.state();
-        e.value = change.value;
-        e.limit = std::numeric_limits<double>::quiet_NaN();
-        e.channel = static_cast<std::uint8_t>(change.index);
-        publishEvent(e);
     }
 
     // 2. Sensors.
@@ -208,6 +352,8 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
         tm.readErrors.fetch_add(1, std::memory_order_relaxed);
     }
     const double readS = microsecondsBetween(readStart, Clock::now()) * 1e-6;
+    JointRawReading raw;
+    const bool rawOk = m_mode != nullptr && m_mode->wantsRaw() && m_device.readRaw(raw);
     if (readOk && std::isfinite(reading.angleDeg)) {
         if (!tm.velocityInitialised) {
             m_velocity.reset(reading.angleDeg);
@@ -218,8 +364,9 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
         // A lock-step simulator has moved exactly one period, however late the tick is.
         const double wallSinceLastReadS =
             tm.haveLastRead ? microsecondsBetween(tm.lastReadAt, readStart) * 1e-6 : dt;
-        const double sinceLastReadS =
-            m_device.advancesPerWrite() ? dt : std::max(0.1 * dt, wallSinceLastReadS);
+        const double sinceLastReadS = (m_simulation != nullptr && m_simulation->advancesPerWrite())
+                                          ? dt
+                                          : std::max(0.1 * dt, wallSinceLastReadS);
         tm.lastReadAt = readStart;
         tm.haveLastRead = true;
         tm.velocityDegPerS = m_velocity.update(reading.angleDeg, sinceLastReadS);
@@ -249,19 +396,18 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     si.velocityDegPerS = tm.velocityDegPerS;
     si.commandABar = tm.lastCommandABar;
     si.commandBBar = tm.lastCommandBBar;
-    si.motionActive = motion;
-    si.pressureCheckActive = stateBefore != SessionState::Idle &&
-                             stateBefore != SessionState::Done &&
-                             stateBefore != SessionState::SafeStop;
+    si.motionActive = motion || (m_mode != nullptr && m_modeMotion);
+    // A mode's commands are meaningful too: a leak or a stuck valve faults calibration as well.
+    si.pressureCheckActive = m_mode != nullptr || (stateBefore != SessionState::Idle &&
+                                                   stateBefore != SessionState::Done &&
+                                                   stateBefore != SessionState::SafeStop);
     si.consecutiveOverruns = tm.consecutiveOverruns.load(std::memory_order_relaxed);
-    si.heartbeatAgeS =
-        static_cast<double>(tickIndex -
-                            std::min(tickIndex, tm.heartbeatTick.load(std::memory_order_relaxed))) *
-        dt;
+    si.heartbeatAgeS = static_cast<double>(tickIndex - std::min(tickIndex, tm.heartbeatTick)) * dt;
     si.referenceSpeedDegPerS = std::abs(m_lastReferenceSpeed);
     const FaultReport fault = m_supervisor.check(si);
     if (fault.kind != FaultKind::None && stateBefore != SessionState::SafeStop) {
         m_session.fault(fault, t);
+        leaveMode(ModeEndReason::Fault, fault.kind, t);  // the safe state, not the mode, now
     }
 
     // 4. Session: reference, mode, stiffness.
@@ -307,6 +453,64 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
         valves = {tm.lastCommandABar,
                   tm.lastCommandBBar};  // no reading: hold until the fault lands
     }
+    ReferenceSample reference = out.reference;
+    bool modeActive = false;
+    bool modeFinished = false;
+    if (m_mode != nullptr && out.state == SessionState::Idle) {
+        // 5b. An engine mode drives instead of the idle session, under the same supervision.
+        const CpmSessionConfig& config = m_session.config();
+        ModeInput mi;
+        mi.timeS = t;
+        mi.dtS = dt;
+        mi.modeTimeS = t - m_modeStartS;
+        mi.reading = reading;
+        mi.readOk = readOk;
+        mi.raw = raw;
+        mi.rawOk = rawOk;
+        mi.velocityDegPerS = tm.velocityDegPerS;
+        mi.lastCommand = {tm.lastCommandABar, tm.lastCommandBBar};
+        mi.supplyPressureBar = config.supplyPressureBar;
+        mi.nominalPressureBar = config.nominalPressureBar;
+        const ModeOutput mo = m_mode->update(mi);
+        const PressureMapping mapping{
+            mo.nominalPressureBar > 0.0 ? mo.nominalPressureBar : config.nominalPressureBar,
+            config.supplyPressureBar};
+        switch (mo.drive) {
+            case ModeDrive::Valves:
+                valves = {std::clamp(mo.valves.pressureABar, 0.0, config.supplyPressureBar),
+                          std::clamp(mo.valves.pressureBBar, 0.0, config.supplyPressureBar)};
+                if (!std::isfinite(valves.pressureABar) || !std::isfinite(valves.pressureBBar)) {
+                    valves = {tm.lastCommandABar, tm.lastCommandBBar};
+                }
+                break;
+            case ModeDrive::OpenLoop:
+                control = std::isfinite(mo.controlBar) ? mo.controlBar : 0.0;
+                valves = mapping.toValves(control);
+                break;
+            case ModeDrive::ClosedLoop:
+                reference = mo.reference;
+                if (readOk) {
+                    ControlInput ci;
+                    ci.timeS = mi.modeTimeS;
+                    ci.dtS = dt;
+                    ci.angleDeg = reading.angleDeg;
+                    ci.reference = mo.reference;
+                    ci.pressureABar = reading.pressureABar;
+                    ci.pressureBBar = reading.pressureBBar;
+                    control = m_controller.update(ci) +
+                              (std::isfinite(mo.controlBar) ? mo.controlBar : 0.0);
+                    valves = mapping.toValves(control);
+                } else {
+                    valves = {tm.lastCommandABar, tm.lastCommandBBar};
+                }
+                break;
+        }
+        m_modeMotion = mo.motion;
+        m_lastReferenceSpeed =
+            mo.drive == ModeDrive::ClosedLoop ? mo.reference.velocityDegPerS : 0.0;
+        modeActive = mo.drive == ModeDrive::ClosedLoop && readOk;
+        modeFinished = mo.finished;
+    }
 
     // 6. Actuators.
     tm.lastWriteOk = m_device.write({valves.pressureABar, valves.pressureBBar});
@@ -316,6 +520,9 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     tm.commandsKnown = true;
     tm.lastCommandABar = valves.pressureABar;
     tm.lastCommandBBar = valves.pressureBBar;
+    if (modeFinished) {
+        leaveMode(ModeEndReason::Finished, FaultKind::None, t);
+    }
 
     // 7. Events and the sample, to every consumer; full rings count drops, never block.
     SessionEvent event;
@@ -326,17 +533,17 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     sample.sequence = tickIndex;
     ClosedLoopSample& s = sample.loop;
     s.timeS = t;
-    s.referenceDeg = out.reference.positionDeg;
-    s.referenceVelocityDegPerS = out.reference.velocityDegPerS;
+    s.referenceDeg = reference.positionDeg;
+    s.referenceVelocityDegPerS = reference.velocityDegPerS;
     s.angleDeg = reading.angleDeg;
     s.trueAngleDeg = reading.trueAngleDeg;
-    s.errorDeg = reading.angleDeg - out.reference.positionDeg;
+    s.errorDeg = reading.angleDeg - reference.positionDeg;
     s.pressureABar = reading.pressureABar;
     s.pressureBBar = reading.pressureBBar;
     s.commandABar = valves.pressureABar;
     s.commandBBar = valves.pressureBBar;
     s.controlBar = control;
-    if (active) {
+    if (active || modeActive) {
         const ControllerDiagnostics& d = m_controller.diagnostics();
         s.slidingVariable = d.slidingVariable;
         s.fHat = d.fHat;
@@ -354,7 +561,7 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     }
     s.disturbanceNm = reading.disturbanceNm;
     sample.state = out.state;
-    sample.controllerActive = active;
+    sample.controllerActive = active || modeActive;
     sample.loadTorqueNm = load;
     sample.wakeLatencyUs = wakeLatencyUs;
     sample.cyclesDone = out.cyclesDone;

@@ -22,16 +22,14 @@
 #include "core/SpscRing.h"
 #include "core/VelocityEstimator.h"
 #include "devices/ClosedLoop.h"
+#include "devices/DeviceHandle.h"
+#include "devices/EngineCommand.h"
+#include "devices/EngineMode.h"
+#include "devices/FaultInjectingDevice.h"
 #include "devices/JointDevice.h"
 #include "devices/LoadEstimator.h"
 
 namespace softcpm {
-
-/// A controller gain change queued for the control thread (index into parameterSpecs()).
-struct ControllerParameterChange {
-    std::uint16_t index = 0;
-    double value = 0.0;
-};
 
 /// How the engine is scheduled. The clock is chosen by the caller: start() runs the real-time
 /// thread, runTicks() lock-step virtual time.
@@ -70,6 +68,11 @@ public:
     ControlEngine(JointDevice& device, Controller& controller, CpmSession& session,
                   SafetySupervisor& supervisor, const LoadEstimator& load,
                   const EngineConfig& config);
+    /// The same on a DeviceHandle (what the GUI holds): the engine drives the handle's device
+    /// and arms its training faults (injectFault()). Off the loop.
+    ControlEngine(DeviceHandle& device, Controller& controller, CpmSession& session,
+                  SafetySupervisor& supervisor, const LoadEstimator& load,
+                  const EngineConfig& config);
     ~ControlEngine();
 
     /// Real-time mode: starts the thread. Returns false with a reason if already running.
@@ -83,17 +86,47 @@ public:
     /// ticks actually run (stops early when @p untilIdle and the session is Done or SafeStop).
     std::uint64_t runTicks(std::uint64_t ticks, bool untilEnded = false);
 
-    /// Queues a command for the top of the next tick. False when the queue is full. Any one
-    /// producer thread (the GUI or the CLI).
+    // --- the command channel -------------------------------------------------------------
+    // Every request below becomes one EngineCommand in the single command ring and takes
+    // effect at the top of the next tick, in the order posted. The ring has one producer: all
+    // of these from one thread (the GUI's, or the CLI's main thread).
+
+    /// Queues a raw command. False when the ring is full. Producer thread.
+    bool post(const EngineCommand& command) noexcept;
+    /// Queues a session command (EmergencyStop goes straight to SafeStop). False when the ring
+    /// is full. Producer thread.
     bool post(SessionCommand command) noexcept;
-    /// The GUI is alive. GUI thread.
+    /// The GUI is alive. Queued only while the ring is at most half full, so heartbeats never
+    /// crowd out a command. Producer thread.
     void heartbeat() noexcept;
 
     /// Changes a controller gain during a session: validated here (name, range, whether it can
-    /// change live) and applied at the top of the next tick, with a ParameterChanged event
-    /// (channel = the parameter's index in parameterSpecs()). Empty string when queued, else
-    /// why not. One producer thread (the GUI).
+    /// change live), applied at the top of the next tick with a ParameterChanged event
+    /// (channel = the parameter's index in parameterSpecs(), value = new, limit = old). Empty
+    /// string when queued, else why not. Producer thread.
     std::string requestParameterChange(std::string_view name, double value);
+
+    /// Changes the session's settings live: checked by CpmSession::acceptConfigChange (machine
+    /// range, prescription), applied at the top of the next tick with a SessionConfigChanged
+    /// event. Empty string when queued, else why not. Producer thread.
+    std::string requestSessionConfigChange(const CpmSessionConfig& config);
+
+    /// Training: an extra torque on the simulated joint from the next tick on. False when the
+    /// device has no SimulationHooks (hardware) or the ring is full. Producer thread.
+    bool injectTrainingTorque(double torqueNm) noexcept;
+    /// Training and fault-injection tests: arms @p fault on the FaultInjectingDevice given to
+    /// setFaultInjector() at the next tick. False without one or when the ring is full.
+    /// Producer thread.
+    bool injectFault(InjectedFault fault, double parameter = 0.0) noexcept;
+    /// Enters @p mode with @p args at the top of the next tick, or leaves the present mode
+    /// (@p mode nullptr); see EngineMode. Refused with a CommandRefused event unless the session
+    /// is Idle. @p mode must outlive its use by the engine. False when the ring is full.
+    /// Producer thread.
+    bool requestMode(EngineMode* mode, const std::array<double, 4>& args = {}) noexcept;
+
+    /// The fault injector wrapped around the engine's device (nullptr: none). Off the loop,
+    /// before start() or runTicks().
+    void setFaultInjector(FaultInjectingDevice* injector) noexcept { m_faultInjector = injector; }
 
     /// The consumers' rings. Each has exactly one consumer thread. Every event goes to both
     /// event rings: eventRing() is the logger's (the records), guiEventRing() the display's.
@@ -111,6 +144,9 @@ public:
 private:
     void threadMain();
     void publishEvent(const SessionEvent& event) noexcept;
+    void applyCommands(double timeS, std::uint64_t tickIndex) noexcept;
+    void enterMode(EngineMode& mode, const std::array<double, 4>& args, double timeS) noexcept;
+    void leaveMode(ModeEndReason reason, FaultKind fault, double timeS) noexcept;
 
     JointDevice& m_device;
     Controller& m_controller;
@@ -123,8 +159,12 @@ private:
     SpscRing<EngineSample> m_loggerRing;
     SpscRing<SessionEvent> m_eventRing;
     SpscRing<SessionEvent> m_guiEventRing;
-    SpscRing<SessionCommand> m_commandRing;
-    SpscRing<ControllerParameterChange> m_parameterRing;
+    SpscRing<EngineCommand> m_commandRing;
+    FaultInjectingDevice* m_faultInjector = nullptr;
+    SimulationHooks* m_simulation = nullptr;
+    EngineMode* m_mode = nullptr;  // control thread only
+    double m_modeStartS = 0.0;
+    bool m_modeMotion = false;
     VelocityEstimator m_velocity;
 
     std::thread m_thread;

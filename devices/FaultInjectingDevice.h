@@ -37,16 +37,13 @@ public:
 
     std::string name() const override { return m_inner.name(); }
     bool isSimulation() const noexcept override { return m_inner.isSimulation(); }
-    bool advancesPerWrite() const noexcept override { return m_inner.advancesPerWrite(); }
+    SimulationHooks* simulationHooks() noexcept override { return m_inner.simulationHooks(); }
     bool configure(std::string* error) override { return m_inner.configure(error); }
     bool activate(std::string* error) override { return m_inner.activate(error); }
     bool read(JointReading& reading) noexcept override;
     bool write(const JointCommand& command) noexcept override;
     void deactivate() noexcept override { m_inner.deactivate(); }
     bool readRaw(JointRawReading& raw) noexcept override { return m_inner.readRaw(raw); }
-    bool setTrainingTorqueNm(double torqueNm) noexcept override {
-        return m_inner.setTrainingTorqueNm(torqueNm);
-    }
 
 private:
     JointDevice& m_inner;

@@ -1,11 +1,13 @@
 #pragma once
 /// @file JointDevice.h
 /// The hardware interface of the joint, with an explicit lifecycle in the manner of
-/// ros2_control: configure -> activate -> (read, write)* -> deactivate. The simulated joint and
-/// every DAQ backend implement it, so the control loop cannot tell them apart.
+/// ros2_control: configure -> activate -> (read, write)* -> deactivate -> cleanup. The simulated
+/// joint and every DAQ backend implement it, so the control loop cannot tell them apart.
 
 #include <limits>
 #include <string>
+
+#include "devices/SimulationHooks.h"
 
 namespace softcpm {
 
@@ -45,10 +47,9 @@ public:
     /// True for a simulated joint: the GUI must say so everywhere. Any thread.
     virtual bool isSimulation() const noexcept = 0;
 
-    /// True when the joint's own time advances by one sample period per write() whatever the
-    /// wall clock does (the lock-step simulator). False for hardware and for servers that run
-    /// on their own clock: there a stalled loop finds the joint moved further. Any thread.
-    virtual bool advancesPerWrite() const noexcept { return false; }
+    /// The simulator-only hooks (lock-step clock, training torque); nullptr on hardware and
+    /// on servers that run on their own clock. Any thread.
+    virtual SimulationHooks* simulationHooks() noexcept { return nullptr; }
 
     /// Loads configuration, opens nothing yet. False with a reason on failure. Off the loop.
     virtual bool configure(std::string* error) = 0;
@@ -66,18 +67,14 @@ public:
     /// Brings the outputs to the safe state and releases the device. Off the loop.
     virtual void deactivate() noexcept = 0;
 
+    /// Forgets what configure() loaded (after deactivate()); configure() may follow again.
+    /// Off the loop.
+    virtual void cleanup() noexcept {}
+
     /// Reads the raw volts of the analog inputs (for calibration). False when the device has
     /// no raw side or the read failed. Same thread as read(), never concurrently with it.
     virtual bool readRaw(JointRawReading& raw) noexcept {
         (void)raw;
-        return false;
-    }
-
-    /// Training mode: an extra torque (N*m, positive towards positive angles) that a simulated
-    /// joint adds to its load from its next step on, until set to 0. False on hardware.
-    /// Any thread (an atomic store).
-    virtual bool setTrainingTorqueNm(double torqueNm) noexcept {
-        (void)torqueNm;
         return false;
     }
 };

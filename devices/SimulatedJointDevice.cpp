@@ -96,9 +96,8 @@ bool SimulatedJointDevice::readRaw(JointRawReading& raw) noexcept {
     return true;
 }
 
-bool SimulatedJointDevice::setTrainingTorqueNm(double torqueNm) noexcept {
+void SimulatedJointDevice::setTrainingTorqueNm(double torqueNm) noexcept {
     m_trainingTorqueNm.store(std::isfinite(torqueNm) ? torqueNm : 0.0, std::memory_order_relaxed);
-    return true;
 }
 
 void SimulatedJointDevice::deactivate() noexcept {

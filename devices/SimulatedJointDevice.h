@@ -32,13 +32,14 @@ struct SimulatedJointConfig {
     JointCalibration calibration;
 };
 
-class SimulatedJointDevice final : public JointDevice {
+class SimulatedJointDevice final : public JointDevice, public SimulationHooks {
 public:
     explicit SimulatedJointDevice(SimulatedJointConfig config);
     ~SimulatedJointDevice() override;
 
     std::string name() const override { return "SIMULATION"; }
     bool isSimulation() const noexcept override { return true; }
+    SimulationHooks* simulationHooks() noexcept override { return this; }
     bool advancesPerWrite() const noexcept override { return true; }
     bool configure(std::string* error) override;
     bool activate(std::string* error) override;
@@ -48,7 +49,7 @@ public:
     /// Volts of the simulated sensors: sensorCalibration's inverse of the plant's measurement.
     bool readRaw(JointRawReading& raw) noexcept override;
     /// Adds @p torqueNm to the plant's load from the next write() on. Any thread.
-    bool setTrainingTorqueNm(double torqueNm) noexcept override;
+    void setTrainingTorqueNm(double torqueNm) noexcept override;
 
     /// The plant after configure(); nullptr before. Same thread as read()/write().
     const PamJointPlant* plant() const noexcept { return m_plant.get(); }

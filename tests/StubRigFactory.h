@@ -31,7 +31,7 @@ public:
     SessionRig makeRig(const SessionRequest&) const override {
         throw std::runtime_error("the stub factory builds no sessions");
     }
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override {
+    std::unique_ptr<DeviceHandle> makeCalibrationDevice() const override {
         throw std::runtime_error("the stub factory has no device");
     }
     JointCalibration calibration() const override { return {}; }

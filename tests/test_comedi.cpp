@@ -681,7 +681,7 @@ TEST_F(ComediDeviceTest, ReadRawGivesTheVoltsBeforeCalibration) {
     EXPECT_DOUBLE_EQ(device->lastVolts(ComediInput::PressureA), 6.0);
     card.failAnalogReadChannel = 2;
     EXPECT_FALSE(device->readRaw(raw));
-    EXPECT_FALSE(device->setTrainingTorqueNm(1.0)) << "no training torque on hardware";
+    EXPECT_EQ(device->simulationHooks(), nullptr) << "no training torque on hardware";
     card.failAnalogReadChannel = -1;
     device->deactivate();
     EXPECT_FALSE(device->readRaw(raw)) << "not active";

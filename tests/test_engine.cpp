@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -13,7 +14,9 @@
 #include "core/AstfcController.h"
 #include "core/CpmSession.h"
 #include "core/SafetySupervisor.h"
+#include "devices/CalibrationMode.h"
 #include "devices/ControlEngine.h"
+#include "devices/DeviceHandle.h"
 #include "devices/FaultInjectingDevice.h"
 #include "devices/MuscleLoadEstimator.h"
 #include "devices/SimulatedJointDevice.h"
@@ -484,6 +487,7 @@ TEST(ControlEngine, GainsChangeLiveAtATickBoundaryWithAnEvent) {
             sawEvent = true;
             EXPECT_EQ(rig.controller.parameterSpecs()[e.channel].name, "slope_per_s");
             EXPECT_DOUBLE_EQ(e.value, 50.0);
+            EXPECT_DOUBLE_EQ(e.limit, 60.0);  // the value it replaced, for the audit row
         }
     }
     EXPECT_TRUE(sawEvent);
@@ -497,4 +501,343 @@ TEST(ControlEngine, GainsChangeLiveAtATickBoundaryWithAnEvent) {
     rig.engine->runTicks(5);
     EXPECT_DOUBLE_EQ(rig.controller.parameter("slope_per_s"), 50.0);  // refusals changed nothing
     EXPECT_NE(rig.session.state(), SessionState::SafeStop);
+}
+
+// --- the one command channel ----------------------------------------------------------------
+
+TEST(ControlEngine, SessionSettingsChangeLiveThroughTheCommandChannelWithTheirOwnEvent) {
+    Rig rig;
+    rig.startAndRunUntilRunning();
+    rig.drainEvents();
+    CpmSessionConfig faster = shortSession();
+    faster.speedDegPerS = 20.0;
+    EXPECT_EQ(rig.engine->requestSessionConfigChange(faster), "");
+    EXPECT_EQ(rig.session.config().speedDegPerS, 15.0);  // not before the tick
+    {
+        softcpm::testing::AllocationScope scope;
+        rig.engine->runTicks(1);
+        EXPECT_EQ(scope.count(), 0u);
+    }
+    EXPECT_EQ(rig.session.config().speedDegPerS, 20.0);
+    int configEvents = 0;
+    for (const auto& e : rig.drainEvents()) {
+        configEvents += e.kind == EventKind::SessionConfigChanged;
+        EXPECT_NE(e.kind, EventKind::ParameterChanged) << "a settings change is not a gain change";
+    }
+    EXPECT_EQ(configEvents, 1);
+
+    // The prescription cannot widen during a session: refused with the field, nothing queued.
+    CpmSessionConfig wider = faster;
+    wider.prescribedUpperDeg = 35.0;
+    const std::string refused = rig.engine->requestSessionConfigChange(wider);
+    EXPECT_NE(refused.find("prescribed_upper_deg cannot change"), std::string::npos) << refused;
+    rig.engine->runTicks(5);
+    for (const auto& e : rig.drainEvents()) {
+        EXPECT_NE(e.kind, EventKind::SessionConfigChanged);
+    }
+    EXPECT_EQ(rig.session.config().prescribedUpperDeg, 25.0);
+}
+
+TEST(ControlEngine, CommandsApplyInTheOrderPostedAtTheTopOfTheNextTick) {
+    Rig rig;
+    rig.startAndRunUntilRunning();
+    rig.drainEvents();
+    // Pause, then a gain change, then resume: all three land on the same tick, in order.
+    ASSERT_TRUE(rig.engine->post(SessionCommand::Pause));
+    ASSERT_EQ(rig.engine->requestParameterChange("slope_per_s", 40.0), "");
+    ASSERT_TRUE(rig.engine->post(SessionCommand::Resume));
+    rig.engine->runTicks(1);
+    std::vector<EventKind> kinds;
+    double tickTime = -1.0;
+    for (const auto& e : rig.drainEvents()) {
+        if (e.kind == EventKind::Paused || e.kind == EventKind::ParameterChanged ||
+            e.kind == EventKind::Resumed) {
+            kinds.push_back(e.kind);
+            if (tickTime < 0.0) {
+                tickTime = e.timeS;
+            }
+            EXPECT_EQ(e.timeS, tickTime);
+        }
+    }
+    EXPECT_EQ(kinds, (std::vector<EventKind>{EventKind::Paused, EventKind::ParameterChanged,
+                                             EventKind::Resumed}));
+}
+
+TEST(ControlEngine, HeartbeatsNeverCrowdOutAnEmergencyStop) {
+    Rig rig;
+    rig.startAndRunUntilRunning();
+    for (int i = 0; i < 1000; ++i) {
+        rig.engine->heartbeat();  // a GUI that beats while the loop is stalled
+    }
+    EXPECT_TRUE(rig.engine->post(SessionCommand::EmergencyStop));
+    rig.engine->runTicks(1);
+    EXPECT_EQ(rig.session.state(), SessionState::SafeStop);
+}
+
+TEST(ControlEngine, TrainingInjectionsGoThroughTheCommandChannel) {
+    Rig rig;
+    rig.startAndRunUntilRunning();
+    // Without a fault injector given to the engine, nothing can be armed.
+    EXPECT_FALSE(rig.engine->injectFault(InjectedFault::AngleStuck));
+    rig.engine->setFaultInjector(&rig.device);
+    ASSERT_TRUE(rig.engine->injectTrainingTorque(2.0));
+    rig.engine->runTicks(1);  // applied at the top of this tick, in the plant from its write
+    rig.drainLogger();
+    rig.engine->runTicks(1);
+    std::vector<EngineSample> samples = rig.drainLogger();
+    ASSERT_EQ(samples.size(), 1u);
+    EXPECT_DOUBLE_EQ(samples[0].loop.disturbanceNm, 2.0);
+    ASSERT_TRUE(rig.engine->injectTrainingTorque(0.0));
+
+    ASSERT_TRUE(rig.engine->injectFault(InjectedFault::ReadError));
+    EXPECT_EQ(rig.device.injected(), InjectedFault::None);  // not before the tick
+    rig.engine->runTicks(1);
+    EXPECT_EQ(rig.device.injected(), InjectedFault::ReadError);
+    rig.engine->runTicks(5);
+    EXPECT_EQ(rig.session.state(), SessionState::SafeStop);
+}
+
+TEST(ControlEngine, HardwareOffersNoTrainingTorque) {
+    // A device without SimulationHooks: the engine refuses a training torque.
+    struct Hardware final : JointDevice {
+        std::string name() const override { return "HW"; }
+        bool isSimulation() const noexcept override { return false; }
+        bool configure(std::string*) override { return true; }
+        bool activate(std::string*) override { return true; }
+        bool read(JointReading& r) noexcept override {
+            r = JointReading{};
+            return true;
+        }
+        bool write(const JointCommand&) noexcept override { return true; }
+        void deactivate() noexcept override {}
+    } hardware;
+    AstfcController controller;
+    CpmSession session(shortSession());
+    SafetySupervisor supervisor(SupervisorLimits{});
+    MuscleLoadEstimator load(referencePlantParameters());
+    ControlEngine engine(hardware, controller, session, supervisor, load, EngineConfig{});
+    EXPECT_EQ(hardware.simulationHooks(), nullptr);
+    EXPECT_FALSE(engine.injectTrainingTorque(1.0));
+}
+
+// --- engine modes ------------------------------------------------------------------------------
+
+namespace {
+
+/// An identification-style excitation as the commissioning issue needs it: open-loop dp steps
+/// around p0, then a closed-loop hold at an angle with an added dp; finished after both.
+class StepExcitation final : public EngineMode {
+public:
+    const char* name() const noexcept override { return "test-excitation"; }
+    void begin(const std::array<double, 4>& args) noexcept override {
+        m_dp = args[0];
+        m_holdDeg = args[1];
+        ++begun;
+    }
+    ModeOutput update(const ModeInput& in) noexcept override {
+        ModeOutput out;
+        if (in.modeTimeS < 0.5) {
+            out.drive = ModeDrive::OpenLoop;
+            out.controlBar = m_dp;
+        } else {
+            out.drive = ModeDrive::ClosedLoop;
+            out.reference.positionDeg = m_holdDeg;
+            out.controlBar = in.modeTimeS < 1.5 ? 0.0 : 0.1;  // the added dp
+            out.motion = true;
+        }
+        out.finished = in.modeTimeS >= 2.0;
+        return out;
+    }
+    void end(ModeEndReason reason) noexcept override { ended = reason; }
+
+    int begun = 0;
+    std::optional<ModeEndReason> ended;
+
+private:
+    double m_dp = 0.0;
+    double m_holdDeg = 0.0;
+};
+
+}  // namespace
+
+TEST(ControlEngine, AnEngineModeDrivesTheValvesOnTheControlThreadAndEnds) {
+    Rig rig;
+    StepExcitation mode;
+    ASSERT_TRUE(rig.engine->requestMode(&mode, {0.3, 5.0, 0.0, 0.0}));
+    {
+        softcpm::testing::AllocationScope scope;
+        rig.engine->runTicks(2500);
+        EXPECT_EQ(scope.count(), 0u);
+    }
+    EXPECT_EQ(mode.begun, 1);
+    ASSERT_TRUE(mode.ended.has_value());
+    EXPECT_EQ(*mode.ended, ModeEndReason::Finished);
+    EXPECT_EQ(rig.session.state(), SessionState::Idle);
+    const std::vector<EngineSample> samples = rig.drainLogger();
+    ASSERT_GT(samples.size(), 2100u);
+    // Open loop: p0 +/- 0.3 bar exactly.
+    const EngineSample& open = samples[100];
+    EXPECT_NEAR(open.loop.commandABar, shortSession().nominalPressureBar + 0.3, 1e-12);
+    EXPECT_NEAR(open.loop.commandBBar, shortSession().nominalPressureBar - 0.3, 1e-12);
+    // Closed loop: the controller holds 5 deg.
+    const EngineSample& held = samples[1450];
+    EXPECT_TRUE(held.controllerActive);
+    EXPECT_EQ(held.loop.referenceDeg, 5.0);
+    EXPECT_NEAR(held.loop.angleDeg, 5.0, 1.5);
+    int entered = 0;
+    int left = 0;
+    for (const auto& e : rig.drainEvents()) {
+        entered += e.kind == EventKind::ModeEntered;
+        if (e.kind == EventKind::ModeLeft) {
+            ++left;
+            EXPECT_EQ(e.value, static_cast<double>(ModeEndReason::Finished));
+        }
+        EXPECT_NE(e.kind, EventKind::Fault) << faultKindName(e.fault);
+    }
+    EXPECT_EQ(entered, 1);
+    EXPECT_EQ(left, 1);
+}
+
+TEST(ControlEngine, AFaultDuringAModeEndsItInTheSafeStateWithTheCause) {
+    Rig rig;
+    CalibrationMode mode;
+    ASSERT_TRUE(rig.engine->requestMode(&mode, CalibrationMode::holdArgs()));
+    rig.engine->runTicks(100);
+    JointRawReading raw;
+    int raws = 0;
+    while (mode.rawRing().tryPop(raw)) {
+        ++raws;
+    }
+    EXPECT_EQ(raws, 100) << "one raw reading per tick";
+    rig.device.inject(InjectedFault::AngleOutOfRange);  // the sensor reads 400 deg
+    rig.engine->runTicks(2);
+    EXPECT_EQ(rig.session.state(), SessionState::SafeStop);
+    bool sawFault = false;
+    bool sawLeft = false;
+    for (const auto& e : rig.drainEvents()) {
+        sawFault |= e.kind == EventKind::Fault && e.fault == FaultKind::SensorOutOfRange;
+        if (e.kind == EventKind::ModeLeft) {
+            sawLeft = true;
+            EXPECT_EQ(e.value, static_cast<double>(ModeEndReason::Fault));
+            EXPECT_EQ(e.fault, FaultKind::SensorOutOfRange);
+        }
+    }
+    EXPECT_TRUE(sawFault);
+    EXPECT_TRUE(sawLeft);
+    // The mode cannot come back before the operator acknowledged.
+    ASSERT_TRUE(rig.engine->requestMode(&mode, CalibrationMode::holdArgs()));
+    rig.engine->runTicks(1);
+    bool refused = false;
+    for (const auto& e : rig.drainEvents()) {
+        refused |= e.kind == EventKind::CommandRefused;
+        EXPECT_NE(e.kind, EventKind::ModeEntered);
+    }
+    EXPECT_TRUE(refused);
+}
+
+TEST(ControlEngine, CalibrationHoldsThePressuresAskedForUnderTheSupervisor) {
+    SupervisorLimits limits;
+    limits.heartbeatRequired = true;  // as in the wizard on hardware
+    limits.heartbeatTimeoutS = 0.5;
+    Rig rig(shortSession(), limits);
+    CalibrationMode mode;
+    rig.engine->heartbeat();
+    ASSERT_TRUE(rig.engine->requestMode(&mode, CalibrationMode::driveArgs(3.5, 2.5)));
+    for (int k = 0; k < 10; ++k) {
+        rig.engine->heartbeat();
+        rig.engine->runTicks(100);
+    }
+    std::vector<EngineSample> samples = rig.drainLogger();
+    ASSERT_FALSE(samples.empty());
+    EXPECT_EQ(samples.back().loop.commandABar, 3.5);
+    EXPECT_EQ(samples.back().loop.commandBBar, 2.5);
+    EXPECT_NEAR(samples.back().loop.pressureABar, 3.5, 0.3);
+    // A command beyond the supply is held at the supply.
+    ASSERT_TRUE(rig.engine->requestMode(&mode, CalibrationMode::driveArgs(9.0, 2.5)));
+    rig.engine->heartbeat();
+    rig.engine->runTicks(2);
+    samples = rig.drainLogger();
+    EXPECT_EQ(samples.back().loop.commandABar, shortSession().supplyPressureBar);
+    // The GUI stops beating: the supervisor ends the calibration in the safe state.
+    rig.engine->runTicks(700);
+    EXPECT_EQ(rig.session.state(), SessionState::SafeStop);
+    bool lost = false;
+    for (const auto& e : rig.drainEvents()) {
+        lost |= e.kind == EventKind::Fault && e.fault == FaultKind::GuiHeartbeatLost;
+    }
+    EXPECT_TRUE(lost);
+}
+
+TEST(ControlEngine, AModeNeverTakesOverARunningSession) {
+    Rig rig;
+    rig.startAndRunUntilRunning();
+    rig.drainEvents();
+    CalibrationMode mode;
+    ASSERT_TRUE(rig.engine->requestMode(&mode, CalibrationMode::driveArgs(5.0, 0.5)));
+    rig.engine->runTicks(1);
+    bool refused = false;
+    for (const auto& e : rig.drainEvents()) {
+        refused |= e.kind == EventKind::CommandRefused;
+        EXPECT_NE(e.kind, EventKind::ModeEntered);
+    }
+    EXPECT_TRUE(refused);
+    EXPECT_EQ(rig.session.state(), SessionState::Running);
+    JointRawReading raw;
+    EXPECT_FALSE(mode.rawRing().tryPop(raw));
+}
+
+// --- the device handle ---------------------------------------------------------------------------
+
+TEST(DeviceHandle, EnforcesTheLifecycleAndTheEngineNeedsAnActiveDevice) {
+    DeviceHandle handle(std::make_unique<SimulatedJointDevice>(Rig::jointConfig()));
+    EXPECT_EQ(handle.lifecycle(), DeviceLifecycle::Unconfigured);
+    std::string error;
+    EXPECT_FALSE(handle.activate(&error));
+    EXPECT_NE(error.find("configured"), std::string::npos) << error;
+    AstfcController controller;
+    CpmSession session(shortSession());
+    SafetySupervisor supervisor(SupervisorLimits{});
+    MuscleLoadEstimator load(referencePlantParameters());
+    EXPECT_THROW(
+        { ControlEngine engine(handle, controller, session, supervisor, load, EngineConfig{}); },
+        std::invalid_argument);
+    ASSERT_TRUE(handle.configure(&error)) << error;
+    EXPECT_FALSE(handle.configure(&error)) << "configured twice";
+    ASSERT_TRUE(handle.activate(&error)) << error;
+    EXPECT_EQ(handle.lifecycle(), DeviceLifecycle::Active);
+    {
+        ControlEngine engine(handle, controller, session, supervisor, load, EngineConfig{});
+        EXPECT_TRUE(engine.injectTrainingTorque(0.5)) << "a simulator offers the hooks";
+        engine.post(SessionCommand::Start);
+        engine.runTicks(20);
+        // The engine on a handle arms the handle's fault injector.
+        ASSERT_TRUE(engine.injectFault(InjectedFault::ReadError));
+        engine.runTicks(5);
+        EXPECT_EQ(session.state(), SessionState::SafeStop);
+    }
+    handle.deactivate();
+    EXPECT_EQ(handle.lifecycle(), DeviceLifecycle::Configured);
+    handle.cleanup();
+    EXPECT_EQ(handle.lifecycle(), DeviceLifecycle::Unconfigured);
+    ASSERT_TRUE(handle.configure(&error)) << "configure again after cleanup";
+
+    struct NoCard final : JointDevice {
+        std::string name() const override { return "NOCARD"; }
+        bool isSimulation() const noexcept override { return false; }
+        bool configure(std::string* why) override {
+            *why = "no DAQ card at /dev/comedi9";
+            return false;
+        }
+        bool activate(std::string*) override { return true; }
+        bool read(JointReading&) noexcept override { return false; }
+        bool write(const JointCommand&) noexcept override { return false; }
+        void deactivate() noexcept override {}
+    };
+    DeviceHandle broken(std::make_unique<NoCard>());
+    EXPECT_FALSE(broken.configure(&error));
+    EXPECT_EQ(broken.lifecycle(), DeviceLifecycle::Error);
+    EXPECT_EQ(broken.error(), "no DAQ card at /dev/comedi9");
+    EXPECT_FALSE(broken.activate(&error));
+    broken.cleanup();
+    EXPECT_EQ(broken.lifecycle(), DeviceLifecycle::Unconfigured);
 }

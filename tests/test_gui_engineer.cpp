@@ -59,12 +59,12 @@ public:
         rig.limits.deviceTimeoutS = 1.0;
         return rig;
     }
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override {
+    std::unique_ptr<DeviceHandle> makeCalibrationDevice() const override {
         SimulatedJointConfig config;
         config.sensorCalibration = sensorCalibration;
         auto device = std::make_unique<SimulatedJointDevice>(config);
-        lastCalibrationDevice = device.get();
-        return device;
+        lastCalibrationDevice = device.get();  // the test looks at the plant's truth
+        return std::make_unique<DeviceHandle>(std::move(device));
     }
     JointCalibration calibration() const override { return m_inner.calibration(); }
     QString calibrationPath() const override { return m_inner.calibrationPath(); }
@@ -78,6 +78,30 @@ public:
 private:
     AppRigFactory m_inner;
 };
+
+// What the GUI holds of a device: the checks below must see read and write where they exist...
+template <class T>
+concept CanWriteValves = requires(T& device, const JointCommand& command) {
+    device.write(command);
+};
+template <class T>
+concept CanReadSensors = requires(T& device, JointReading& reading) {
+    device.read(reading);
+};
+template <class T>
+concept CanReadRaw = requires(T& device, JointRawReading& raw) {
+    device.readRaw(raw);
+};
+static_assert(CanWriteValves<JointDevice> && CanReadSensors<JointDevice> && CanReadRaw<JointDevice>,
+              "the checks see a device's read and write");
+// ... and find none on what the RigFactory hands the GUI (sessions and the calibration
+// wizard): only a ControlEngine built on the handle reaches the device.
+static_assert(!CanWriteValves<DeviceHandle> && !CanReadSensors<DeviceHandle> &&
+                  !CanReadRaw<DeviceHandle>,
+              "the GUI must not reach a device's read or write except through the engine");
+static_assert(std::is_same_v<decltype(SessionRig::device), std::unique_ptr<DeviceHandle>>);
+static_assert(std::is_same_v<decltype(std::declval<const RigFactory&>().makeCalibrationDevice()),
+                             std::unique_ptr<DeviceHandle>>);
 
 CpmSessionConfig shortSession() {
     CpmSessionConfig c;
@@ -471,6 +495,18 @@ private slots:
         QVERIFY(auditHas("calibration", "angle", "eve"));
     }
 
+    void guiCannotReachTheDevice() {
+        // The static_asserts above are the proof that nothing the GUI holds has read or write;
+        // here the wizard's valve drive arrives at the plant through the engine.
+        CalibrationWizard wizard(ctx());
+        QVERIFY2(wizard.refusal().isEmpty(), qPrintable(wizard.refusal()));
+        SimulatedJointDevice* joint = m_factory->lastCalibrationDevice;
+        QVERIFY(joint != nullptr && joint->plant() != nullptr);
+        wizard.setValveDrive(true, 3.2, 2.7);
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint->plant()->state().commandABar - 3.2) < 1e-9, 5000);
+        QCOMPARE(joint->plant()->state().commandBBar, 2.7);
+    }
+
     void calibrationWizardRefusesDuringASession() {
         QVERIFY(startSession());
         CalibrationWizard wizard(ctx());
@@ -639,13 +675,14 @@ private slots:
         QVERIFY2(std::abs(reading.angleDeg - expected) < 0.05,
                  qPrintable(QString::number(reading.angleDeg)));
         // The training torque acts from the next write on and shows in the reading.
-        QVERIFY(joint.setTrainingTorqueNm(2.5));
+        QVERIFY(joint.simulationHooks() == &joint);
+        joint.setTrainingTorqueNm(2.5);
         QVERIFY(
             joint.write({joint.plant()->state().commandABar, joint.plant()->state().commandBBar}));
         QVERIFY(joint.read(reading));
         QCOMPARE(reading.disturbanceNm, 2.5);
         FaultInjectingDevice wrapped(joint);
-        QVERIFY(wrapped.setTrainingTorqueNm(0.0));
+        QVERIFY(wrapped.simulationHooks() == &joint);  // the wrapper passes the hooks through
         QVERIFY(wrapped.readRaw(raw));
         joint.deactivate();
         QVERIFY(!joint.readRaw(raw));

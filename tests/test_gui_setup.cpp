@@ -51,7 +51,7 @@ public:
     SessionRig makeRig(const SessionRequest&) const override {
         throw std::runtime_error("no DAQ in this test");
     }
-    std::unique_ptr<JointDevice> makeCalibrationDevice() const override {
+    std::unique_ptr<DeviceHandle> makeCalibrationDevice() const override {
         throw std::runtime_error("no DAQ in this test");
     }
     JointCalibration calibration() const override { return {}; }

@@ -593,3 +593,80 @@ TEST(RecorderPostgres, ThreadStoresEveryTickAndEventOnce) {
         expectSaneMetrics(metrics, ticks);
     }
 }
+
+// --- live changes ------------------------------------------------------------------------------
+
+TEST_F(RecorderTest, LiveGainChangeIsAuditedOnTheRecorderThreadWithTheValuesTheEngineApplied) {
+    const qint64 sessionId = beginTestSession(*m_db);
+    // An engineer, inserted directly (the password hash is slow and not what this is about).
+    mustExec(m_db->sql(),
+             QStringLiteral("INSERT INTO users (login, full_name, role, password_hash, active, "
+                            "created_at) VALUES ('eve-recorder', 'Eve', 'engineer', "
+                            "'pbkdf2-sha256$1$AA==$AA==', 1, '2026-01-01T00:00:00Z')"));
+    User eve;
+    eve.id = scalar(m_db->sql(), QStringLiteral("SELECT id FROM users WHERE login = ?"),
+                    {QStringLiteral("eve-recorder")})
+                 .toLongLong();
+    eve.login = QStringLiteral("eve-recorder");
+    eve.role = Role::Engineer;
+    Rig rig;
+    SessionRecorder recorder(m_location, sessionId, rig.engine->loggerRing(),
+                             rig.engine->eventRing());
+    QString error;
+    ASSERT_TRUE(recorder.start(&error)) << error.toStdString();
+    rig.engine->post(SessionCommand::Start);
+    rig.runPaced(50.0, 4000, [] { return false; });
+    ASSERT_EQ(rig.session.state(), SessionState::Running);
+
+    // The GUI's side: queue the change and hand the audit to the recorder, while another
+    // connection holds the database's write lock. Nothing here waits for the database.
+    mustExec(m_db->sql(), QStringLiteral("BEGIN IMMEDIATE"));
+    const double before = rig.controller.parameter("slope_per_s");
+    ASSERT_EQ(rig.engine->requestParameterChange("slope_per_s", 45.0), "");
+    const std::vector<ParameterSpec>& specs = rig.controller.parameterSpecs();
+    LiveGainChange change;
+    change.actor = eve;
+    change.controllerKind = QStringLiteral("ASTFC");
+    change.parameter = QStringLiteral("slope_per_s");
+    change.channel = static_cast<std::uint8_t>(
+        std::find_if(specs.begin(), specs.end(),
+                     [](const ParameterSpec& s) { return s.name == "slope_per_s"; }) -
+        specs.begin());
+    const auto t0 = std::chrono::steady_clock::now();
+    recorder.auditLiveGainChange(change);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(100))
+        << "handing over an audit must not wait for the database";
+    rig.runPaced(50.0, 200, [] { return false; });  // the change takes effect, its event leaves
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // < the 2 s busy timeout
+    EXPECT_EQ(recorder.stats().gainAudits, 0u);                   // still locked out
+    mustExec(m_db->sql(), QStringLiteral("COMMIT"));
+
+    for (int i = 0; i < 200 && recorder.stats().gainAudits == 0; ++i) {
+        rig.runPaced(50.0, 50, [] { return false; });
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    EXPECT_EQ(recorder.stats().gainAudits, 1u) << recorder.auditFailure().toStdString();
+    rig.engine->post(SessionCommand::EmergencyStop);
+    rig.engine->runTicks(2);
+    recorder.finish();
+    EXPECT_TRUE(recorder.auditFailure().isEmpty()) << recorder.auditFailure().toStdString();
+
+    QSqlQuery q =
+        mustExec(m_db->sql(),
+                 QStringLiteral("SELECT field, old_value, new_value, login FROM audit_log "
+                                "WHERE entity = 'gains' AND entity_id = ?"),
+                 {sessionId});
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toString(), QStringLiteral("ASTFC.slope_per_s (live)"));
+    EXPECT_EQ(q.value(1).toDouble(), before);
+    EXPECT_EQ(q.value(2).toDouble(), 45.0);
+    EXPECT_EQ(q.value(3).toString(), QStringLiteral("eve-recorder"));
+    EXPECT_FALSE(q.next());
+    q.finish();
+    EXPECT_EQ(scalar(m_db->sql(),
+                     QStringLiteral("SELECT COUNT(*) FROM events WHERE session_id = ? AND kind = "
+                                    "'parameter_changed' AND detail LIKE 'parameter slope_per_s%'"),
+                     {sessionId})
+                  .toInt(),
+              1);
+}

@@ -86,7 +86,8 @@ struct Rig {
     double torqueNm = 0.0;
     double controllerDp = 0.3;
     SessionOutput out;
-    std::vector<SessionEvent> events;  // everything polled so far
+    std::vector<SessionEvent> events;       // everything polled so far
+    std::vector<CpmSessionConfig> changes;  // accepted, applied at the top of the next tick
 
     explicit Rig(const CpmSessionConfig& c = fastConfig(), double startAngle = 0.0)
         : session(c), angle(startAngle) {}
@@ -115,8 +116,22 @@ struct Rig {
                                   : o.valves;
     }
 
+    /// What the engine does with a live settings change: accepted off the loop, applied at
+    /// the top of the next tick, in order.
+    std::string change(const CpmSessionConfig& c) {
+        std::string refused = session.acceptConfigChange(c);
+        if (refused.empty()) {
+            changes.push_back(c);
+        }
+        return refused;
+    }
+
     /// One engine tick without allocating (events stay queued in the session).
     const SessionOutput& tickQuiet() {
+        for (const CpmSessionConfig& c : changes) {
+            session.applyConfig(c, t);
+        }
+        changes.clear();  // keeps its capacity: no allocation
         fed = last;
         out = session.update(input());
         last = commandsFor(out);
@@ -1380,12 +1395,12 @@ TEST(CpmSession, ChangeConfigDuringRunningAppliesAtTheNextTick) {
     CpmSessionConfig faster = c;
     faster.speedDegPerS = 25.0;
     faster.upperDeg = 15.0;
-    EXPECT_EQ(rig.session.changeConfig(faster), "");
+    EXPECT_EQ(rig.change(faster), "");
     EXPECT_EQ(rig.session.config().speedDegPerS, 20.0);  // not before the next tick
-    EXPECT_EQ(rig.count(EventKind::ParameterChanged), 0);
+    EXPECT_EQ(rig.count(EventKind::SessionConfigChanged), 0);
     rig.tick();
     EXPECT_EQ(rig.session.config().speedDegPerS, 25.0);
-    EXPECT_EQ(rig.count(EventKind::ParameterChanged), 1);
+    EXPECT_EQ(rig.count(EventKind::SessionConfigChanged), 1);
     EXPECT_EQ(rig.out.rangeUpperDeg, 15.0);
     EXPECT_DOUBLE_EQ(rig.session.nominalCyclePeriodS(), 0.4 + 2.0 * (25.0 / 25.0 + 25.0 / 40.0));
     std::vector<double> v;
@@ -1410,20 +1425,20 @@ TEST(CpmSession, ChangeConfigOutsideMachineOrPrescriptionIsRefusedWithTheReason)
     runToUpStroke(rig);
     CpmSessionConfig wide = c;
     wide.upperDeg = 30.0;
-    std::string reason = rig.session.changeConfig(wide);
+    std::string reason = rig.change(wide);
     EXPECT_NE(reason.find("upper_deg"), std::string::npos) << reason;
     EXPECT_NE(reason.find("[-40, 25]"), std::string::npos) << reason;
     CpmSessionConfig fast = c;
     fast.speedDegPerS = 31.0;
-    reason = rig.session.changeConfig(fast);
+    reason = rig.change(fast);
     EXPECT_NE(reason.find("speed_deg_per_s"), std::string::npos) << reason;
     // Widening the prescription together with the range does not get round the check.
     CpmSessionConfig both = wide;
     both.prescribedUpperDeg = 35.0;
-    reason = rig.session.changeConfig(both);
+    reason = rig.change(both);
     EXPECT_NE(reason.find("prescribed_upper_deg cannot change"), std::string::npos) << reason;
     rig.run(10);
-    EXPECT_EQ(rig.count(EventKind::ParameterChanged), 0);
+    EXPECT_EQ(rig.count(EventKind::SessionConfigChanged), 0);
     EXPECT_EQ(rig.session.config().upperDeg, 20.0);
     EXPECT_EQ(rig.session.config().prescribedUpperDeg, 25.0);
     double maxX = -1e9;
@@ -1433,22 +1448,22 @@ TEST(CpmSession, ChangeConfigOutsideMachineOrPrescriptionIsRefusedWithTheReason)
     EXPECT_EQ(maxX, 20.0);
     // Between sessions a new prescription is fine.
     ASSERT_TRUE(rig.runUntilState(SessionState::Done));
-    EXPECT_EQ(rig.session.changeConfig(both), "");
+    EXPECT_EQ(rig.change(both), "");
     rig.tick();
     EXPECT_EQ(rig.session.config().prescribedUpperDeg, 35.0);
 }
 
-TEST(CpmSession, LastChangeWins) {
+TEST(CpmSession, ChangesApplyInTheOrderGivenAndTheLastWins) {
     Rig rig;
     CpmSessionConfig a = fastConfig();
     a.speedDegPerS = 11.0;
     CpmSessionConfig b = fastConfig();
     b.speedDegPerS = 12.0;
-    ASSERT_EQ(rig.session.changeConfig(a), "");
-    ASSERT_EQ(rig.session.changeConfig(b), "");
+    ASSERT_EQ(rig.change(a), "");
+    ASSERT_EQ(rig.change(b), "");
     rig.tick();
     EXPECT_EQ(rig.session.config().speedDegPerS, 12.0);
-    EXPECT_EQ(rig.count(EventKind::ParameterChanged), 1);
+    EXPECT_EQ(rig.count(EventKind::SessionConfigChanged), 2);
 }
 
 // --- events and real-time safety ------------------------------------------------------------
@@ -1517,12 +1532,12 @@ TEST(CpmSession, UpdateAndCommandsAllocateNothingOverAWholeSession) {
     EXPECT_EQ(allocations, 0u);
 }
 
-TEST(CpmSession, ChangeConfigAppliedOnTheControlThreadAllocatesNothing) {
+TEST(CpmSession, ConfigAppliedOnTheControlThreadAllocatesNothing) {
     CpmSessionConfig c = fastConfig();
     Rig rig(c, c.lowerDeg);
     runToUpStroke(rig);
     c.speedDegPerS = 15.0;
-    ASSERT_EQ(rig.session.changeConfig(c), "");  // off the loop: may allocate
+    ASSERT_EQ(rig.change(c), "");  // off the loop: may allocate
     std::size_t allocations = 0;
     {
         softcpm::testing::AllocationScope scope;

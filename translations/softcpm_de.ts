@@ -498,10 +498,6 @@
         <translation>Erfassung: Kanal ruhig halten...</translation>
     </message>
     <message>
-        <source>The valve command could not be written.</source>
-        <translation>Der Ventilbefehl konnte nicht geschrieben werden.</translation>
-    </message>
-    <message>
         <source>The device gave no raw reading; the capture was abandoned.</source>
         <translation>Das Gerät lieferte keinen Rohwert; die Erfassung wurde abgebrochen.</translation>
     </message>
@@ -512,10 +508,6 @@
     <message>
         <source>Device: not open</source>
         <translation>Gerät: nicht geöffnet</translation>
-    </message>
-    <message>
-        <source>Device: no reading</source>
-        <translation>Gerät: kein Messwert</translation>
     </message>
     <message>
         <source>Now: %1 V
@@ -674,6 +666,10 @@
     <message>
         <source>No calibration from these points: the two raw readings differ by only %1 V; at least %2 V are needed for an accurate line. Move the channel further between the points.</source>
         <translation>Aus diesen Punkten keine Kalibrierung: Die beiden Rohwerte unterscheiden sich nur um %1 V; für eine genaue Gerade sind mindestens %2 V nötig. Bewegen Sie den Kanal zwischen den Punkten weiter.</translation>
+    </message>
+    <message>
+        <source>Safety stop during calibration: %1 (value %2, limit %3). The valves are in the safe state; check the machine, then open the wizard again.</source>
+        <translation>Sicherheitsstopp während der Kalibrierung: %1 (Wert %2, Grenze %3). Die Ventile sind im sicheren Zustand; prüfen Sie die Maschine und öffnen Sie den Assistenten dann erneut.</translation>
     </message>
 </context>
 <context>
@@ -2704,10 +2700,6 @@
     <message>
         <source>Changing gains needs the engineer role.</source>
         <translation>Das Ändern von Verstärkungen erfordert die Rolle Ingenieur.</translation>
-    </message>
-    <message>
-        <source>parameter %1 %2 -&gt; %3 by %4</source>
-        <translation>Parameter %1 %2 -&gt; %3 durch %4</translation>
     </message>
     <message>
         <source>The gain change was applied but not recorded: %1</source>

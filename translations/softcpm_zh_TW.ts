@@ -497,10 +497,6 @@
         <translation>擷取中：請保持通道穩定不動...</translation>
     </message>
     <message>
-        <source>The valve command could not be written.</source>
-        <translation>無法寫入閥門指令。</translation>
-    </message>
-    <message>
         <source>The device gave no raw reading; the capture was abandoned.</source>
         <translation>裝置未傳回原始讀數；已放棄擷取。</translation>
     </message>
@@ -511,10 +507,6 @@
     <message>
         <source>Device: not open</source>
         <translation>裝置：未開啟</translation>
-    </message>
-    <message>
-        <source>Device: no reading</source>
-        <translation>裝置：無讀數</translation>
     </message>
     <message>
         <source>Now: %1 V
@@ -673,6 +665,10 @@
     <message>
         <source>No calibration from these points: the two raw readings differ by only %1 V; at least %2 V are needed for an accurate line. Move the channel further between the points.</source>
         <translation>無法由這些點求得校正：兩個原始讀數僅相差 %1 V；至少需相差 %2 V 才能得到準確的直線。請加大兩點之間的差距。</translation>
+    </message>
+    <message>
+        <source>Safety stop during calibration: %1 (value %2, limit %3). The valves are in the safe state; check the machine, then open the wizard again.</source>
+        <translation>校正期間安全停止：%1（數值 %2，限值 %3）。閥門處於安全狀態；請檢查機器，然後重新開啟精靈。</translation>
     </message>
 </context>
 <context>
@@ -2701,10 +2697,6 @@
     <message>
         <source>Changing gains needs the engineer role.</source>
         <translation>變更增益需要工程師角色。</translation>
-    </message>
-    <message>
-        <source>parameter %1 %2 -&gt; %3 by %4</source>
-        <translation>參數 %1 %2 -&gt; %3，由 %4 變更</translation>
     </message>
     <message>
         <source>The gain change was applied but not recorded: %1</source>

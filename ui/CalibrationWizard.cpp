@@ -14,9 +14,16 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QWizardPage>
+#include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
+#include <thread>
 
+#include "core/CpmSession.h"
+#include "core/SafetySupervisor.h"
+#include "devices/CalibrationMode.h"
+#include "devices/ControlEngine.h"
 #include "ui/AppContext.h"
 #include "ui/SessionHost.h"
 
@@ -59,7 +66,27 @@ QJsonObject toJson(const LinearCalibration& c) {
 
 QString number(double v) { return QString::number(v, 'g', 7); }
 
+/// Calibration drives no CPM session, so the patient's torque plays no part.
+class NoLoad final : public LoadEstimator {
+public:
+    double loadTorqueNm(double, double, double) const noexcept override { return 0.0; }
+};
+
 }  // namespace
+
+/// The calibration device under the engine. Members are destroyed bottom-up: the engine before
+/// what it borrows.
+struct CalibrationWizard::Rig {
+    std::unique_ptr<DeviceHandle> device;    ///< no read or write: only the engine drives it
+    std::unique_ptr<Controller> controller;  ///< the engine needs one; calibration never uses it
+    NoLoad load;
+    std::unique_ptr<CpmSession> session;  ///< stays Idle: the mode drives
+    std::unique_ptr<SafetySupervisor> supervisor;
+    CalibrationMode mode;
+    std::unique_ptr<ControlEngine> engine;
+    bool activated = false;
+    bool lockStep = false;  ///< a simulator that advances per write: the wizard's timer steps it
+};
 
 CalibrationWizard::CalibrationWizard(AppContext& context, QWidget* parent)
     : QWizard(parent), m_context(context) {
@@ -210,23 +237,73 @@ CalibrationWizard::CalibrationWizard(AppContext& context, QWidget* parent)
 CalibrationWizard::~CalibrationWizard() { closeDevice(); }
 
 void CalibrationWizard::openDevice() {
+    auto rig = std::make_unique<Rig>();
+    std::string error;
     try {
-        m_device = m_context.factory().makeCalibrationDevice();
+        RigFactory& factory = m_context.factory();
+        rig->device = factory.makeCalibrationDevice();
+        if (!rig->device || !rig->device->configure(&error) || !rig->device->activate(&error)) {
+            refuse(tr("The device cannot be opened: %1").arg(QString::fromStdString(error)));
+            return;
+        }
+        rig->activated = true;
+        rig->lockStep = rig->device->advancesPerWrite();
+        const double machine = factory.machineLimitDeg();
+        CpmSessionConfig idle;
+        idle.machineLimitDeg = machine;
+        idle.prescribedLowerDeg = -machine;
+        idle.prescribedUpperDeg = machine;
+        idle.lowerDeg = -0.5 * machine;
+        idle.upperDeg = 0.5 * machine;
+        rig->session = std::make_unique<CpmSession>(idle);
+        SupervisorLimits limits;
+        limits.machineLimitDeg = machine;
+        limits.prescribedLowerDeg = -machine;
+        limits.prescribedUpperDeg = machine;
+        limits.maxPressureBar = idle.supplyPressureBar + 0.4;
+        limits.maxConsecutiveWriteErrors = 3;  // as in a session: a networked device may lose one
+        // Real time: this wizard's timer beats; a frozen GUI is a fault. Lock-step: the timer
+        // runs the ticks itself, and wall-clock call times mean nothing.
+        limits.heartbeatRequired = !rig->lockStep;
+        if (rig->lockStep) {
+            limits.deviceTimeoutS = 1.0;
+        }
+        rig->supervisor = std::make_unique<SafetySupervisor>(limits);
+        rig->controller = factory.makeController(factory.controllerKinds().value(0));
+        rig->engine = std::make_unique<ControlEngine>(*rig->device, *rig->controller, *rig->session,
+                                                      *rig->supervisor, rig->load, EngineConfig{});
     } catch (const std::exception& e) {
+        if (rig->activated) {
+            rig->device->deactivate();
+        }
         refuse(tr("The device cannot be opened: %1").arg(QString::fromUtf8(e.what())));
         return;
     }
-    std::string error;
-    if (!m_device || !m_device->configure(&error) || !m_device->activate(&error)) {
-        refuse(tr("The device cannot be opened: %1").arg(QString::fromStdString(error)));
-        m_device.reset();
-        return;
+    ControlEngine& engine = *rig->engine;
+    engine.heartbeat();
+    engine.requestMode(&rig->mode, CalibrationMode::holdArgs());
+    if (!rig->lockStep) {
+        std::string warning;
+        engine.start(&warning);  // refused real-time scheduling: calibration runs anyway
     }
+    m_rig = std::move(rig);
     m_active = true;
-    JointRawReading raw;
-    if (!m_device->readRaw(raw)) {
+    // The first raw reading tells whether the device has a raw side at all.
+    bool fresh = false;
+    for (int i = 0; i < 100 && !fresh && m_active; ++i) {
+        if (m_rig->lockStep) {
+            m_rig->engine->runTicks(1);
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+        followEngine(&fresh);
+    }
+    if (!m_active) {
+        return;  // refused by followEngine()
+    }
+    if (!fresh) {
         refuse(tr("%1 has no raw analog inputs to calibrate.")
-                   .arg(QString::fromStdString(m_device->name())));
+                   .arg(QString::fromStdString(m_rig->device->name())));
         closeDevice();
         return;
     }
@@ -237,11 +314,55 @@ void CalibrationWizard::closeDevice() {
     m_timer->stop();
     m_capturePoint = 0;
     m_driving = false;
-    if (m_device && m_active) {
-        m_device->deactivate();  // the device's own safe outputs
+    if (m_rig) {
+        if (m_rig->engine) {
+            m_rig->engine->requestMode(nullptr);
+            if (m_rig->lockStep) {
+                m_rig->engine->runTicks(1);
+            }
+            m_rig->engine->stop();
+            m_rig->engine.reset();
+        }
+        if (m_rig->activated) {
+            m_rig->device->deactivate();  // the device's own safe outputs
+        }
     }
     m_active = false;
-    m_device.reset();
+    m_rig.reset();
+}
+
+bool CalibrationWizard::followEngine(bool* freshRaw) {
+    ControlEngine& engine = *m_rig->engine;
+    JointRawReading raw;
+    while (m_rig->mode.rawRing().tryPop(raw)) {
+        m_latestRaw = raw;
+        *freshRaw = true;
+    }
+    EngineSample sample;
+    while (engine.guiRing().tryPop(sample)) {
+    }
+    SessionEvent event;
+    std::optional<SessionEvent> fault;
+    while (engine.guiEventRing().tryPop(event)) {
+        if (event.kind == EventKind::Fault && !fault) {
+            fault = event;
+        }
+    }
+    if (!fault) {
+        return true;
+    }
+    m_lastError =
+        tr("Safety stop during calibration: %1 (value %2, limit %3). The valves are "
+           "in the safe state; check the machine, then open the wizard again.")
+            .arg(QString::fromLatin1(faultKindName(fault->fault)),
+                 QString::number(fault->value, 'g', 4), QString::number(fault->limit, 'g', 4));
+    if (m_capturePoint != 0) {
+        finishCapture(false);
+    }
+    refuse(m_lastError);
+    m_liveLabel->setText(m_lastError);
+    closeDevice();
+    return false;
 }
 
 void CalibrationWizard::refuse(const QString& reason) {
@@ -339,7 +460,11 @@ void CalibrationWizard::startCapture(int index) {
 
 void CalibrationWizard::setValveDrive(bool enabled, double pressureABar, double pressureBBar) {
     m_driving = enabled && m_active;
-    m_driveCommand = {pressureABar, pressureBBar};
+    if (m_active) {
+        m_rig->engine->requestMode(
+            &m_rig->mode, m_driving ? CalibrationMode::driveArgs(pressureABar, pressureBBar)
+                                    : CalibrationMode::holdArgs());
+    }
     if (m_driveCheck->isChecked() != enabled) {
         const QSignalBlocker block(m_driveCheck);
         m_driveCheck->setChecked(enabled);
@@ -366,31 +491,26 @@ double CalibrationWizard::rawOf(const JointRawReading& raw) const {
 }
 
 void CalibrationWizard::onTimer() {
-    if (!m_active || !m_device) {
+    if (!m_active || !m_rig) {
         return;
     }
-    if (m_driving) {
-        // A lock-step simulator advances one period per write: keep it in real time.
-        const int writes =
-            m_device->advancesPerWrite() ? kCapturePeriodMs : 1;  // 1 ms periods per tick
-        for (int i = 0; i < writes; ++i) {
-            if (!m_device->write(m_driveCommand)) {
-                m_driving = false;
-                m_lastError = tr("The valve command could not be written.");
-                m_liveLabel->setText(m_lastError);
-                break;
-            }
-        }
+    if (m_rig->lockStep) {
+        m_rig->engine->runTicks(kCapturePeriodMs);  // 1 ms ticks: the simulator in real time
+    } else {
+        m_rig->engine->heartbeat();
+    }
+    bool fresh = false;
+    if (!followEngine(&fresh)) {
+        return;
     }
     ++m_tick;
     if (m_capturePoint != 0) {
-        JointRawReading raw;
-        if (!m_device->readRaw(raw) || !std::isfinite(rawOf(raw))) {
+        if (!fresh || !std::isfinite(rawOf(m_latestRaw))) {
             m_lastError = tr("The device gave no raw reading; the capture was abandoned.");
             finishCapture(false);
             return;
         }
-        const double v = rawOf(raw);
+        const double v = rawOf(m_latestRaw);
         m_captureSum += v;
         m_captureSumSquares += v * v;
         ++m_captureCount;
@@ -432,16 +552,11 @@ void CalibrationWizard::finishCapture(bool ok) {
 }
 
 void CalibrationWizard::updateLive() {
-    if (!m_active || !m_device) {
+    if (!m_active || !m_rig) {
         m_liveLabel->setText(tr("Device: not open"));
         return;
     }
-    JointRawReading raw;
-    if (!m_device->readRaw(raw)) {
-        m_liveLabel->setText(tr("Device: no reading"));
-        return;
-    }
-    const double volts = rawOf(raw);
+    const double volts = rawOf(m_latestRaw);
     const double physical = oldCalibration().toPhysical(volts);
     m_liveLabel->setText(
         tr("Now: %1 V\n(%2 %3 with the calibration in use)")

@@ -4,8 +4,15 @@
 /// brings the channel to a known value, types it and captures the averaged raw volts (about
 /// 0.5 s of readings, on a timer), does the same at a second value, sees the new gain and
 /// offset beside the old ones and saves them into the device config file; the change is
-/// audited. Opens the factory's calibration device (configure + activate) when constructed
-/// and releases it when closed; refuses to run while a session runs.
+/// audited. Refuses to run while a session runs.
+///
+/// The wizard never reads or writes the device itself: it puts the factory's calibration
+/// device under a ControlEngine with a SafetySupervisor (machine range, pressure limits,
+/// device errors and timeouts, the GUI heartbeat) and runs a CalibrationMode on it. Holding
+/// the valves is a ModeRequest through the engine's command channel; the raw volts come back
+/// through the mode's ring. On hardware the engine runs its real-time thread and this wizard
+/// sends the heartbeat; a lock-step simulator is stepped by the wizard's timer (10 ticks of
+/// 1 ms per 10 ms). A fault ends the calibration in the safe state with its cause shown.
 ///
 /// GUI thread only.
 
@@ -66,8 +73,9 @@ public:
     /// The averaged raw volts of point 1 or 2, once captured.
     std::optional<double> capturedRaw(int point) const;
 
-    /// Training/commissioning aid: holds both valve commands (bar) on a timer so the joint moves
-    /// to a new angle or a muscle to a known pressure; false releases them. GUI thread.
+    /// Training/commissioning aid: the engine holds both valve commands (bar, kept within the
+    /// supply) so the joint moves to a new angle or a muscle to a known pressure; false holds
+    /// the pressures the valves have then. GUI thread.
     void setValveDrive(bool enabled, double pressureABar, double pressureBBar);
 
     /// The calibration in use for the chosen channel and the one the two points give (nullopt
@@ -110,6 +118,8 @@ private:
     void closeDevice();
     void refuse(const QString& reason);
     void onTimer();
+    /// Drains the engine's rings; false (and the wizard refused) when the supervisor stopped.
+    bool followEngine(bool* freshRaw);
     void finishCapture(bool ok);
     void updateChannelTexts();
     void updateResult();
@@ -122,8 +132,10 @@ private:
     const PointWidgets& point(int index) const { return index == 1 ? m_first : m_second; }
 
     AppContext& m_context;
-    std::unique_ptr<JointDevice> m_device;
+    struct Rig;  // the device under the engine and its calibration mode
+    std::unique_ptr<Rig> m_rig;
     bool m_active = false;
+    JointRawReading m_latestRaw;  ///< the newest raw volts the engine published
     QString m_refusal;
     QString m_lastError;
     QString m_resultProblem;
@@ -138,7 +150,6 @@ private:
     double m_captureSumSquares = 0.0;
 
     bool m_driving = false;
-    JointCommand m_driveCommand;
 
     // Channel page.
     QWizardPage* m_channelPage = nullptr;

@@ -875,17 +875,21 @@ void MainWindow::addSafetyEvent(const SessionEvent& event) {
         case EventKind::ParameterChanged: {
             what = tr("Parameter changed");
             const Controller* controller = m_context.session().controller();
-            QString name = tr("session settings");
-            if (controller != nullptr && event.channel < controller->parameterSpecs().size() &&
-                std::isfinite(event.value)) {
-                name = QString::fromStdString(controller->parameterSpecs()[event.channel].name);
-            }
-            detail =
-                std::isfinite(event.value) ? tr("%1 = %2").arg(name, number(event.value, 4)) : name;
+            const QString name =
+                controller != nullptr && event.channel < controller->parameterSpecs().size()
+                    ? QString::fromStdString(controller->parameterSpecs()[event.channel].name)
+                    : QString::number(event.channel);
+            detail = tr("%1 = %2").arg(name, number(event.value, 4));
             break;
         }
+        case EventKind::SessionConfigChanged:
+            what = tr("Parameter changed");
+            detail = tr("session settings");
+            break;
         case EventKind::StateChanged:
         case EventKind::CommandRefused:
+        case EventKind::ModeEntered:
+        case EventKind::ModeLeft:
             return;  // not safety events: the state is in the status row
     }
     auto* item = new QTreeWidgetItem({number(event.timeS, 3), what, detail});

@@ -189,6 +189,7 @@ int eventTag(const SessionEvent& event) {
         case EventKind::ReverseOnLoad:
             return kTagReverse;
         case EventKind::ParameterChanged:
+        case EventKind::SessionConfigChanged:
             return kTagGain;
         case EventKind::Fault:
             if (event.fault == FaultKind::EmergencyStop) {

@@ -16,7 +16,7 @@
 #include "core/CpmSession.h"
 #include "core/SafetySupervisor.h"
 #include "devices/Calibration.h"
-#include "devices/JointDevice.h"
+#include "devices/DeviceHandle.h"
 #include "devices/LoadEstimator.h"
 
 namespace softcpm {
@@ -46,7 +46,9 @@ struct SessionRequest {
 
 /// The concrete parts of one session. The host owns them for the session's lifetime.
 struct SessionRig {
-    std::unique_ptr<JointDevice> device;     ///< not yet configured or activated
+    /// Not yet configured or activated. A handle: the GUI drives the device only through a
+    /// ControlEngine built on it.
+    std::unique_ptr<DeviceHandle> device;
     std::unique_ptr<Controller> controller;  ///< gains applied, not yet configured
     std::unique_ptr<LoadEstimator> load;
     SupervisorLimits limits;  ///< from the session's prescription and machine
@@ -76,7 +78,7 @@ public:
     virtual SessionRig makeRig(const SessionRequest& request) const = 0;
 
     /// A device for the calibration wizard (not configured). Throws std::exception.
-    virtual std::unique_ptr<JointDevice> makeCalibrationDevice() const = 0;
+    virtual std::unique_ptr<DeviceHandle> makeCalibrationDevice() const = 0;
     /// The calibration the next session will use, and where it is stored.
     virtual JointCalibration calibration() const = 0;
     virtual QString calibrationPath() const = 0;

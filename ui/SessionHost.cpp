@@ -32,7 +32,6 @@ QString fromStd(const std::string& text) { return QString::fromStdString(text); 
 /// session objects around it (nothing runs yet).
 struct SessionHost::Prepared {
     SessionRig rig;
-    std::unique_ptr<FaultInjectingDevice> device;
     std::unique_ptr<CpmSession> session;
     std::unique_ptr<SafetySupervisor> supervisor;
     std::unique_ptr<ControlEngine> engine;
@@ -40,8 +39,8 @@ struct SessionHost::Prepared {
     QString error;
 
     void deactivate() noexcept {
-        if (activated && device) {
-            device->deactivate();
+        if (activated && rig.device) {
+            rig.device->deactivate();
             activated = false;
         }
     }
@@ -114,7 +113,7 @@ bool SessionHost::start(const SessionRequest& request, const User& user, qint64 
     m_metrics = SessionMetrics();
     m_finalRecorderStats.reset();
     m_lastError.clear();
-    m_gains.clear();
+    m_auditFailureShown = false;
     m_phase = HostPhase::Preparing;
     emit preparing();
     // A network device may take a second to connect: off the GUI thread.
@@ -130,13 +129,12 @@ void SessionHost::prepare(SessionRequest request) {
             throw std::invalid_argument(invalid);
         }
         p->rig = m_factory.makeRig(request);
-        p->device = std::make_unique<FaultInjectingDevice>(*p->rig.device);
         std::string error;
-        if (!p->device->configure(&error)) {
+        if (!p->rig.device->configure(&error)) {
             throw std::runtime_error(
                 tr("Device configuration failed: %1").arg(fromStd(error)).toStdString());
         }
-        if (!p->device->activate(&error)) {
+        if (!p->rig.device->activate(&error)) {
             throw std::runtime_error(
                 tr("Device activation failed: %1").arg(fromStd(error)).toStdString());
         }
@@ -152,7 +150,7 @@ void SessionHost::prepare(SessionRequest request) {
         p->supervisor = std::make_unique<SafetySupervisor>(limits);
         EngineConfig config;
         config.periodS = kPeriodS;
-        p->engine = std::make_unique<ControlEngine>(*p->device, *p->rig.controller, *p->session,
+        p->engine = std::make_unique<ControlEngine>(*p->rig.device, *p->rig.controller, *p->session,
                                                     *p->supervisor, *p->rig.load, config);
     } catch (const std::exception& e) {
         p->error = fromStd(e.what());
@@ -192,10 +190,6 @@ void SessionHost::onPrepared() {
         failStart(p->error);
         return;
     }
-    for (const ParameterSpec& spec : p->rig.controller->parameterSpecs()) {
-        m_gains[spec.name] = p->rig.controller->parameter(spec.name);
-    }
-
     auto active = std::make_unique<Active>();
     active->realTime = !m_options.lockStep;
     ControlEngine& engine = *p->engine;
@@ -203,8 +197,8 @@ void SessionHost::onPrepared() {
         SessionRecord record;
         record.patientId = m_patientId;
         record.userId = m_user.id;
-        record.device = QString::fromStdString(p->device->name());
-        record.simulation = p->device->isSimulation();
+        record.device = QString::fromStdString(p->rig.device->name());
+        record.simulation = p->rig.device->isSimulation();
         record.station = Database::stationName();
         record.cpmSettings = cpmSettingsToJson(m_request.session);
         if (!m_request.jointSide.isEmpty()) {
@@ -283,40 +277,34 @@ QString SessionHost::applyLiveGain(const QString& name, double value, const User
     if (!refused.empty()) {
         return fromStd(refused);
     }
-    const auto it = m_gains.find(key);
-    const double oldValue = it == m_gains.end() ? std::nan("") : it->second;
-    m_gains[key] = value;
-    if (m_records && m_sessionId != 0) {
-        try {
-            m_records->recordGainChange(user, m_sessionId, m_request.controllerKind, name, oldValue,
-                                        value, true);
-            m_records->addSessionNote(m_sessionId, m_elapsedS, QStringLiteral("parameter_changed"),
-                                      tr("parameter %1 %2 -> %3 by %4")
-                                          .arg(name)
-                                          .arg(oldValue)
-                                          .arg(value)
-                                          .arg(user.login));
-        } catch (const std::exception& e) {
-            m_lastError =
-                tr("The gain change was applied but not recorded: %1").arg(fromStd(e.what()));
-        }
+    if (m_active->recorder) {
+        // Written by the recorder's thread once the engine reports the change in effect, with
+        // the old and new value from its event: a slow database never stalls this thread.
+        const std::vector<ParameterSpec>& specs = m_active->parts->rig.controller->parameterSpecs();
+        const auto spec = std::find_if(specs.begin(), specs.end(),
+                                       [&](const ParameterSpec& s) { return s.name == key; });
+        LiveGainChange change;
+        change.actor = user;
+        change.controllerKind = m_request.controllerKind;
+        change.parameter = name;
+        change.channel = static_cast<std::uint8_t>(spec - specs.begin());
+        m_active->recorder->auditLiveGainChange(change);
     }
     return {};
 }
 
 bool SessionHost::injectFault(InjectedFault fault, double parameter) {
-    if (!m_active || !m_active->parts->device->isSimulation()) {
+    if (!m_active || !m_active->parts->rig.device->isSimulation()) {
         return false;
     }
-    m_active->parts->device->inject(fault, parameter);
-    return true;
+    return m_active->engine().injectFault(fault, parameter);
 }
 
 bool SessionHost::injectTorque(double torqueNm) {
-    if (!m_active || !m_active->parts->device->isSimulation()) {
+    if (!m_active || !m_active->parts->rig.device->isSimulation()) {
         return false;
     }
-    return m_active->parts->device->setTrainingTorqueNm(torqueNm);
+    return m_active->engine().injectTrainingTorque(torqueNm);
 }
 
 void SessionHost::advance(double simulatedS) {
@@ -404,6 +392,12 @@ void SessionHost::processFrame() {
         emit stateChanged(m_state);
     }
 
+    if (m_active->recorder && !m_auditFailureShown) {
+        if (const QString why = m_active->recorder->auditFailure(); !why.isEmpty()) {
+            m_auditFailureShown = true;
+            m_lastError = tr("The gain change was applied but not recorded: %1").arg(why);
+        }
+    }
     if (m_active->recorder && m_active->recorder->failed() && !m_recordingFailed) {
         m_recordingFailed = true;
         engine.post(SessionCommand::EmergencyStop);

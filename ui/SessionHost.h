@@ -23,7 +23,6 @@
 
 #include "core/SafetyTypes.h"
 #include "devices/ControlEngine.h"
-#include "devices/FaultInjectingDevice.h"
 #include "ui/RigFactory.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
@@ -148,8 +147,8 @@ private:
     User m_user;
     qint64 m_patientId = 0;
     qint64 m_sessionId = 0;
-    std::vector<EngineSample> m_frame;      // reused every frame
-    std::map<std::string, double> m_gains;  // present value of every controller parameter
+    std::vector<EngineSample> m_frame;  // reused every frame
+    bool m_auditFailureShown = false;
     double m_elapsedS = 0.0;
     /// From the GUI ring: progress, and the status when nothing is recorded (the recorder
     /// computes the same from the logger ring for the record).

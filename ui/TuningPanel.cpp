@@ -176,6 +176,17 @@ TuningPanel::TuningPanel(AppContext& context, QWidget* parent)
         refreshEnabled();
     });
     connect(&host, &SessionHost::stateChanged, this, [this] { refreshEnabled(); });
+    // The value in effect is what the engine reports applied, not what this panel asked for.
+    connect(&host, &SessionHost::eventArrived, this, [this](const SessionEvent& event) {
+        const Controller* controller = m_context.session().controller();
+        if (event.kind != EventKind::ParameterChanged || controller == nullptr ||
+            event.channel >= controller->parameterSpecs().size()) {
+            return;
+        }
+        m_appliedLive[QString::fromStdString(controller->parameterSpecs()[event.channel].name)] =
+            event.value;
+        refreshInEffect();
+    });
     connect(&m_context, &AppContext::userChanged, this, [this] { refreshEnabled(); });
     connect(&m_context, &AppContext::controllerChanged, this, [this] { refreshInEffect(); });
 
@@ -444,7 +455,6 @@ void TuningPanel::applyLive() {
         }
         const QString why = host.applyLiveGain(name, value, *m_context.user());
         if (why.isEmpty()) {
-            m_appliedLive[name] = value;
             applied << QStringLiteral("%1 = %2").arg(name, number(value));
         } else {
             refused << why;

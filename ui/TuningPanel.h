@@ -78,7 +78,7 @@ private:
     std::vector<ParameterSpec> m_specs;
     std::vector<QAbstractSpinBox*> m_editors;  ///< one per row of m_specs
     std::map<QString, double> m_inEffect;
-    std::map<QString, double> m_appliedLive;  ///< live changes of the running session
+    std::map<QString, double> m_appliedLive;  ///< live changes in effect, from the engine's events
     QString m_loadedSetName;                  ///< the set whose values are in the editors
     bool m_statusIsError = false;
 

@@ -12,9 +12,12 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <future>
 #include <optional>
 #include <vector>
+
+#include "ui/records/RecordStore.h"
 
 namespace softcpm {
 
@@ -156,6 +159,8 @@ struct SessionRecorder::Impl {
     RecorderStats stats;
     SessionMetrics metrics;
     QString failure;
+    std::deque<LiveGainChange> pendingAudits;  // asked for, not yet seen in effect
+    QString auditFailure;
 
     // --- thread control -----------------------------------------------------------------
     std::thread thread;
@@ -461,6 +466,47 @@ struct SessionRecorder::Impl {
         return true;
     }
 
+    /// The audit row and the note of every live gain change that took effect in this batch
+    /// (its own transactions, after the batch: an audit problem never loses samples).
+    void writeGainAudits() {
+        for (const SessionEvent& e : eventBuffer) {
+            if (e.kind != EventKind::ParameterChanged) {
+                continue;
+            }
+            std::optional<LiveGainChange> change;
+            {
+                std::lock_guard lock(mutex);
+                const auto it =
+                    std::find_if(pendingAudits.begin(), pendingAudits.end(),
+                                 [&](const LiveGainChange& c) { return c.channel == e.channel; });
+                if (it != pendingAudits.end()) {
+                    change = *it;
+                    pendingAudits.erase(it);
+                }
+            }
+            if (!change) {
+                continue;  // not asked for by a user (a scenario file): the event row is all
+            }
+            try {
+                RecordStore store(*db);
+                store.recordGainChange(change->actor, sessionId, change->controllerKind,
+                                       change->parameter, e.limit, e.value, true);
+                store.addSessionNote(sessionId, e.timeS, QStringLiteral("parameter_changed"),
+                                     QStringLiteral("parameter %1 %2 -> %3 by %4")
+                                         .arg(change->parameter)
+                                         .arg(e.limit)
+                                         .arg(e.value)
+                                         .arg(change->actor.login));
+                std::lock_guard lock(mutex);
+                ++stats.gainAudits;
+            } catch (const std::exception& ex) {
+                const QString why = QString::fromStdString(ex.what());
+                std::lock_guard lock(mutex);
+                auditFailure = why.isEmpty() ? QStringLiteral("audit failed") : why;
+            }
+        }
+    }
+
     /// Drains both rings once (at most one ring's worth each) and, while writing, commits
     /// what it took. Returns true when something was drained.
     bool drainAndWrite() {
@@ -510,6 +556,7 @@ struct SessionRecorder::Impl {
             return drained;
         }
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        writeGainAudits();
         std::lock_guard lock(mutex);
         stats.samplesCommitted += sampleBuffer.size();
         stats.eventsCommitted += eventBuffer.size();
@@ -624,6 +671,16 @@ RecorderStats SessionRecorder::finish() {
         }
     }
     return stats();
+}
+
+void SessionRecorder::auditLiveGainChange(const LiveGainChange& change) {
+    std::lock_guard lock(m_impl->mutex);
+    m_impl->pendingAudits.push_back(change);
+}
+
+QString SessionRecorder::auditFailure() const {
+    std::lock_guard lock(m_impl->mutex);
+    return m_impl->auditFailure;
 }
 
 QString SessionRecorder::failure() const {

@@ -29,10 +29,11 @@
 #include <mutex>
 #include <thread>
 
+#include "core/EngineSample.h"
 #include "core/SafetyTypes.h"
 #include "core/SpscRing.h"
-#include "core/EngineSample.h"
 #include "ui/records/Database.h"
+#include "ui/records/RecordTypes.h"
 #include "ui/records/SessionMetrics.h"
 
 namespace softcpm {
@@ -48,6 +49,15 @@ struct RecorderOptions {
     std::function<void(Database&)> connectionSetup;
 };
 
+/// A live gain change a user asked for, audited by the recorder once the engine reports it in
+/// effect (its ParameterChanged event: channel = the parameter's index, value new, limit old).
+struct LiveGainChange {
+    User actor;
+    QString controllerKind;
+    QString parameter;
+    std::uint8_t channel = 0;  ///< index in the controller's parameterSpecs()
+};
+
 /// What the recorder has done so far. Any thread (snapshot).
 struct RecorderStats {
     std::uint64_t samplesCommitted = 0;
@@ -59,6 +69,7 @@ struct RecorderStats {
     std::size_t ringHighWater = 0;   ///< most samples waiting in the logger ring at a drain
     double maxBatchMs = 0.0;         ///< slowest transaction
     double totalBatchMs = 0.0;       ///< all committed transactions together
+    std::uint64_t gainAudits = 0;    ///< live gain changes audited
 };
 
 class SessionRecorder {
@@ -81,6 +92,13 @@ public:
     /// Returns the final stats. Stop the engine first: what it pushes afterwards is not
     /// recorded. Owner thread (the one that called start() or drainOnce()).
     RecorderStats finish();
+
+    /// Audits @p change (gains audit row and a "parameter_changed" session note with the old
+    /// and new value) on the recorder's thread when the engine's ParameterChanged event for
+    /// its channel arrives, so a slow database never stalls the caller. Owner thread.
+    void auditLiveGainChange(const LiveGainChange& change);
+    /// Why the last live-change audit could not be written (empty: all written). Any thread.
+    QString auditFailure() const;
 
     /// True once a write failed; failure() says why (e.g. "database or disk is full").
     /// Any thread.
