@@ -37,7 +37,7 @@ public:
 
     std::string name() const override { return m_inner.name(); }
     bool isSimulation() const noexcept override { return m_inner.isSimulation(); }
-    bool advancesPerWrite() const noexcept override { return m_inner.advancesPerWrite(); }
+    SimulationHooks* simulationHooks() noexcept override { return m_inner.simulationHooks(); }
     bool configure(std::string* error) override { return m_inner.configure(error); }
     bool activate(std::string* error) override { return m_inner.activate(error); }
     bool read(JointReading& reading) noexcept override;
@@ -52,9 +52,6 @@ public:
     /// The inner device's cause, unless the last failure was injected here. Control thread.
     FaultKind lastFailure(FaultDetail& detail) const noexcept override;
     bool readRaw(JointRawReading& raw) noexcept override { return m_inner.readRaw(raw); }
-    bool setTrainingTorqueNm(double torqueNm) noexcept override {
-        return m_inner.setTrainingTorqueNm(torqueNm);
-    }
 
 private:
     bool innerWrite(const JointCommand& command) noexcept;
