@@ -39,17 +39,27 @@ namespace {
 constexpr double kPeriodS = 0.001;
 constexpr double kGuiDrainPeriodS = 1.0 / 30.0;  // the GUI's refresh rate
 
-const QStringList kFaultNames = {"angle_not_finite", "angle_out_of_range", "angle_stuck",
-                                 "angle_offset",     "pressure_a_leak",    "pressure_a_stuck_valve",
-                                 "pressure_spike",   "read_error",         "write_error",
-                                 "slow_read",        "patient_stop",       "none"};
-const InjectedFault kFaultValues[] = {
-    InjectedFault::AngleNotFinite, InjectedFault::AngleOutOfRange,
-    InjectedFault::AngleStuck,     InjectedFault::AngleOffset,
-    InjectedFault::PressureALeak,  InjectedFault::PressureAStuckValve,
-    InjectedFault::PressureSpike,  InjectedFault::ReadError,
-    InjectedFault::WriteError,     InjectedFault::SlowRead,
-    InjectedFault::PatientStop,    InjectedFault::None};
+const QStringList kFaultNames = {
+    "angle_not_finite",  "angle_out_of_range", "angle_stuck",
+    "angle_offset",      "pressure_a_leak",    "pressure_a_stuck_valve",
+    "pressure_spike",    "read_error",         "write_error",
+    "slow_read",         "patient_stop",       "joint_blocked",
+    "angle_stuck_noisy", "sensor_slipped",     "none"};
+const InjectedFault kFaultValues[] = {InjectedFault::AngleNotFinite,
+                                      InjectedFault::AngleOutOfRange,
+                                      InjectedFault::AngleStuck,
+                                      InjectedFault::AngleOffset,
+                                      InjectedFault::PressureALeak,
+                                      InjectedFault::PressureAStuckValve,
+                                      InjectedFault::PressureSpike,
+                                      InjectedFault::ReadError,
+                                      InjectedFault::WriteError,
+                                      InjectedFault::SlowRead,
+                                      InjectedFault::PatientStop,
+                                      InjectedFault::JointBlocked,
+                                      InjectedFault::AngleStuckNoisy,
+                                      InjectedFault::SensorSlipped,
+                                      InjectedFault::None};
 
 const QStringList kCommandNames = {"start", "pause",          "resume",
                                    "stop",  "emergency_stop", "acknowledge"};
@@ -86,6 +96,11 @@ void readSessionSection(JsonObjectReader& top, CpmSessionConfig& c) {
     c.reverseOnLoadEnabled = r.boolean(QStringLiteral("reverse_on_load"), c.reverseOnLoadEnabled);
     c.reverseOnLoadThresholdNm = r.number(QStringLiteral("reverse_on_load_threshold_nm"), 0.1, 30,
                                           c.reverseOnLoadThresholdNm, "N*m");
+    c.reverseOnLoadMaxCount =
+        static_cast<int>(r.integer(QStringLiteral("reverse_on_load_max_count"), 1,
+                                   kMaxReversalsInWindow, c.reverseOnLoadMaxCount));
+    c.reverseOnLoadWindowS =
+        r.number(QStringLiteral("reverse_on_load_window_s"), 1, 3600, c.reverseOnLoadWindowS, s);
     c.comfortShrinkDeg =
         r.number(QStringLiteral("comfort_shrink_deg"), 0, 30, c.comfortShrinkDeg, deg);
     c.comfortCycles =
@@ -136,6 +151,18 @@ void readSupervisorSection(JsonObjectReader& top, const CpmSessionConfig& c, Sup
     l.maxConsecutiveReadErrors = static_cast<int>(r.integer(
         QStringLiteral("max_consecutive_read_errors"), 1, 1000, l.maxConsecutiveReadErrors));
     l.stuckTimeS = r.number(QStringLiteral("stuck_time_s"), 0.01, 10, l.stuckTimeS, "s");
+    l.stuckBandDeg = r.number(QStringLiteral("stuck_band_deg"), 0.001, 5, l.stuckBandDeg, "deg");
+    l.stuckMinReferenceSpeedDegPerS =
+        r.number(QStringLiteral("stuck_min_reference_speed_deg_per_s"), 0.1, 60,
+                 l.stuckMinReferenceSpeedDegPerS, "deg/s");
+    l.trackingErrorLimitDeg = r.number(QStringLiteral("tracking_error_limit_deg"), 0.5, 80,
+                                       l.trackingErrorLimitDeg, "deg");
+    l.trackingErrorTimeS =
+        r.number(QStringLiteral("tracking_error_time_s"), 0.01, 30, l.trackingErrorTimeS, "s");
+    l.saturatedStillSpeedDegPerS = r.number(QStringLiteral("saturated_still_speed_deg_per_s"), 0.01,
+                                            30, l.saturatedStillSpeedDegPerS, "deg/s");
+    l.saturatedStillTimeS =
+        r.number(QStringLiteral("saturated_still_time_s"), 0.01, 10, l.saturatedStillTimeS, "s");
     r.finish();
     const std::string error = SafetySupervisor::validate(l);
     if (!error.empty()) {
@@ -172,10 +199,67 @@ void readScript(JsonObjectReader& top, SessionScenario& s) {
         JsonObjectReader r(faults[i].toObject(), top.file(), key);
         ScriptedFault f;
         f.timeS = r.number(QStringLiteral("time_s"), 0, 86400, std::nullopt, "s");
-        f.fault = lookup(kFaultNames, kFaultValues, r.choice(QStringLiteral("fault"), kFaultNames));
-        f.parameter = r.number(QStringLiteral("parameter"), -1000, 1000, 0.0);
+        const QString faultName = r.choice(QStringLiteral("fault"), kFaultNames);
+        f.fault = lookup(kFaultNames, kFaultValues, faultName);
+        // Each fault's parameter has its own meaning and range; the others take none.
+        const QString parameter = QStringLiteral("parameter");
+        switch (f.fault) {
+            case InjectedFault::AngleOffset:
+                f.parameter = r.number(parameter, -340, 340, 0.0, "deg");
+                break;
+            case InjectedFault::PressureALeak:
+                f.parameter = r.number(parameter, 0, 1, 0.0);
+                break;
+            case InjectedFault::SlowRead:
+                f.parameter = r.number(parameter, 0, kMaxSlowReadS, 0.0, "s");
+                break;
+            case InjectedFault::SensorSlipped:
+                f.parameter = r.number(parameter, 0, 1, 0.0);
+                break;
+            default:
+                if (r.has(parameter)) {
+                    r.fail(
+                        parameter,
+                        QStringLiteral("is not used by fault '%1': leave it out").arg(faultName));
+                }
+                break;
+        }
         r.finish();
         s.faults.push_back(f);
+    }
+}
+
+/// After the run's cap: an orderly Stop, given the time Finishing needs (back to rest at the
+/// approach speed, then the ramp-down) plus a margin; an emergency stop if even that is not
+/// enough. @p drain keeps the consumers going.
+template <class Drain>
+void finishAtCap(ControlEngine& engine, const CpmSession& session, bool realTime, Drain drain) {
+    const CpmSessionConfig& c = session.config();
+    const double finishS = 2.0 * c.machineLimitDeg / c.approachSpeedDegPerS + c.rampDownS + 10.0;
+    auto over = [&] {
+        const SessionState s = session.state();
+        return s == SessionState::Done || s == SessionState::SafeStop;
+    };
+    for (const SessionCommand command : {SessionCommand::Stop, SessionCommand::EmergencyStop}) {
+        engine.post(command);
+        const double until = engine.timeS() + (command == SessionCommand::Stop ? finishS : 1.0);
+        while (!over() && engine.timeS() < until) {
+            if (realTime) {
+                if (!engine.isRunning()) {
+                    engine.start(nullptr);
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            } else {
+                engine.runTicks(100);
+            }
+            drain();
+        }
+        if (over()) {
+            break;
+        }
+    }
+    if (realTime) {
+        engine.stop();
     }
 }
 
@@ -665,10 +749,37 @@ int sessionCommand(const QStringList& args) {
     }
     drainGui();
     drainLogger();
+    // The cap ended it, not the session: say so, then finish in an orderly way (back to rest,
+    // pressures down) so that the record ends in a real state, and exit 1.
+    QString capMessage;
+    if (!ended()) {
+        const double capS = engine.timeS();
+        capMessage = QStringLiteral(
+                         "the session did not end within %1 s (max_duration_s; planned %2 s) "
+                         "and was stopped there in state %3")
+                         .arg(maxDuration, 0, 'f', 1)
+                         .arg(plannedS, 0, 'f', 1)
+                         .arg(QString::fromLatin1(sessionStateName(session.state())));
+        std::fprintf(stderr, "softcpm-cli: %s\n", capMessage.toLocal8Bit().constData());
+        RecordedEvent cap;
+        cap.timeS = capS;
+        cap.kind = QString::fromLatin1(eventKindName(EventKind::RunCapReached));
+        cap.fromState = cap.toState = QString::fromLatin1(sessionStateName(session.state()));
+        cap.value = capS;
+        cap.limit = maxDuration;
+        cap.detail = capMessage;
+        extraEvents.push_back(cap);
+        finishAtCap(engine, session, bundle.realTime, [&] {
+            drainGui();
+            drainLogger();
+        });
+        drainGui();
+        drainLogger();
+    }
     device.deactivate();
 
     const EngineStats st = engine.stats();
-    int exitCode = lastState == SessionState::Done ? 0 : 1;
+    int exitCode = lastState == SessionState::Done && capMessage.isEmpty() ? 0 : 1;
     QString recordSummary;
     if (recording) {
         const RecorderStats rs = recorder->finish();
@@ -688,6 +799,11 @@ int sessionCommand(const QStringList& args) {
                 } catch (const RecordsError&) {
                     // The database that failed may refuse the note too; the cause is on stderr.
                 }
+            }
+            if (!capMessage.isEmpty()) {
+                store.addSessionNote(sessionId, extraEvents.back().timeS,
+                                     QString::fromLatin1(eventKindName(EventKind::RunCapReached)),
+                                     capMessage);
             }
             store.finishSession(sessionId, status, metrics.toJson());
         } catch (const RecordsError& e) {

@@ -195,6 +195,14 @@ std::string CpmSession::validate(const CpmSessionConfig& c) {
         !e.empty()) {
         return e;
     }
+    if (c.reverseOnLoadMaxCount < 1 || c.reverseOnLoadMaxCount > kMaxReversalsInWindow) {
+        return "reverse_on_load_max_count must be in [1, " + std::to_string(kMaxReversalsInWindow) +
+               "], got " + std::to_string(c.reverseOnLoadMaxCount);
+    }
+    if (auto e = checkRange("reverse_on_load_window_s", c.reverseOnLoadWindowS, 1.0, 3600.0, "s");
+        !e.empty()) {
+        return e;
+    }
     if (auto e = checkRange("comfort_shrink_deg", c.comfortShrinkDeg, 0.0, 40.0, "deg");
         !e.empty()) {
         return e;
@@ -406,6 +414,8 @@ bool CpmSession::command(SessionCommand command, double timeS) noexcept {
                 break;
             }
             pushSimple(EventKind::Resumed, timeS, kNaN, kNaN);
+            m_reversalCount = 0;  // the therapist decided: a fresh budget of reversals
+            m_reversalNext = 0;
             transition(m_pausedFrom, timeS);
             if (m_pausedFrom == SessionState::Approach || m_segment == Segment::StrokeUp ||
                 m_segment == Segment::StrokeDown) {
@@ -656,6 +666,8 @@ void CpmSession::resetProfileProgress() noexcept {
     m_segmentS = 0.0;
     m_strokeReversed = false;
     m_loadHoldS = 0.0;
+    m_reversalCount = 0;
+    m_reversalNext = 0;
     m_range = rangeOfCycle(0);
 }
 
@@ -704,14 +716,10 @@ void CpmSession::updateRunning(const SessionInput& in, double dtS) noexcept {
         const bool resisting = dir > 0 ? in.loadTorqueNm < -threshold : in.loadTorqueNm > threshold;
         m_loadHoldS = resisting ? m_loadHoldS + dtS : 0.0;
         if (resisting && m_loadHoldS >= c.reverseOnLoadHoldS - kTimeSlackS) {
-            SessionEvent e;
-            e.timeS = in.timeS;
-            e.kind = EventKind::ReverseOnLoad;
-            e.fromState = e.toState = SessionState::Running;
-            e.value = in.loadTorqueNm;
-            e.limit = dir > 0 ? -threshold : threshold;
-            pushEvent(e);
-            reverse(in.timeS);
+            reverseOnLoad(in.timeS, in.loadTorqueNm, dir > 0 ? -threshold : threshold);
+            if (state() != SessionState::Running) {
+                return;
+            }
         }
     } else {
         m_loadHoldS = 0.0;
@@ -781,6 +789,48 @@ void CpmSession::completeCycle(double timeS, double leftoverS) noexcept {
     m_range = rangeOfCycle(m_cyclesDone);
     m_segment = Segment::PauseLower;
     m_segmentS = 0.0;
+}
+
+void CpmSession::reverseOnLoad(double timeS, double loadTorqueNm, double thresholdNm) noexcept {
+    const CpmSessionConfig& c = m_config;
+    // Reversals still inside the window, counted from the newest back.
+    int recent = 0;
+    for (int i = 0; i < m_reversalCount; ++i) {
+        const int slot = (m_reversalNext - 1 - i + kMaxReversalsInWindow) % kMaxReversalsInWindow;
+        if (timeS - m_reversalTimesS[static_cast<std::size_t>(slot)] > c.reverseOnLoadWindowS) {
+            break;
+        }
+        ++recent;
+    }
+    m_loadHoldS = 0.0;
+    if (recent >= c.reverseOnLoadMaxCount) {
+        // The patient keeps resisting: reversing again could go on for ever (the profile never
+        // completes a cycle). Hold where the joint is and ask the therapist.
+        SessionEvent e;
+        e.timeS = timeS;
+        e.kind = EventKind::ReverseOnLoadLimit;
+        e.fromState = SessionState::Running;
+        e.toState = SessionState::Paused;
+        e.value = recent + 1;
+        e.limit = c.reverseOnLoadMaxCount;
+        pushEvent(e);
+        m_pausedFrom = SessionState::Running;
+        m_motion.stop(c.approachAccelerationDegPerS2);
+        pushSimple(EventKind::Paused, timeS, kNaN, kNaN);
+        transition(SessionState::Paused, timeS);
+        return;
+    }
+    m_reversalTimesS[static_cast<std::size_t>(m_reversalNext)] = timeS;
+    m_reversalNext = (m_reversalNext + 1) % kMaxReversalsInWindow;
+    m_reversalCount = std::min(m_reversalCount + 1, kMaxReversalsInWindow);
+    SessionEvent e;
+    e.timeS = timeS;
+    e.kind = EventKind::ReverseOnLoad;
+    e.fromState = e.toState = SessionState::Running;
+    e.value = loadTorqueNm;
+    e.limit = thresholdNm;
+    pushEvent(e);
+    reverse(timeS);
 }
 
 void CpmSession::reverse(double timeS) noexcept {

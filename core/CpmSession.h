@@ -135,11 +135,19 @@ struct CpmSessionConfig {
     bool reverseOnLoadEnabled = true;
     double reverseOnLoadThresholdNm = 3.0;  ///< 0.1..100: resisting torque that reverses
     double reverseOnLoadHoldS = 0.05;       ///< 0..5: it must persist this long
-    double comfortShrinkDeg = 5.0;  ///< 0..40: the comfort zone narrows that end this much...
-    int comfortCycles = 3;          ///< 0..1000: ...for this many cycles...
+    /// 1..kMaxReversalsInWindow: at most this many reverse-on-load reversals within
+    /// reverseOnLoadWindowS; the one after pauses the session (ReverseOnLoadLimit) for the
+    /// therapist to resume, change the range or stop, instead of reversing for ever.
+    int reverseOnLoadMaxCount = 3;
+    double reverseOnLoadWindowS = 60.0;  ///< 1..3600: the window of reverseOnLoadMaxCount
+    double comfortShrinkDeg = 5.0;       ///< 0..40: the comfort zone narrows that end this much...
+    int comfortCycles = 3;               ///< 0..1000: ...for this many cycles...
     double comfortClimbDegPerCycle = 1.0;  ///< 0.01..40: ...then widens back this much a cycle
     PatientStopReaction patientStopReaction = PatientStopReaction::Stop;
 };
+
+/// Largest CpmSessionConfig::reverseOnLoadMaxCount: the session keeps that many reversal times.
+inline constexpr int kMaxReversalsInWindow = 100;
 
 /// What the engine saw this tick.
 struct SessionInput {
@@ -296,6 +304,9 @@ private:
     /// Turns the motion around (reverse-on-load, patient stop set to Reverse) and opens the
     /// comfort zone at the end that was being approached.
     void reverse(double timeS) noexcept;
+    /// Reverse-on-load triggered at @p timeS: reverses, or pauses when that would be one
+    /// reversal more than the configured limit within its window.
+    void reverseOnLoad(double timeS, double loadTorqueNm, double thresholdNm) noexcept;
     /// +1 the stroke heads up, -1 down, 0 pausing at an end.
     int motionDirection() const noexcept;
 
@@ -321,6 +332,10 @@ private:
     double m_cycleStartS = 0.0;
     Range m_range;
     double m_loadHoldS = 0.0;  ///< how long the resisting torque has been beyond the threshold
+    /// Times of the latest reverse-on-load reversals (a ring; cleared by Start and Resume).
+    std::array<double, kMaxReversalsInWindow> m_reversalTimesS{};
+    int m_reversalCount = 0;  ///< entries in m_reversalTimesS
+    int m_reversalNext = 0;   ///< where the next one goes
     bool m_lastPatientStop = false;
     std::array<ComfortZone, 2> m_comfort{};  ///< [0] lower end, [1] upper end
 

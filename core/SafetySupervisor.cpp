@@ -1,6 +1,6 @@
 #include "core/SafetySupervisor.h"
 
-#include <bit>
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +17,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The timers sum dtS tick by tick; 0.001 added 500 times is not exactly 0.5. This relative
 // slack makes "reaches the time" land on the tick the header promises instead of one later.
 constexpr double kTimerSlack = 1e-9;
+
+// The stuck check is due early once the reference, at its present speed, has moved this many
+// stuck bands while the reading stayed inside one (2 deg with the default 0.1 deg band).
+constexpr double kStuckEarlyTravelBands = 20.0;
 
 // ---- validate() helpers (off the loop: they allocate) ------------------------------------
 
@@ -198,6 +202,9 @@ std::string SafetySupervisor::validate(const SupervisorLimits& l) {
     if (auto e = checkAbove("stuck_time_s", l.stuckTimeS, 0.0, false, "s"); !e.empty()) {
         return e;
     }
+    if (auto e = checkAbove("stuck_band_deg", l.stuckBandDeg, 0.0, false, "deg"); !e.empty()) {
+        return e;
+    }
     // Zero would flag a joint that rests because its reference rests.
     if (auto e = checkAbove("stuck_min_reference_speed_deg_per_s", l.stuckMinReferenceSpeedDegPerS,
                             0.0, false, "deg/s");
@@ -231,6 +238,23 @@ std::string SafetySupervisor::validate(const SupervisorLimits& l) {
     if (auto e = checkAbove("device_timeout_s", l.deviceTimeoutS, 0.0, false, "s"); !e.empty()) {
         return e;
     }
+    if (auto e = checkAbove("tracking_error_limit_deg", l.trackingErrorLimitDeg, 0.0, false, "deg");
+        !e.empty()) {
+        return e;
+    }
+    if (auto e = checkAbove("tracking_error_time_s", l.trackingErrorTimeS, 0.0, false, "s");
+        !e.empty()) {
+        return e;
+    }
+    if (auto e = checkAbove("saturated_still_speed_deg_per_s", l.saturatedStillSpeedDegPerS, 0.0,
+                            false, "deg/s");
+        !e.empty()) {
+        return e;
+    }
+    if (auto e = checkAbove("saturated_still_time_s", l.saturatedStillTimeS, 0.0, false, "s");
+        !e.empty()) {
+        return e;
+    }
     return {};
 }
 
@@ -248,9 +272,12 @@ void SafetySupervisor::setLimits(const SupervisorLimits& limits) {
 }
 
 void SafetySupervisor::reset() noexcept {
-    m_lastAngleDeg = 0.0;
+    m_stuckAnchorDeg = 0.0;
     m_stuckForS = 0.0;
-    m_haveLastAngle = false;
+    m_haveStuckAnchor = false;
+    m_saturatedStillForS = 0.0;
+    m_trackingErrorForS = 0.0;
+    m_highWater = {};
     m_followErrorForS[0] = 0.0;
     m_followErrorForS[1] = 0.0;
     m_consecutiveReadErrors = 0;
@@ -277,13 +304,34 @@ FaultReport SafetySupervisor::check(const SupervisorInput& in) noexcept {
     const bool stuckApplies =
         in.motionActive && in.referenceSpeedDegPerS >= l.stuckMinReferenceSpeedDegPerS;
     if (in.readOk) {
-        // Bit-identical, not ==: a frozen converter repeats its last word exactly, and NaN
-        // must compare equal to itself here.
-        const bool repeated = m_haveLastAngle && std::bit_cast<std::uint64_t>(in.angleDeg) ==
-                                                     std::bit_cast<std::uint64_t>(m_lastAngleDeg);
-        m_stuckForS = (repeated && stuckApplies) ? m_stuckForS + dtS : 0.0;
-        m_lastAngleDeg = in.angleDeg;
-        m_haveLastAngle = true;
+        // Within a band, not bit-identical: a frozen converter repeats its last word, but a
+        // stuck potentiometer or a blocked joint still shows the noise of the reading. A
+        // non-finite reading (reported below) anchors nothing.
+        const bool withinBand =
+            m_haveStuckAnchor && std::fabs(in.angleDeg - m_stuckAnchorDeg) <= l.stuckBandDeg;
+        if (stuckApplies && withinBand) {
+            m_stuckForS += dtS;
+        } else {
+            m_stuckForS = 0.0;
+            m_stuckAnchorDeg = in.angleDeg;
+            m_haveStuckAnchor = stuckApplies && std::isfinite(in.angleDeg);
+        }
+
+        // Negated comparisons: a NaN velocity counts as still, a NaN error as too large.
+        const bool saturatedStill =
+            in.controllerActive && in.commandSaturated &&
+            !(std::fabs(in.velocityDegPerS) >= l.saturatedStillSpeedDegPerS);
+        m_saturatedStillForS = saturatedStill ? m_saturatedStillForS + dtS : 0.0;
+        const bool tracking = std::fabs(in.angleDeg - in.referenceDeg) <= l.trackingErrorLimitDeg;
+        m_trackingErrorForS = (in.controllerActive && !tracking) ? m_trackingErrorForS + dtS : 0.0;
+        SupervisorHighWater& h = m_highWater;
+        h.stuckForS = std::max(h.stuckForS, m_stuckForS);
+        h.saturatedStillForS = std::max(h.saturatedStillForS, m_saturatedStillForS);
+        h.trackingErrorForS = std::max(h.trackingErrorForS, m_trackingErrorForS);
+        if (in.controllerActive && std::isfinite(in.angleDeg)) {
+            h.trackingErrorDeg =
+                std::max(h.trackingErrorDeg, std::fabs(in.angleDeg - in.referenceDeg));
+        }
 
         const double measured[2] = {in.pressureABar, in.pressureBBar};
         const double commanded[2] = {in.commandABar, in.commandBBar};
@@ -293,6 +341,8 @@ FaultReport SafetySupervisor::check(const SupervisorInput& in) noexcept {
                 std::fabs(measured[valve] - commanded[valve]) <= l.pressureFollowErrorBar;
             m_followErrorForS[valve] =
                 (in.pressureCheckActive && !following) ? m_followErrorForS[valve] + dtS : 0.0;
+            m_highWater.pressureNotFollowingForS =
+                std::max(m_highWater.pressureNotFollowingForS, m_followErrorForS[valve]);
         }
     }
 
@@ -359,8 +409,17 @@ FaultReport SafetySupervisor::check(const SupervisorInput& in) noexcept {
             return r;
         }
         // 7. Stuck angle sensor (the timer is zero whenever the check does not apply).
-        if (stuckApplies && timerReached(m_stuckForS, l.stuckTimeS)) {
-            return report(FaultKind::SensorStuck, m_stuckForS, l.stuckTimeS, 0);
+        // Fast strokes need no full stuckTimeS: a joint left behind by 20 bands of reference
+        // motion is far off already, and a controller on a frozen reading drives the joint
+        // into its stop within a few tenths of a second at 15 deg/s.
+        if (stuckApplies) {
+            const double travelTimeS = kStuckEarlyTravelBands * l.stuckBandDeg /
+                                       std::max(in.referenceSpeedDegPerS, 1e-9);
+            const double dueS =
+                std::min(l.stuckTimeS, std::max(l.stuckTimeS / 3.0, travelTimeS));
+            if (timerReached(m_stuckForS, dueS)) {
+                return report(FaultKind::SensorStuck, m_stuckForS, dueS, 0);
+            }
         }
         // 8. Pressures not following their commands (timers zero while the check is off).
         const double commanded[2] = {in.commandABar, in.commandBBar};
@@ -374,18 +433,30 @@ FaultReport SafetySupervisor::check(const SupervisorInput& in) noexcept {
                               static_cast<std::uint8_t>(valve + 1));
             }
         }
+        // 9. Pushing at a valve limit and not moving.
+        if (in.controllerActive && timerReached(m_saturatedStillForS, l.saturatedStillTimeS)) {
+            return report(FaultKind::SaturatedNotMoving, m_saturatedStillForS,
+                          l.saturatedStillTimeS, 0);
+        }
+        // 10. Not following the reference.
+        if (in.controllerActive && timerReached(m_trackingErrorForS, l.trackingErrorTimeS)) {
+            const double error = in.angleDeg - in.referenceDeg;
+            return report(FaultKind::TrackingErrorLimit, error,
+                          std::signbit(error) ? -l.trackingErrorLimitDeg : l.trackingErrorLimitDeg,
+                          0);
+        }
     }
 
-    // 9. Timing.
+    // 11. Timing.
     if (in.consecutiveOverruns >= l.maxConsecutiveOverruns) {
         return report(FaultKind::ConsecutiveOverruns, in.consecutiveOverruns,
                       l.maxConsecutiveOverruns, 0);
     }
-    // 10. GUI alive (negated so that a NaN age counts as lost).
+    // 12. GUI alive (negated so that a NaN age counts as lost).
     if (l.heartbeatRequired && !(in.heartbeatAgeS <= l.heartbeatTimeoutS)) {
         return report(FaultKind::GuiHeartbeatLost, in.heartbeatAgeS, l.heartbeatTimeoutS, 0);
     }
-    // 11. The patient's stop button; also on a failed read, stopping is the safe side.
+    // 13. The patient's stop button; also on a failed read, stopping is the safe side.
     if (in.patientStop) {
         return report(FaultKind::PatientStop, kNaN, kNaN, 0);
     }

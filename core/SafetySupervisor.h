@@ -26,9 +26,13 @@ struct SupervisorLimits {
     double angleSensorMaxDeg = 170.0;
     double pressureSensorMinBar = -0.5;  ///< physical span of the pressure transducers
     double pressureSensorMaxBar = 10.5;
-    double stuckTimeS = 0.1;  ///< angle bit-identical this long while the reference moves; at 2
-                              ///< deg/s a 16-bit reading changes every 3 ms, and a controller on a
-                              ///< frozen reading drives the joint into its stop within 0.5 s
+    double stuckTimeS = 0.3;    ///< angle within +-stuckBandDeg of where it was this long while
+                                ///< the reference moves: twice the longest stall of a normal
+                                ///< session (0.14 s, a spastic burst), and a controller on a
+                                ///< frozen reading drives the joint into its stop within 0.5 s
+    double stuckBandDeg = 0.1;  ///< half-width of "not moving": well above the reading's noise
+                                ///< (10 sigma of the reference sensor), below 0.2 s of motion
+                                ///< at the reference's 2 deg/s
     double stuckMinReferenceSpeedDegPerS = 2.0;  ///< reference speed that counts as "moving"
     double pressureFollowErrorBar = 1.0;         ///< |measured - commanded| beyond this ...
     double pressureFollowTimeS = 0.3;            ///< ... for this long: leak or stuck valve
@@ -39,7 +43,13 @@ struct SupervisorLimits {
     int maxConsecutiveWriteErrors =
         1;  ///< failed writes in a row before DeviceWriteError (a networked device may lose a
             ///< reply: the CLI uses 3 for Modbus)
-    double deviceTimeoutS = 0.01;  ///< a read/write slower than this counts as a timeout
+    double deviceTimeoutS = 0.01;             ///< a read/write slower than this counts as a timeout
+    double trackingErrorLimitDeg = 10.0;      ///< |angle - reference| beyond this while the
+                                              ///< controller drives ...
+    double trackingErrorTimeS = 1.0;          ///< ... for this long: the joint does not follow
+    double saturatedStillSpeedDegPerS = 1.0;  ///< |velocity| below this while the command is
+                                              ///< cut at a valve limit ...
+    double saturatedStillTimeS = 0.3;  ///< ... for this long: pushing with all it has, not moving
 };
 
 /// Everything the supervisor looks at in one tick.
@@ -57,6 +67,9 @@ struct SupervisorInput {
     double commandABar = 0.0;      ///< valve commands of the previous tick
     double commandBBar = 0.0;
     double referenceSpeedDegPerS = 0.0;  ///< |x_d'|, for the stuck-sensor check
+    double referenceDeg = 0.0;           ///< x_d the controller tracked on the previous tick
+    bool controllerActive = false;       ///< the controller drove the valves on the previous tick
+    bool commandSaturated = false;       ///< ... and its command was cut at a valve limit
     bool motionActive = false;         ///< Approach/Running/Finishing: range and stuck checks apply
     bool pressureCheckActive = false;  ///< commands are meaningful (not in Idle)
     int consecutiveOverruns = 0;
@@ -71,7 +84,18 @@ struct FaultReport {
     std::uint8_t channel = 0;  ///< 0 angle, 1 p_a, 2 p_b
 };
 
-/// Stateful (timers for stuck and following checks, read-error counter) but allocation-free.
+/// The longest each timed check ran without reaching its time, and the largest tracking error
+/// while the controller drove, since the last reset(): how close a session came to each limit.
+struct SupervisorHighWater {
+    double stuckForS = 0.0;
+    double pressureNotFollowingForS = 0.0;  ///< the longer of the two valves
+    double saturatedStillForS = 0.0;
+    double trackingErrorForS = 0.0;
+    double trackingErrorDeg = 0.0;  ///< largest |angle - reference| while controllerActive
+};
+
+/// Stateful (timers for the stuck, following, saturation and tracking checks, error counters)
+/// but allocation-free.
 ///
 /// check() reports the first fault in this priority order (first found wins):
 ///  1. Device. DeviceReadError once maxConsecutiveReadErrors reads in a row failed (value: the
@@ -87,16 +111,27 @@ struct FaultReport {
 ///  5. AngleOutsidePrescribedRange, only while motionActive: angle below
 ///     prescribedLowerDeg - prescribedMarginDeg or above prescribedUpperDeg + prescribedMarginDeg.
 ///  6. VelocityLimit: |velocityDegPerS| > maxVelocityDegPerS.
-///  7. SensorStuck, only while motionActive and referenceSpeedDegPerS >=
-///     stuckMinReferenceSpeedDegPerS: the angle bit-identical to the previous tick's for
-///     stuckTimeS (value: the time frozen, limit: stuckTimeS). Any change of the reading, and
-///     any tick on which the check does not apply, restarts the timer.
+///  7. SensorStuck, only while motionActive and referenceSpeedDegPerS >= stuckMinReference-
+///     SpeedDegPerS: the angle stayed within +-stuckBandDeg of an anchor reading for stuckTimeS,
+///     or for a third of it while the reference (at its present speed) moved 20 bands (value:
+///     that time, limit: the time that applied). A noisy reading that does not follow trips it
+///     as surely as a frozen one; so does a blocked joint, which the angle reading cannot tell
+///     from a stuck sensor. A reading outside the band, and any tick on which the check does
+///     not apply, makes that reading the new anchor and restarts the timer.
 ///  8. PressureNotFollowing, only while pressureCheckActive: |measured - commanded| >
 ///     pressureFollowErrorBar for pressureFollowTimeS without a break, per valve (channel 1
 ///     p_a first, then 2 p_b; value: measured - commanded, limit: the threshold on that side).
-///  9. ConsecutiveOverruns: consecutiveOverruns >= maxConsecutiveOverruns.
-/// 10. GuiHeartbeatLost: heartbeatRequired and heartbeatAgeS > heartbeatTimeoutS.
-/// 11. PatientStop: patientStop set (value and limit NaN). Honoured even on a failed read:
+///  9. SaturatedNotMoving, only while controllerActive: commandSaturated and |velocityDegPerS|
+///     < saturatedStillSpeedDegPerS (a NaN velocity counts as still) for saturatedStillTimeS
+///     without a break (value: that time, limit: saturatedStillTimeS): the muscles push with
+///     everything the valves give and the joint stays where it is (blocked joint, a stop, a
+///     slipped sensor that drove the joint into its stop).
+/// 10. TrackingErrorLimit, only while controllerActive: |angleDeg - referenceDeg| >
+///     trackingErrorLimitDeg for trackingErrorTimeS without a break (value: the error, limit:
+///     the bound on the side crossed): the joint does not follow, whatever the cause.
+/// 11. ConsecutiveOverruns: consecutiveOverruns >= maxConsecutiveOverruns.
+/// 12. GuiHeartbeatLost: heartbeatRequired and heartbeatAgeS > heartbeatTimeoutS.
+/// 13. PatientStop: patientStop set (value and limit NaN). Honoured even on a failed read:
 ///     stopping on a doubtful stop request is the safe side.
 ///
 /// value is the offending measurement and limit the threshold it crossed, signed on the side
@@ -104,14 +139,15 @@ struct FaultReport {
 /// of -42). channel is 0 (angle) unless stated; it is 0 for the non-sensor faults.
 ///
 /// Timing: a threshold fault is reported on the tick its input crosses the threshold. The timed
-/// checks (7, 8) add dtS on every tick their condition holds, counting the first such tick,
-/// and report on the tick the sum reaches the time (a relative 1e-9 absorbs the rounding of
-/// the sum): at 1 kHz a reading first repeated on tick k is reported stuck on tick
-/// k + stuckTimeS / dtS - 1. DeviceReadError is reported on the maxConsecutiveReadErrors-th
-/// failed read. The timers advance on every trusted tick whatever fault is reported, so a
-/// higher-priority fault does not hide a lower one's history. Comparisons fail safe: a NaN
-/// velocity, device-call time, heartbeat age or command counts as beyond its threshold; a
-/// non-finite or negative dtS adds nothing.
+/// checks (8, 9, 10) add dtS on every tick their condition holds, counting the first such
+/// tick, and report on the tick the sum reaches the time (a relative 1e-9 absorbs the rounding
+/// of the sum). The stuck check (7) adds dtS on every tick after its anchor tick: a reading
+/// that stops on tick k (its anchor set at the latest on k) is reported on tick
+/// k + stuckTimeS / dtS at the latest. DeviceReadError is reported on the
+/// maxConsecutiveReadErrors-th failed read. The timers advance on every trusted tick whatever fault
+/// is reported, so a higher-priority fault does not hide a lower one's history. Comparisons fail
+/// safe: a NaN velocity, device-call time, heartbeat age or command counts as beyond its threshold;
+/// a non-finite or negative dtS adds nothing.
 class SafetySupervisor {
 public:
     /// Empty string when the limits are consistent, else a message naming the first bad field
@@ -138,11 +174,18 @@ public:
     /// Control thread: no allocation, lock, exception or I/O.
     FaultReport check(const SupervisorInput& input) noexcept;
 
+    /// How close the checks came to their limits since the last reset(). Control thread (or
+    /// any thread once the loop has stopped).
+    const SupervisorHighWater& highWater() const noexcept { return m_highWater; }
+
 private:
     SupervisorLimits m_limits;
-    double m_lastAngleDeg = 0.0;
+    double m_stuckAnchorDeg = 0.0;
     double m_stuckForS = 0.0;
-    bool m_haveLastAngle = false;
+    bool m_haveStuckAnchor = false;
+    double m_saturatedStillForS = 0.0;
+    double m_trackingErrorForS = 0.0;
+    SupervisorHighWater m_highWater;
     double m_followErrorForS[2] = {0.0, 0.0};
     int m_consecutiveReadErrors = 0;
     int m_consecutiveWriteErrors = 0;

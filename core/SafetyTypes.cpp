@@ -78,6 +78,10 @@ const char* faultKindName(FaultKind fault) noexcept {
             return "emergency_stop";
         case FaultKind::ChecksFailed:
             return "checks_failed";
+        case FaultKind::SaturatedNotMoving:
+            return "saturated_not_moving";
+        case FaultKind::TrackingErrorLimit:
+            return "tracking_error_limit";
     }
     return "unknown";
 }
@@ -104,6 +108,10 @@ const char* eventKindName(EventKind kind) noexcept {
             return "parameter_changed";
         case EventKind::CommandRefused:
             return "command_refused";
+        case EventKind::ReverseOnLoadLimit:
+            return "reverse_on_load_limit";
+        case EventKind::RunCapReached:
+            return "run_cap_reached";
     }
     return "unknown";
 }

@@ -36,19 +36,22 @@ enum class FaultKind : std::uint8_t {
     AngleOutsidePrescribedRange,  ///< beyond the patient's range plus the margin
     AngleOutsideMachineRange,     ///< beyond the machine's -40..+40 deg plus the margin
     VelocityLimit,
-    PressureLimit,         ///< a measured pressure outside [min, max]
-    SensorNotFinite,       ///< NaN or infinite reading
-    SensorOutOfRange,      ///< reading outside the sensor's physical span
-    SensorStuck,           ///< reading frozen while the joint should move
+    PressureLimit,     ///< a measured pressure outside [min, max]
+    SensorNotFinite,   ///< NaN or infinite reading
+    SensorOutOfRange,  ///< reading outside the sensor's physical span
+    SensorStuck,  ///< reading (nearly) still while the reference moves: stuck sensor or blocked
+                  ///< joint
     PressureNotFollowing,  ///< measured pressure far from the command: leak or stuck valve
     DeviceReadError,
     DeviceWriteError,
     DeviceTimeout,
     ConsecutiveOverruns,
     GuiHeartbeatLost,
-    PatientStop,    ///< the patient's stop button, when set to stop
-    EmergencyStop,  ///< the operator's emergency stop
-    ChecksFailed,   ///< pre-start checks did not pass
+    PatientStop,         ///< the patient's stop button, when set to stop
+    EmergencyStop,       ///< the operator's emergency stop
+    ChecksFailed,        ///< pre-start checks did not pass
+    SaturatedNotMoving,  ///< command at a valve limit, joint not moving: blocked or at a stop
+    TrackingErrorLimit,  ///< angle far from the reference for too long: the joint does not follow
 };
 
 /// What happened; one event per record in events.csv and the session log.
@@ -63,6 +66,8 @@ enum class EventKind : std::uint8_t {
     ComfortZoneEntered,
     ParameterChanged,
     CommandRefused,
+    ReverseOnLoadLimit,  ///< too many reversals in the window: paused for the therapist
+    RunCapReached,       ///< the run's time cap ended the session (value: elapsed, limit: cap)
 };
 
 /// One event. value/limit carry the measurement that triggered it and the threshold it

@@ -259,6 +259,9 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
                             std::min(tickIndex, tm.heartbeatTick.load(std::memory_order_relaxed))) *
         dt;
     si.referenceSpeedDegPerS = std::abs(m_lastReferenceSpeed);
+    si.referenceDeg = m_lastReferenceDeg;
+    si.controllerActive = m_lastControllerActive;
+    si.commandSaturated = m_lastControlSaturated;
     const FaultReport fault = m_supervisor.check(si);
     if (fault.kind != FaultKind::None && stateBefore != SessionState::SafeStop) {
         m_session.fault(fault, t);
@@ -287,6 +290,7 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     }
     tm.lastState = out.state;
     m_lastReferenceSpeed = out.reference.velocityDegPerS;
+    m_lastReferenceDeg = out.reference.positionDeg;
 
     // 5. Control, or the session's own valve commands (checks, ramp-down, safe state).
     ValveCommand valves = out.valves;
@@ -303,9 +307,18 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
         control = m_controller.update(ci);
         const PressureMapping mapping{out.nominalPressureBar, m_session.config().supplyPressureBar};
         valves = mapping.toValves(control);
+        // Cut by the controller's own limits or by the valves' range around this p0.
+        m_lastControlSaturated =
+            m_controller.diagnostics().saturated ||
+            !(control > mapping.minControlBar() && control < mapping.maxControlBar());
     } else if (out.controllerActive) {
         valves = {tm.lastCommandABar,
                   tm.lastCommandBBar};  // no reading: hold until the fault lands
+    }
+
+    m_lastControllerActive = active;
+    if (!active) {
+        m_lastControlSaturated = false;
     }
 
     // 6. Actuators.

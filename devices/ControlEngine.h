@@ -133,8 +133,11 @@ private:
     std::atomic<std::uint64_t> m_tickCount{0};
 
     std::atomic<bool> m_schedulingKnown{false};
-    std::string m_schedulingWarning;    // written by the thread before m_schedulingKnown
-    double m_lastReferenceSpeed = 0.0;  // control thread only
+    std::string m_schedulingWarning;      // written by the thread before m_schedulingKnown
+    double m_lastReferenceSpeed = 0.0;    // control thread only
+    double m_lastReferenceDeg = 0.0;      // control thread only: x_d of the previous tick
+    bool m_lastControllerActive = false;  // control thread only: the controller drove ...
+    bool m_lastControlSaturated = false;  // ... and the valve limits cut its command
 
     struct Timing;  // latency histograms, tick-local state
     std::unique_ptr<Timing> m_timing;

@@ -1,6 +1,8 @@
 #include "devices/FaultInjectingDevice.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <thread>
 
@@ -17,16 +19,32 @@ bool FaultInjectingDevice::read(JointReading& reading) noexcept {
     if (fault == InjectedFault::ReadError) {
         return false;
     }
-    if (fault == InjectedFault::SlowRead) {
-        // Busy-wait: a sleeping thread would be rescheduled late and exaggerate the delay.
-        const auto until =
-            std::chrono::steady_clock::now() + std::chrono::duration<double>(parameter);
-        while (std::chrono::steady_clock::now() < until) {
-        }
+    if (fault == InjectedFault::SlowRead && parameter > 0.0) {
+        // Sleep, never spin: the control thread may run at real-time priority, where a spin
+        // starves the rest of the machine. Late wake-ups only lengthen the delay a little,
+        // which a timeout test tolerates. At most kMaxSlowReadS: beyond every device timeout.
+        std::this_thread::sleep_for(
+            std::chrono::duration<double>(std::min(parameter, kMaxSlowReadS)));
     }
     if (!m_inner.read(reading)) {
         return false;
     }
+    // Stuck and slipped readings start from the reading and the true angle of the moment the
+    // fault began; the sensor's noise is what the inner reading has beyond the truth (zero on
+    // hardware, whose true angle is unknown: NaN there, so the reading then has no noise).
+    const bool holds =
+        fault == InjectedFault::AngleStuckNoisy || fault == InjectedFault::SensorSlipped;
+    if (holds && m_heldFault != fault) {
+        m_heldFault = fault;
+        m_heldAngleDeg = m_lastAngleDeg;
+        m_heldTrueAngleDeg =
+            std::isfinite(reading.trueAngleDeg) ? reading.trueAngleDeg : reading.angleDeg;
+    } else if (!holds) {
+        m_heldFault = InjectedFault::None;
+    }
+    const double trueAngle =
+        std::isfinite(reading.trueAngleDeg) ? reading.trueAngleDeg : reading.angleDeg;
+    const double sensorNoise = reading.angleDeg - trueAngle;
     switch (fault) {
         case InjectedFault::AngleNotFinite:
             reading.angleDeg = std::numeric_limits<double>::quiet_NaN();
@@ -50,6 +68,14 @@ bool FaultInjectingDevice::read(JointReading& reading) noexcept {
         case InjectedFault::PatientStop:
             reading.patientStop = true;
             break;
+        case InjectedFault::AngleStuckNoisy:
+            reading.angleDeg = m_heldAngleDeg + sensorNoise;
+            break;
+        case InjectedFault::SensorSlipped:
+            reading.angleDeg = m_heldAngleDeg +
+                               std::clamp(parameter, 0.0, 1.0) * (trueAngle - m_heldTrueAngleDeg) +
+                               sensorNoise;
+            break;
         default:
             break;
     }
@@ -59,6 +85,11 @@ bool FaultInjectingDevice::read(JointReading& reading) noexcept {
 
 bool FaultInjectingDevice::write(const JointCommand& command) noexcept {
     const InjectedFault fault = m_fault.load(std::memory_order_acquire);
+    const bool block = fault == InjectedFault::JointBlocked;
+    if (block != m_blockRequested) {
+        m_inner.setJointBlocked(block);
+        m_blockRequested = block;
+    }
     if (fault == InjectedFault::WriteError) {
         return false;
     }

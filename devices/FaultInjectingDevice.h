@@ -11,6 +11,9 @@
 
 namespace softcpm {
 
+/// The longest delay SlowRead adds to a read (s): beyond every allowed device timeout.
+inline constexpr double kMaxSlowReadS = 1.0;
+
 /// What can be injected.
 enum class InjectedFault : std::uint8_t {
     None,
@@ -23,15 +26,20 @@ enum class InjectedFault : std::uint8_t {
     PressureSpike,        ///< both pressures read far above supply
     ReadError,            ///< read() fails
     WriteError,           ///< write() fails
-    SlowRead,             ///< read() takes delayS
+    SlowRead,             ///< read() sleeps `parameter` s (at most kMaxSlowReadS) first
     PatientStop,          ///< the patient's stop button is pressed
+    JointBlocked,         ///< the simulated joint is blocked mechanically where it is
+    AngleStuckNoisy,      ///< the angle stays where it was, plus the sensor's own noise
+    SensorSlipped,        ///< the angle follows only `parameter` (0..1) of the joint's motion from
+                          ///< the slip on, plus the sensor's noise (a slipping potentiometer)
 };
 
 class FaultInjectingDevice final : public JointDevice {
 public:
     explicit FaultInjectingDevice(JointDevice& inner) : m_inner(inner) {}
 
-    /// Arms @p fault (None clears). Any thread.
+    /// Arms @p fault (None clears). Any thread. JointBlocked needs a device that can block
+    /// (the simulator); on others it changes nothing.
     void inject(InjectedFault fault, double parameter = 0.0) noexcept;
     InjectedFault injected() const noexcept { return m_fault.load(std::memory_order_acquire); }
 
@@ -47,12 +55,19 @@ public:
     bool setTrainingTorqueNm(double torqueNm) noexcept override {
         return m_inner.setTrainingTorqueNm(torqueNm);
     }
+    bool setJointBlocked(bool blocked) noexcept override {
+        return m_inner.setJointBlocked(blocked);
+    }
 
 private:
     JointDevice& m_inner;
     std::atomic<InjectedFault> m_fault{InjectedFault::None};
     std::atomic<double> m_parameter{0.0};
     double m_lastAngleDeg = 0.0;
+    InjectedFault m_heldFault = InjectedFault::None;  ///< the fault m_heldAngleDeg belongs to
+    double m_heldAngleDeg = 0.0;      ///< the reading when the stuck or slipped fault began
+    double m_heldTrueAngleDeg = 0.0;  ///< the true angle then (slip)
+    bool m_blockRequested = false;
     JointCommand m_frozenCommand;
     bool m_haveFrozenCommand = false;
 };

@@ -80,6 +80,13 @@ public:
         (void)torqueNm;
         return false;
     }
+
+    /// Fault injection: a simulated joint blocked mechanically where it is, from its next step
+    /// on, until cleared. False on hardware. Any thread (an atomic store).
+    virtual bool setJointBlocked(bool blocked) noexcept {
+        (void)blocked;
+        return false;
+    }
 };
 
 }  // namespace softcpm

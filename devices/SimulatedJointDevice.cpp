@@ -80,6 +80,7 @@ bool SimulatedJointDevice::write(const JointCommand& command) noexcept {
     }
     m_plant->setValveCommands(command.pressureABar, command.pressureBBar);
     m_plant->setExtraTorqueNm(m_trainingTorqueNm.load(std::memory_order_relaxed));
+    m_plant->setBlocked(m_jointBlocked.load(std::memory_order_relaxed));
     m_plant->step(m_config.samplePeriodS);
     return true;
 }
@@ -93,6 +94,11 @@ bool SimulatedJointDevice::readRaw(JointRawReading& raw) noexcept {
     raw.angleVolts = sensor.angle.toRaw(m.angleDeg);
     raw.pressureAVolts = sensor.pressureA.toRaw(m.pressureABar);
     raw.pressureBVolts = sensor.pressureB.toRaw(m.pressureBBar);
+    return true;
+}
+
+bool SimulatedJointDevice::setJointBlocked(bool blocked) noexcept {
+    m_jointBlocked.store(blocked, std::memory_order_relaxed);
     return true;
 }
 

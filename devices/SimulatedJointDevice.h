@@ -49,6 +49,8 @@ public:
     bool readRaw(JointRawReading& raw) noexcept override;
     /// Adds @p torqueNm to the plant's load from the next write() on. Any thread.
     bool setTrainingTorqueNm(double torqueNm) noexcept override;
+    /// Blocks the plant's joint from the next write() on. Any thread.
+    bool setJointBlocked(bool blocked) noexcept override;
 
     /// The plant after configure(); nullptr before. Same thread as read()/write().
     const PamJointPlant* plant() const noexcept { return m_plant.get(); }
@@ -59,6 +61,7 @@ private:
     bool m_active = false;
     bool m_recalibrate = false;  ///< calibration != sensorCalibration
     std::atomic<double> m_trainingTorqueNm{0.0};
+    std::atomic<bool> m_jointBlocked{false};
 };
 
 }  // namespace softcpm

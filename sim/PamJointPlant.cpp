@@ -224,7 +224,7 @@ void PamJointPlant::step(double dtS) noexcept {
             m_inertiaKgM2 - h * terms.dTorqueDVelocity - h * h * terms.dTorqueDAngle;
         const double velocityChange =
             h * (terms.torqueNm + h * terms.dTorqueDAngle * m_velocityRadPerS) / effectiveInertia;
-        m_velocityRadPerS += velocityChange;
+        m_velocityRadPerS = m_blocked ? 0.0 : m_velocityRadPerS + velocityChange;
         m_angleRad += h * m_velocityRadPerS;
 
         // Valves: exact first-order lag towards the delayed command, then the flow limit.

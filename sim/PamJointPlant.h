@@ -76,6 +76,11 @@ public:
         m_extraTorqueNm = std::isfinite(torqueNm) ? torqueNm : 0.0;
     }
 
+    /// A mechanical block (fault injection): while set, the joint stays at its present angle
+    /// whatever the muscles do; the valves and muscles work on. reset() does not clear it.
+    /// Control thread.
+    void setBlocked(bool blocked) noexcept { m_blocked = blocked; }
+
     /// The true state after the last reset() or step(). Control thread.
     const PlantState& state() const noexcept { return m_state; }
 
@@ -137,6 +142,7 @@ private:
     double m_pressureBPa = 0.0;
     double m_commandAPa = 0.0;
     double m_commandBPa = 0.0;
+    bool m_blocked = false;
 
     // Commands waiting out the dead time: fixed ring, allocated at construction.
     std::vector<TimedCommand> m_commandHistory;

@@ -167,6 +167,15 @@ TEST_F(Cli, PlantOverridesAreCheckedByName) {
                   {"'plant.mass'", "plant-params"});
 }
 
+TEST_F(Cli, PlantValuesThatCannotWorkTogetherAreRefusedNotAborted) {
+    // Each inside its documented range, together a joint that cannot even hold its link: a
+    // message and exit 2, no abort, no output folder.
+    expectRefused(R"({"controller": {"type": "ASTFC"}, "trajectory": {"type": "sine",
+      "amplitude_deg": 20, "frequency_hz": 0.5}, "duration_s": 5,
+      "plant": {"supply_pressure_bar": 0.5, "link_mass_kg": 20}})",
+                  {"scenario.json", "cannot run with these plant"});
+}
+
 TEST_F(Cli, BadPlantFileIsRefusedAndNamed) {
     const fs::path plant = write("plant.json", R"({"valve_time_constant_s": -1})");
     expectRefused(kValid, {"plant.json", "'valve_time_constant_s'", "between"},
@@ -336,6 +345,37 @@ TEST_F(Cli, SessionFaultEndsWithNonZeroExitAndTheCauseInEventsCsv) {
     const std::string events = readFile(out / "events.csv");
     EXPECT_NE(events.find(",fault,pressure_limit,"), std::string::npos) << events;
     EXPECT_NE(events.find(",safe_stop,"), std::string::npos) << events;
+}
+
+TEST_F(Cli, ASteadyPushPausesTheSessionAndTheCapEndsItInWords) {
+    // A patient who pushes the limb down with 5 N*m from 2 s on: reverse-on-load turns the
+    // upward strokes around three times, then the session pauses for the therapist. Nobody
+    // resumes here, so the run's cap ends it: in words, in order, exit 1.
+    const fs::path file = write("session.json", R"({
+  "controller": {"type": "ASTFC"},
+  "session": {"lower_deg": -15, "upper_deg": 15, "speed_deg_per_s": 15, "pause_lower_s": 0.3,
+              "pause_upper_s": 0.3, "cycles": 20, "reverse_on_load_threshold_nm": 3},
+  "prescription": {"lower_deg": -25, "upper_deg": 25, "max_speed_deg_per_s": 30},
+  "supervisor": {"max_consecutive_overruns": 500, "device_timeout_s": 1},
+  "disturbance": {"type": "steps", "steps": [{"time_s": 2, "torque_nm": -5}]},
+  "max_duration_s": 60
+})");
+    const fs::path out = m_dir / "out";
+    const Result r =
+        runCli("session --device sim --scenario " + file.string() + " --out " + out.string());
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("did not end within 60.0 s"), std::string::npos) << r.output;
+    const std::string events = readFile(out / "events.csv");
+    EXPECT_NE(events.find(",reverse_on_load_limit,"), std::string::npos) << events;
+    EXPECT_NE(events.find(",run_cap_reached,"), std::string::npos) << events;
+    EXPECT_NE(events.find("running,paused"), std::string::npos) << events;
+    EXPECT_NE(events.find("paused,finishing"), std::string::npos) << events;
+    EXPECT_NE(events.find("finishing,done"), std::string::npos) << events;
+    EXPECT_EQ(events.find(",fault,"), std::string::npos) << events;
+    const std::string timing = readFile(out / "timing.json");
+    EXPECT_NE(timing.find("\"final_state\": \"done\""), std::string::npos) << timing;
+    EXPECT_TRUE(fs::exists(out / "samples.csv"));
+    EXPECT_FALSE(fs::exists(out / "samples.csv.partial"));
 }
 
 TEST_F(Cli, SessionScenarioOutsideThePrescriptionIsRefused) {

@@ -38,10 +38,19 @@ CpmSessionConfig shortSession() {
     return c;
 }
 
+/// Limits for lock-step runs: the simulator's calls take no time that matters there, and a
+/// preemption of this thread on a loaded machine is not a slow device, so the device timeout
+/// is out of the way (it has its own test, slow_read, which sleeps beyond a 4 ms limit).
+SupervisorLimits lockStepLimits() {
+    SupervisorLimits l;
+    l.deviceTimeoutS = 1.0;
+    return l;
+}
+
 /// One simulated machine with everything the engine borrows.
 struct Rig {
     explicit Rig(const CpmSessionConfig& sessionConfig = shortSession(),
-                 SupervisorLimits limits = SupervisorLimits{}, EngineConfig engineConfig = {})
+                 SupervisorLimits limits = lockStepLimits(), EngineConfig engineConfig = {})
         : joint(jointConfig()),
           device(joint),
           session(sessionConfig),
@@ -166,8 +175,10 @@ class FaultInjection : public ::testing::TestWithParam<FaultCase> {};
 
 TEST_P(FaultInjection, ReachesTheSafeStateWithin2msOfDetection) {
     const FaultCase fc = GetParam();
-    SupervisorLimits limits;
-    limits.deviceTimeoutS = 0.004;
+    SupervisorLimits limits = lockStepLimits();
+    if (fc.inject == InjectedFault::SlowRead) {
+        limits.deviceTimeoutS = 0.004;  // the injected read sleeps 6 ms
+    }
     Rig rig(shortSession(), limits);
     rig.startAndRunUntilRunning();
     rig.engine->runTicks(1500);  // well into the motion
@@ -237,7 +248,12 @@ INSTANTIATE_TEST_SUITE_P(
                   FaultKind::AngleOutsidePrescribedRange, 0.002},
         FaultCase{"angle_beyond_machine", InjectedFault::AngleOffset, 45.0,
                   FaultKind::AngleOutsideMachineRange, 0.002},
-        FaultCase{"angle_stuck", InjectedFault::AngleStuck, 0, FaultKind::SensorStuck, 0.102},
+        FaultCase{"angle_stuck", InjectedFault::AngleStuck, 0, FaultKind::SensorStuck, 0.302},
+        FaultCase{"sensor_stuck_noisy", InjectedFault::AngleStuckNoisy, 0, FaultKind::SensorStuck,
+                  0.302},
+        FaultCase{"joint_blocked", InjectedFault::JointBlocked, 0, FaultKind::SensorStuck, 0.5},
+        FaultCase{"sensor_slipped", InjectedFault::SensorSlipped, 0.0, FaultKind::SensorStuck,
+                  0.302},
         FaultCase{"pressure_spike", InjectedFault::PressureSpike, 0, FaultKind::PressureLimit,
                   0.002},
         FaultCase{"leak", InjectedFault::PressureALeak, 0.3, FaultKind::PressureNotFollowing,
@@ -250,7 +266,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<FaultCase>& info) { return std::string(info.param.name); });
 
 TEST(ControlEngine, VelocityLimitStopsARunaway) {
-    SupervisorLimits limits;
+    SupervisorLimits limits = lockStepLimits();
     limits.maxVelocityDegPerS = 40.0;  // well above the profile's 15 deg/s and its transients
     Rig rig(shortSession(), limits);
     rig.startAndRunUntilRunning();
@@ -270,7 +286,7 @@ TEST(ControlEngine, VelocityLimitStopsARunaway) {
 }
 
 TEST(ControlEngine, LostGuiHeartbeatStopsTheSession) {
-    SupervisorLimits limits;
+    SupervisorLimits limits = lockStepLimits();
     limits.heartbeatRequired = true;
     limits.heartbeatTimeoutS = 0.5;
     Rig rig(shortSession(), limits);
@@ -402,7 +418,7 @@ TEST(ControlEngine, APatientResistingTheMotionMakesItReverse) {
     ASSERT_TRUE(device.configure(&error) && device.activate(&error)) << error;
     AstfcController controller;
     CpmSession session(c);
-    SafetySupervisor supervisor(Rig::mergeLimits(SupervisorLimits{}, c));
+    SafetySupervisor supervisor(Rig::mergeLimits(lockStepLimits(), c));
     MuscleLoadEstimator load(referencePlantParameters());
     ControlEngine engine(device, controller, session, supervisor, load, EngineConfig{});
     engine.post(SessionCommand::Start);

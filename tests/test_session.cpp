@@ -1155,6 +1155,73 @@ TEST(CpmSession, ResistingTorqueReversesTheStrokeAndOpensTheComfortZone) {
     EXPECT_EQ(rig.out.cyclesDone, 10);
 }
 
+TEST(CpmSession, ASteadyPushPausesAfterTheLastAllowedReversal) {
+    // The patient pushes against every upward stroke with a steady 5 N*m: without a limit the
+    // session would turn around at every attempt for as long as it runs.
+    CpmSessionConfig c = fastConfig();
+    c.cycles = 1000;
+    c.reverseOnLoadMaxCount = 3;
+    c.reverseOnLoadWindowS = 60.0;
+    Rig rig(c, c.lowerDeg);
+    runToUpStroke(rig);
+    rig.torqueNm = -5.0;
+    ASSERT_TRUE(rig.runUntilState(SessionState::Paused, 60000));
+    EXPECT_EQ(rig.count(EventKind::ReverseOnLoad), 3);
+    const auto limit = rig.first(EventKind::ReverseOnLoadLimit);
+    ASSERT_TRUE(limit);
+    EXPECT_EQ(limit->value, 4.0);
+    EXPECT_EQ(limit->limit, 3.0);
+    EXPECT_EQ(limit->fromState, SessionState::Running);
+    EXPECT_EQ(limit->toState, SessionState::Paused);
+    EXPECT_EQ(rig.count(EventKind::Paused), 1);
+    // Paused holds: the reference comes to rest and stays there.
+    for (int i = 0; i < 2000; ++i) {
+        rig.tick();
+    }
+    const double held = rig.out.reference.positionDeg;
+    for (int i = 0; i < 2000; ++i) {
+        rig.tick();
+    }
+    EXPECT_EQ(rig.out.reference.positionDeg, held);
+    EXPECT_EQ(rig.out.reference.velocityDegPerS, 0.0);
+    EXPECT_EQ(rig.state(), SessionState::Paused);
+
+    // The therapist resumes: a fresh budget of three, then paused again.
+    ASSERT_TRUE(rig.command(SessionCommand::Resume));
+    ASSERT_TRUE(rig.runUntilState(SessionState::Paused, 60000));
+    EXPECT_EQ(rig.count(EventKind::ReverseOnLoad), 6);
+    EXPECT_EQ(rig.count(EventKind::ReverseOnLoadLimit), 2);
+    // ... or stops: an orderly finish.
+    ASSERT_TRUE(rig.command(SessionCommand::Stop));
+    ASSERT_TRUE(rig.runUntilState(SessionState::Done, 60000));
+}
+
+TEST(CpmSession, ReversalsFurtherApartThanTheWindowNeverPause) {
+    // One push per cycle, each cycle longer than the window: never more than one reversal in it.
+    CpmSessionConfig c = fastConfig();
+    c.cycles = 8;
+    c.reverseOnLoadMaxCount = 1;
+    c.reverseOnLoadWindowS = 1.0;  // a cycle of fastConfig() lasts 3.4 s
+    Rig rig(c, c.lowerDeg);
+    ASSERT_TRUE(rig.command(SessionCommand::Start));
+    ASSERT_TRUE(rig.runUntilState(SessionState::Running));
+    int lastCycle = -1;
+    while (rig.state() == SessionState::Running) {
+        // Resist the first upward stroke of every cycle only.
+        const bool up = rig.out.reference.velocityDegPerS > 0.0;
+        rig.torqueNm = up && rig.out.cyclesDone != lastCycle ? -5.0 : 0.0;
+        const int before = rig.count(EventKind::ReverseOnLoad);
+        const int cycle = rig.out.cyclesDone;
+        rig.tick();
+        if (rig.count(EventKind::ReverseOnLoad) > before) {
+            lastCycle = cycle;
+        }
+    }
+    EXPECT_EQ(rig.count(EventKind::ReverseOnLoadLimit), 0);
+    EXPECT_GE(rig.count(EventKind::ReverseOnLoad), 7);
+    EXPECT_EQ(rig.state(), SessionState::Finishing);
+}
+
 TEST(CpmSession, ResistingTheDownStrokeNarrowsTheLowerEnd) {
     CpmSessionConfig c = fastConfig();
     c.cycles = 3;
@@ -1305,6 +1372,12 @@ TEST(CpmSession, ValidateNamesTheFieldAndTheRange) {
              c.lowerDeg = 10.0;
          },
          {"rest_angle_deg", "[5, 40] deg"}},
+        {"no reversal allowed",
+         [](CpmSessionConfig& c) { c.reverseOnLoadMaxCount = 0; },
+         {"reverse_on_load_max_count", "[1, 100]", "got 0"}},
+        {"reversal window too long",
+         [](CpmSessionConfig& c) { c.reverseOnLoadWindowS = 4000.0; },
+         {"reverse_on_load_window_s", "[1, 3600] s", "got 4000"}},
         {"speed above the prescription",
          [](CpmSessionConfig& c) { c.speedDegPerS = 35.0; },
          {"speed_deg_per_s", "[0.5, 30] deg/s", "prescribed maximum 30"}},

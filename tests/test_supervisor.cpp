@@ -79,6 +79,9 @@ SupervisorInput healthyInput(int k) {
     in.angleDeg = quantise(kAmplitudeDeg * std::sin(w * (t - kLagS)));
     in.velocityDegPerS = kAmplitudeDeg * w * std::cos(w * (t - kLagS)) + 0.5 * noise(k, 4);
     in.referenceSpeedDegPerS = std::fabs(kAmplitudeDeg * w * std::cos(w * t));
+    in.referenceDeg = kAmplitudeDeg * std::sin(w * (t - kDt));  // the previous tick's x_d
+    in.controllerActive = true;
+    in.commandSaturated = false;
     // The valve commands of the previous tick; the measured pressures track them.
     in.commandABar = commandA(t - kDt);
     in.commandBBar = commandB(t - kDt);
@@ -307,13 +310,166 @@ TEST(FaultInjection, SensorStuckAfterHalfASecondFrozen) {
     ASSERT_NE(frozen, healthyInput(kInject - 2).angleDeg) << "the joint must be moving here";
     const Outcome o =
         runUntilFault(kInject, [&](SupervisorInput& in, int) { in.angleDeg = frozen; });
-    // First repeat on kInject; 0.5 s of repeats at 1 kHz is 500 ticks.
-    EXPECT_GE(o.tick, kInject + 499);
+    // The band's anchor is the last reading that left it, at most 0.1 deg before the frozen
+    // one: 4 ticks at the 30 deg/s here. 0.5 s after the anchor at 1 kHz is 500 ticks.
+    EXPECT_GE(o.tick, kInject + 495);
     EXPECT_LE(o.tick, kInject + 500);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
     EXPECT_NEAR(o.report.value, 0.5, 1.5 * kDt);
     EXPECT_EQ(o.report.limit, 0.5);
     EXPECT_EQ(o.report.channel, 0);
+}
+
+TEST(FaultInjection, SensorStuckOnANoisyReading) {
+    // A stuck potentiometer still shows its noise: +-0.06 deg (six times the reference
+    // sensor's sigma) around the frozen value never repeats a reading, and is still stuck.
+    const double frozen = healthyInput(kInject - 1).angleDeg;
+    int repeats = 0;
+    double previous = kNaN;
+    const Outcome o = runUntilFault(kInject, [&](SupervisorInput& in, int k) {
+        in.angleDeg = frozen + 0.06 * noise(k, 5);
+        repeats += in.angleDeg == previous ? 1 : 0;
+        previous = in.angleDeg;
+    });
+    EXPECT_EQ(repeats, 0);
+    EXPECT_GE(o.tick, kInject + 490);
+    EXPECT_LE(o.tick, kInject + 500);
+    EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
+    EXPECT_NEAR(o.report.value, 0.5, 1.5 * kDt);
+    EXPECT_EQ(o.report.limit, 0.5);
+
+    // A reading that creeps by more than the band restarts the window: 0.25 deg/s of creep
+    // (the way the joint moved) leaves a 0.1 deg band within 0.4 s, short of the 0.5 s.
+    const Outcome creeping = runUntilFault(
+        kInject,
+        [&](SupervisorInput& in, int k) {
+            in.angleDeg = frozen - 0.25 * (k - kInject) * kDt;
+            in.referenceDeg = in.angleDeg;  // only the stuck check looks at this
+        },
+        kInject + 3000);
+    EXPECT_EQ(creeping.tick, -1) << faultKindName(creeping.report.kind);
+}
+
+TEST(FaultInjection, SaturatedButNotMovingAfterItsTime) {
+    // The controller at a valve limit, the joint still (a NaN velocity counts as still too).
+    // (A NaN velocity would count as still, but the velocity limit reports it first.)
+    for (const double velocity : {0.0, 0.99, -0.99}) {
+        SCOPED_TRACE(::testing::Message() << "velocity " << velocity);
+        const Outcome o = runUntilFault(kInject, [&](SupervisorInput& in, int) {
+            in.commandSaturated = true;
+            in.velocityDegPerS = velocity;
+        });
+        EXPECT_GE(o.tick, kInject + 299);
+        EXPECT_LE(o.tick, kInject + 300);
+        EXPECT_EQ(o.report.kind, FaultKind::SaturatedNotMoving);
+        EXPECT_NEAR(o.report.value, 0.3, 1.5 * kDt);
+        EXPECT_EQ(o.report.limit, 0.3);
+        EXPECT_EQ(o.report.channel, 0);
+    }
+    // Saturated while moving (a fast stroke), or still while not saturated, or the controller
+    // not driving: no fault.
+    const std::vector<Injector> healthy = {
+        [](SupervisorInput& in, int) { in.commandSaturated = true; },
+        [](SupervisorInput& in, int) {
+            in.commandSaturated = true;
+            in.velocityDegPerS = 1.0;
+        },
+        [](SupervisorInput& in, int) { in.velocityDegPerS = 0.0; },
+        [](SupervisorInput& in, int) {
+            in.commandSaturated = true;
+            in.velocityDegPerS = 0.0;
+            in.controllerActive = false;
+        },
+    };
+    for (std::size_t i = 0; i < healthy.size(); ++i) {
+        // The sine's velocity passes zero: keep the first case's window away from that.
+        const Outcome o = runUntilFault(kInject, healthy[i], kInject + 1500);
+        EXPECT_EQ(o.tick, -1) << "case " << i << ": " << faultKindName(o.report.kind);
+    }
+    // A tick that moves restarts the time.
+    const Outcome o = runUntilFault(kInject, [](SupervisorInput& in, int k) {
+        in.commandSaturated = true;
+        in.velocityDegPerS = k == kInject + 200 ? 5.0 : 0.0;
+    });
+    EXPECT_GE(o.tick, kInject + 200 + 299);
+    EXPECT_LE(o.tick, kInject + 200 + 300);
+    EXPECT_EQ(o.report.kind, FaultKind::SaturatedNotMoving);
+}
+
+TEST(FaultInjection, TrackingErrorBeyondItsBoundForItsTime) {
+    for (const double error : {10.5, -10.5, kNaN}) {
+        SCOPED_TRACE(::testing::Message() << "error " << error);
+        const Outcome o = runUntilFault(
+            kInject, [&](SupervisorInput& in, int) { in.referenceDeg = in.angleDeg - error; });
+        EXPECT_GE(o.tick, kInject + 999);
+        EXPECT_LE(o.tick, kInject + 1000);
+        EXPECT_EQ(o.report.kind, FaultKind::TrackingErrorLimit);
+        if (std::isnan(error)) {
+            EXPECT_TRUE(std::isnan(o.report.value));
+        } else {
+            EXPECT_NEAR(o.report.value, error, 1e-9);
+            EXPECT_EQ(o.report.limit, std::copysign(10.0, error));
+        }
+    }
+    // Inside the bound, or beyond it with the controller off (checks, ramp-down): no fault.
+    Outcome o = runUntilFault(
+        kInject, [](SupervisorInput& in, int) { in.referenceDeg = in.angleDeg - 9.9; },
+        kInject + 3000);
+    EXPECT_EQ(o.tick, -1) << faultKindName(o.report.kind);
+    o = runUntilFault(
+        kInject,
+        [](SupervisorInput& in, int) {
+            in.referenceDeg = in.angleDeg - 20.0;
+            in.controllerActive = false;
+        },
+        kInject + 3000);
+    EXPECT_EQ(o.tick, -1) << faultKindName(o.report.kind);
+    // One tick back inside restarts the time.
+    o = runUntilFault(kInject, [](SupervisorInput& in, int k) {
+        in.referenceDeg = in.angleDeg - (k == kInject + 500 ? 0.0 : 12.0);
+    });
+    EXPECT_GE(o.tick, kInject + 500 + 999);
+    EXPECT_LE(o.tick, kInject + 500 + 1000);
+    EXPECT_EQ(o.report.kind, FaultKind::TrackingErrorLimit);
+}
+
+TEST(Priority, StuckBeforeSaturatedBeforeTrackingError) {
+    // A blocked joint shows all three; with equal times the documented order decides.
+    SupervisorLimits limits = testLimits();
+    limits.stuckTimeS = 0.3;
+    limits.saturatedStillTimeS = 0.3;
+    limits.trackingErrorTimeS = 0.3;
+    limits.trackingErrorLimitDeg = 1.0;
+    const double frozen = healthyInput(kInject - 1).angleDeg;
+    auto blocked = [&](SupervisorInput& in, int) {
+        in.angleDeg = frozen;
+        in.velocityDegPerS = 0.0;
+        in.commandSaturated = true;
+        in.referenceDeg = frozen + 5.0;
+    };
+    Outcome o = runUntilFault(kInject, blocked, 20000, limits);
+    EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
+    // Without the stuck check (reference below its speed), saturation comes next ...
+    o = runUntilFault(
+        kInject,
+        [&](SupervisorInput& in, int k) {
+            blocked(in, k);
+            in.referenceSpeedDegPerS = 1.0;
+        },
+        20000, limits);
+    EXPECT_EQ(o.tick, kInject + 299);
+    EXPECT_EQ(o.report.kind, FaultKind::SaturatedNotMoving);
+    // ... and the tracking error last.
+    o = runUntilFault(
+        kInject,
+        [&](SupervisorInput& in, int k) {
+            blocked(in, k);
+            in.referenceSpeedDegPerS = 1.0;
+            in.commandSaturated = false;
+        },
+        20000, limits);
+    EXPECT_EQ(o.tick, kInject + 299);
+    EXPECT_EQ(o.report.kind, FaultKind::TrackingErrorLimit);
 }
 
 TEST(FaultInjection, PressureNotFollowingOnEachValve) {
@@ -407,7 +563,7 @@ TEST(FaultInjection, FailedReadsHoldTheTimersInsteadOfRestartingThem) {
         in.angleDeg = frozen;
         in.readOk = (k - kInject) % 50 != 25;
     });
-    EXPECT_GE(o.tick, kInject + 499 + 9);  // 500 trusted repeats, 10 failed reads among them
+    EXPECT_GE(o.tick, kInject + 495 + 9);  // 500 trusted ticks, 10 failed reads among them
     EXPECT_LE(o.tick, kInject + 500 + 10);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
 
@@ -445,7 +601,7 @@ TEST(FaultInjection, BrokenInputsFailSafe) {
             in.dtS = kNaN;
         }
     });
-    EXPECT_GE(o.tick, kInject + 500);  // that tick added nothing
+    EXPECT_GE(o.tick, kInject + 496);  // that tick added nothing
     EXPECT_LE(o.tick, kInject + 501);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
 }
@@ -548,7 +704,7 @@ TEST(Priority, WithinTheSensorGroups) {
 TEST(Priority, TimedAndCountedFaults) {
     const double frozen = healthyInput(kInject - 1).angleDeg;
     SupervisorLimits limits = testLimits();
-    limits.stuckTimeS = 0.3;  // stuck and not-following become due on the same tick
+    limits.stuckTimeS = 0.3;  // stuck due at most 4 ticks before not-following
 
     // Stuck sensor and leak together: stuck wins.
     Outcome o = runUntilFault(
@@ -558,7 +714,7 @@ TEST(Priority, TimedAndCountedFaults) {
             in.pressureABar = in.commandABar - 2.0;
         },
         20000, limits);
-    EXPECT_GE(o.tick, kInject + 299);
+    EXPECT_GE(o.tick, kInject + 295);
     EXPECT_LE(o.tick, kInject + 300);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
 
@@ -588,16 +744,19 @@ TEST(Priority, AHigherFaultDoesNotHideTheStuckTimer) {
     // Sensor frozen; on the tick the stuck check becomes due the velocity estimate spikes.
     // The velocity fault is reported first, and the stuck timer kept running underneath.
     const double frozen = healthyInput(kInject - 1).angleDeg;
+    const int dueTick =
+        runUntilFault(kInject, [&](SupervisorInput& in, int) { in.angleDeg = frozen; }).tick;
+    ASSERT_GT(dueTick, kInject);
     SafetySupervisor supervisor(testLimits());
     const Outcome o = runUntilFault(supervisor, kInject, [&](SupervisorInput& in, int k) {
         in.angleDeg = frozen;
-        if (k == kInject + 499) {
+        if (k == dueTick) {
             in.velocityDegPerS = 200.0;
         }
     });
-    EXPECT_EQ(o.tick, kInject + 499);
+    EXPECT_EQ(o.tick, dueTick);
     EXPECT_EQ(o.report.kind, FaultKind::VelocityLimit);
-    SupervisorInput next = healthyInput(kInject + 500);
+    SupervisorInput next = healthyInput(dueTick + 1);
     next.angleDeg = frozen;
     EXPECT_EQ(supervisor.check(next).kind, FaultKind::SensorStuck);
 }
@@ -605,11 +764,13 @@ TEST(Priority, AHigherFaultDoesNotHideTheStuckTimer) {
 // ---- gating by the session state -------------------------------------------------------
 
 TEST(MotionGating, PrescribedRangeOnlyInMotionMachineRangeAlways) {
-    // Idle beyond the prescription (but inside the machine): no fault.
+    // Idle beyond the prescription (but inside the machine): no fault. (Idle: the controller
+    // is off too, and with it the tracking check.)
     Outcome o = runUntilFault(
         kInject,
         [](SupervisorInput& in, int) {
             in.motionActive = false;
+            in.controllerActive = false;
             in.angleDeg = 36.0;
         },
         kInject + 3000);
@@ -618,6 +779,7 @@ TEST(MotionGating, PrescribedRangeOnlyInMotionMachineRangeAlways) {
     // The same angle once the motion starts: at once.
     o = runUntilFault(kInject, [](SupervisorInput& in, int k) {
         in.motionActive = k >= kInject + 1000;
+        in.controllerActive = in.motionActive;
         in.angleDeg = 36.0;
     });
     EXPECT_EQ(o.tick, kInject + 1000);
@@ -641,6 +803,7 @@ TEST(MotionGating, StuckOnlyWhileTheReferenceMoves) {
         [&](SupervisorInput& in, int) {
             in.angleDeg = frozen;
             in.motionActive = false;
+            in.controllerActive = false;
         },
         kInject + 3000);
     EXPECT_EQ(o.tick, -1) << faultKindName(o.report.kind);
@@ -651,6 +814,7 @@ TEST(MotionGating, StuckOnlyWhileTheReferenceMoves) {
         [&](SupervisorInput& in, int) {
             in.angleDeg = frozen;
             in.referenceSpeedDegPerS = 1.99;
+            in.referenceDeg = frozen;  // a reference that barely moves stays near the joint
         },
         kInject + 3000);
     EXPECT_EQ(o.tick, -1) << faultKindName(o.report.kind);
@@ -844,6 +1008,14 @@ TEST(Validate, MessagesNameTheFieldAndTheAllowedRange) {
         {[](auto& l) { l.stuckTimeS = 0.0; }, "stuck_time_s", "greater than 0 s"},
         {[](auto& l) { l.stuckMinReferenceSpeedDegPerS = -1.0; },
          "stuck_min_reference_speed_deg_per_s", "greater than 0 deg/s"},
+        {[](auto& l) { l.stuckBandDeg = 0.0; }, "stuck_band_deg", "greater than 0 deg"},
+        {[](auto& l) { l.trackingErrorLimitDeg = kNaN; }, "tracking_error_limit_deg",
+         "greater than 0 deg"},
+        {[](auto& l) { l.trackingErrorTimeS = 0.0; }, "tracking_error_time_s", "greater than 0 s"},
+        {[](auto& l) { l.saturatedStillSpeedDegPerS = -1.0; }, "saturated_still_speed_deg_per_s",
+         "greater than 0 deg/s"},
+        {[](auto& l) { l.saturatedStillTimeS = kInf; }, "saturated_still_time_s",
+         "greater than 0 s"},
         {[](auto& l) { l.pressureFollowErrorBar = 0.0; }, "pressure_follow_error_bar",
          "greater than 0 bar"},
         {[](auto& l) { l.pressureFollowTimeS = kNaN; }, "pressure_follow_time_s",

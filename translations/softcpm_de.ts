@@ -932,8 +932,16 @@
         <translation>Sensorwert außerhalb des Messbereichs</translation>
     </message>
     <message>
-        <source>angle sensor stuck</source>
-        <translation>Winkelsensor hängt</translation>
+        <source>angle reading not moving while the motion runs (stuck or slipped sensor, or blocked joint)</source>
+        <translation>Winkelmesswert bewegt sich nicht, obwohl die Bewegung läuft (klemmender oder verrutschter Sensor oder blockiertes Gelenk)</translation>
+    </message>
+    <message>
+        <source>muscles at full pressure but the joint does not move (blocked joint or a stop)</source>
+        <translation>Muskeln am vollen Druck, aber das Gelenk bewegt sich nicht (blockiertes Gelenk oder Anschlag)</translation>
+    </message>
+    <message>
+        <source>joint not following the planned motion</source>
+        <translation>Gelenk folgt der geplanten Bewegung nicht</translation>
     </message>
     <message>
         <source>pressure not following its command (leak or stuck valve)</source>
@@ -1350,6 +1358,30 @@
     <message>
         <source>Loop: virtual time</source>
         <translation>Regelkreis: virtuelle Zeit</translation>
+    </message>
+    <message>
+        <source>Paused: patient resisting</source>
+        <translation>Pausiert: Patient widersetzt sich</translation>
+    </message>
+    <message>
+        <source>reversal %1 of at most %2 in a short time</source>
+        <translation>Umkehr %1 von höchstens %2 in kurzer Zeit</translation>
+    </message>
+    <message>
+        <source>PAUSED: the patient keeps resisting the motion (reverse-on-load %1 times in a short time). Check on the patient, then resume, change the range, or stop.</source>
+        <translation>PAUSIERT: Der Patient widersetzt sich weiter der Bewegung (%1 Umkehrungen bei Last in kurzer Zeit). Nach dem Patienten sehen, dann fortsetzen, den Bereich ändern oder beenden.</translation>
+    </message>
+    <message>
+        <source>Time limit</source>
+        <translation>Zeitgrenze</translation>
+    </message>
+    <message>
+        <source>the session ran out of its time limit</source>
+        <translation>die Sitzung hat ihre Zeitgrenze überschritten</translation>
+    </message>
+    <message>
+        <source>STOPPED: the session did not end within its time limit.</source>
+        <translation>BEENDET: Die Sitzung endete nicht innerhalb ihrer Zeitgrenze.</translation>
     </message>
 </context>
 <context>

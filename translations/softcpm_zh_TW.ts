@@ -931,8 +931,16 @@
         <translation>感測器讀數超出量程</translation>
     </message>
     <message>
-        <source>angle sensor stuck</source>
-        <translation>角度感測器卡住</translation>
+        <source>angle reading not moving while the motion runs (stuck or slipped sensor, or blocked joint)</source>
+        <translation>運動進行中角度讀數卻不變（感測器卡住或滑脫，或關節受阻）</translation>
+    </message>
+    <message>
+        <source>muscles at full pressure but the joint does not move (blocked joint or a stop)</source>
+        <translation>肌肉已達全壓但關節不動（關節受阻或抵達止擋）</translation>
+    </message>
+    <message>
+        <source>joint not following the planned motion</source>
+        <translation>關節未跟隨規劃的運動</translation>
     </message>
     <message>
         <source>pressure not following its command (leak or stuck valve)</source>
@@ -1349,6 +1357,30 @@
     <message>
         <source>Loop: virtual time</source>
         <translation>迴圈：虛擬時間</translation>
+    </message>
+    <message>
+        <source>Paused: patient resisting</source>
+        <translation>已暫停：病患抵抗</translation>
+    </message>
+    <message>
+        <source>reversal %1 of at most %2 in a short time</source>
+        <translation>短時間內第 %1 次反轉（上限 %2 次）</translation>
+    </message>
+    <message>
+        <source>PAUSED: the patient keeps resisting the motion (reverse-on-load %1 times in a short time). Check on the patient, then resume, change the range, or stop.</source>
+        <translation>已暫停：病患持續抵抗運動（短時間內負載反轉 %1 次）。請查看病患，然後繼續、變更範圍或停止。</translation>
+    </message>
+    <message>
+        <source>Time limit</source>
+        <translation>時間上限</translation>
+    </message>
+    <message>
+        <source>the session ran out of its time limit</source>
+        <translation>療程超過其時間上限</translation>
+    </message>
+    <message>
+        <source>STOPPED: the session did not end within its time limit.</source>
+        <translation>已停止：療程未在時間上限內結束。</translation>
     </message>
 </context>
 <context>

@@ -85,7 +85,9 @@ QString faultText(FaultKind fault) {
         case FaultKind::SensorOutOfRange:
             return MainWindow::tr("sensor reading outside its span");
         case FaultKind::SensorStuck:
-            return MainWindow::tr("angle sensor stuck");
+            return MainWindow::tr(
+                "angle reading not moving while the motion runs (stuck or slipped sensor, or "
+                "blocked joint)");
         case FaultKind::PressureNotFollowing:
             return MainWindow::tr("pressure not following its command (leak or stuck valve)");
         case FaultKind::DeviceReadError:
@@ -104,6 +106,11 @@ QString faultText(FaultKind fault) {
             return MainWindow::tr("emergency stop by the operator");
         case FaultKind::ChecksFailed:
             return MainWindow::tr("pre-start checks failed");
+        case FaultKind::SaturatedNotMoving:
+            return MainWindow::tr(
+                "muscles at full pressure but the joint does not move (blocked joint or a stop)");
+        case FaultKind::TrackingErrorLimit:
+            return MainWindow::tr("joint not following the planned motion");
     }
     return {};
 }
@@ -867,6 +874,21 @@ void MainWindow::addSafetyEvent(const SessionEvent& event) {
         case EventKind::ReverseOnLoad:
             what = tr("Reverse on load");
             detail = tr("resisting torque %1 N·m").arg(number(event.value, 2));
+            break;
+        case EventKind::ReverseOnLoadLimit:
+            what = tr("Paused: patient resisting");
+            detail = tr("reversal %1 of at most %2 in a short time")
+                         .arg(number(event.value, 0), number(event.limit, 0));
+            setMessage(tr("PAUSED: the patient keeps resisting the motion (reverse-on-load "
+                          "%1 times in a short time). Check on the patient, then resume, "
+                          "change the range, or stop.")
+                           .arg(number(event.value, 0)),
+                       true);
+            break;
+        case EventKind::RunCapReached:
+            what = tr("Time limit");
+            detail = tr("the session ran out of its time limit");
+            setMessage(tr("STOPPED: the session did not end within its time limit."), true);
             break;
         case EventKind::ComfortZoneEntered:
             what = tr("Comfort zone");
