@@ -75,6 +75,12 @@ int runScenarioCommand(const QStringList& args) {
             throw InputError("usage: softcpm-cli run SCENARIO.json [--plant PLANT.json] --out DIR");
         }
         scenario = loadScenario(parsed.positional.front(), parsed.plant);
+        if (const std::string joint = checkScenarioJoint(scenario); !joint.empty()) {
+            throw InputError(QStringLiteral("%1: the simulated joint cannot run with these plant "
+                                            "and session values together: %2")
+                                 .arg(parsed.positional.front(), QString::fromStdString(joint))
+                                 .toStdString());
+        }
         outDir = parsed.out;
         prepareOutputDir(outDir);
     } catch (const InputError& e) {

@@ -6,6 +6,17 @@
 
 namespace softcpm {
 
+std::string checkScenarioJoint(const Scenario& scenario) {
+    const auto trajectory = makeTrajectory(scenario);
+    SimulatedJointDevice device(simulatedJointConfig(scenario, *trajectory));
+    std::string error;
+    if (!device.configure(&error) || !device.activate(&error)) {
+        return error;
+    }
+    device.deactivate();
+    return {};
+}
+
 RunResult runScenario(const Scenario& scenario) {
     const auto trajectory = makeTrajectory(scenario);
     const auto controller = makeScenarioController(scenario);

@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
 
 #include "app/CliCommands.h"
@@ -40,6 +41,38 @@ const char* const kUsage =
     "                                                     samples.csv, events.csv, session.json,\n"
     "                                                     report.pdf\n"
     "exit codes: 0 ok, 1 run failed or ended by a fault, 2 bad input (nothing written)\n";
+
+/// The command's own exit code. May throw: main() turns that into exit 1 with the message.
+int runCommand(const QString& command, const QStringList& args) {
+    if (command == QLatin1String("run")) {
+        return softcpm::runScenarioCommand(args);
+    }
+    if (command == QLatin1String("session")) {
+        return softcpm::sessionCommand(args);
+    }
+    if (command == QLatin1String("plant-params")) {
+        return softcpm::plantParamsCommand(args);
+    }
+    if (command == QLatin1String("reproduce-paper")) {
+        return softcpm::reproducePaperCommand(args);
+    }
+    if (command == QLatin1String("user")) {
+        return softcpm::userCommand(args);
+    }
+    if (command == QLatin1String("patient")) {
+        return softcpm::patientCommand(args);
+    }
+    if (command == QLatin1String("sessions")) {
+        return softcpm::sessionsCommand(args);
+    }
+    if (command == QLatin1String("export")) {
+        return softcpm::exportCommand(args);
+    }
+    std::fprintf(stderr, "softcpm-cli: unknown command '%s'\n%s", command.toLocal8Bit().constData(),
+                 kUsage);
+    return 2;
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
@@ -71,31 +104,16 @@ int main(int argc, char* argv[]) {
         return args.isEmpty() ? 2 : 0;
     }
     const QString command = args.takeFirst();
-    if (command == QLatin1String("run")) {
-        return softcpm::runScenarioCommand(args);
+    // Every command reports its own bad input (exit 2) and failures (exit 1); anything that
+    // still escapes is a failure with its message, never an abort.
+    try {
+        return runCommand(command, args);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "softcpm-cli %s: failed: %s\n", command.toLocal8Bit().constData(),
+                     e.what());
+    } catch (...) {
+        std::fprintf(stderr, "softcpm-cli %s: failed with an unknown error\n",
+                     command.toLocal8Bit().constData());
     }
-    if (command == QLatin1String("session")) {
-        return softcpm::sessionCommand(args);
-    }
-    if (command == QLatin1String("plant-params")) {
-        return softcpm::plantParamsCommand(args);
-    }
-    if (command == QLatin1String("reproduce-paper")) {
-        return softcpm::reproducePaperCommand(args);
-    }
-    if (command == QLatin1String("user")) {
-        return softcpm::userCommand(args);
-    }
-    if (command == QLatin1String("patient")) {
-        return softcpm::patientCommand(args);
-    }
-    if (command == QLatin1String("sessions")) {
-        return softcpm::sessionsCommand(args);
-    }
-    if (command == QLatin1String("export")) {
-        return softcpm::exportCommand(args);
-    }
-    std::fprintf(stderr, "softcpm-cli: unknown command '%s'\n%s", command.toLocal8Bit().constData(),
-                 kUsage);
-    return 2;
+    return 1;
 }
