@@ -1201,14 +1201,16 @@ TEST(CpmSession, ReversalsFurtherApartThanTheWindowNeverPause) {
     CpmSessionConfig c = fastConfig();
     c.cycles = 8;
     c.reverseOnLoadMaxCount = 1;
-    c.reverseOnLoadWindowS = 1.0;  // a cycle of fastConfig() lasts 3.4 s
+    c.reverseOnLoadWindowS = 1.0;
     Rig rig(c, c.lowerDeg);
     ASSERT_TRUE(rig.command(SessionCommand::Start));
     ASSERT_TRUE(rig.runUntilState(SessionState::Running));
     int lastCycle = -1;
     while (rig.state() == SessionState::Running) {
-        // Resist the first upward stroke of every cycle only.
-        const bool up = rig.out.reference.velocityDegPerS > 0.0;
+        // Resist once per cycle, late in the upward stroke: the way back down, the pause and
+        // the next stroke up to there take longer than the window.
+        const bool up =
+            rig.out.reference.velocityDegPerS > 0.0 && rig.out.reference.positionDeg > 5.0;
         rig.torqueNm = up && rig.out.cyclesDone != lastCycle ? -5.0 : 0.0;
         const int before = rig.count(EventKind::ReverseOnLoad);
         const int cycle = rig.out.cyclesDone;

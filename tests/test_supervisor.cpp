@@ -46,7 +46,8 @@ SupervisorLimits testLimits() {
     limits.prescribedLowerDeg = -30.0;  // the motion uses the whole prescription
     limits.prescribedUpperDeg = 30.0;
     limits.heartbeatRequired = true;  // a GUI session: every check is live
-    limits.stuckTimeS = 0.5;          // the timings below are written for a 0.5 s debounce
+    limits.stuckTimeS = 0.5;          // the timings below are written for a 0.5 s debounce ...
+    limits.stuckBandDeg = 1.0;        // ... without the early rule (20 bands at 30 deg/s: 0.67 s)
     return limits;
 }
 
@@ -310,14 +311,29 @@ TEST(FaultInjection, SensorStuckAfterHalfASecondFrozen) {
     ASSERT_NE(frozen, healthyInput(kInject - 2).angleDeg) << "the joint must be moving here";
     const Outcome o =
         runUntilFault(kInject, [&](SupervisorInput& in, int) { in.angleDeg = frozen; });
-    // The band's anchor is the last reading that left it, at most 0.1 deg before the frozen
-    // one: 4 ticks at the 30 deg/s here. 0.5 s after the anchor at 1 kHz is 500 ticks.
-    EXPECT_GE(o.tick, kInject + 495);
+    // The band's anchor is the last reading that left it, at most 1 deg before the frozen
+    // one: 34 ticks at the 30 deg/s here. 0.5 s after the anchor at 1 kHz is 500 ticks.
+    EXPECT_GE(o.tick, kInject + 466);
     EXPECT_LE(o.tick, kInject + 500);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
     EXPECT_NEAR(o.report.value, 0.5, 1.5 * kDt);
     EXPECT_EQ(o.report.limit, 0.5);
     EXPECT_EQ(o.report.channel, 0);
+}
+
+TEST(FaultInjection, SensorStuckEarlyOnAFastStroke) {
+    // Default limits: frozen while the reference runs at about 30 deg/s, 2 deg (20 bands) of
+    // reference motion take 0.067 s, so the third of stuck_time_s (0.1 s) applies.
+    SupervisorLimits limits = testLimits();
+    limits.stuckTimeS = SupervisorLimits{}.stuckTimeS;
+    limits.stuckBandDeg = SupervisorLimits{}.stuckBandDeg;
+    const double frozen = healthyInput(kInject - 1).angleDeg;
+    const Outcome o = runUntilFault(
+        kInject, [&](SupervisorInput& in, int) { in.angleDeg = frozen; }, 20000, limits);
+    EXPECT_GE(o.tick, kInject + 95);
+    EXPECT_LE(o.tick, kInject + 100);
+    EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
+    EXPECT_NEAR(o.report.limit, 0.1, 1e-12);
 }
 
 TEST(FaultInjection, SensorStuckOnANoisyReading) {
@@ -332,18 +348,18 @@ TEST(FaultInjection, SensorStuckOnANoisyReading) {
         previous = in.angleDeg;
     });
     EXPECT_EQ(repeats, 0);
-    EXPECT_GE(o.tick, kInject + 490);
+    EXPECT_GE(o.tick, kInject + 466);
     EXPECT_LE(o.tick, kInject + 500);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
     EXPECT_NEAR(o.report.value, 0.5, 1.5 * kDt);
     EXPECT_EQ(o.report.limit, 0.5);
 
-    // A reading that creeps by more than the band restarts the window: 0.25 deg/s of creep
-    // (the way the joint moved) leaves a 0.1 deg band within 0.4 s, short of the 0.5 s.
+    // A reading that creeps by more than the band restarts the window: 2.5 deg/s of creep
+    // (the way the joint moved) leaves a 1 deg band within 0.4 s, short of the 0.5 s.
     const Outcome creeping = runUntilFault(
         kInject,
         [&](SupervisorInput& in, int k) {
-            in.angleDeg = frozen - 0.25 * (k - kInject) * kDt;
+            in.angleDeg = frozen - 2.5 * (k - kInject) * kDt;
             in.referenceDeg = in.angleDeg;  // only the stuck check looks at this
         },
         kInject + 3000);
@@ -563,7 +579,7 @@ TEST(FaultInjection, FailedReadsHoldTheTimersInsteadOfRestartingThem) {
         in.angleDeg = frozen;
         in.readOk = (k - kInject) % 50 != 25;
     });
-    EXPECT_GE(o.tick, kInject + 495 + 9);  // 500 trusted ticks, 10 failed reads among them
+    EXPECT_GE(o.tick, kInject + 466 + 9);  // 500 trusted ticks, 10 failed reads among them
     EXPECT_LE(o.tick, kInject + 500 + 10);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
 
@@ -601,7 +617,7 @@ TEST(FaultInjection, BrokenInputsFailSafe) {
             in.dtS = kNaN;
         }
     });
-    EXPECT_GE(o.tick, kInject + 496);  // that tick added nothing
+    EXPECT_GE(o.tick, kInject + 467);  // that tick added nothing
     EXPECT_LE(o.tick, kInject + 501);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
 }
@@ -704,7 +720,7 @@ TEST(Priority, WithinTheSensorGroups) {
 TEST(Priority, TimedAndCountedFaults) {
     const double frozen = healthyInput(kInject - 1).angleDeg;
     SupervisorLimits limits = testLimits();
-    limits.stuckTimeS = 0.3;  // stuck due at most 4 ticks before not-following
+    limits.stuckTimeS = 0.3;  // stuck due at most 34 ticks before not-following
 
     // Stuck sensor and leak together: stuck wins.
     Outcome o = runUntilFault(
@@ -714,7 +730,7 @@ TEST(Priority, TimedAndCountedFaults) {
             in.pressureABar = in.commandABar - 2.0;
         },
         20000, limits);
-    EXPECT_GE(o.tick, kInject + 295);
+    EXPECT_GE(o.tick, kInject + 266);
     EXPECT_LE(o.tick, kInject + 300);
     EXPECT_EQ(o.report.kind, FaultKind::SensorStuck);
 
