@@ -91,6 +91,10 @@ const char* faultKindName(FaultKind fault) noexcept {
             return "device_fault_bit";
         case FaultKind::DeviceComediError:
             return "device_comedi_error";
+        case FaultKind::SaturatedNotMoving:
+            return "saturated_not_moving";
+        case FaultKind::TrackingErrorLimit:
+            return "tracking_error_limit";
     }
     return "unknown";
 }
@@ -123,6 +127,10 @@ const char* eventKindName(EventKind kind) noexcept {
             return "mode_entered";
         case EventKind::ModeLeft:
             return "mode_left";
+        case EventKind::ReverseOnLoadLimit:
+            return "reverse_on_load_limit";
+        case EventKind::RunCapReached:
+            return "run_cap_reached";
     }
     return "unknown";
 }

@@ -37,10 +37,11 @@ enum class FaultKind : std::uint8_t {
     AngleOutsidePrescribedRange,  ///< beyond the patient's range plus the margin
     AngleOutsideMachineRange,     ///< beyond the machine's -40..+40 deg plus the margin
     VelocityLimit,
-    PressureLimit,         ///< a measured pressure outside [min, max]
-    SensorNotFinite,       ///< NaN or infinite reading
-    SensorOutOfRange,      ///< reading outside the sensor's physical span
-    SensorStuck,           ///< reading frozen while the joint should move
+    PressureLimit,     ///< a measured pressure outside [min, max]
+    SensorNotFinite,   ///< NaN or infinite reading
+    SensorOutOfRange,  ///< reading outside the sensor's physical span
+    SensorStuck,  ///< reading (nearly) still while the reference moves: stuck sensor or blocked
+                  ///< joint
     PressureNotFollowing,  ///< measured pressure far from the command: leak or stuck valve
     DeviceReadError,
     DeviceWriteError,
@@ -57,6 +58,8 @@ enum class FaultKind : std::uint8_t {
     DeviceConnectionLost,   ///< the connection closed or broke (detail.code: errno)
     DeviceFaultBit,         ///< the device's status word reports a fault (detail.code: the word)
     DeviceComediError,      ///< a Comedi call failed (detail.text: comedi's message)
+    SaturatedNotMoving,  ///< command at a valve limit, joint not moving: blocked or at a stop
+    TrackingErrorLimit,  ///< angle far from the reference for too long: the joint does not follow
 };
 
 /// The particulars of a fault that a device names: a code, a number and a short text, fixed
@@ -89,6 +92,8 @@ enum class EventKind : std::uint8_t {
     SessionConfigChanged,  ///< the session's settings changed live (range, speed, pauses, ...)
     ModeEntered,           ///< an engine mode (calibration, identification) drives the valves
     ModeLeft,  ///< the engine mode ended: value = ModeEndReason (0 finished, 1 left, 2 fault)
+    ReverseOnLoadLimit,  ///< too many reversals in the window: paused for the therapist
+    RunCapReached,       ///< the run's time cap ended the session (value: elapsed, limit: cap)
 };
 
 /// One event. value/limit carry the measurement that triggered it and the threshold it

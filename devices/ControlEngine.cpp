@@ -404,6 +404,9 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     si.consecutiveOverruns = tm.consecutiveOverruns.load(std::memory_order_relaxed);
     si.heartbeatAgeS = static_cast<double>(tickIndex - std::min(tickIndex, tm.heartbeatTick)) * dt;
     si.referenceSpeedDegPerS = std::abs(m_lastReferenceSpeed);
+    si.referenceDeg = m_lastReferenceDeg;
+    si.controllerActive = m_lastControllerActive;
+    si.commandSaturated = m_lastControlSaturated;
     FaultReport fault = m_supervisor.check(si);
     FaultDetail detail;  // the device's words, also when it names no cause
     if (fault.kind == FaultKind::DeviceReadError || fault.kind == FaultKind::DeviceWriteError) {
@@ -441,6 +444,7 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
     }
     tm.lastState = out.state;
     m_lastReferenceSpeed = out.reference.velocityDegPerS;
+    m_lastReferenceDeg = out.reference.positionDeg;
 
     // 5. Control, or the session's own valve commands (checks, ramp-down, safe state).
     ValveCommand valves = out.valves;
@@ -457,6 +461,10 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
         control = m_controller.update(ci);
         const PressureMapping mapping{out.nominalPressureBar, m_session.config().supplyPressureBar};
         valves = mapping.toValves(control);
+        // Cut by the controller's own limits or by the valves' range around this p0.
+        m_lastControlSaturated =
+            m_controller.diagnostics().saturated ||
+            !(control > mapping.minControlBar() && control < mapping.maxControlBar());
     } else if (out.controllerActive) {
         valves = {tm.lastCommandABar,
                   tm.lastCommandBBar};  // no reading: hold until the fault lands
@@ -518,6 +526,11 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
             mo.drive == ModeDrive::ClosedLoop ? mo.reference.velocityDegPerS : 0.0;
         modeActive = mo.drive == ModeDrive::ClosedLoop && readOk;
         modeFinished = mo.finished;
+    }
+
+    m_lastControllerActive = active;
+    if (!active) {
+        m_lastControlSaturated = false;
     }
 
     // 6. Actuators. A fault stops the device's watchdog heartbeat, if it has one.

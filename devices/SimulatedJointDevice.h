@@ -50,6 +50,8 @@ public:
     bool readRaw(JointRawReading& raw) noexcept override;
     /// Adds @p torqueNm to the plant's load from the next write() on. Any thread.
     void setTrainingTorqueNm(double torqueNm) noexcept override;
+    /// Blocks the plant's joint from the next write() on. Any thread (an atomic store).
+    void setJointBlocked(bool blocked) noexcept override;
 
     /// The plant after configure(); nullptr before. Same thread as read()/write().
     const PamJointPlant* plant() const noexcept { return m_plant.get(); }
@@ -60,6 +62,7 @@ private:
     bool m_active = false;
     bool m_recalibrate = false;  ///< calibration != sensorCalibration
     std::atomic<double> m_trainingTorqueNm{0.0};
+    std::atomic<bool> m_jointBlocked{false};
 };
 
 }  // namespace softcpm

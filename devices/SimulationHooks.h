@@ -1,7 +1,7 @@
 #pragma once
 /// @file SimulationHooks.h
 /// What only a simulated joint offers, apart from the generic JointDevice interface: its
-/// lock-step clock and the training torque. Hardware devices have none of it
+/// lock-step clock, the training torque and a blocked joint for fault injection. Hardware devices have none of it
 /// (JointDevice::simulationHooks() returns nullptr), so code that holds a production device
 /// cannot reach these hooks, and the hooks cannot be mistaken for a hardware feature.
 
@@ -19,6 +19,10 @@ public:
     /// simulated joint adds to its load from its next step on, until set to 0. The control
     /// engine calls it when it applies a training command. Control thread.
     virtual void setTrainingTorqueNm(double torqueNm) noexcept = 0;
+
+    /// Fault injection: the simulated joint blocked mechanically where it is, from its next
+    /// step on, until cleared. Any thread (an atomic store).
+    virtual void setJointBlocked(bool blocked) noexcept = 0;
 };
 
 }  // namespace softcpm

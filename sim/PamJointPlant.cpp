@@ -261,7 +261,7 @@ void PamJointPlant::step(double dtS) noexcept {
             m_inertiaKgM2 - h * terms.dTorqueDVelocity - h * h * terms.dTorqueDAngle;
         const double velocityChange =
             h * (terms.torqueNm + h * terms.dTorqueDAngle * m_velocityRadPerS) / effectiveInertia;
-        m_velocityRadPerS += velocityChange;
+        m_velocityRadPerS = m_blocked ? 0.0 : m_velocityRadPerS + velocityChange;
         const double turn = h * m_velocityRadPerS;
         m_angleRad += turn;
         rotate(cosAngle, sinAngle, turn);
