@@ -7,6 +7,8 @@ add_library(softcpm_app STATIC
   RunOutputs.h RunOutputs.cpp
   PaperReproduction.h PaperReproduction.cpp
   CliCommands.h CliCommands.cpp
+  IdentifiedModelFile.h IdentifiedModelFile.cpp
+  CommissioningCommands.h CommissioningCommands.cpp
   DeviceConfigFile.h DeviceConfigFile.cpp
   SessionCommandLine.h SessionCommandLine.cpp
   SimulatedPatients.h SimulatedPatients.cpp

@@ -17,6 +17,7 @@ constexpr double kMaxOffset = 1.0e5;
 
 const QString kDevice = QStringLiteral("device");
 const QString kDescription = QStringLiteral("description");
+const QString kIdentifiedModel = QStringLiteral("identified_model");
 
 /// How one channel's line is described in the file.
 struct LineSpec {
@@ -178,7 +179,11 @@ ComediDeviceConfig deviceConfigFromJson(const QJsonObject& object, const QString
                                    c.safePressureBar, QStringLiteral("bar"));
     c.inputSettleNs = readIndex(top, "input_settle_ns", 0, C::kMaxInputSettleNs, c.inputSettleNs);
     readCalibration(top, c.calibration);
-    top.finish({kDevice, kDescription});
+    if (object.contains(kIdentifiedModel) && !object.value(kIdentifiedModel).isObject()) {
+        top.fail(kIdentifiedModel,
+                 QStringLiteral("must be the object softcpm-cli identify wrote (model.json)"));
+    }
+    top.finish({kDevice, kDescription, kIdentifiedModel});
 
     // What no single key shows: two signals on one channel, a subdevice used twice, ...
     const std::string error = ComediJointDevice::validate(c);
@@ -244,6 +249,9 @@ bool saveDeviceConfig(const QString& path, const ComediDeviceConfig& config, QSt
         if (previous.value(kDescription).isString()) {
             object.insert(kDescription, previous.value(kDescription));
         }
+        if (previous.value(kIdentifiedModel).isObject()) {
+            object.insert(kIdentifiedModel, previous.value(kIdentifiedModel));
+        }
     }
     const QByteArray bytes = QJsonDocument(object).toJson(QJsonDocument::Indented);
     QSaveFile file(path);
@@ -251,6 +259,40 @@ bool saveDeviceConfig(const QString& path, const ComediDeviceConfig& config, QSt
         return setError(QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString()));
     }
     return true;
+}
+
+bool storeIdentifiedModel(const QString& path, const QJsonObject& model, QString* error) {
+    QJsonObject object;
+    try {
+        object = readJsonObjectFile(path);
+        deviceConfigFromJson(object, path);  // refuse to add to a file that does not load
+    } catch (const InputError& e) {
+        if (error != nullptr) {
+            *error = QStringLiteral("model not stored: %1").arg(QString::fromUtf8(e.what()));
+        }
+        return false;
+    }
+    object.insert(kIdentifiedModel, model);
+    const QByteArray bytes = QJsonDocument(object).toJson(QJsonDocument::Indented);
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
+        if (error != nullptr) {
+            *error = QStringLiteral("%1: cannot be written: %2").arg(path, file.errorString());
+        }
+        return false;
+    }
+    return true;
+}
+
+QString missingCalibration(const QJsonObject& deviceFile) {
+    const QJsonObject calibration = deviceFile.value(QStringLiteral("calibration")).toObject();
+    QStringList missing;
+    for (const char* key : {"angle", "pressure_a", "pressure_b"}) {
+        if (!calibration.contains(QString::fromLatin1(key))) {
+            missing << QString::fromLatin1(key);
+        }
+    }
+    return missing.join(QStringLiteral(", "));
 }
 
 }  // namespace softcpm

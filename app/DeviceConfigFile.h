@@ -28,4 +28,13 @@ QJsonObject deviceConfigToJson(const ComediDeviceConfig& config);
 /// load again. False with a message naming the file on failure. Off the loop (GUI thread).
 bool saveDeviceConfig(const QString& path, const ComediDeviceConfig& config, QString* error);
 
+/// Puts @p model under "identified_model" in the device file at @p path, keeping every other
+/// key, atomically. Refuses (false, message naming the file) when the file does not load.
+/// Off the loop.
+bool storeIdentifiedModel(const QString& path, const QJsonObject& model, QString* error);
+
+/// The sensor channels (angle, pressure_a, pressure_b) that the device file's "calibration"
+/// does not calibrate, comma-separated; empty when all are. Any thread.
+QString missingCalibration(const QJsonObject& deviceFile);
+
 }  // namespace softcpm

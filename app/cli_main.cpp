@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/CliCommands.h"
+#include "app/CommissioningCommands.h"
 #include "app/RecordsCommands.h"
 #include "app/SessionCommandLine.h"
 
@@ -26,6 +27,11 @@ const char* const kUsage =
     "                                                     --out writes samples.csv, events.csv,\n"
     "                                                     timing.json; --db records it\n"
     "  plant-params                                       every plant parameter as JSON\n"
+    "  identify --device sim|modbus://HOST:PORT|comedi:/dev/comediN --out DIR\n"
+    "          [--device-config DEVICE.json] [--plant PLANT.json] [--nominal-pressure BAR]\n"
+    "          [--angles A,B,C] --no-patient-attached   identify valves, b, static map and\n"
+    "                                                     friction; writes DIR/model.json and\n"
+    "                                                     stores it in DEVICE.json\n"
     "records (DB: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB; the acting user's\n"
     "password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
     "  user add --db DB --login L --name NAME --role therapist|engineer|administrator\n"
@@ -76,6 +82,9 @@ int main(int argc, char* argv[]) {
     }
     if (command == QLatin1String("session")) {
         return softcpm::sessionCommand(args);
+    }
+    if (command == QLatin1String("identify")) {
+        return softcpm::identifyCommand(args);
     }
     if (command == QLatin1String("plant-params")) {
         return softcpm::plantParamsCommand(args);

@@ -22,6 +22,9 @@ add_library(softcpm_core STATIC
   SafetySupervisor.h SafetySupervisor.cpp
   MotionGenerator.h MotionGenerator.cpp
   CpmSession.h CpmSession.cpp
+  IdentificationPlan.h IdentificationPlan.cpp
+  IdentificationController.h IdentificationController.cpp
+  Identification.h Identification.cpp
   SpscRing.h
 )
 target_include_directories(softcpm_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,7 @@ add_library(softcpm_devices STATIC
   ClosedLoop.h ClosedLoop.cpp
   LoadEstimator.h
   ControlEngine.h ControlEngine.cpp
+  IdentificationRun.h IdentificationRun.cpp
   FaultInjectingDevice.h FaultInjectingDevice.cpp
   MuscleLoadEstimator.h MuscleLoadEstimator.cpp
   ModbusRegisterMap.h

@@ -151,3 +151,6 @@ if(SOFTCPM_WITH_QT)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations_check
             -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTranslations.cmake)
 endif()
+
+# --- commissioning: identification (issue 9) ----------------------------------------------
+softcpm_add_test(test_identification SOURCES test_identification.cpp LIBS softcpm_devices)

@@ -440,3 +440,54 @@ TEST_F(Cli, SessionOnAMissingComediCardFailsWithTheReasonRecorded) {
     EXPECT_NE(events.find("device_read_error"), std::string::npos) << events;
     EXPECT_NE(events.find("comedi97"), std::string::npos) << events;
 }
+
+// --- identify (issue 9) ---------------------------------------------------------------------
+
+TEST_F(Cli, IdentifyRefusesWithoutTheNoPatientConfirmation) {
+    const fs::path out = m_dir / "model";
+    const Result r = runCli("identify --device sim --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--no-patient-attached"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, IdentifyRefusesAnglesOutsideTheMachineRangeAndAnUncalibratedCard) {
+    const fs::path out = m_dir / "model";
+    Result r = runCli("identify --device sim --angles -10,0,39 --no-patient-attached --out " +
+                      out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("outside the machine range"), std::string::npos) << r.output;
+    r = runCli("identify --device comedi:/dev/comedi0 --no-patient-attached --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("not calibrated"), std::string::npos) << r.output;
+    const fs::path partial = write("partial.json", R"({"type": "comedi", "calibration": {
+        "angle": {"gain": 34, "offset": -170}}})");
+    r = runCli("identify --device comedi:/dev/comedi0 --device-config " + partial.string() +
+               " --no-patient-attached --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("no calibration for pressure_a, pressure_b"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, IdentifyOnASimulatedPlantWritesTheModelAndStoresItInTheDeviceFile) {
+    const fs::path plant =
+        write("plant.json", R"({"valve_time_constant_s": 0.04, "valve_dead_time_s": 0.005})");
+    const fs::path device = write("device.json", R"({"type": "comedi", "description": "rig 3",
+        "angle_channel": 4})");
+    const fs::path out = m_dir / "model";
+    const Result r = runCli("identify --device sim --plant " + plant.string() +
+                            " --device-config " + device.string() +
+                            " --no-patient-attached --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string model = readFile(out / "model.json");
+    EXPECT_NE(model.find("\"format\": \"softcpm-identified-model\""), std::string::npos);
+    for (const char* f : {"valve_fit.csv", "acceleration_fit.csv", "static_map.csv"}) {
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    }
+    const std::string stored = readFile(device);
+    EXPECT_NE(stored.find("\"identified_model\""), std::string::npos);
+    EXPECT_NE(stored.find("\"description\": \"rig 3\""), std::string::npos);  // other keys kept
+    EXPECT_NE(stored.find("\"angle_channel\": 4"), std::string::npos);
+    EXPECT_NE(r.output.find("valve time constant 0.04"), std::string::npos) << r.output;
+}
