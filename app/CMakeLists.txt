@@ -8,6 +8,8 @@ add_library(softcpm_app STATIC
   PaperReproduction.h PaperReproduction.cpp
   CliCommands.h CliCommands.cpp
   IdentifiedModelFile.h IdentifiedModelFile.cpp
+  GainsFile.h GainsFile.cpp
+  WhatIfReplay.h WhatIfReplay.cpp
   CommissioningCommands.h CommissioningCommands.cpp
   DeviceConfigFile.h DeviceConfigFile.cpp
   SessionCommandLine.h SessionCommandLine.cpp

@@ -7,6 +7,7 @@
 #include <QJsonObject>
 #include <cstdio>
 
+#include "app/GainsFile.h"
 #include "app/JsonReader.h"
 #include "app/PaperReproduction.h"
 #include "app/RunOutputs.h"
@@ -27,6 +28,7 @@ struct ParsedArgs {
     QStringList positional;
     QString out;
     QString plant;
+    QString gains;
 };
 
 ParsedArgs parseArgs(const QStringList& args, const QStringList& allowedOptions) {
@@ -42,7 +44,9 @@ ParsedArgs parseArgs(const QStringList& args, const QStringList& allowedOptions)
             if (i + 1 >= args.size()) {
                 throw InputError(QStringLiteral("option %1 needs a value").arg(a).toStdString());
             }
-            (a == QLatin1String("--out") ? parsed.out : parsed.plant) = args[++i];
+            (a == QLatin1String("--out")     ? parsed.out
+             : a == QLatin1String("--gains") ? parsed.gains
+                                             : parsed.plant) = args[++i];
         } else {
             parsed.positional << a;
         }
@@ -69,12 +73,20 @@ int runScenarioCommand(const QStringList& args) {
     Scenario scenario;
     QString outDir;
     try {
-        const ParsedArgs parsed =
-            parseArgs(args, {QStringLiteral("--out"), QStringLiteral("--plant")});
+        const ParsedArgs parsed = parseArgs(
+            args, {QStringLiteral("--out"), QStringLiteral("--plant"), QStringLiteral("--gains")});
         if (parsed.positional.size() != 1 || parsed.out.isEmpty()) {
-            throw InputError("usage: softcpm-cli run SCENARIO.json [--plant PLANT.json] --out DIR");
+            throw InputError(
+                "usage: softcpm-cli run SCENARIO.json [--plant PLANT.json] [--gains GAINS.json] "
+                "--out DIR");
         }
         scenario = loadScenario(parsed.positional.front(), parsed.plant);
+        if (!parsed.gains.isEmpty()) {
+            // The gain set replaces the defaults and the scenario's values of the same names.
+            for (auto& p : loadGainsFor(parsed.gains, scenario.controllerKind)) {
+                scenario.controllerParameters.push_back(std::move(p));
+            }
+        }
         outDir = parsed.out;
         prepareOutputDir(outDir);
     } catch (const InputError& e) {

@@ -9,14 +9,19 @@
 #include <memory>
 
 #include "app/DeviceConfigFile.h"
+#include "app/GainsFile.h"
 #include "app/IdentifiedModelFile.h"
 #include "app/JsonReader.h"
 #include "app/RunOutputs.h"
 #include "app/Scenario.h"
+#include "app/WhatIfReplay.h"
+#include "core/LoopModel.h"
 #include "devices/ComediJointDevice.h"
 #include "devices/IdentificationRun.h"
 #include "devices/ModbusJointDevice.h"
 #include "devices/SimulatedJointDevice.h"
+#include "ui/records/RecordTypes.h"
+#include "ui/records/SessionExport.h"
 
 namespace softcpm {
 
@@ -45,9 +50,9 @@ Options parseOptions(const QStringList& args, const QStringList& withValue,
         } else if (withValue.contains(a) && i + 1 < args.size()) {
             o.values.insert(a, args[++i]);
         } else {
-            throw InputError(
-                QStringLiteral("unexpected argument '%1' (%2)").arg(a, QLatin1String(usage))
-                    .toStdString());
+            throw InputError(QStringLiteral("unexpected argument '%1' (%2)")
+                                 .arg(a, QLatin1String(usage))
+                                 .toStdString());
         }
     }
     return o;
@@ -113,12 +118,12 @@ int identifyCommand(const QStringList& args) {
     IdentificationRunConfig config;
     std::unique_ptr<JointDevice> device;
     try {
-        const Options o = parseOptions(
-            args,
-            {QStringLiteral("--device"), QStringLiteral("--out"), QStringLiteral("--device-config"),
-             QStringLiteral("--plant"), QStringLiteral("--nominal-pressure"),
-             QStringLiteral("--angles")},
-            {QStringLiteral("--no-patient-attached")}, usage);
+        const Options o =
+            parseOptions(args,
+                         {QStringLiteral("--device"), QStringLiteral("--out"),
+                          QStringLiteral("--device-config"), QStringLiteral("--plant"),
+                          QStringLiteral("--nominal-pressure"), QStringLiteral("--angles")},
+                         {QStringLiteral("--no-patient-attached")}, usage);
         if (!o.has("--device") || !o.has("--out")) {
             throw InputError(usage);
         }
@@ -143,9 +148,9 @@ int identifyCommand(const QStringList& args) {
             applyPlantFile(o.value("--plant"), plant);
         }
         config.supplyPressureBar = plant.supplyPressureBar;
-        config.nominalPressureBar = numberOption(o, "--nominal-pressure", 0.5,
-                                                 config.supplyPressureBar - 0.5,
-                                                 0.5 * config.supplyPressureBar, "bar");
+        config.nominalPressureBar =
+            numberOption(o, "--nominal-pressure", 0.5, config.supplyPressureBar - 0.5,
+                         0.5 * config.supplyPressureBar, "bar");
         if (o.has("--angles")) {
             config.plan.anglesDeg.clear();
             for (const QString& part : o.value("--angles").split(QLatin1Char(','))) {
@@ -193,9 +198,9 @@ int identifyCommand(const QStringList& args) {
             cc.deviceFile = c.captured(1).toStdString();
             device = std::make_unique<ComediJointDevice>(cc, std::make_unique<LibComediApi>());
         } else {
-            throw InputError(("--device " + spec +
-                              ": must be sim, modbus://HOST:PORT or comedi:/dev/comediN")
-                                 .toStdString());
+            throw InputError(
+                ("--device " + spec + ": must be sim, modbus://HOST:PORT or comedi:/dev/comediN")
+                    .toStdString());
         }
         prepareOutputDir(outDir);
     } catch (const InputError& e) {
@@ -262,6 +267,182 @@ int identifyCommand(const QStringList& args) {
         m.staticMap.holdBar(0.0), m.staticMap.frictionBar.value, m.staticMap.vafPercent,
         outDir.toLocal8Bit().constData(), deviceConfigPath.isEmpty() ? "" : " and ",
         deviceConfigPath.toLocal8Bit().constData());
+    return 0;
+}
+
+int tuneCommand(const QStringList& args) {
+    const char* const usage =
+        "usage: softcpm-cli tune --model DIR/model.json|DEVICE.json --out DIR2 [--phase-margin "
+        "DEG] "
+        "[--gain-margin DB] [--reference-period S] [--name NAME]";
+    QString outDir;
+    QString name;
+    IdentifiedModel model;
+    TuningTargets targets;
+    try {
+        const Options o =
+            parseOptions(args,
+                         {QStringLiteral("--model"), QStringLiteral("--out"),
+                          QStringLiteral("--phase-margin"), QStringLiteral("--gain-margin"),
+                          QStringLiteral("--reference-period"), QStringLiteral("--name")},
+                         {}, usage);
+        if (!o.has("--model") || !o.has("--out")) {
+            throw InputError(usage);
+        }
+        model = loadIdentifiedModel(o.value("--model"));
+        targets.minPhaseMarginDeg = numberOption(o, "--phase-margin", 10, 80, 35, "deg");
+        targets.minGainMarginDb = numberOption(o, "--gain-margin", 1, 30, 6, "dB");
+        targets.referencePeriodS = numberOption(o, "--reference-period", 0.5, 3600, 5, "s");
+        name = o.has("--name") ? o.value("--name")
+                               : QStringLiteral("tuned %1")
+                                     .arg(QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
+        outDir = o.value("--out");
+        prepareOutputDir(outDir);
+    } catch (const InputError& e) {
+        printError(QString::fromUtf8(e.what()));
+        return 2;
+    }
+    const LoopPlant plant = loopPlantFrom(model);
+    std::vector<TunedGains> gains;
+    try {
+        gains = tuneControllers(plant, targets);
+    } catch (const std::invalid_argument& e) {
+        printError(
+            QStringLiteral("tuning refused: %1; nothing written").arg(QString::fromUtf8(e.what())));
+        return 1;
+    }
+    QByteArray bodeCsv = "frequency_hz";
+    for (const TunedGains& g : gains) {
+        const QByteArray k = QByteArray::fromStdString(g.kind).toLower();
+        bodeCsv += "," + k + "_magnitude_db," + k + "_phase_deg";
+    }
+    bodeCsv += '\n';
+    std::vector<std::vector<BodePoint>> curves;
+    for (const TunedGains& g : gains) {
+        curves.push_back(bode(plant, g.linear));
+    }
+    for (std::size_t i = 0; i < curves.front().size(); ++i) {
+        bodeCsv += QByteArray::number(curves.front()[i].frequencyHz, 'g', 6);
+        for (const auto& c : curves) {
+            bodeCsv += ',' + QByteArray::number(c[i].magnitudeDb, 'f', 3) + ',' +
+                       QByteArray::number(c[i].phaseDeg, 'f', 3);
+        }
+        bodeCsv += '\n';
+    }
+    const QDir out(outDir);
+    QString error;
+    if (!writeFileAtomically(
+            out.filePath(QStringLiteral("gains.json")),
+            QJsonDocument(gainsToJson(name, gains, plant, targets)).toJson(QJsonDocument::Indented),
+            &error) ||
+        !writeFileAtomically(out.filePath(QStringLiteral("bode.csv")), bodeCsv, &error)) {
+        printError(error);
+        return 1;
+    }
+    for (const TunedGains& g : gains) {
+        std::printf("%s: phase margin %.1f deg, gain margin %.1f dB, crossover %.2f Hz\n",
+                    g.kind.c_str(), g.margins.phaseMarginDeg, g.margins.gainMarginDb,
+                    g.margins.crossoverHz);
+    }
+    std::printf("-> %s\n", out.filePath(QStringLiteral("gains.json")).toLocal8Bit().constData());
+    return 0;
+}
+
+int whatIfCommand(const QStringList& args) {
+    const char* const usage =
+        "usage: softcpm-cli whatif --samples SAMPLES.csv --model DIR/model.json --gains "
+        "GAINS.json [--controller ASTFC|PID|FSMC] [--period S] --out DIR";
+    QString outDir;
+    RecordedMotion motion;
+    IdentifiedModel model;
+    std::string kind = "ASTFC";
+    std::vector<std::pair<std::string, double>> parameters;
+    double periodS = 0.0;
+    try {
+        const Options o = parseOptions(
+            args,
+            {QStringLiteral("--samples"), QStringLiteral("--model"), QStringLiteral("--gains"),
+             QStringLiteral("--controller"), QStringLiteral("--period"), QStringLiteral("--out")},
+            {}, usage);
+        if (!o.has("--samples") || !o.has("--model") || !o.has("--gains") || !o.has("--out")) {
+            throw InputError(usage);
+        }
+        if (o.has("--controller")) {
+            kind = o.value("--controller").toStdString();
+            if (kind != "ASTFC" && kind != "PID" && kind != "FSMC") {
+                throw InputError("--controller: must be ASTFC, PID or FSMC");
+            }
+        }
+        model = loadIdentifiedModel(o.value("--model"));
+        parameters = loadGainsFor(o.value("--gains"), kind);
+        const QString samplesPath = o.value("--samples");
+        std::vector<RecordedSample> samples;
+        try {
+            samples = importSamplesCsv(samplesPath);
+        } catch (const RecordsError& e) {
+            throw InputError(e.what());
+        }
+        for (const RecordedSample& s : samples) {
+            if (s.state == QLatin1String("running")) {
+                motion.timeS.push_back(s.timeS);
+                motion.referenceDeg.push_back(s.referenceDeg);
+                motion.angleDeg.push_back(s.angleDeg);
+            }
+        }
+        if (motion.timeS.size() < 1000) {
+            throw InputError(("--samples " + samplesPath +
+                              ": fewer than 1000 samples in the running state (a session's "
+                              "samples.csv from softcpm-cli session or an export)")
+                                 .toStdString());
+        }
+        motion.samplePeriodS =
+            (motion.timeS.back() - motion.timeS.front()) / double(motion.timeS.size() - 1);
+        if (!(motion.samplePeriodS > 1e-4 && motion.samplePeriodS < 0.011)) {
+            throw InputError(("--samples " + samplesPath +
+                              ": the running samples are not evenly spaced at 0.1 to 10 ms")
+                                 .toStdString());
+        }
+        const double recordS = motion.timeS.back() - motion.timeS.front();
+        periodS = numberOption(o, "--period", 0.5, 86400, recordS, "s");
+        outDir = o.value("--out");
+        prepareOutputDir(outDir);
+    } catch (const InputError& e) {
+        printError(QString::fromUtf8(e.what()));
+        return 2;
+    }
+    WhatIfResult r;
+    try {
+        r = replayWhatIf(motion, model, kind, parameters, periodS);
+    } catch (const std::invalid_argument& e) {
+        printError(QStringLiteral("whatif: %1").arg(QString::fromUtf8(e.what())));
+        return 1;
+    }
+    QByteArray csv = "time_s,reference_deg,recorded_angle_deg,replay_angle_deg\n";
+    for (std::size_t i = 0; i < r.replayAngleDeg.size(); ++i) {
+        csv += QByteArray::number(motion.timeS[i], 'f', 4) + ',' +
+               QByteArray::number(motion.referenceDeg[i], 'f', 5) + ',' +
+               QByteArray::number(motion.angleDeg[i], 'f', 5) + ',' +
+               QByteArray::number(r.replayAngleDeg[i], 'f', 5) + '\n';
+    }
+    auto row = [](const char* what, const ReplayFigures& f) {
+        return QByteArray("| ") + what + " | " + QByteArray::number(f.rmsErrorDeg, 'f', 4) + " | " +
+               QByteArray::number(f.p95AbsErrorDeg, 'f', 4) + " | " +
+               QByteArray::number(f.maxAbsErrorDeg, 'f', 4) + " |\n";
+    };
+    const QByteArray table =
+        "| run | RMS error (deg) | 95 % of abs error (deg) | max abs error (deg) |\n"
+        "|---|---|---|---|\n" +
+        row("recorded", r.recorded) +
+        row(("what-if: " + kind + " with the candidate gains on the identified plant").c_str(),
+            r.replay);
+    const QDir out(outDir);
+    QString error;
+    if (!writeFileAtomically(out.filePath(QStringLiteral("whatif.csv")), csv, &error) ||
+        !writeFileAtomically(out.filePath(QStringLiteral("whatif.md")), table, &error)) {
+        printError(error);
+        return 1;
+    }
+    std::fputs(table.constData(), stdout);
     return 0;
 }
 

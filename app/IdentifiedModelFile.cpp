@@ -47,13 +47,14 @@ QJsonObject identifiedModelToJson(const IdentifiedModel& m, const Identification
 
     QJsonArray valveFits;
     for (const ValveFit& f : m.valveFits) {
-        valveFits.append(QJsonObject{{QStringLiteral("angle_index"), f.angleIndex},
-                                     {QStringLiteral("muscle"), QString(QChar::fromLatin1(f.muscle))},
-                                     {QStringLiteral("time_constant_s"), f.timeConstantS},
-                                     {QStringLiteral("dead_time_s"), f.deadTimeS},
-                                     {QStringLiteral("gain"), f.gain},
-                                     {QStringLiteral("offset_bar"), f.offsetBar},
-                                     {QStringLiteral("vaf_percent"), f.vafPercent}});
+        valveFits.append(
+            QJsonObject{{QStringLiteral("angle_index"), f.angleIndex},
+                        {QStringLiteral("muscle"), QString(QChar::fromLatin1(f.muscle))},
+                        {QStringLiteral("time_constant_s"), f.timeConstantS},
+                        {QStringLiteral("dead_time_s"), f.deadTimeS},
+                        {QStringLiteral("gain"), f.gain},
+                        {QStringLiteral("offset_bar"), f.offsetBar},
+                        {QStringLiteral("vaf_percent"), f.vafPercent}});
     }
     o[QStringLiteral("valve")] =
         QJsonObject{{QStringLiteral("time_constant_s"), estimateToJson(m.valveTimeConstantS)},
@@ -63,12 +64,13 @@ QJsonObject identifiedModelToJson(const IdentifiedModel& m, const Identification
 
     QJsonArray gainFits;
     for (const ControlGainFit& g : m.controlGainFits) {
-        gainFits.append(QJsonObject{{QStringLiteral("angle_deg"), g.angleDeg},
-                                    {QStringLiteral("b_deg_per_s2_per_bar"), estimateToJson(g.gain)},
-                                    {QStringLiteral("damping_per_s"), g.dampingPerS},
-                                    {QStringLiteral("spring_per_s2"), g.springPerS2},
-                                    {QStringLiteral("friction_deg_per_s2"), g.frictionDegPerS2},
-                                    {QStringLiteral("vaf_percent"), g.vafPercent}});
+        gainFits.append(
+            QJsonObject{{QStringLiteral("angle_deg"), g.angleDeg},
+                        {QStringLiteral("b_deg_per_s2_per_bar"), estimateToJson(g.gain)},
+                        {QStringLiteral("damping_per_s"), g.dampingPerS},
+                        {QStringLiteral("spring_per_s2"), g.springPerS2},
+                        {QStringLiteral("friction_deg_per_s2"), g.frictionDegPerS2},
+                        {QStringLiteral("vaf_percent"), g.vafPercent}});
     }
     o[QStringLiteral("control_gain")] =
         QJsonObject{{QStringLiteral("b_deg_per_s2_per_bar"), estimateToJson(m.controlGain)},

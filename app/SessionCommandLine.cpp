@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "app/DeviceConfigFile.h"
+#include "app/GainsFile.h"
 #include "app/JsonReader.h"
 #include "app/RecordsCommands.h"
 #include "app/RunOutputs.h"
@@ -379,13 +380,15 @@ int sessionCommand(const QStringList& args) {
     QString dbText;
     QString login;
     QString patientRecord;
+    QString gainsPath;
     SessionScenario scenario;
     DeviceBundle bundle;
     std::optional<SessionRecords> records;
     const char* const usage =
         "usage: softcpm-cli session --device sim|sim-realtime|modbus://HOST:PORT|"
         "comedi:/dev/comediN --scenario S.json [--out DIR] [--db DB --user LOGIN "
-        "[--patient RECORD_NUMBER]] [--device-config FILE] [--cpu N] (--out, --db or both)";
+        "[--patient RECORD_NUMBER]] [--device-config FILE] [--gains GAINS.json] [--cpu N] (--out, "
+        "--db or both)";
     try {
         for (int i = 0; i < args.size(); ++i) {
             const QString& a = args[i];
@@ -398,6 +401,7 @@ int sessionCommand(const QStringList& args) {
                               : a == QLatin1String("--user")          ? &login
                               : a == QLatin1String("--as")            ? &login
                               : a == QLatin1String("--patient")       ? &patientRecord
+                              : a == QLatin1String("--gains")         ? &gainsPath
                                                                       : nullptr;
             if (target == nullptr || i + 1 >= args.size()) {
                 throw InputError(("unexpected argument '" + a + "' (" + usage + ")").toStdString());
@@ -420,6 +424,12 @@ int sessionCommand(const QStringList& args) {
             }
         }
         scenario = loadSessionScenario(scenarioPath);
+        if (!gainsPath.isEmpty()) {
+            // The gain set replaces the defaults and the scenario's values of the same names.
+            for (auto& p : loadGainsFor(gainsPath, scenario.controllerKind)) {
+                scenario.controllerParameters.push_back(std::move(p));
+            }
+        }
         bundle = createDevice(deviceSpec, scenario, deviceConfig);
         if (!dbText.isEmpty()) {
             if (!bundle.device->isSimulation() && patientRecord.isEmpty()) {

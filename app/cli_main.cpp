@@ -16,13 +16,14 @@
 namespace {
 const char* const kUsage =
     "usage: softcpm-cli COMMAND ...\n"
-    "  run SCENARIO.json [--plant PLANT.json] --out DIR   simulate a scenario; writes\n"
+    "  run SCENARIO.json [--plant PLANT.json] [--gains GAINS.json] --out DIR\n"
+    "                                                     simulate a scenario; writes\n"
     "                                                     DIR/samples.csv and DIR/metrics.json\n"
     "  reproduce-paper --out DIR                          the paper's experiments with ASTFC,\n"
     "                                                     FSMC and PID; writes results.md, plots\n"
     "  session --device sim|sim-realtime|modbus://HOST:PORT|comedi:/dev/comediN\n"
     "          --scenario SESSION.json [--out DIR] [--db DB --user LOGIN [--patient R]]\n"
-    "          [--device-config DEVICE.json] [--cpu N]\n"
+    "          [--device-config DEVICE.json] [--gains GAINS.json] [--cpu N]\n"
     "                                                     a whole CPM session through the engine;\n"
     "                                                     --out writes samples.csv, events.csv,\n"
     "                                                     timing.json; --db records it\n"
@@ -32,6 +33,13 @@ const char* const kUsage =
     "          [--angles A,B,C] --no-patient-attached   identify valves, b, static map and\n"
     "                                                     friction; writes DIR/model.json and\n"
     "                                                     stores it in DEVICE.json\n"
+    "  tune --model DIR/model.json --out DIR2 [--phase-margin DEG] [--gain-margin DB]\n"
+    "          [--reference-period S] [--name NAME]     ASTFC, PID and FSMC gains with stated\n"
+    "                                                     margins; writes DIR2/gains.json\n"
+    "  whatif --samples SAMPLES.csv --model DIR/model.json --gains DIR2/gains.json\n"
+    "          [--controller ASTFC|PID|FSMC] [--period S] --out DIR3\n"
+    "                                                     a recorded motion replayed on the\n"
+    "                                                     identified plant with the gains\n"
     "records (DB: an SQLite file or postgresql://USER:PASS@HOST:PORT/DB; the acting user's\n"
     "password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
     "  user add --db DB --login L --name NAME --role therapist|engineer|administrator\n"
@@ -82,6 +90,12 @@ int main(int argc, char* argv[]) {
     }
     if (command == QLatin1String("session")) {
         return softcpm::sessionCommand(args);
+    }
+    if (command == QLatin1String("whatif")) {
+        return softcpm::whatIfCommand(args);
+    }
+    if (command == QLatin1String("tune")) {
+        return softcpm::tuneCommand(args);
     }
     if (command == QLatin1String("identify")) {
         return softcpm::identifyCommand(args);

@@ -25,6 +25,8 @@ add_library(softcpm_core STATIC
   IdentificationPlan.h IdentificationPlan.cpp
   IdentificationController.h IdentificationController.cpp
   Identification.h Identification.cpp
+  LoopModel.h LoopModel.cpp
+  RecordedTrajectory.h RecordedTrajectory.cpp
   SpscRing.h
 )
 target_include_directories(softcpm_core PUBLIC "${PROJECT_SOURCE_DIR}")

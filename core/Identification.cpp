@@ -29,8 +29,8 @@ double valveError(const std::vector<double>& u, const std::vector<double>& y, st
     const double f = steps - static_cast<double>(n);
     const double a1f = std::exp(-(1.0 - f) * h / tau);
     auto input = [&](std::ptrdiff_t k) {
-        return u[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
-            k, 0, static_cast<std::ptrdiff_t>(u.size()) - 1))];
+        return u[static_cast<std::size_t>(
+            std::clamp<std::ptrdiff_t>(k, 0, static_cast<std::ptrdiff_t>(u.size()) - 1))];
     };
     unit.resize(end - begin);
     double z = y[begin];
@@ -182,8 +182,8 @@ double polynomial(const std::vector<double>& c, double x) {
 
 }  // namespace
 
-void IdentificationRecord::append(double planTime, double angle, double pA, double pB,
-                                  double cmdA, double cmdB) {
+void IdentificationRecord::append(double planTime, double angle, double pA, double pB, double cmdA,
+                                  double cmdB) {
     planTimeS.push_back(planTime);
     angleDeg.push_back(angle);
     pressureABar.push_back(pA);
@@ -214,7 +214,9 @@ double varianceAccountedForPercent(const double* measured, const double* model, 
     return var > 0.0 ? 100.0 * (1.0 - varResidual / var) : 0.0;
 }
 
-double StaticMap::holdBar(double angleDeg) const noexcept { return polynomial(coefficients, angleDeg); }
+double StaticMap::holdBar(double angleDeg) const noexcept {
+    return polynomial(coefficients, angleDeg);
+}
 
 double StaticMap::slopeBarPerDeg(double angleDeg) const noexcept {
     double v = 0.0;
@@ -252,10 +254,9 @@ ValveFit fitValve(const std::vector<double>& command, const std::vector<double>&
     // Refine: alternate golden sections on log(tau) and D around the grid minimum.
     const double tauRatio = std::pow(kMaxTauS / kMinTauS, 1.0 / tauSteps);
     for (int round = 0; round < 3; ++round) {
-        const double logTau = goldenMinimum(
-            [&](double lt) { return cost(std::exp(lt), bestDead); },
-            std::log(std::max(kMinTauS, bestTau / tauRatio)),
-            std::log(std::min(kMaxTauS, bestTau * tauRatio)), 30);
+        const double logTau = goldenMinimum([&](double lt) { return cost(std::exp(lt), bestDead); },
+                                            std::log(std::max(kMinTauS, bestTau / tauRatio)),
+                                            std::log(std::min(kMaxTauS, bestTau * tauRatio)), 30);
         bestTau = std::exp(logTau);
         bestDead = goldenMinimum([&](double d) { return cost(bestTau, d); },
                                  std::max(0.0, bestDead - 0.75 * h),
@@ -318,8 +319,8 @@ ControlGainFit fitControlGain(const std::vector<double>& angleDeg,
     const auto fu = filter.run(controlBar.data() + begin, n);
     const auto ff = filter.run(friction.data(), n);
     // Skip the filter's start-up (five time constants of the triple pole).
-    const auto skip = std::min<std::size_t>(n / 4, static_cast<std::size_t>(
-                                                       5.0 / (2.0 * M_PI * filterHz) / h * 3.0));
+    const auto skip = std::min<std::size_t>(
+        n / 4, static_cast<std::size_t>(5.0 / (2.0 * M_PI * filterHz) / h * 3.0));
     const std::size_t fitN = fitEnd - begin - skip;
     constexpr int kRegressors = 5;
     auto row = [&](std::size_t k, Eigen::Index r, Eigen::MatrixXd& a) {
@@ -438,7 +439,8 @@ StaticMap fitStaticMap(const IdentificationPlan& plan, const IdentificationRecor
         (i % 2 == 0 ? xe : xo).push_back(map.anglesDeg[i]);
         (i % 2 == 0 ? ye : yo).push_back(hold[i]);
     }
-    const std::vector<double> even = polynomialFit(xe, ye, std::min<int>(degree, int(xe.size()) - 1));
+    const std::vector<double> even =
+        polynomialFit(xe, ye, std::min<int>(degree, int(xe.size()) - 1));
     std::vector<double> predicted(xo.size());
     for (std::size_t i = 0; i < xo.size(); ++i) {
         predicted[i] = polynomial(even, xo[i]);
@@ -493,9 +495,10 @@ IdentificationResult identify(const IdentificationPlan& plan, const Identificati
         const std::size_t split = first + (last - first) * 7 / 10;
         for (char muscle : {'a', 'b'}) {
             std::vector<double> trace;
-            ValveFit fit = fitValve(muscle == 'a' ? r.commandABar : r.commandBBar,
-                                    muscle == 'a' ? r.pressureABar : r.pressureBBar, first, split,
-                                    last, h, muscle == 'a' && s.angleIndex == middle ? &trace : nullptr);
+            ValveFit fit =
+                fitValve(muscle == 'a' ? r.commandABar : r.commandBBar,
+                         muscle == 'a' ? r.pressureABar : r.pressureBBar, first, split, last, h,
+                         muscle == 'a' && s.angleIndex == middle ? &trace : nullptr);
             fit.angleIndex = s.angleIndex;
             fit.muscle = muscle;
             const std::string where = std::string("muscle ") + muscle + " at " +

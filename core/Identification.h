@@ -44,16 +44,16 @@ struct ValveFit {
     char muscle = 'a';
     double timeConstantS = 0.0;
     double deadTimeS = 0.0;
-    double gain = 1.0;       ///< measured / commanded at steady state
-    double offsetBar = 0.0;  ///< measured - gain * commanded at steady state
+    double gain = 1.0;        ///< measured / commanded at steady state
+    double offsetBar = 0.0;   ///< measured - gain * commanded at steady state
     double vafPercent = 0.0;  ///< on the held-out last part of the segment
 };
 
 /// Second-order fit of dp -> angle at one holding angle:
 /// x'' = b*dp + damping*x' + spring*(x - x_mean) + offset + friction*tanh(x'/(1 deg/s)).
 struct ControlGainFit {
-    double angleDeg = 0.0;    ///< mean measured angle of the segment
-    Estimate gain;            ///< b, deg/s^2 per bar
+    double angleDeg = 0.0;     ///< mean measured angle of the segment
+    Estimate gain;             ///< b, deg/s^2 per bar
     double dampingPerS = 0.0;  ///< coefficient of x' (negative: damping)
     double springPerS2 = 0.0;  ///< coefficient of x (negative: restoring)
     double frictionDegPerS2 = 0.0;
@@ -62,12 +62,12 @@ struct ControlGainFit {
 
 /// Static holding map from the quasi-static sweep, dp in bar against angle in deg.
 struct StaticMap {
-    std::vector<double> anglesDeg;  ///< bin centres where both strokes were seen
-    std::vector<double> upBar;      ///< mean dp while moving up through the bin
-    std::vector<double> downBar;    ///< ... and down
+    std::vector<double> anglesDeg;     ///< bin centres where both strokes were seen
+    std::vector<double> upBar;         ///< mean dp while moving up through the bin
+    std::vector<double> downBar;       ///< ... and down
     std::vector<double> coefficients;  ///< hold dp = sum c_i * angle^i (mean of both strokes)
-    Estimate frictionBar;  ///< half the up/down hysteresis: the dp that friction costs
-    double vafPercent = 0.0;  ///< of the polynomial on held-out (odd) bins
+    Estimate frictionBar;              ///< half the up/down hysteresis: the dp that friction costs
+    double vafPercent = 0.0;           ///< of the polynomial on held-out (odd) bins
     /// Holding dp at @p angleDeg from the polynomial. Any thread.
     double holdBar(double angleDeg) const noexcept;
     /// d(hold dp)/d(angle) at @p angleDeg, bar/deg. Any thread.

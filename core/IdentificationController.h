@@ -3,8 +3,9 @@
 /// The identification run as a Controller, so that it goes through the ControlEngine under the
 /// SafetySupervisor like every other motion (range, velocity, pressures, device timeouts). It
 /// holds the joint on the IdentificationPlan's set-point with a gentle PID and adds the plan's
-/// dp excitation, faded out above 25 deg/s (gone at 50 deg/s) so the joint stays slow. Before the plan starts (checks, approach) and after it ends (finishing) it
-/// follows the session's reference, reaching it at no more than the plan's move speed.
+/// dp excitation, faded out above 25 deg/s (gone at 50 deg/s) so the joint stays slow. Before the
+/// plan starts (checks, approach) and after it ends (finishing) it follows the session's reference,
+/// reaching it at no more than the plan's move speed.
 
 #include <string>
 #include <string_view>

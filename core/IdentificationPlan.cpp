@@ -79,8 +79,7 @@ IdentificationPlan::IdentificationPlan(const IdentificationPlanConfig& config) :
     }
     const std::vector<double>& a = m_config.anglesDeg;
     double t = 0.0;
-    auto add = [&](IdentificationPhase phase, double duration, double from, double to,
-                   int index) {
+    auto add = [&](IdentificationPhase phase, double duration, double from, double to, int index) {
         m_segments.push_back({phase, t, t + duration, from, to, index});
         t += duration;
     };

@@ -16,16 +16,16 @@ namespace softcpm {
 /// the first field out of range.
 struct IdentificationPlanConfig {
     std::vector<double> anglesDeg{-15.0, 0.0, 15.0};  ///< holding angles, ascending, >= 3
-    double settleS = 1.0;            ///< hold before each excitation (the holding loop settles)
-    double excitationS = 4.0;        ///< PRBS length at each angle
+    double settleS = 1.0;      ///< hold before each excitation (the holding loop settles)
+    double excitationS = 4.0;  ///< PRBS length at each angle
     /// dp excitation is +/- this. 0.18 bar keeps a 0.36 bar swing below the valves' 40 bar/s
     /// flow limit for time constants down to 10 ms, so the valve fit sees a pure lag.
     double prbsAmplitudeBar = 0.18;
-    double prbsClockS = 0.06;         ///< one PRBS bit: a doublet of two half-clocks
-    double moveSpeedDegPerS = 10.0;   ///< peak speed between holding angles
-    double sweepSpeedDegPerS = 4.0;   ///< quasi-static sweep speed
-    double sweepEndHoldS = 0.5;       ///< rest at each end of the sweep
-    std::uint64_t seed = 1;             ///< the PRBS is reproducible
+    double prbsClockS = 0.06;        ///< one PRBS bit: a doublet of two half-clocks
+    double moveSpeedDegPerS = 10.0;  ///< peak speed between holding angles
+    double sweepSpeedDegPerS = 4.0;  ///< quasi-static sweep speed
+    double sweepEndHoldS = 0.5;      ///< rest at each end of the sweep
+    std::uint64_t seed = 1;          ///< the PRBS is reproducible
 
     /// Empty when usable, else a message naming the field and the allowed range. Any thread.
     std::string validate() const;
@@ -37,10 +37,10 @@ enum class IdentificationPhase { Settle, Excite, Move, SweepDown, SweepUp, Done 
 /// The plan at one instant.
 struct IdentificationPoint {
     IdentificationPhase phase = IdentificationPhase::Done;
-    double setpointDeg = 0.0;                ///< where the holding loop keeps the joint
-    double setpointVelocityDegPerS = 0.0;    ///< its rate
-    double excitationBar = 0.0;              ///< dp added to the holding command
-    int angleIndex = -1;                     ///< holding angle of a Settle/Excite phase, else -1
+    double setpointDeg = 0.0;              ///< where the holding loop keeps the joint
+    double setpointVelocityDegPerS = 0.0;  ///< its rate
+    double excitationBar = 0.0;            ///< dp added to the holding command
+    int angleIndex = -1;                   ///< holding angle of a Settle/Excite phase, else -1
 };
 
 /// One contiguous part of the plan, in plan time.
@@ -80,7 +80,7 @@ private:
 
     IdentificationPlanConfig m_config;
     std::vector<IdentificationSegment> m_segments;
-    std::vector<std::size_t> m_order;               ///< holding angles in the order visited
+    std::vector<std::size_t> m_order;              ///< holding angles in the order visited
     std::vector<std::vector<signed char>> m_prbs;  ///< per angle, one +/-1 per clock
     double m_durationS = 0.0;
 };

@@ -120,8 +120,8 @@ IdentificationRunOutcome runIdentification(JointDevice& device,
     IdentificationRecord& record = outcome.record;
     record.samplePeriodS = config.periodS;
     const std::size_t expected = static_cast<std::size_t>(plan.durationS() / config.periodS) + 16;
-    for (auto* v : {&record.planTimeS, &record.angleDeg, &record.pressureABar,
-                    &record.pressureBBar, &record.commandABar, &record.commandBBar}) {
+    for (auto* v : {&record.planTimeS, &record.angleDeg, &record.pressureABar, &record.pressureBBar,
+                    &record.commandABar, &record.commandBBar}) {
         v->reserve(expected);
     }
     std::uint64_t runningTicks = 0;
@@ -204,8 +204,8 @@ IdentificationRunOutcome runIdentification(JointDevice& device,
         return outcome;
     }
     outcome.result = identify(plan, record, config.nominalPressureBar, config.criteria);
-    outcome.status = outcome.result.accepted ? IdentificationStatus::Identified
-                                             : IdentificationStatus::Refused;
+    outcome.status =
+        outcome.result.accepted ? IdentificationStatus::Identified : IdentificationStatus::Refused;
     outcome.message = outcome.result.accepted ? "identified" : outcome.result.refusal;
     return outcome;
 }

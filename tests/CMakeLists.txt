@@ -154,3 +154,4 @@ endif()
 
 # --- commissioning: identification (issue 9) ----------------------------------------------
 softcpm_add_test(test_identification SOURCES test_identification.cpp LIBS softcpm_devices)
+softcpm_add_test(test_tuning SOURCES test_tuning.cpp LIBS softcpm_devices)

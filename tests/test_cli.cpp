@@ -476,9 +476,9 @@ TEST_F(Cli, IdentifyOnASimulatedPlantWritesTheModelAndStoresItInTheDeviceFile) {
     const fs::path device = write("device.json", R"({"type": "comedi", "description": "rig 3",
         "angle_channel": 4})");
     const fs::path out = m_dir / "model";
-    const Result r = runCli("identify --device sim --plant " + plant.string() +
-                            " --device-config " + device.string() +
-                            " --no-patient-attached --out " + out.string());
+    const Result r =
+        runCli("identify --device sim --plant " + plant.string() + " --device-config " +
+               device.string() + " --no-patient-attached --out " + out.string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const std::string model = readFile(out / "model.json");
     EXPECT_NE(model.find("\"format\": \"softcpm-identified-model\""), std::string::npos);
@@ -490,4 +490,43 @@ TEST_F(Cli, IdentifyOnASimulatedPlantWritesTheModelAndStoresItInTheDeviceFile) {
     EXPECT_NE(stored.find("\"description\": \"rig 3\""), std::string::npos);  // other keys kept
     EXPECT_NE(stored.find("\"angle_channel\": 4"), std::string::npos);
     EXPECT_NE(r.output.find("valve time constant 0.04"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, TuneWritesGainsThatRunAndSessionAcceptAndWhatIfReplaysARecordedSession) {
+    const fs::path model = m_dir / "model";
+    ASSERT_EQ(
+        runCli("identify --device sim --no-patient-attached --out " + model.string()).exitCode, 0);
+    const fs::path tuned = m_dir / "tuned";
+    Result r = runCli("tune --model " + (model / "model.json").string() + " --out " +
+                      tuned.string() + " --name rig3");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string gains = readFile(tuned / "gains.json");
+    for (const char* key : {"\"ASTFC\"", "\"PID\"", "\"FSMC\"", "\"phase_margin_deg\"",
+                            "\"gain_margin_db\"", "\"crossover_hz\"", "\"name\": \"rig3\""}) {
+        EXPECT_NE(gains.find(key), std::string::npos) << key;
+    }
+    EXPECT_TRUE(fs::exists(tuned / "bode.csv"));
+    const fs::path scenario = write("session.json", kSession);
+    const fs::path session = m_dir / "session";
+    r = runCli("session --device sim --scenario " + scenario.string() + " --gains " +
+               (tuned / "gains.json").string() + " --out " + session.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const fs::path whatif = m_dir / "whatif";
+    r = runCli("whatif --samples " + (session / "samples.csv").string() + " --model " +
+               (model / "model.json").string() + " --gains " + (tuned / "gains.json").string() +
+               " --controller PID --out " + whatif.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("| recorded |"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| what-if: PID"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(whatif / "whatif.csv"));
+    // A gain set with a parameter out of range is refused naming it.
+    const fs::path bad = write("bad-gains.json", R"({"format": "softcpm-gains", "version": 1,
+        "controllers": {"PID": {"parameters": {"kp_bar_per_deg": 500}}}})");
+    const fs::path run = write("run.json", R"({"duration_s": 1, "controller": {"type": "PID"},
+        "trajectory": {"type": "sine", "amplitude_deg": 5, "frequency_hz": 0.2}})");
+    r = runCli("run " + run.string() + " --gains " + bad.string() + " --out " +
+               (m_dir / "run").string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("kp_bar_per_deg"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(m_dir / "run"));
 }

@@ -4,8 +4,8 @@
 // nominalControlGainDegPerS2PerBar).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -90,8 +90,8 @@ void synthesiseValve(double tau, double dead, double noise, std::vector<double>&
 }
 
 TEST(ValveFit, RecoversTimeConstantAndFractionalDeadTime) {
-    for (const auto& [tau, dead] : {std::pair{0.010, 0.0013}, std::pair{0.025, 0.001},
-                                    std::pair{0.050, 0.0075}}) {
+    for (const auto& [tau, dead] :
+         {std::pair{0.010, 0.0013}, std::pair{0.025, 0.001}, std::pair{0.050, 0.0075}}) {
         std::vector<double> u, y;
         synthesiseValve(tau, dead, 0.005, u, y);
         const ValveFit fit = fitValve(u, y, 300, 2900, 4000, 0.001);
@@ -187,10 +187,11 @@ TEST_P(IdentifiesFamilyPlant, ValveAndGainWithin15PercentOfTheTruth) {
     const IdentificationRunOutcome o = identifyOn(plant, GetParam().excitationBar);
     const IdentifiedModel& m = o.result.model;
     for (const ControlGainFit& g : m.controlGainFits) {
-        std::printf("  at %.2f deg: b %.0f +/- %.0f, damping %.2f, spring %.1f, friction %.1f, "
-                    "VAF %.1f\n",
-                    g.angleDeg, g.gain.value, g.gain.uncertainty, g.dampingPerS, g.springPerS2,
-                    g.frictionDegPerS2, g.vafPercent);
+        std::printf(
+            "  at %.2f deg: b %.0f +/- %.0f, damping %.2f, spring %.1f, friction %.1f, "
+            "VAF %.1f\n",
+            g.angleDeg, g.gain.value, g.gain.uncertainty, g.dampingPerS, g.springPerS2,
+            g.frictionDegPerS2, g.vafPercent);
     }
     ASSERT_EQ(o.status, IdentificationStatus::Identified) << o.message;
     const double bTrue = nominalControlGainDegPerS2PerBar(plant, 0.5 * plant.supplyPressureBar);
@@ -202,12 +203,13 @@ TEST_P(IdentifiesFamilyPlant, ValveAndGainWithin15PercentOfTheTruth) {
     EXPECT_GT(m.controlGain.uncertainty, 0.0);
     EXPECT_LE(o.machineTimeS, 60.0);
     RecordProperty("tau_s", std::to_string(m.valveTimeConstantS.value));
-    std::printf("%s: tau %.4f (true %.4f) dead %.5f (true %.5f) b %.0f +/- %.0f (true %.0f) "
-                "friction %.3f bar, VAF valve %.1f gain %.1f static %.1f, %.1f s\n",
-                GetParam().name, m.valveTimeConstantS.value, plant.valveTimeConstantS,
-                m.valveDeadTimeS.value, plant.valveDeadTimeS, m.controlGain.value,
-                m.controlGain.uncertainty, bTrue, m.staticMap.frictionBar.value, m.valveVafPercent,
-                m.controlGainVafPercent, m.staticMap.vafPercent, o.machineTimeS);
+    std::printf(
+        "%s: tau %.4f (true %.4f) dead %.5f (true %.5f) b %.0f +/- %.0f (true %.0f) "
+        "friction %.3f bar, VAF valve %.1f gain %.1f static %.1f, %.1f s\n",
+        GetParam().name, m.valveTimeConstantS.value, plant.valveTimeConstantS,
+        m.valveDeadTimeS.value, plant.valveDeadTimeS, m.controlGain.value,
+        m.controlGain.uncertainty, bTrue, m.staticMap.frictionBar.value, m.valveVafPercent,
+        m.controlGainVafPercent, m.staticMap.vafPercent, o.machineTimeS);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -256,7 +258,8 @@ TEST(IdentificationRun, AFaultMidRunEndsInTheSafeStateWithNothingIdentified) {
     EXPECT_FALSE(o.result.accepted);
     bool safeStop = false;
     for (const SessionEvent& e : o.events) {
-        safeStop = safeStop || (e.kind == EventKind::StateChanged && e.toState == SessionState::SafeStop);
+        safeStop =
+            safeStop || (e.kind == EventKind::StateChanged && e.toState == SessionState::SafeStop);
     }
     EXPECT_TRUE(safeStop);
 }

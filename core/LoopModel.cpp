@@ -1,0 +1,273 @@
+#include "core/LoopModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/AstfcController.h"
+#include "core/FsmcController.h"
+#include "core/PidController.h"
+
+namespace softcpm {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+std::complex<double> controllerGain(const LinearController& c, double w) {
+    const std::complex<double> s(0.0, w);
+    const double wv = kTwoPi * c.observerBandwidthHz;
+    const std::complex<double> observer = wv * wv / ((s + wv) * (s + wv));
+    return c.kpBarPerDeg + c.kiBarPerDegS / s + c.kdBarSPerDeg * s * observer;
+}
+
+std::complex<double> mechanics(const LoopPlant& p, double w) {
+    const std::complex<double> s(0.0, w);
+    return p.gainDegPerS2PerBar / (s * s - p.dampingPerS * s - p.springPerS2);
+}
+
+double delayS(const LoopPlant& p) { return 0.5 * p.samplePeriodS + p.valveDeadTimeS; }
+
+}  // namespace
+
+std::complex<double> loopGain(const LoopPlant& p, const LinearController& c, double w) {
+    const std::complex<double> s(0.0, w);
+    return controllerGain(c, w) * std::exp(-s * delayS(p)) / (p.valveTimeConstantS * s + 1.0) *
+           mechanics(p, w);
+}
+
+double loopPhaseDeg(const LoopPlant& p, const LinearController& c, double w) {
+    const std::complex<double> cg = controllerGain(c, w);
+    const double mech = -std::atan2(-p.dampingPerS * w, -p.springPerS2 - w * w);
+    return kDegPerRad * (std::atan2(cg.imag(), cg.real()) - std::atan(w * p.valveTimeConstantS) -
+                         w * delayS(p) + mech) +
+           (p.gainDegPerS2PerBar < 0.0 ? -180.0 : 0.0);
+}
+
+LoopMargins loopMargins(const LoopPlant& p, const LinearController& c) {
+    LoopMargins m;
+    const int n = 4000;
+    const double f0 = 0.01;
+    const double f1 = 500.0;
+    double prevF = f0;
+    double prevMag = std::abs(loopGain(p, c, kTwoPi * f0));
+    double prevPhase = loopPhaseDeg(p, c, kTwoPi * f0);
+    std::vector<std::pair<double, double>> phaseCrossings;  // (f, |L|)
+    for (int i = 1; i <= n; ++i) {
+        const double f = f0 * std::pow(f1 / f0, double(i) / n);
+        const double mag = std::abs(loopGain(p, c, kTwoPi * f));
+        const double phase = loopPhaseDeg(p, c, kTwoPi * f);
+        if (prevMag >= 1.0 && mag < 1.0) {
+            // log-linear interpolation of the crossing; the highest one counts
+            const double x = std::log(prevMag) / (std::log(prevMag) - std::log(mag));
+            m.crossoverHz = prevF * std::pow(f / prevF, x);
+            m.phaseMarginDeg = 180.0 + loopPhaseDeg(p, c, kTwoPi * m.crossoverHz);
+        }
+        // Phase crossings of -180 - k*360 downwards.
+        for (int k = 0; k < 4; ++k) {
+            const double level = -180.0 - 360.0 * k;
+            if (prevPhase > level && phase <= level) {
+                const double x = (prevPhase - level) / (prevPhase - phase);
+                const double fc = prevF * std::pow(f / prevF, x);
+                phaseCrossings.emplace_back(fc, std::abs(loopGain(p, c, kTwoPi * fc)));
+            }
+        }
+        prevF = f;
+        prevMag = mag;
+        prevPhase = phase;
+    }
+    if (m.crossoverHz == 0.0) {
+        m.phaseMarginDeg = 180.0;  // |L| < 1 everywhere: nothing to lose phase on
+    }
+    m.gainMarginDb = 1.0e9;
+    for (const auto& [f, mag] : phaseCrossings) {
+        if (f >= m.crossoverHz) {
+            const double gm = -20.0 * std::log10(mag);
+            if (gm < m.gainMarginDb) {
+                m.gainMarginDb = gm;
+                m.phaseCrossoverHz = f;
+            }
+        }
+    }
+    return m;
+}
+
+std::vector<BodePoint> bode(const LoopPlant& p, const LinearController& c, double fromHz,
+                            double toHz, int points) {
+    std::vector<BodePoint> out;
+    out.reserve(std::size_t(points));
+    for (int i = 0; i < points; ++i) {
+        const double f = fromHz * std::pow(toHz / fromHz, double(i) / std::max(1, points - 1));
+        out.push_back({f, 20.0 * std::log10(std::abs(loopGain(p, c, kTwoPi * f))),
+                       loopPhaseDeg(p, c, kTwoPi * f)});
+    }
+    return out;
+}
+
+LoopPlant loopPlantFrom(const IdentifiedModel& m) {
+    LoopPlant p;
+    p.gainDegPerS2PerBar = m.controlGain.value;
+    p.valveTimeConstantS = m.valveTimeConstantS.value;
+    p.valveDeadTimeS = m.valveDeadTimeS.value;
+    p.samplePeriodS = m.samplePeriodS;
+    if (!m.controlGainFits.empty()) {
+        double damping = 0.0;
+        double spring = 0.0;
+        for (const ControlGainFit& g : m.controlGainFits) {
+            damping += g.dampingPerS;
+            spring += g.springPerS2;
+        }
+        p.dampingPerS = damping / double(m.controlGainFits.size());
+        p.springPerS2 = spring / double(m.controlGainFits.size());
+    }
+    return p;
+}
+
+LinearController linearisePid(double kp, double ki, double kd, double observerHz) {
+    return {kp, ki, kd, observerHz};
+}
+
+LinearController lineariseAstfc(double slope, double robustGain, double boundaryLayer,
+                                double nominalGain, double faGain, double fuzzyGain,
+                                double observerHz) {
+    // u = -(sigma*e' + (eta/phi)*s + f_hat + C^T xi)/b_m inside the boundary layer, with the
+    // adaptive terms at their worst for the margins: the constant Fourier weight and the
+    // fuzzy consequents act as integrators of s with gains q and gamma (sum of xi = 1).
+    const double k = robustGain / boundaryLayer;
+    const double integral = faGain + fuzzyGain;
+    LinearController c;
+    c.kdBarSPerDeg = (slope + k) / nominalGain;
+    c.kpBarPerDeg = (slope * k + integral) / nominalGain;
+    c.kiBarPerDegS = integral * slope / nominalGain;
+    c.observerBandwidthHz = observerHz;
+    return c;
+}
+
+LinearController lineariseFsmc(double slope, double inputScale, double outputScale,
+                               double observerHz) {
+    // The opposing rule table with singletons at the set centres is the line -x on the
+    // universe: u = -Gu*GS*(e' + lambda*e) until |GS*s| reaches 3.
+    const double k = outputScale * inputScale;
+    return {k * slope, 0.0, k, observerHz};
+}
+
+namespace {
+
+/// Scales a controller so that |C(j w)| * |P(j w)| = 1 at w for the double-integrator part of
+/// the plant (the rest is left to the margin check).
+double unitGainScale(const LoopPlant& p, const LinearController& unit, double w) {
+    return w * w / (std::abs(controllerGain(unit, w)) * std::abs(p.gainDegPerS2PerBar));
+}
+
+struct Candidate {
+    std::vector<std::pair<std::string, double>> parameters;
+    LinearController linear;
+};
+
+Candidate pidCandidate(const LoopPlant& p, double w) {
+    const PidParams d = PidController::parameterTable().defaults();
+    // PD zero a third of the crossover below it, integral a tenth.
+    LinearController unit = linearisePid(w / 3.0, w * w / 30.0, 1.0, d.velocityBandwidthHz);
+    const double g = unitGainScale(p, unit, w);
+    const LinearController c =
+        linearisePid(g * unit.kpBarPerDeg, g * unit.kiBarPerDegS, g, d.velocityBandwidthHz);
+    return {{{"kp_bar_per_deg", c.kpBarPerDeg},
+             {"ki_bar_per_deg_s", c.kiBarPerDegS},
+             {"kd_bar_s_per_deg", c.kdBarSPerDeg}},
+            c};
+}
+
+Candidate astfcCandidate(const LoopPlant& p, double w, double referencePeriodS) {
+    const AstfcParams d = AstfcController::parameterTable().defaults();
+    const double b = p.gainDegPerS2PerBar;
+    const double slope = w / 4.0;
+    const double k = 0.75 * w;
+    const double robust = k * d.boundaryLayerDegPerS;
+    // Learning well below the crossover: the integral zero of the adaptive terms at about a
+    // tenth of it, and the Fourier harmonics below a fifth of it.
+    const double fa = 0.04 * w * w;
+    const double fuzzy = 0.03 * w * w;
+    const double harmonicsBelow = w / 5.0 / (kTwoPi / referencePeriodS);
+    const double harmonics = std::clamp(std::floor(harmonicsBelow), 0.0, d.faHarmonics);
+    const LinearController c =
+        lineariseAstfc(slope, robust, d.boundaryLayerDegPerS, b, fa, fuzzy, d.velocityBandwidthHz);
+    return {{{"slope_per_s", slope},
+             {"robust_gain_deg_per_s2", robust},
+             {"nominal_gain_deg_per_s2_per_bar", b},
+             {"fa_gain_per_s", fa},
+             {"fa_harmonics", harmonics},
+             {"fuzzy_gain_per_s2", fuzzy}},
+            c};
+}
+
+Candidate fsmcCandidate(const LoopPlant& p, double w) {
+    const FsmcParams d = FsmcController::parameterTable().defaults();
+    const double slope = w / 3.0;
+    // The loop gain is Gu*GS; scale GS and keep Gu, whose 3*Gu is the most dp the fuzzy
+    // surface can give (a small Gu could not even hold the limb against gravity).
+    const LinearController unit =
+        lineariseFsmc(slope, 1.0, d.outputScaleBar, d.velocityBandwidthHz);
+    const double gs = unitGainScale(p, unit, w);
+    return {{{"slope_per_s", slope}, {"input_scale_s_per_deg", gs}},
+            lineariseFsmc(slope, gs, d.outputScaleBar, d.velocityBandwidthHz)};
+}
+
+}  // namespace
+
+std::vector<TunedGains> tuneControllers(const LoopPlant& plant, const TuningTargets& targets,
+                                        const std::function<bool(double)>& progress) {
+    if (!(plant.gainDegPerS2PerBar > 0.0) || !(plant.valveTimeConstantS > 0.0) ||
+        !(plant.valveDeadTimeS >= 0.0) || !(plant.samplePeriodS > 0.0)) {
+        throw std::invalid_argument(
+            "tuning needs a positive gain b, valve time constant and sample period and a "
+            "non-negative dead time");
+    }
+    const char* kinds[] = {"ASTFC", "PID", "FSMC"};
+    const int steps = 160;
+    const double w0 = kTwoPi * 0.2;
+    const double w1 = kTwoPi * 40.0;
+    std::vector<TunedGains> result;
+    for (int ki = 0; ki < 3; ++ki) {
+        TunedGains best;
+        best.kind = kinds[ki];
+        bool found = false;
+        LoopMargins closest;
+        for (int i = 0; i <= steps; ++i) {
+            if (progress && !progress((ki * (steps + 1) + i) / (3.0 * (steps + 1)))) {
+                return {};
+            }
+            const double w = w0 * std::pow(w1 / w0, double(i) / steps);
+            const Candidate c = ki == 0   ? astfcCandidate(plant, w, targets.referencePeriodS)
+                                : ki == 1 ? pidCandidate(plant, w)
+                                          : fsmcCandidate(plant, w);
+            const LoopMargins m = loopMargins(plant, c.linear);
+            if (i == 0 || m.phaseMarginDeg > closest.phaseMarginDeg) {
+                closest = m;
+            }
+            if (m.phaseMarginDeg >= targets.minPhaseMarginDeg &&
+                m.gainMarginDb >= targets.minGainMarginDb && m.crossoverHz > 0.0) {
+                best.parameters = c.parameters;
+                best.linear = c.linear;
+                best.margins = m;
+                found = true;  // keep going: the fastest member that still meets the targets
+            }
+        }
+        if (!found) {
+            std::ostringstream s;
+            s << kinds[ki] << ": no gains reach " << targets.minPhaseMarginDeg
+              << " deg phase margin and " << targets.minGainMarginDb
+              << " dB gain margin on this plant (best phase margin " << closest.phaseMarginDeg
+              << " deg)";
+            throw std::invalid_argument(s.str());
+        }
+        result.push_back(std::move(best));
+    }
+    if (progress) {
+        progress(1.0);
+    }
+    return result;
+}
+
+}  // namespace softcpm
