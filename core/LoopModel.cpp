@@ -40,7 +40,8 @@ std::complex<double> loopGain(const LoopPlant& p, const LinearController& c, dou
 
 double loopPhaseDeg(const LoopPlant& p, const LinearController& c, double w) {
     const std::complex<double> cg = controllerGain(c, w);
-    const double mech = -std::atan2(-p.dampingPerS * w, -p.springPerS2 - w * w);
+    // + 0.0 turns a -0.0 (no damping) into +0.0, which atan2 reads as the upper half-plane.
+    const double mech = -std::atan2(-p.dampingPerS * w + 0.0, -p.springPerS2 - w * w);
     return kDegPerRad * (std::atan2(cg.imag(), cg.real()) - std::atan(w * p.valveTimeConstantS) -
                          w * delayS(p) + mech) +
            (p.gainDegPerS2PerBar < 0.0 ? -180.0 : 0.0);
