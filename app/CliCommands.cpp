@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/Evaluation.h"
+#include "app/GainsFile.h"
 #include "app/JsonReader.h"
 #include "app/PaperReproduction.h"
 #include "app/RunOutputs.h"
@@ -32,6 +33,7 @@ struct ParsedArgs {
     QString out;
     QString plant;
     QMap<QString, QString> values;  ///< every option given, by name
+    QString gains;
 };
 
 ParsedArgs parseArgs(const QStringList& args, const QStringList& allowedOptions) {
@@ -55,6 +57,8 @@ ParsedArgs parseArgs(const QStringList& args, const QStringList& allowedOptions)
                 parsed.out = parsed.values[a];
             } else if (a == QLatin1String("--plant")) {
                 parsed.plant = parsed.values[a];
+            } else if (a == QLatin1String("--gains")) {
+                parsed.gains = parsed.values[a];
             }
         } else {
             parsed.positional << a;
@@ -82,10 +86,12 @@ int runScenarioCommand(const QStringList& args) {
     Scenario scenario;
     QString outDir;
     try {
-        const ParsedArgs parsed =
-            parseArgs(args, {QStringLiteral("--out"), QStringLiteral("--plant")});
+        const ParsedArgs parsed = parseArgs(
+            args, {QStringLiteral("--out"), QStringLiteral("--plant"), QStringLiteral("--gains")});
         if (parsed.positional.size() != 1 || parsed.out.isEmpty()) {
-            throw InputError("usage: softcpm-cli run SCENARIO.json [--plant PLANT.json] --out DIR");
+            throw InputError(
+                "usage: softcpm-cli run SCENARIO.json [--plant PLANT.json] [--gains GAINS.json] "
+                "--out DIR");
         }
         scenario = loadScenario(parsed.positional.front(), parsed.plant);
         if (const std::string joint = checkScenarioJoint(scenario); !joint.empty()) {
@@ -93,6 +99,12 @@ int runScenarioCommand(const QStringList& args) {
                                             "and session values together: %2")
                                  .arg(parsed.positional.front(), QString::fromStdString(joint))
                                  .toStdString());
+        }
+        if (!parsed.gains.isEmpty()) {
+            // The gain set replaces the defaults and the scenario's values of the same names.
+            for (auto& p : loadGainsFor(parsed.gains, scenario.controllerKind)) {
+                scenario.controllerParameters.push_back(std::move(p));
+            }
         }
         outDir = parsed.out;
         prepareOutputDir(outDir);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/CliCommands.h"
+#include "app/CommissioningCommands.h"
 #include "app/RecordsCommands.h"
 #include "app/SessionCommandLine.h"
 #include "ui/records/PrivateFiles.h"
@@ -17,7 +18,8 @@
 namespace {
 const char* const kUsage =
     "usage: softcpm-cli COMMAND ...\n"
-    "  run SCENARIO.json [--plant PLANT.json] --out DIR   simulate a scenario; writes\n"
+    "  run SCENARIO.json [--plant PLANT.json] [--gains GAINS.json] --out DIR\n"
+    "                                                     simulate a scenario; writes\n"
     "                                                     DIR/samples.csv and DIR/metrics.json\n"
     "  reproduce-paper --out DIR                          the paper's experiments with ASTFC,\n"
     "                                                     FSMC and PID; writes results.md, plots\n"
@@ -27,11 +29,23 @@ const char* const kUsage =
     "                                                     writes evaluation.md and .json\n"
     "  session --device sim|sim-realtime|modbus://HOST:PORT|comedi:/dev/comediN\n"
     "          --scenario SESSION.json [--out DIR] [--db DB --user LOGIN [--patient R]]\n"
-    "          [--device-config DEVICE.json] [--cpu N]\n"
+    "          [--device-config DEVICE.json] [--gains GAINS.json] [--cpu N]\n"
     "                                                     a whole CPM session through the engine;\n"
     "                                                     --out writes samples.csv, events.csv,\n"
     "                                                     timing.json; --db records it\n"
     "  plant-params                                       every plant parameter as JSON\n"
+    "  identify --device sim|modbus://HOST:PORT|comedi:/dev/comediN --out DIR\n"
+    "          [--device-config DEVICE.json] [--plant PLANT.json] [--nominal-pressure BAR]\n"
+    "          [--angles A,B,C] --no-patient-attached   identify valves, b, static map and\n"
+    "                                                     friction; writes DIR/model.json and\n"
+    "                                                     stores it in DEVICE.json\n"
+    "  tune --model DIR/model.json --out DIR2 [--phase-margin DEG] [--gain-margin DB]\n"
+    "          [--reference-period S] [--name NAME]     ASTFC, PID and FSMC gains with stated\n"
+    "                                                     margins; writes DIR2/gains.json\n"
+    "  whatif --samples SAMPLES.csv --model DIR/model.json --gains DIR2/gains.json\n"
+    "          [--controller ASTFC|PID|FSMC] [--period S] --out DIR3\n"
+    "                                                     a recorded motion replayed on the\n"
+    "                                                     identified plant with the gains\n"
     "records (DB: an existing SQLite file or postgresql://USER@HOST:PORT/DB, whose password\n"
     "comes from PGPASSWORD, ~/.pgpass (mode 0600) or a service file, never from DB; the acting\n"
     "user's password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
@@ -56,6 +70,15 @@ int runCommand(const QString& command, const QStringList& args) {
     }
     if (command == QLatin1String("evaluate")) {
         return softcpm::evaluateCommand(args);
+    }
+    if (command == QLatin1String("whatif")) {
+        return softcpm::whatIfCommand(args);
+    }
+    if (command == QLatin1String("tune")) {
+        return softcpm::tuneCommand(args);
+    }
+    if (command == QLatin1String("identify")) {
+        return softcpm::identifyCommand(args);
     }
     if (command == QLatin1String("session")) {
         return softcpm::sessionCommand(args);

@@ -22,6 +22,11 @@ add_library(softcpm_core STATIC
   SafetySupervisor.h SafetySupervisor.cpp
   MotionGenerator.h MotionGenerator.cpp
   CpmSession.h CpmSession.cpp
+  IdentificationPlan.h IdentificationPlan.cpp
+  IdentificationController.h IdentificationController.cpp
+  Identification.h Identification.cpp
+  LoopModel.h LoopModel.cpp
+  RecordedTrajectory.h RecordedTrajectory.cpp
   SpscRing.h
 )
 target_include_directories(softcpm_core PUBLIC "${PROJECT_SOURCE_DIR}")

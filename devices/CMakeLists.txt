@@ -11,6 +11,7 @@ add_library(softcpm_devices STATIC
   CalibrationMode.h CalibrationMode.cpp
   DeviceHandle.h DeviceHandle.cpp
   SimulationHooks.h
+  IdentificationRun.h IdentificationRun.cpp
   FaultInjectingDevice.h FaultInjectingDevice.cpp
   MuscleLoadEstimator.h MuscleLoadEstimator.cpp
   ModbusRegisterMap.h

@@ -524,3 +524,93 @@ TEST_F(Cli, SessionOnAMissingComediCardFailsWithTheReasonRecorded) {
     EXPECT_NE(events.find("device_read_error"), std::string::npos) << events;
     EXPECT_NE(events.find("comedi97"), std::string::npos) << events;
 }
+
+// --- identify (issue 9) ---------------------------------------------------------------------
+
+TEST_F(Cli, IdentifyRefusesWithoutTheNoPatientConfirmation) {
+    const fs::path out = m_dir / "model";
+    const Result r = runCli("identify --device sim --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--no-patient-attached"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, IdentifyRefusesAnglesOutsideTheMachineRangeAndAnUncalibratedCard) {
+    const fs::path out = m_dir / "model";
+    Result r = runCli("identify --device sim --angles -10,0,39 --no-patient-attached --out " +
+                      out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("outside the machine range"), std::string::npos) << r.output;
+    r = runCli("identify --device comedi:/dev/comedi0 --no-patient-attached --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("not calibrated"), std::string::npos) << r.output;
+    const fs::path partial = write("partial.json", R"({"type": "comedi", "calibration": {
+        "angle": {"gain": 34, "offset": -170}}})");
+    r = runCli("identify --device comedi:/dev/comedi0 --device-config " + partial.string() +
+               " --no-patient-attached --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("no calibration for pressure_a, pressure_b"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, IdentifyOnASimulatedPlantWritesTheModelAndStoresItInTheDeviceFile) {
+    const fs::path plant =
+        write("plant.json", R"({"valve_time_constant_s": 0.04, "valve_dead_time_s": 0.005})");
+    const fs::path device = write("device.json", R"({"type": "comedi", "description": "rig 3",
+        "angle_channel": 4})");
+    const fs::path out = m_dir / "model";
+    const Result r =
+        runCli("identify --device sim --plant " + plant.string() + " --device-config " +
+               device.string() + " --no-patient-attached --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string model = readFile(out / "model.json");
+    EXPECT_NE(model.find("\"format\": \"softcpm-identified-model\""), std::string::npos);
+    for (const char* f : {"valve_fit.csv", "acceleration_fit.csv", "static_map.csv"}) {
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    }
+    const std::string stored = readFile(device);
+    EXPECT_NE(stored.find("\"identified_model\""), std::string::npos);
+    EXPECT_NE(stored.find("\"description\": \"rig 3\""), std::string::npos);  // other keys kept
+    EXPECT_NE(stored.find("\"angle_channel\": 4"), std::string::npos);
+    EXPECT_NE(r.output.find("valve time constant 0.04"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, TuneWritesGainsThatRunAndSessionAcceptAndWhatIfReplaysARecordedSession) {
+    const fs::path model = m_dir / "model";
+    ASSERT_EQ(
+        runCli("identify --device sim --no-patient-attached --out " + model.string()).exitCode, 0);
+    const fs::path tuned = m_dir / "tuned";
+    Result r = runCli("tune --model " + (model / "model.json").string() + " --out " +
+                      tuned.string() + " --name rig3");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string gains = readFile(tuned / "gains.json");
+    for (const char* key : {"\"ASTFC\"", "\"PID\"", "\"FSMC\"", "\"phase_margin_deg\"",
+                            "\"gain_margin_db\"", "\"crossover_hz\"", "\"name\": \"rig3\""}) {
+        EXPECT_NE(gains.find(key), std::string::npos) << key;
+    }
+    EXPECT_TRUE(fs::exists(tuned / "bode.csv"));
+    const fs::path scenario = write("session.json", kSession);
+    const fs::path session = m_dir / "session";
+    r = runCli("session --device sim --scenario " + scenario.string() + " --gains " +
+               (tuned / "gains.json").string() + " --out " + session.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const fs::path whatif = m_dir / "whatif";
+    r = runCli("whatif --samples " + (session / "samples.csv").string() + " --model " +
+               (model / "model.json").string() + " --gains " + (tuned / "gains.json").string() +
+               " --controller PID --out " + whatif.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("| recorded |"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("| what-if: PID"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(whatif / "whatif.csv"));
+    // A gain set with a parameter out of range is refused naming it.
+    const fs::path bad = write("bad-gains.json", R"({"format": "softcpm-gains", "version": 1,
+        "controllers": {"PID": {"parameters": {"kp_bar_per_deg": 500}}}})");
+    const fs::path run = write("run.json", R"({"duration_s": 1, "controller": {"type": "PID"},
+        "trajectory": {"type": "sine", "amplitude_deg": 5, "frequency_hz": 0.2}})");
+    r = runCli("run " + run.string() + " --gains " + bad.string() + " --out " +
+               (m_dir / "run").string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("kp_bar_per_deg"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(m_dir / "run"));
+}
