@@ -14,9 +14,11 @@
 #include <QDir>
 #include <QFile>
 #include <QLocale>
+#include <QPainter>
 #include <QPushButton>
 #include <QtTest>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -104,6 +106,53 @@ QwtPicker* readoutPicker(LivePlot* plot) {
         }
     }
     return nullptr;
+}
+
+/// Pixels of @p a that differ from @p b and have no pixel of their own colour within one pixel
+/// (horizontally, vertically or diagonally) in @p b: what anti-aliasing or a shifted dash could
+/// not explain.
+int pixelsFurtherThanOneAway(const QImage& a, const QImage& b) {
+    int far = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb colour = a.pixel(x, y);
+            if (b.pixel(x, y) == colour) {
+                continue;
+            }
+            bool near = false;
+            for (int dy = -1; dy <= 1 && !near; ++dy) {
+                for (int dx = -1; dx <= 1 && !near; ++dx) {
+                    const QPoint p(x + dx, y + dy);
+                    near = b.rect().contains(p) && b.pixel(p) == colour;
+                }
+            }
+            far += near ? 0 : 1;
+        }
+    }
+    return far;
+}
+
+int differingPixels(const QImage& a, const QImage& b) {
+    int count = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            count += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+/// drawCanvas() of @p plot into an image of its canvas size, with or without decimation.
+QImage renderCanvas(LivePlot& plot, bool decimated) {
+    QImage image(plot.canvas()->size(), QImage::Format_RGB32);
+    image.fill(Qt::white);
+    plot.setDecimation(decimated);
+    {
+        QPainter painter(&image);
+        plot.drawCanvas(&painter);
+    }
+    plot.setDecimation(true);
+    return image;
 }
 
 }  // namespace
@@ -432,6 +481,123 @@ private slots:
                  qPrintable(QStringLiteral("RSS grew from %1 to %2 MiB")
                                 .arg(rssAfterFill)
                                 .arg(rssAfterTenMinutes)));
+    }
+
+    void decimationKeepsEachPixelColumnsFirstLowestHighestAndLast() {
+        RingSeriesData ring(20000);
+        for (int i = 0; i < 12000; ++i) {
+            const double y = (i == 5000) ? std::nan("") : std::sin(i * 0.37) + 0.001 * i;
+            ring.append(QPointF(i * 0.001, y));
+        }
+        ring.setVisibleRange(2.0, 10.0);
+        const std::size_t sliceSize = ring.size();
+        std::vector<QPointF> slice;
+        for (std::size_t i = 0; i < sliceSize; ++i) {
+            slice.push_back(ring.sample(i));
+        }
+        QwtScaleMap xMap;
+        xMap.setScaleInterval(2.0, 10.0);
+        xMap.setPaintInterval(0.0, 400.0);  // 50 px per second: 20 points per column
+        ring.decimateForPixels(xMap);
+        QVERIFY(ring.isDecimated());
+        QVERIFY2(ring.size() <= 4 * 403 + 1, qPrintable(QString::number(ring.size())));
+        QVERIFY(ring.size() < sliceSize / 4);
+        // Expected per column, from the full slice.
+        struct Column {
+            double firstX, lastX, lowY, highY;
+        };
+        std::map<int, Column> expected;
+        for (const QPointF& p : slice) {
+            if (std::isnan(p.y())) {
+                continue;
+            }
+            const int pixel = qRound(xMap.transform(p.x()));
+            auto [it, inserted] = expected.try_emplace(pixel, Column{p.x(), p.x(), p.y(), p.y()});
+            it->second.lastX = p.x();
+            it->second.lowY = std::min(it->second.lowY, p.y());
+            it->second.highY = std::max(it->second.highY, p.y());
+        }
+        std::map<int, Column> got;
+        double previousX = -1.0;
+        int nanCount = 0;
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            const QPointF p = ring.sample(i);
+            QVERIFY2(p.x() > previousX, "time order, each point once");
+            previousX = p.x();
+            if (std::isnan(p.y())) {
+                ++nanCount;
+                continue;
+            }
+            const int pixel = qRound(xMap.transform(p.x()));
+            auto [it, inserted] = got.try_emplace(pixel, Column{p.x(), p.x(), p.y(), p.y()});
+            it->second.lastX = p.x();
+            it->second.lowY = std::min(it->second.lowY, p.y());
+            it->second.highY = std::max(it->second.highY, p.y());
+        }
+        QCOMPARE(nanCount, 1);
+        QCOMPARE(got.size(), expected.size());
+        for (const auto& [pixel, column] : expected) {
+            const Column& g = got.at(pixel);
+            QCOMPARE(g.lowY, column.lowY);
+            QCOMPARE(g.highY, column.highY);
+            if (std::abs(column.firstX - 5.0) > 0.03) {  // the NaN splits its column in two
+                QCOMPARE(g.firstX, column.firstX);
+                QCOMPARE(g.lastX, column.lastX);
+            }
+        }
+        // The whole slice again after clearDecimation(), and after a new range.
+        ring.clearDecimation();
+        QCOMPARE(ring.size(), sliceSize);
+        ring.decimateForPixels(xMap);
+        ring.setVisibleRange(2.0, 10.0);
+        QVERIFY(!ring.isDecimated());
+        QCOMPARE(ring.size(), sliceSize);
+    }
+
+    void decimatedCanvasLooksLikeEveryPointDrawn() {
+        // Solid and dashed 1 px curves with ripple faster than a pixel column (30 s at 1 kHz
+        // on about 1 300 px: 20-25 points per column), live and zoomed in while frozen.
+        LivePlot plot(QStringLiteral("Decimation"), QStringLiteral("deg"), 30.0, 61440);
+        plot.addCurve(QStringLiteral("reference"), Qt::darkGray, 1.0, true);
+        const QColor angleColour(0x15, 0x65, 0xC0);
+        plot.addCurve(QStringLiteral("angle"), angleColour, 1.0);
+        plot.addCurve(QStringLiteral("noise"), Qt::darkGreen, 1.0);
+        plot.setFixedYRange(-40.0, 40.0);
+        plot.resize(1400, 300);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        for (int k = 0; k < 40000; ++k) {
+            const double t = k * 0.001;
+            const double reference = 30.0 * std::sin(2.0 * M_PI * 0.05 * t);
+            const double angle = reference + 0.8 * std::sin(2.0 * M_PI * 7.0 * t) +
+                                 0.3 * std::sin(2.0 * M_PI * 31.0 * t);
+            const double noise = -20.0 + 6.0 * std::sin(k * 1.7) * std::sin(k * 0.013);
+            plot.append(t, {reference, angle, noise});
+        }
+        plot.refresh();
+        QApplication::processEvents();
+
+        const auto compare = [&](const char* view) {
+            const QImage every = renderCanvas(plot, false);
+            const QImage decimated = renderCanvas(plot, true);
+            const int differing = differingPixels(every, decimated);
+            qInfo("%s: %d of %lld pixels differ", view, differing,
+                  static_cast<long long>(every.width()) * every.height());
+            QCOMPARE(pixelsFurtherThanOneAway(every, decimated), 0);
+            QCOMPARE(pixelsFurtherThanOneAway(decimated, every), 0);
+            // The comparison is about curves: the image holds thousands of the angle's pixels.
+            int anglePixels = 0;
+            for (int y = 0; y < every.height(); ++y) {
+                for (int x = 0; x < every.width(); ++x) {
+                    anglePixels += every.pixel(x, y) == angleColour.rgb() ? 1 : 0;
+                }
+            }
+            QVERIFY2(anglePixels > 500, qPrintable(QString::number(anglePixels)));
+        };
+        compare("live 30 s");
+        plot.setFrozen(true);
+        plot.showTimeRange(31.0, 32.5);
+        compare("frozen 1.5 s");
     }
 
     void ringSeriesDataBoundsAndSlices() {

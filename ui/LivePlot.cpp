@@ -13,6 +13,7 @@
 #include <qwt_scale_div.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_map.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
 
@@ -169,10 +170,6 @@ void LivePlot::setCurveTitle(int index, const QString& title) {
     m_curves.at(static_cast<std::size_t>(index)).curve->setTitle(title);
 }
 
-void LivePlot::setCurveVisible(int index, bool visible) {
-    m_curves.at(static_cast<std::size_t>(index)).curve->setVisible(visible);
-}
-
 void LivePlot::showLegend() {
     auto* legend = new QwtPlotLegendItem();
     legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
@@ -188,15 +185,24 @@ void LivePlot::showLegend() {
 }
 
 void LivePlot::drawCanvas(QPainter* painter) {
-    // The curves see only the visible time range (plus one point each side).
+    // The curves see only the visible time range (plus one point each side), reduced to a few
+    // points per pixel column of this canvas; the reduction holds for this drawing only, so a
+    // renderer drawing the plot at another size later gets every point.
     const QwtScaleDiv& x = axisScaleDiv(QwtAxis::XBottom);
+    const QwtScaleMap xMap = canvasMap(QwtAxis::XBottom);
     for (Curve& c : m_curves) {
         c.data->setVisibleRange(x.lowerBound(), x.upperBound());
+        if (m_decimation && c.curve->isVisible()) {
+            c.data->decimateForPixels(xMap);
+        }
     }
     const bool splitting = QwtPainter::polylineSplitting();
     QwtPainter::setPolylineSplitting(false);
     QwtPlot::drawCanvas(painter);
     QwtPainter::setPolylineSplitting(splitting);
+    for (Curve& c : m_curves) {
+        c.data->clearDecimation();
+    }
 }
 
 void LivePlot::setFixedYRange(double minimum, double maximum, double step) {
@@ -407,13 +413,10 @@ std::vector<double> LivePlot::limitLineValues() const {
 }
 
 void LivePlot::addEventMarker(double tS, const QString& label, const QColor& color, int tag) {
-    while (m_maxEventMarkers > 0 && m_eventMarkers.size() >= m_maxEventMarkers) {
+    while (m_eventMarkers.size() >= kMaxEventMarkers) {
         m_eventMarkers.front().marker->detach();
         delete m_eventMarkers.front().marker;
         m_eventMarkers.pop_front();
-    }
-    if (m_maxEventMarkers == 0) {
-        return;
     }
     auto* marker = new QwtPlotMarker(label);
     marker->setLineStyle(QwtPlotMarker::VLine);
@@ -448,15 +451,6 @@ void LivePlot::relabelEventMarkers(const std::function<QString(int)>& labelForTa
 }
 
 void LivePlot::setEventLabelsVisible(bool visible) { m_eventLabels = visible; }
-
-void LivePlot::setMaxEventMarkers(std::size_t count) {
-    m_maxEventMarkers = count;
-    while (m_eventMarkers.size() > m_maxEventMarkers) {
-        m_eventMarkers.front().marker->detach();
-        delete m_eventMarkers.front().marker;
-        m_eventMarkers.pop_front();
-    }
-}
 
 std::vector<double> LivePlot::eventMarkerTimes() const {
     std::vector<double> times;

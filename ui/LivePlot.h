@@ -37,9 +37,10 @@ struct LimitLine {
 
 /// Scrolling time plot. The x axis shows the newest windowS() seconds (0..windowS() until that
 /// much data has arrived); every curve keeps its newest capacity() points in a RingSeriesData
-/// and draws only the points inside the visible time range, filtered with
-/// QwtPlotCurve::FilterPointsAggressive. All curves share the time stamps: append() takes one
-/// value per curve.
+/// and draws only the points inside the visible time range, reduced to the first, lowest,
+/// highest and last point of each pixel column (RingSeriesData::decimateForPixels()), then
+/// filtered with QwtPlotCurve::FilterPointsAggressive. All curves share the time stamps:
+/// append() takes one value per curve.
 ///
 /// Frozen (setFrozen()), the x range stops moving while append() keeps filling the rings; the
 /// rubber band zooms (left drag; right click back to the frozen view) and Shift + left drag
@@ -57,7 +58,7 @@ class LivePlot final : public QwtPlot {
     Q_OBJECT
 
 public:
-    static constexpr std::size_t kDefaultMaxEventMarkers = 200;
+    static constexpr std::size_t kMaxEventMarkers = 200;
 
     /// A plot titled @p title with @p yAxisTitle on the left axis, showing the newest
     /// @p windowS seconds; each curve holds at most @p capacity points (choose at least the
@@ -73,8 +74,6 @@ public:
                  bool dashed = false);
     /// Renames curve @p index (language change). GUI thread.
     void setCurveTitle(int index, const QString& title);
-    /// Shows or hides curve @p index (hidden curves cost nothing to draw). GUI thread.
-    void setCurveVisible(int index, bool visible);
     int curveCount() const { return static_cast<int>(m_curves.size()); }
     /// The ring of curve @p index (tests, benchmarks). GUI thread.
     const RingSeriesData& curveData(int index) const { return *m_curves.at(index).data; }
@@ -145,8 +144,7 @@ public:
     void relabelEventMarkers(const std::function<QString(int)>& labelForTag);
     /// Draws the markers' labels (on the top plot of a stack). GUI thread.
     void setEventLabelsVisible(bool visible);
-    void setMaxEventMarkers(std::size_t count);
-    std::size_t maxEventMarkers() const { return m_maxEventMarkers; }
+    std::size_t maxEventMarkers() const { return kMaxEventMarkers; }
     std::size_t eventMarkerCount() const { return m_eventMarkers.size(); }
     /// Time of each marker, oldest first. GUI thread.
     std::vector<double> eventMarkerTimes() const;
@@ -160,9 +158,15 @@ public:
     /// Newest time appended. GUI thread.
     double latestTimeS() const { return m_latestTimeS; }
 
+    /// Per-pixel-column decimation of the curves when drawing the canvas (on by default; off
+    /// draws every visible point, for comparisons in tests and benchmarks). GUI thread.
+    void setDecimation(bool on) { m_decimation = on; }
+    bool decimation() const { return m_decimation; }
+
     /// Draws the canvas with Qwt's polyline splitting off, so dashed curves stay dashed (Qwt
     /// splits wide polylines into 6-point pieces that would each restart the dash pattern on
-    /// 1 kHz data), after restricting each ring to the visible time range. GUI thread.
+    /// 1 kHz data), after restricting each ring to the visible time range and decimating it for
+    /// this canvas's pixel columns. GUI thread.
     void drawCanvas(QPainter* painter) override;
 
 signals:
@@ -193,7 +197,6 @@ private:
     std::vector<Curve> m_curves;
     std::vector<QwtPlotMarker*> m_limitLines;
     std::deque<EventMarker> m_eventMarkers;
-    std::size_t m_maxEventMarkers = kDefaultMaxEventMarkers;
     bool m_eventLabels = true;
     bool m_timeAxisTitle = true;
     QString m_valueUnit;
@@ -206,6 +209,7 @@ private:
     double m_fixedStep = 0.0;
     double m_minimumHalfSpan = 1.0;
     bool m_frozen = false;
+    bool m_decimation = true;
     QwtPlotZoomer* m_zoomer = nullptr;   ///< owned by the canvas
     QwtPlotPanner* m_panner = nullptr;   ///< owned by the canvas
     QwtPlotPicker* m_readout = nullptr;  ///< owned by the canvas

@@ -1,5 +1,9 @@
 #include "ui/RingSeriesData.h"
 
+#include <qwt_scale_map.h>
+
+#include <QtMath>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,6 +38,7 @@ void RingSeriesData::append(QPointF point) {
 }
 
 void RingSeriesData::clear() {
+    m_decimatedActive = false;
     m_first = m_next;
     m_base = m_next;
     m_hasRange = false;
@@ -75,9 +80,101 @@ void RingSeriesData::setVisibleRange(double x0, double x1) {
     m_rangeBegin = begin;
     m_rangeEnd = std::min(low + 1, m_next);
     m_hasRange = true;
+    m_decimatedActive = false;
 }
 
-void RingSeriesData::clearVisibleRange() { m_hasRange = false; }
+void RingSeriesData::clearVisibleRange() {
+    m_hasRange = false;
+    m_decimatedActive = false;
+}
+
+void RingSeriesData::decimateForPixels(const QwtScaleMap& xMap) {
+    m_decimatedActive = false;  // sliceBegin()/sliceEnd() and at() below read the ring
+    m_decimated.clear();
+    const std::uint64_t begin = sliceBegin();
+    const std::uint64_t end = sliceEnd();
+
+    // The column being collected: its pixel and the sequence numbers of its four points.
+    bool open = false;
+    int column = 0;
+    std::uint64_t first = 0;
+    std::uint64_t lowest = 0;
+    std::uint64_t highest = 0;
+    std::uint64_t last = 0;
+    double lowestY = 0.0;
+    double highestY = 0.0;
+    // qRound(p) stays at column c for c - 0.5 <= p < c + 0.5 when p >= 0; on an increasing
+    // map, the x of p = c + 0.5, less a margin for the inverse's rounding error, bounds the
+    // points that need no mapping. Points at or past it are mapped and rounded exactly.
+    double sameColumnBelow = -kInfinity;
+    const bool increasing =
+        xMap.p2() > xMap.p1() && xMap.s2() > xMap.s1() && xMap.transformation() == nullptr;
+    auto columnEnd = [&](int pixel) {
+        if (!increasing || pixel < 0) {
+            return -kInfinity;  // always map exactly
+        }
+        const double edge = xMap.invTransform(pixel + 0.5);
+        return edge - std::abs(edge) * 1e-9 - 1e-9 * std::abs(xMap.sDist());
+    };
+    auto flush = [&] {
+        if (!open) {
+            return;
+        }
+        m_decimated.push_back(at(first));
+        const std::uint64_t earlier = std::min(lowest, highest);
+        const std::uint64_t later = std::max(lowest, highest);
+        if (earlier != first && earlier != last) {
+            m_decimated.push_back(at(earlier));
+        }
+        if (later != earlier && later != first && later != last) {
+            m_decimated.push_back(at(later));
+        }
+        if (last != first) {
+            m_decimated.push_back(at(last));
+        }
+        open = false;
+    };
+
+    // The ring holds the slice in at most two contiguous runs; walk them without a modulo.
+    const std::size_t capacity = m_points.size();
+    std::uint64_t sequence = begin;
+    while (sequence < end) {
+        const std::size_t offset = static_cast<std::size_t>(sequence % capacity);
+        const std::size_t runLength =
+            static_cast<std::size_t>(std::min<std::uint64_t>(end - sequence, capacity - offset));
+        const QPointF* points = m_points.data() + offset;
+        for (std::size_t i = 0; i < runLength; ++i, ++sequence) {
+            const double y = points[i].y();
+            if (std::isnan(y)) {
+                flush();
+                m_decimated.push_back(points[i]);
+                continue;
+            }
+            const double x = points[i].x();
+            // Below sameColumnBelow a point surely rounds into the open column: no mapping.
+            const int pixel = (open && x < sameColumnBelow) ? column : qRound(xMap.transform(x));
+            if (open && pixel == column) {
+                if (y < lowestY) {
+                    lowest = sequence;
+                    lowestY = y;
+                } else if (y > highestY) {
+                    highest = sequence;
+                    highestY = y;
+                }
+                last = sequence;
+                continue;
+            }
+            flush();
+            open = true;
+            column = pixel;
+            first = lowest = highest = last = sequence;
+            lowestY = highestY = y;
+            sameColumnBelow = columnEnd(pixel);
+        }
+    }
+    flush();
+    m_decimatedActive = true;
+}
 
 std::uint64_t RingSeriesData::sliceBegin() const {
     return m_hasRange ? std::clamp(m_rangeBegin, m_first, m_next) : m_first;
@@ -88,10 +185,15 @@ std::uint64_t RingSeriesData::sliceEnd() const {
 }
 
 std::size_t RingSeriesData::size() const {
+    if (m_decimatedActive) {
+        return m_decimated.size();
+    }
     return static_cast<std::size_t>(sliceEnd() - sliceBegin());
 }
 
-QPointF RingSeriesData::sample(std::size_t i) const { return at(sliceBegin() + i); }
+QPointF RingSeriesData::sample(std::size_t i) const {
+    return m_decimatedActive ? m_decimated[i] : at(sliceBegin() + i);
+}
 
 QRectF RingSeriesData::boundingRect() const {
     const std::uint64_t begin = sliceBegin();

@@ -4,6 +4,8 @@
 
 #include <qwt_series_data.h>
 
+class QwtScaleMap;
+
 #include <QPointF>
 #include <QRectF>
 #include <cstddef>
@@ -21,6 +23,11 @@ namespace softcpm {
 /// ring draws 5 s of points. boundingRect() covers the same slice; its y range comes from
 /// per-block minima and maxima (blocks of kBlockSize points, updated on append), so it costs
 /// O(slice / kBlockSize + kBlockSize) instead of a scan of every point.
+///
+/// For drawing, decimateForPixels() reduces the visible slice further to what the canvas can
+/// show: per pixel column the first, lowest, highest and last point (M4). A 1 px line through
+/// these covers the same pixels as one through every point, at a few points per column instead
+/// of 20-40 (a 30 s window of 1 kHz data on a 1 600 px canvas).
 ///
 /// x must not decrease (a time axis). GUI thread only (like the QwtPlotCurve that owns it).
 class RingSeriesData final : public QwtSeriesData<QPointF> {
@@ -43,10 +50,24 @@ public:
     /// Shows every point held again. GUI thread.
     void clearVisibleRange();
 
-    /// Number of points in the visible slice (all points when no range is set). GUI thread.
+    /// Until clearDecimation() or the next setVisibleRange(), size() and sample() serve the
+    /// visible slice reduced per pixel column of @p xMap (x mapped and rounded to an integer
+    /// the way QwtPlotCurve maps points for an unantialiased curve): each column's first,
+    /// lowest, highest and last point in time order, each point at most once. A NaN y ends the
+    /// column and is kept as it is. O(slice) with no allocation once the output buffer has
+    /// grown to the canvas width. GUI thread.
+    void decimateForPixels(const QwtScaleMap& xMap);
+    /// Serves the whole visible slice again. GUI thread.
+    void clearDecimation() { m_decimatedActive = false; }
+    /// Whether size() and sample() serve the decimated points. GUI thread.
+    bool isDecimated() const { return m_decimatedActive; }
+
+    /// Number of points in the visible slice (all points when no range is set), or of the
+    /// decimated points while decimated. GUI thread.
     std::size_t size() const override;
 
-    /// The i-th oldest point of the visible slice, 0 <= i < size(). GUI thread.
+    /// The i-th oldest point of the visible slice (or of the decimated points), 0 <= i < size().
+    /// GUI thread.
     QPointF sample(std::size_t i) const override;
 
     /// Smallest rectangle containing every non-NaN point of the visible slice, or an invalid
@@ -87,6 +108,8 @@ private:
     bool m_hasRange = false;
     std::uint64_t m_rangeBegin = 0;  ///< visible slice [m_rangeBegin, m_rangeEnd) when m_hasRange
     std::uint64_t m_rangeEnd = 0;
+    std::vector<QPointF> m_decimated;  ///< decimateForPixels() output; keeps its capacity
+    bool m_decimatedActive = false;
 };
 
 }  // namespace softcpm

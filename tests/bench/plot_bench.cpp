@@ -1,11 +1,12 @@
 // GUI plot benchmarks (issue 4, part 2), offscreen. Numbers go to docs/benchmarks.md, "GUI plots".
 //
-//   BM_PanelReplot/0   full replot of the PlotPanel's clinician plots (angle + reference,
+//   BM_PanelReplot/0/1 full replot of the PlotPanel's clinician plots (angle + reference,
 //                      error, 4 pressures, control) holding a 30 s window of 1 kHz data,
 //                      1600x1000 pixels; median and p90 ms per replot as counters
-//   BM_PanelReplot/1   the same with the engineer plots (s +/- phi, f_hat, activation strip)
-//   BM_PanelCanvasDraw/N  the plots' drawing alone: drawCanvas() of each visible plot into an
-//                      image of its canvas size, without the window system's paint and flush
+//   BM_PanelReplot/1/1 the same with the engineer plots (s +/- phi, f_hat, activation strip)
+//   BM_PanelReplot/N/0 the same drawing every visible point (no per-pixel-column decimation)
+//   BM_PanelCanvasDraw/N/D  the plots' drawing alone: drawCanvas() of each visible plot into
+//                      an image of its canvas size, without the window system's paint and flush
 //   BM_PanelFrame/N    one 30 Hz frame: append 33 samples and refresh (N = 1: engineer plots)
 //   BM_Session/30      a 30-minute session of 1 kHz data fed in 33-sample frames as fast as
 //                      it goes: RSS (/proc/self/statm) every 5 minutes of session time and the
@@ -144,6 +145,13 @@ struct Fixture {
     }
 };
 
+/// Per-pixel-column decimation on or off in every plot of the panel.
+void setDecimation(Fixture& fixture, bool on) {
+    for (LivePlot* plot : fixture.panel->plots()) {
+        plot->setDecimation(on);
+    }
+}
+
 /// Fills the panel with 40 s of data (the 30 s window is full) in 1 s chunks.
 void fillForty(Fixture& fixture) {
     std::vector<EngineSample> chunk;
@@ -157,7 +165,7 @@ void fillForty(Fixture& fixture) {
     QApplication::processEvents();
 }
 
-double pointsDrawn(const PlotPanel& panel) {
+double pointsInView(const PlotPanel& panel) {
     double points = 0;
     for (LivePlot* plot : panel.plots()) {
         if (!plot->isHidden()) {
@@ -173,6 +181,7 @@ double pointsDrawn(const PlotPanel& panel) {
 /// the canvases (Qwt's backing store) and flushes the window (offscreen platform).
 void BM_PanelReplot(benchmark::State& state) {
     Fixture fixture(state.range(0) != 0);
+    setDecimation(fixture, state.range(1) != 0);
     fillForty(fixture);
     std::vector<double> ms;
     for (auto _ : state) {
@@ -185,12 +194,13 @@ void BM_PanelReplot(benchmark::State& state) {
     }
     state.counters["median_ms"] = percentile(ms, 0.5);
     state.counters["p90_ms"] = percentile(ms, 0.9);
-    state.counters["points_drawn"] = pointsDrawn(*fixture.panel);
+    state.counters["points_in_view"] = pointsInView(*fixture.panel);
 }
 /// The plots' own drawing: QwtPlot::drawCanvas() of every visible plot into an image of its
 /// canvas size (what a canvas repaint draws), without the window system.
 void BM_PanelCanvasDraw(benchmark::State& state) {
     Fixture fixture(state.range(0) != 0);
+    setDecimation(fixture, state.range(1) != 0);
     fillForty(fixture);
     std::vector<std::pair<LivePlot*, QImage>> targets;
     for (LivePlot* plot : fixture.panel->plots()) {
@@ -212,10 +222,23 @@ void BM_PanelCanvasDraw(benchmark::State& state) {
     }
     state.counters["median_ms"] = percentile(ms, 0.5);
     state.counters["p90_ms"] = percentile(ms, 0.9);
-    state.counters["points_drawn"] = pointsDrawn(*fixture.panel);
+    state.counters["points_in_view"] = pointsInView(*fixture.panel);
 }
-BENCHMARK(BM_PanelCanvasDraw)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_PanelReplot)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// {engineer plots, decimation}: each pair decimated and not, measured in the same run.
+BENCHMARK(BM_PanelCanvasDraw)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(BM_PanelReplot)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
 
 void BM_PanelFrame(benchmark::State& state) {
     Fixture fixture(state.range(0) != 0);
