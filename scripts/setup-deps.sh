@@ -29,6 +29,7 @@ packages=(
   libmodbus-dev libcomedi-dev rt-tests
   python3-pymodbus python3-serial-asyncio
   xvfb xauth
+  poppler-utils
 )
 
 missing=()

@@ -126,6 +126,7 @@ if(SOFTCPM_WITH_QT)
   softcpm_add_qt_test(test_gui_engineer SOURCES test_gui_engineer.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_gui_records SOURCES test_gui_records.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_plots SOURCES test_plots.cpp LIBS softcpm_ui)
+  softcpm_add_qt_test(test_report SOURCES test_report.cpp LIBS softcpm_ui)
 endif()
 
 if(SOFTCPM_BUILD_BENCHMARKS AND SOFTCPM_WITH_QT)

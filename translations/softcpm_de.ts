@@ -2,6 +2,73 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de" sourcelanguage="en">
 <context>
+    <name>FaultText</name>
+    <message>
+        <source>angle outside the prescribed range</source>
+        <translation>Winkel außerhalb des verordneten Bereichs</translation>
+    </message>
+    <message>
+        <source>angle outside the machine&apos;s range</source>
+        <translation>Winkel außerhalb des Maschinenbereichs</translation>
+    </message>
+    <message>
+        <source>speed above the limit</source>
+        <translation>Geschwindigkeit über dem Grenzwert</translation>
+    </message>
+    <message>
+        <source>pressure outside its limits</source>
+        <translation>Druck außerhalb seiner Grenzen</translation>
+    </message>
+    <message>
+        <source>sensor reading invalid (not a number)</source>
+        <translation>Sensorwert ungültig (keine Zahl)</translation>
+    </message>
+    <message>
+        <source>sensor reading outside its span</source>
+        <translation>Sensorwert außerhalb des Messbereichs</translation>
+    </message>
+    <message>
+        <source>angle sensor stuck</source>
+        <translation>Winkelsensor hängt</translation>
+    </message>
+    <message>
+        <source>pressure not following its command (leak or stuck valve)</source>
+        <translation>Druck folgt dem Befehl nicht (Leck oder klemmendes Ventil)</translation>
+    </message>
+    <message>
+        <source>device read error</source>
+        <translation>Lesefehler des Geräts</translation>
+    </message>
+    <message>
+        <source>device write error</source>
+        <translation>Schreibfehler des Geräts</translation>
+    </message>
+    <message>
+        <source>device too slow (timeout)</source>
+        <translation>Gerät zu langsam (Zeitüberschreitung)</translation>
+    </message>
+    <message>
+        <source>control loop overruns</source>
+        <translation>Überläufe der Regelschleife</translation>
+    </message>
+    <message>
+        <source>user interface not responding</source>
+        <translation>Benutzeroberfläche reagiert nicht</translation>
+    </message>
+    <message>
+        <source>patient stop button</source>
+        <translation>Stopptaste des Patienten</translation>
+    </message>
+    <message>
+        <source>emergency stop by the operator</source>
+        <translation>NOT-AUS durch den Bediener</translation>
+    </message>
+    <message>
+        <source>pre-start checks failed</source>
+        <translation>Prüfungen vor dem Start fehlgeschlagen</translation>
+    </message>
+</context>
+<context>
     <name>SessionReport</name>
     <message>
         <source>session %1 does not exist</source>
@@ -137,10 +204,6 @@
         <translation>Sitzungsdauer</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>Zeit (s)</translation>
-    </message>
-    <message>
         <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
         <translation>der PDF-Bericht benötigt eine QApplication (Qwt-Diagramme sind Widgets)</translation>
     </message>
@@ -161,10 +224,6 @@
         <translation>SoftCPM-Sitzungsbericht</translation>
     </message>
     <message>
-        <source>Session %1 - %2 - %3</source>
-        <translation>Sitzung %1 - %2 - %3</translation>
-    </message>
-    <message>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
@@ -175,22 +234,6 @@
     <message>
         <source>Status</source>
         <translation>Status</translation>
-    </message>
-    <message>
-        <source>Started</source>
-        <translation>Begonnen</translation>
-    </message>
-    <message>
-        <source>Ended</source>
-        <translation>Beendet</translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation>Dauer</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
     </message>
     <message>
         <source>Samples</source>
@@ -211,10 +254,6 @@
     <message>
         <source>Patient</source>
         <translation>Patient</translation>
-    </message>
-    <message>
-        <source>Born</source>
-        <translation>Geboren</translation>
     </message>
     <message>
         <source>Joint</source>
@@ -241,28 +280,8 @@
         <translation>Bewegungsumfang</translation>
     </message>
     <message>
-        <source>%1 .. %2 deg</source>
-        <translation>%1 .. %2 deg</translation>
-    </message>
-    <message>
-        <source>%1 deg/s</source>
-        <translation>%1 deg/s</translation>
-    </message>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
         <source>Valid from</source>
         <translation>Gültig ab</translation>
-    </message>
-    <message>
-        <source>No prescription on record; the session&apos;s limits: %1 .. %2 deg, at most %3 deg/s.</source>
-        <translation>Keine Verordnung hinterlegt; Grenzen der Sitzung: %1 .. %2 deg, höchstens %3 deg/s.</translation>
-    </message>
-    <message>
-        <source>Metrics</source>
-        <translation>Kennzahlen</translation>
     </message>
     <message>
         <source>CPM settings</source>
@@ -285,10 +304,6 @@
         <translation>Winkel und Sollwert</translation>
     </message>
     <message>
-        <source>angle (deg)</source>
-        <translation>Winkel (deg)</translation>
-    </message>
-    <message>
         <source>reference</source>
         <translation>Sollwert</translation>
     </message>
@@ -299,10 +314,6 @@
     <message>
         <source>Tracking error</source>
         <translation>Folgefehler</translation>
-    </message>
-    <message>
-        <source>error (deg)</source>
-        <translation>Fehler (deg)</translation>
     </message>
     <message>
         <source>angle - reference</source>
@@ -349,16 +360,188 @@
         <translation>Grenze</translation>
     </message>
     <message>
-        <source>channel</source>
-        <translation>Kanal</translation>
-    </message>
-    <message>
         <source>detail</source>
         <translation>Detail</translation>
     </message>
     <message>
         <source>User</source>
         <translation>Benutzer</translation>
+    </message>
+    <message>
+        <source>Time in motion</source>
+        <translation>Zeit in Bewegung</translation>
+    </message>
+    <message>
+        <source>Cycles completed</source>
+        <translation>Abgeschlossene Zyklen</translation>
+    </message>
+    <message>
+        <source>Smallest angle</source>
+        <translation>Kleinster Winkel</translation>
+    </message>
+    <message>
+        <source>Largest angle</source>
+        <translation>Größter Winkel</translation>
+    </message>
+    <message>
+        <source>Range of motion reached</source>
+        <translation>Erreichter Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Tracking error (RMS)</source>
+        <translation>Folgefehler (RMS)</translation>
+    </message>
+    <message>
+        <source>Largest tracking error</source>
+        <translation>Größter Folgefehler</translation>
+    </message>
+    <message>
+        <source>Peak load torque</source>
+        <translation>Spitzen-Lastmoment</translation>
+    </message>
+    <message>
+        <source>Mean load torque (absolute)</source>
+        <translation>Mittleres Lastmoment (Betrag)</translation>
+    </message>
+    <message>
+        <source>Reversals on load</source>
+        <translation>Umkehrungen bei Last</translation>
+    </message>
+    <message>
+        <source>Patient stops</source>
+        <translation>Patienten-Stopps</translation>
+    </message>
+    <message>
+        <source>Faults</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>Samples (1 kHz)</source>
+        <translation>Messwerte (1 kHz)</translation>
+    </message>
+    <message>
+        <source>Final state</source>
+        <translation>Endzustand</translation>
+    </message>
+    <message>
+        <source>Completed as planned.</source>
+        <translation>Wie geplant abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>Stopped before the plan was completed.</source>
+        <translation>Vor dem Ende des Plans gestoppt.</translation>
+    </message>
+    <message>
+        <source>Interrupted: the program ended while the session was recorded; the record ends with the last samples saved.</source>
+        <translation>Unterbrochen: Das Programm endete während der Aufzeichnung; die Aufzeichnung endet mit den zuletzt gespeicherten Messwerten.</translation>
+    </message>
+    <message>
+        <source>Still running when this report was written.</source>
+        <translation>Lief noch, als dieser Bericht erstellt wurde.</translation>
+    </message>
+    <message>
+        <source>Aborted at %1 s of session time: %2.</source>
+        <translation>Abgebrochen bei %1 s Sitzungszeit: %2.</translation>
+    </message>
+    <message>
+        <source>Measured %1, limit %2.</source>
+        <translation>Gemessen %1, Grenzwert %2.</translation>
+    </message>
+    <message>
+        <source>Measured %1.</source>
+        <translation>Gemessen %1.</translation>
+    </message>
+    <message>
+        <source>The machine went to the safe state.</source>
+        <translation>Die Maschine ging in den sicheren Zustand.</translation>
+    </message>
+    <message>
+        <source>Aborted: the machine went to the safe state (no fault event recorded).</source>
+        <translation>Abgebrochen: Die Maschine ging in den sicheren Zustand (kein Fehlerereignis aufgezeichnet).</translation>
+    </message>
+    <message>
+        <source>Patient %1: %2</source>
+        <translation>Patient %1: %2</translation>
+    </message>
+    <message>
+        <source>No patient (simulation training)</source>
+        <translation>Kein Patient (Simulationstraining)</translation>
+    </message>
+    <message>
+        <source>Session %1, %2</source>
+        <translation>Sitzung %1, %2</translation>
+    </message>
+    <message>
+        <source>Session %1, %2, started %3</source>
+        <translation>Sitzung %1, %2, begonnen %3</translation>
+    </message>
+    <message>
+        <source>Started (wall clock)</source>
+        <translation>Beginn (Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>Ended (wall clock)</source>
+        <translation>Ende (Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>Session time (simulated)</source>
+        <translation>Sitzungszeit (simuliert)</translation>
+    </message>
+    <message>
+        <source>Wall-clock time</source>
+        <translation>Verstrichene Uhrzeit</translation>
+    </message>
+    <message>
+        <source>Duration (wall clock)</source>
+        <translation>Dauer (Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>Geburtsdatum</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 bis %2</translation>
+    </message>
+    <message>
+        <source>No prescription on record; the session&apos;s limits: %1 to %2, at most %3.</source>
+        <translation>Keine Verordnung gespeichert; Grenzen der Sitzung: %1 bis %2, höchstens %3.</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Ergebnisse</translation>
+    </message>
+    <message>
+        <source>session time, simulated (s)</source>
+        <translation>Sitzungszeit, simuliert (s)</translation>
+    </message>
+    <message>
+        <source>session time (s)</source>
+        <translation>Sitzungszeit (s)</translation>
+    </message>
+    <message>
+        <source>angle (°)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>error (°)</source>
+        <translation>Fehler (°)</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start, simulated (faster than the wall clock).</source>
+        <translation>Zeiten sind Sitzungszeit ab dem Start, simuliert (schneller als die Uhr).</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start.</source>
+        <translation>Zeiten sind Sitzungszeit ab dem Start.</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>ch.</source>
+        <translation>Kan.</translation>
     </message>
 </context>
 <context>
@@ -906,70 +1089,6 @@
     <message>
         <source>SAFE STOP</source>
         <translation>SICHERHEITSSTOPP</translation>
-    </message>
-    <message>
-        <source>angle outside the prescribed range</source>
-        <translation>Winkel außerhalb des verordneten Bereichs</translation>
-    </message>
-    <message>
-        <source>angle outside the machine&apos;s range</source>
-        <translation>Winkel außerhalb des Maschinenbereichs</translation>
-    </message>
-    <message>
-        <source>speed above the limit</source>
-        <translation>Geschwindigkeit über dem Grenzwert</translation>
-    </message>
-    <message>
-        <source>pressure outside its limits</source>
-        <translation>Druck außerhalb seiner Grenzen</translation>
-    </message>
-    <message>
-        <source>sensor reading invalid (not a number)</source>
-        <translation>Sensorwert ungültig (keine Zahl)</translation>
-    </message>
-    <message>
-        <source>sensor reading outside its span</source>
-        <translation>Sensorwert außerhalb des Messbereichs</translation>
-    </message>
-    <message>
-        <source>angle sensor stuck</source>
-        <translation>Winkelsensor hängt</translation>
-    </message>
-    <message>
-        <source>pressure not following its command (leak or stuck valve)</source>
-        <translation>Druck folgt dem Befehl nicht (Leck oder klemmendes Ventil)</translation>
-    </message>
-    <message>
-        <source>device read error</source>
-        <translation>Lesefehler des Geräts</translation>
-    </message>
-    <message>
-        <source>device write error</source>
-        <translation>Schreibfehler des Geräts</translation>
-    </message>
-    <message>
-        <source>device too slow (timeout)</source>
-        <translation>Gerät zu langsam (Zeitüberschreitung)</translation>
-    </message>
-    <message>
-        <source>control loop overruns</source>
-        <translation>Überläufe der Regelschleife</translation>
-    </message>
-    <message>
-        <source>user interface not responding</source>
-        <translation>Benutzeroberfläche reagiert nicht</translation>
-    </message>
-    <message>
-        <source>patient stop button</source>
-        <translation>Patientenstopp-Taster</translation>
-    </message>
-    <message>
-        <source>emergency stop by the operator</source>
-        <translation>NOT-AUS durch den Bediener</translation>
-    </message>
-    <message>
-        <source>pre-start checks failed</source>
-        <translation>Prüfungen vor dem Start fehlgeschlagen</translation>
     </message>
     <message>
         <source>Preparing the device…</source>
@@ -2678,6 +2797,18 @@
         <source>(none)</source>
         <translation>(keine)</translation>
     </message>
+    <message>
+        <source>SoftCPM session report</source>
+        <translation>SoftCPM-Sitzungsbericht</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>Seite %1</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::SessionHost</name>
@@ -3495,6 +3626,14 @@
     <message>
         <source>%1: %2 samples opened for replay.</source>
         <translation>%1: %2 Messwerte zur Wiedergabe geöffnet.</translation>
+    </message>
+    <message>
+        <source>%1 (simulated)</source>
+        <translation>%1 (simuliert)</translation>
+    </message>
+    <message>
+        <source>Session time in the simulation; wall clock %1</source>
+        <translation>Sitzungszeit in der Simulation; Uhrzeit %1</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,73 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_TW" sourcelanguage="en">
 <context>
+    <name>FaultText</name>
+    <message>
+        <source>angle outside the prescribed range</source>
+        <translation>角度超出處方範圍</translation>
+    </message>
+    <message>
+        <source>angle outside the machine&apos;s range</source>
+        <translation>角度超出機器範圍</translation>
+    </message>
+    <message>
+        <source>speed above the limit</source>
+        <translation>速度超過限值</translation>
+    </message>
+    <message>
+        <source>pressure outside its limits</source>
+        <translation>壓力超出限值</translation>
+    </message>
+    <message>
+        <source>sensor reading invalid (not a number)</source>
+        <translation>感測器讀數無效（非數值）</translation>
+    </message>
+    <message>
+        <source>sensor reading outside its span</source>
+        <translation>感測器讀數超出量程</translation>
+    </message>
+    <message>
+        <source>angle sensor stuck</source>
+        <translation>角度感測器卡住</translation>
+    </message>
+    <message>
+        <source>pressure not following its command (leak or stuck valve)</source>
+        <translation>壓力未跟隨指令（洩漏或閥門卡住）</translation>
+    </message>
+    <message>
+        <source>device read error</source>
+        <translation>裝置讀取錯誤</translation>
+    </message>
+    <message>
+        <source>device write error</source>
+        <translation>裝置寫入錯誤</translation>
+    </message>
+    <message>
+        <source>device too slow (timeout)</source>
+        <translation>裝置回應過慢（逾時）</translation>
+    </message>
+    <message>
+        <source>control loop overruns</source>
+        <translation>控制迴圈超時</translation>
+    </message>
+    <message>
+        <source>user interface not responding</source>
+        <translation>使用者介面沒有回應</translation>
+    </message>
+    <message>
+        <source>patient stop button</source>
+        <translation>病患停止按鈕</translation>
+    </message>
+    <message>
+        <source>emergency stop by the operator</source>
+        <translation>操作者緊急停止</translation>
+    </message>
+    <message>
+        <source>pre-start checks failed</source>
+        <translation>啟動前檢查未通過</translation>
+    </message>
+</context>
+<context>
     <name>SessionReport</name>
     <message>
         <source>session %1 does not exist</source>
@@ -136,10 +203,6 @@
         <translation>療程時間</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>時間 (s)</translation>
-    </message>
-    <message>
         <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
         <translation>PDF 報告需要 QApplication（Qwt 圖表為 widget）</translation>
     </message>
@@ -160,10 +223,6 @@
         <translation>SoftCPM 療程報告</translation>
     </message>
     <message>
-        <source>Session %1 - %2 - %3</source>
-        <translation>療程 %1 - %2 - %3</translation>
-    </message>
-    <message>
         <source>Session</source>
         <translation>療程</translation>
     </message>
@@ -174,22 +233,6 @@
     <message>
         <source>Status</source>
         <translation>狀態</translation>
-    </message>
-    <message>
-        <source>Started</source>
-        <translation>開始時間</translation>
-    </message>
-    <message>
-        <source>Ended</source>
-        <translation>結束時間</translation>
-    </message>
-    <message>
-        <source>Duration</source>
-        <translation>持續時間</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
     </message>
     <message>
         <source>Samples</source>
@@ -210,10 +253,6 @@
     <message>
         <source>Patient</source>
         <translation>病患</translation>
-    </message>
-    <message>
-        <source>Born</source>
-        <translation>出生日期</translation>
     </message>
     <message>
         <source>Joint</source>
@@ -240,28 +279,8 @@
         <translation>活動範圍</translation>
     </message>
     <message>
-        <source>%1 .. %2 deg</source>
-        <translation>%1 .. %2 deg</translation>
-    </message>
-    <message>
-        <source>%1 deg/s</source>
-        <translation>%1 deg/s</translation>
-    </message>
-    <message>
-        <source>%1 min</source>
-        <translation>%1 min</translation>
-    </message>
-    <message>
         <source>Valid from</source>
         <translation>生效日期</translation>
-    </message>
-    <message>
-        <source>No prescription on record; the session&apos;s limits: %1 .. %2 deg, at most %3 deg/s.</source>
-        <translation>無處方紀錄；本療程限制：%1 .. %2 deg，最高 %3 deg/s。</translation>
-    </message>
-    <message>
-        <source>Metrics</source>
-        <translation>指標</translation>
     </message>
     <message>
         <source>CPM settings</source>
@@ -284,10 +303,6 @@
         <translation>角度與參考值</translation>
     </message>
     <message>
-        <source>angle (deg)</source>
-        <translation>角度 (deg)</translation>
-    </message>
-    <message>
         <source>reference</source>
         <translation>參考值</translation>
     </message>
@@ -298,10 +313,6 @@
     <message>
         <source>Tracking error</source>
         <translation>追蹤誤差</translation>
-    </message>
-    <message>
-        <source>error (deg)</source>
-        <translation>誤差 (deg)</translation>
     </message>
     <message>
         <source>angle - reference</source>
@@ -348,16 +359,188 @@
         <translation>限值</translation>
     </message>
     <message>
-        <source>channel</source>
-        <translation>通道</translation>
-    </message>
-    <message>
         <source>detail</source>
         <translation>詳細資訊</translation>
     </message>
     <message>
         <source>User</source>
         <translation>使用者</translation>
+    </message>
+    <message>
+        <source>Time in motion</source>
+        <translation>運動時間</translation>
+    </message>
+    <message>
+        <source>Cycles completed</source>
+        <translation>完成的循環數</translation>
+    </message>
+    <message>
+        <source>Smallest angle</source>
+        <translation>最小角度</translation>
+    </message>
+    <message>
+        <source>Largest angle</source>
+        <translation>最大角度</translation>
+    </message>
+    <message>
+        <source>Range of motion reached</source>
+        <translation>達到的活動範圍</translation>
+    </message>
+    <message>
+        <source>Tracking error (RMS)</source>
+        <translation>追蹤誤差（均方根）</translation>
+    </message>
+    <message>
+        <source>Largest tracking error</source>
+        <translation>最大追蹤誤差</translation>
+    </message>
+    <message>
+        <source>Peak load torque</source>
+        <translation>峰值負載扭矩</translation>
+    </message>
+    <message>
+        <source>Mean load torque (absolute)</source>
+        <translation>平均負載扭矩（絕對值）</translation>
+    </message>
+    <message>
+        <source>Reversals on load</source>
+        <translation>負載反轉次數</translation>
+    </message>
+    <message>
+        <source>Patient stops</source>
+        <translation>病患停止次數</translation>
+    </message>
+    <message>
+        <source>Faults</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source>Samples (1 kHz)</source>
+        <translation>樣本（1 kHz）</translation>
+    </message>
+    <message>
+        <source>Final state</source>
+        <translation>最終狀態</translation>
+    </message>
+    <message>
+        <source>Completed as planned.</source>
+        <translation>依計畫完成。</translation>
+    </message>
+    <message>
+        <source>Stopped before the plan was completed.</source>
+        <translation>在計畫完成前停止。</translation>
+    </message>
+    <message>
+        <source>Interrupted: the program ended while the session was recorded; the record ends with the last samples saved.</source>
+        <translation>中斷：程式在記錄療程時結束；紀錄止於最後儲存的樣本。</translation>
+    </message>
+    <message>
+        <source>Still running when this report was written.</source>
+        <translation>撰寫本報告時仍在進行中。</translation>
+    </message>
+    <message>
+        <source>Aborted at %1 s of session time: %2.</source>
+        <translation>於療程時間 %1 秒中止：%2。</translation>
+    </message>
+    <message>
+        <source>Measured %1, limit %2.</source>
+        <translation>量測值 %1，限制 %2。</translation>
+    </message>
+    <message>
+        <source>Measured %1.</source>
+        <translation>量測值 %1。</translation>
+    </message>
+    <message>
+        <source>The machine went to the safe state.</source>
+        <translation>機器已進入安全狀態。</translation>
+    </message>
+    <message>
+        <source>Aborted: the machine went to the safe state (no fault event recorded).</source>
+        <translation>已中止：機器已進入安全狀態（未記錄故障事件）。</translation>
+    </message>
+    <message>
+        <source>Patient %1: %2</source>
+        <translation>病患 %1：%2</translation>
+    </message>
+    <message>
+        <source>No patient (simulation training)</source>
+        <translation>無病患（模擬訓練）</translation>
+    </message>
+    <message>
+        <source>Session %1, %2</source>
+        <translation>療程 %1，%2</translation>
+    </message>
+    <message>
+        <source>Session %1, %2, started %3</source>
+        <translation>療程 %1，%2，開始於 %3</translation>
+    </message>
+    <message>
+        <source>Started (wall clock)</source>
+        <translation>開始（時鐘時間）</translation>
+    </message>
+    <message>
+        <source>Ended (wall clock)</source>
+        <translation>結束（時鐘時間）</translation>
+    </message>
+    <message>
+        <source>Session time (simulated)</source>
+        <translation>療程時間（模擬）</translation>
+    </message>
+    <message>
+        <source>Wall-clock time</source>
+        <translation>實際經過時間</translation>
+    </message>
+    <message>
+        <source>Duration (wall clock)</source>
+        <translation>持續時間（時鐘時間）</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <source>No prescription on record; the session&apos;s limits: %1 to %2, at most %3.</source>
+        <translation>無處方紀錄；療程限制：%1 至 %2，最多 %3。</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>session time, simulated (s)</source>
+        <translation>療程時間，模擬（秒）</translation>
+    </message>
+    <message>
+        <source>session time (s)</source>
+        <translation>療程時間（秒）</translation>
+    </message>
+    <message>
+        <source>angle (°)</source>
+        <translation>角度（°）</translation>
+    </message>
+    <message>
+        <source>error (°)</source>
+        <translation>誤差（°）</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start, simulated (faster than the wall clock).</source>
+        <translation>時間為自開始起的療程時間，模擬（比時鐘快）。</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start.</source>
+        <translation>時間為自開始起的療程時間。</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>時間</translation>
+    </message>
+    <message>
+        <source>ch.</source>
+        <translation>通道</translation>
     </message>
 </context>
 <context>
@@ -905,70 +1088,6 @@
     <message>
         <source>SAFE STOP</source>
         <translation>安全停止</translation>
-    </message>
-    <message>
-        <source>angle outside the prescribed range</source>
-        <translation>角度超出處方範圍</translation>
-    </message>
-    <message>
-        <source>angle outside the machine&apos;s range</source>
-        <translation>角度超出機器範圍</translation>
-    </message>
-    <message>
-        <source>speed above the limit</source>
-        <translation>速度超過限值</translation>
-    </message>
-    <message>
-        <source>pressure outside its limits</source>
-        <translation>壓力超出限值</translation>
-    </message>
-    <message>
-        <source>sensor reading invalid (not a number)</source>
-        <translation>感測器讀數無效（非數值）</translation>
-    </message>
-    <message>
-        <source>sensor reading outside its span</source>
-        <translation>感測器讀數超出量程</translation>
-    </message>
-    <message>
-        <source>angle sensor stuck</source>
-        <translation>角度感測器卡住</translation>
-    </message>
-    <message>
-        <source>pressure not following its command (leak or stuck valve)</source>
-        <translation>壓力未跟隨指令（洩漏或閥門卡住）</translation>
-    </message>
-    <message>
-        <source>device read error</source>
-        <translation>裝置讀取錯誤</translation>
-    </message>
-    <message>
-        <source>device write error</source>
-        <translation>裝置寫入錯誤</translation>
-    </message>
-    <message>
-        <source>device too slow (timeout)</source>
-        <translation>裝置回應過慢（逾時）</translation>
-    </message>
-    <message>
-        <source>control loop overruns</source>
-        <translation>控制迴圈超時</translation>
-    </message>
-    <message>
-        <source>user interface not responding</source>
-        <translation>使用者介面沒有回應</translation>
-    </message>
-    <message>
-        <source>patient stop button</source>
-        <translation>病患停止按鈕</translation>
-    </message>
-    <message>
-        <source>emergency stop by the operator</source>
-        <translation>操作者緊急停止</translation>
-    </message>
-    <message>
-        <source>pre-start checks failed</source>
-        <translation>啟動前檢查未通過</translation>
     </message>
     <message>
         <source>Preparing the device…</source>
@@ -2675,6 +2794,18 @@
         <source>(none)</source>
         <translation>（無）</translation>
     </message>
+    <message>
+        <source>SoftCPM session report</source>
+        <translation>SoftCPM 療程報告</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>第 %1 頁，共 %2 頁</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>第 %1 頁</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::SessionHost</name>
@@ -3490,6 +3621,14 @@
     <message>
         <source>%1: %2 samples opened for replay.</source>
         <translation>%1：已開啟 %2 筆樣本供重播。</translation>
+    </message>
+    <message>
+        <source>%1 (simulated)</source>
+        <translation>%1（模擬）</translation>
+    </message>
+    <message>
+        <source>Session time in the simulation; wall clock %1</source>
+        <translation>模擬中的療程時間；時鐘時間 %1</translation>
     </message>
 </context>
 <context>

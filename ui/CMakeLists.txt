@@ -7,6 +7,7 @@ add_library(softcpm_ui STATIC
   RingSeriesData.h RingSeriesData.cpp
   LivePlot.h LivePlot.cpp
   PlotPanel.h PlotPanel.cpp
+  FaultText.h FaultText.cpp
   SessionReport.h SessionReport.cpp
   RigFactory.h
   LanguageManager.h LanguageManager.cpp

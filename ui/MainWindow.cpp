@@ -26,6 +26,7 @@
 #include "ui/AuditPage.h"
 #include "ui/CalibrationWizard.h"
 #include "ui/ControllerInternalsView.h"
+#include "ui/FaultText.h"
 #include "ui/LanguageManager.h"
 #include "ui/LoginDialog.h"
 #include "ui/PatientsPage.h"
@@ -64,46 +65,6 @@ QString stateText(SessionState state) {
             return MainWindow::tr("Done");
         case SessionState::SafeStop:
             return MainWindow::tr("SAFE STOP");
-    }
-    return {};
-}
-
-QString faultText(FaultKind fault) {
-    switch (fault) {
-        case FaultKind::None:
-            return {};
-        case FaultKind::AngleOutsidePrescribedRange:
-            return MainWindow::tr("angle outside the prescribed range");
-        case FaultKind::AngleOutsideMachineRange:
-            return MainWindow::tr("angle outside the machine's range");
-        case FaultKind::VelocityLimit:
-            return MainWindow::tr("speed above the limit");
-        case FaultKind::PressureLimit:
-            return MainWindow::tr("pressure outside its limits");
-        case FaultKind::SensorNotFinite:
-            return MainWindow::tr("sensor reading invalid (not a number)");
-        case FaultKind::SensorOutOfRange:
-            return MainWindow::tr("sensor reading outside its span");
-        case FaultKind::SensorStuck:
-            return MainWindow::tr("angle sensor stuck");
-        case FaultKind::PressureNotFollowing:
-            return MainWindow::tr("pressure not following its command (leak or stuck valve)");
-        case FaultKind::DeviceReadError:
-            return MainWindow::tr("device read error");
-        case FaultKind::DeviceWriteError:
-            return MainWindow::tr("device write error");
-        case FaultKind::DeviceTimeout:
-            return MainWindow::tr("device too slow (timeout)");
-        case FaultKind::ConsecutiveOverruns:
-            return MainWindow::tr("control loop overruns");
-        case FaultKind::GuiHeartbeatLost:
-            return MainWindow::tr("user interface not responding");
-        case FaultKind::PatientStop:
-            return MainWindow::tr("patient stop button");
-        case FaultKind::EmergencyStop:
-            return MainWindow::tr("emergency stop by the operator");
-        case FaultKind::ChecksFailed:
-            return MainWindow::tr("pre-start checks failed");
     }
     return {};
 }

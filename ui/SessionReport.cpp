@@ -8,6 +8,7 @@
 #include <qwt_text.h>
 
 #include <QApplication>
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QFontMetricsF>
 #include <QJsonArray>
@@ -16,11 +17,15 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSaveFile>
+#include <QTextLayout>
 #include <QThread>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 
+#include "ui/FaultText.h"
 #include "ui/records/RecordStore.h"
 
 namespace softcpm {
@@ -57,15 +62,57 @@ QString localTime(const QDateTime& t) {
                        : QStringLiteral("-");
 }
 
+/// Text laid out in a width with wrapping at word boundaries (or anywhere inside a word that
+/// is wider than the line), so no label or value is ever cut.
+class WrappedText {
+public:
+    WrappedText(const QString& text, const QFont& font, QPaintDevice* device, double width)
+        : m_layout(std::make_unique<QTextLayout>(text, font, device)) {
+        QTextOption option;
+        option.setWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
+        m_layout->setTextOption(option);
+        m_layout->beginLayout();
+        for (QTextLine line = m_layout->createLine(); line.isValid();
+             line = m_layout->createLine()) {
+            line.setLineWidth(width);
+            line.setPosition(QPointF(0, m_height));
+            m_height += line.height();
+        }
+        m_layout->endLayout();
+    }
+    double height() const { return m_height; }
+    void draw(QPainter& painter, QPointF topLeft) const { m_layout->draw(&painter, topLeft); }
+
+private:
+    std::unique_ptr<QTextLayout> m_layout;  ///< QTextLayout cannot be moved; the cell can
+    double m_height = 0;
+};
+
 /// Lays the report out top to bottom on A4 pages, starting a new page when a block does not
-/// fit. Coordinates are device pixels of the PDF writer.
+/// fit. Every page carries a header (patient record number and name, session id and date) and
+/// a footer ("Page N of M"); M comes from a first pass over the same layout. Coordinates are
+/// device pixels of the PDF writer.
 class ReportLayout {
 public:
-    ReportLayout(QPdfWriter& writer, QPainter& painter) : m_writer(writer), m_painter(painter) {
-        m_page = QRectF(QPointF(0, 0), QSizeF(painter.viewport().size()));
-        m_y = 0;
+    ReportLayout(QPdfWriter& writer, QPainter& painter, QString headerLeft, QString headerRight,
+                 int pageCount)
+        : m_writer(writer),
+          m_painter(painter),
+          m_headerLeft(std::move(headerLeft)),
+          m_headerRight(std::move(headerRight)),
+          m_pageCount(pageCount) {
         m_base = QFont(QStringLiteral("DejaVu Sans"));
         m_base.setPointSizeF(9.5);
+        m_small = m_base;
+        m_small.setPointSizeF(8);
+        const QSizeF size(painter.viewport().size());
+        // Header band: two lines (a long name wraps) and a rule; footer band: one line.
+        const double lh = QFontMetricsF(m_small, &m_writer).lineSpacing();
+        const double top = lh * 2.9;
+        const double bottom = lh * 1.8;
+        m_page = QRectF(QPointF(0, top), QSizeF(size.width(), size.height() - top - bottom));
+        m_footerY = size.height() - lh;
+        startPage();
     }
 
     double width() const { return m_page.width(); }
@@ -74,33 +121,29 @@ public:
         f.setPointSizeF(m_base.pointSizeF() * scale);
         return QFontMetricsF(f, &m_writer).lineSpacing();
     }
+    int pageNumber() const { return m_pageNumber; }
 
     void ensure(double height) {
-        if (m_y + height > m_page.height() && m_y > 0) {
+        if (m_y + height > m_page.bottom() && m_y > m_page.top()) {
             newPage();
         }
     }
     void newPage() {
+        drawFooter();
         m_writer.newPage();
-        m_y = 0;
+        startPage();
     }
 
     void title(const QString& text, const QString& subtitle) {
         QFont f = m_base;
         f.setPointSizeF(17);
         f.setBold(true);
-        m_painter.setFont(f);
-        const double h = QFontMetricsF(f, &m_writer).lineSpacing();
         m_painter.setPen(QColor(20, 40, 90));
-        m_painter.drawText(QRectF(0, m_y, width(), h), Qt::AlignLeft | Qt::AlignVCenter, text);
-        m_y += h;
+        block(text, f, 0.0);
         QFont s = m_base;
         s.setPointSizeF(10);
-        m_painter.setFont(s);
         m_painter.setPen(Qt::black);
-        const double sh = QFontMetricsF(s, &m_writer).lineSpacing();
-        m_painter.drawText(QRectF(0, m_y, width(), sh), Qt::AlignLeft | Qt::AlignVCenter, subtitle);
-        m_y += sh * 1.4;
+        block(subtitle, s, 0.4);
     }
 
     void heading(const QString& text) {
@@ -120,89 +163,115 @@ public:
         m_painter.setPen(Qt::black);
     }
 
-    void paragraph(const QString& text) {
-        m_painter.setFont(m_base);
-        const QFontMetricsF fm(m_base, &m_writer);
-        const QRectF bounds =
-            fm.boundingRect(QRectF(0, 0, width(), 1e6), Qt::TextWordWrap | Qt::AlignLeft, text);
-        ensure(bounds.height());
-        m_painter.drawText(QRectF(0, m_y, width(), bounds.height() + 2),
-                           Qt::TextWordWrap | Qt::AlignLeft, text);
-        m_y += bounds.height() + fm.lineSpacing() * 0.3;
+    void paragraph(const QString& text) { block(text, m_base, 0.3); }
+
+    /// A paragraph in a tinted box with a coloured bar: the session's outcome on page 1.
+    void notice(const QString& text, const QColor& colour) {
+        QFont bold = m_base;
+        bold.setPointSizeF(10.5);
+        bold.setBold(true);
+        const double pad = lineHeight() * 0.4;
+        const WrappedText wrapped(text, bold, &m_writer, width() - 4 * pad);
+        const double h = wrapped.height() + 2 * pad;
+        ensure(h);
+        m_painter.fillRect(QRectF(0, m_y, width(), h), colour.lighter(185));
+        m_painter.fillRect(QRectF(0, m_y, pad, h), colour);
+        m_painter.setPen(colour.darker(160));
+        m_painter.setFont(bold);
+        wrapped.draw(m_painter, QPointF(3 * pad, m_y + pad));
+        m_painter.setPen(Qt::black);
+        m_y += h + lineHeight() * 0.4;
     }
 
-    /// Label/value pairs in @p columns columns.
+    /// Label/value pairs in @p columns columns, each label and value wrapped in its cell.
     void grid(const std::vector<std::pair<QString, QString>>& pairs, int columns,
               double labelFraction = 0.6) {
         if (pairs.empty()) {
             paragraph(tr("(none)"));
             return;
         }
-        const QFontMetricsF fm(m_base, &m_writer);
-        const double lh = fm.lineSpacing() * 1.1;
+        const double lh = QFontMetricsF(m_base, &m_writer).lineSpacing();
+        const double rowGap = lh * 0.15;
         const double columnWidth = width() / columns;
         const int rows = static_cast<int>((pairs.size() + columns - 1) / columns);
+        const double gap = QFontMetricsF(m_base, &m_writer).averageCharWidth();
+        const double labelWidth = columnWidth * labelFraction - gap;
+        const double valueWidth = columnWidth * (1.0 - labelFraction) - gap;
         QFont bold = m_base;
         bold.setBold(true);
         for (int r = 0; r < rows; ++r) {
-            ensure(lh);
+            std::vector<std::pair<WrappedText, WrappedText>> cells;
+            cells.reserve(static_cast<std::size_t>(columns));
+            std::vector<int> columnOf;
+            double rowHeight = lh;
             for (int c = 0; c < columns; ++c) {
                 const std::size_t i = static_cast<std::size_t>(c * rows + r);  // down, then across
                 if (i >= pairs.size()) {
                     continue;
                 }
-                const double x = c * columnWidth;
-                m_painter.setFont(m_base);
-                m_painter.setPen(QColor(80, 80, 80));
-                const double gap = fm.averageCharWidth();
-                const double labelWidth = columnWidth * labelFraction - gap;
-                const double valueWidth = columnWidth * (1.0 - labelFraction) - gap;
-                m_painter.drawText(QRectF(x, m_y, labelWidth, lh), Qt::AlignLeft | Qt::AlignVCenter,
-                                   fm.elidedText(pairs[i].first, Qt::ElideRight, labelWidth));
-                m_painter.setFont(bold);
-                m_painter.setPen(Qt::black);
-                m_painter.drawText(QRectF(x + columnWidth * labelFraction, m_y, valueWidth, lh),
-                                   Qt::AlignLeft | Qt::AlignVCenter,
-                                   QFontMetricsF(bold, &m_writer)
-                                       .elidedText(pairs[i].second, Qt::ElideRight, valueWidth));
+                cells.emplace_back(WrappedText(pairs[i].first, m_base, &m_writer, labelWidth),
+                                   WrappedText(pairs[i].second, bold, &m_writer, valueWidth));
+                columnOf.push_back(c);
+                rowHeight = std::max(
+                    {rowHeight, cells.back().first.height(), cells.back().second.height()});
             }
-            m_y += lh;
+            ensure(rowHeight + rowGap);
+            for (std::size_t k = 0; k < cells.size(); ++k) {
+                const double x = columnOf[k] * columnWidth;
+                m_painter.setPen(QColor(80, 80, 80));
+                cells[k].first.draw(m_painter, QPointF(x, m_y));
+                m_painter.setPen(Qt::black);
+                cells[k].second.draw(m_painter, QPointF(x + columnWidth * labelFraction, m_y));
+            }
+            m_y += rowHeight + rowGap;
         }
         m_y += lh * 0.3;
     }
 
-    /// A table with a header row; @p widths are fractions of the page width.
+    /// A table with a header row; @p widths are fractions of the page width. Cells wrap; the
+    /// header row repeats on every page the table covers.
     void table(const QStringList& header, const std::vector<double>& widths,
                const std::vector<QStringList>& rows) {
-        QFont small = m_base;
-        small.setPointSizeF(8);
-        QFont bold = small;
+        QFont bold = m_small;
         bold.setBold(true);
-        const QFontMetricsF fm(small, &m_writer);
-        const double lh = fm.lineSpacing() * 1.15;
-        auto drawRow = [&](const QStringList& cells, const QFont& font, bool shade) {
-            if (shade) {
-                m_painter.fillRect(QRectF(0, m_y, width(), lh), QColor(238, 241, 247));
-            }
-            m_painter.setFont(font);
-            double x = 0;
-            for (int c = 0; c < cells.size() && c < static_cast<int>(widths.size()); ++c) {
-                const double w = widths[static_cast<std::size_t>(c)] * width();
-                m_painter.drawText(
-                    QRectF(x + 6, m_y, w - 12, lh), Qt::AlignLeft | Qt::AlignVCenter,
-                    QFontMetricsF(font, &m_writer).elidedText(cells[c], Qt::ElideRight, w - 12));
-                x += w;
-            }
-            m_y += lh;
+        const double pad = QFontMetricsF(m_small, &m_writer).averageCharWidth();
+        const double lh = QFontMetricsF(m_small, &m_writer).lineSpacing();
+        struct Row {
+            std::vector<WrappedText> cells;
+            double height = 0;
         };
-        ensure(lh * 3);
-        drawRow(header, bold, true);
-        for (std::size_t r = 0; r < rows.size(); ++r) {
-            if (m_y + lh > m_page.height()) {
-                newPage();
-                drawRow(header, bold, true);
+        auto layoutRow = [&](const QStringList& cells, const QFont& font) {
+            Row row;
+            row.height = lh;
+            for (int c = 0; c < cells.size() && c < static_cast<int>(widths.size()); ++c) {
+                row.cells.emplace_back(cells[c], font, &m_writer,
+                                       widths[static_cast<std::size_t>(c)] * width() - 2 * pad);
+                row.height = std::max(row.height, row.cells.back().height());
             }
-            drawRow(rows[r], small, r % 2 == 1);
+            row.height += lh * 0.2;
+            return row;
+        };
+        auto paintRow = [&](const Row& row, bool shade) {
+            if (shade) {
+                m_painter.fillRect(QRectF(0, m_y, width(), row.height), QColor(238, 241, 247));
+            }
+            double x = 0;
+            for (std::size_t c = 0; c < row.cells.size(); ++c) {
+                row.cells[c].draw(m_painter, QPointF(x + pad, m_y + lh * 0.1));
+                x += widths[c] * width();
+            }
+            m_y += row.height;
+        };
+        const Row headerRow = layoutRow(header, bold);
+        ensure(headerRow.height + lh * 2);
+        paintRow(headerRow, true);
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            const Row row = layoutRow(rows[r], m_small);
+            if (m_y + row.height > m_page.bottom()) {
+                newPage();
+                paintRow(headerRow, true);
+            }
+            paintRow(row, r % 2 == 1);
         }
         m_y += lh * 0.5;
     }
@@ -217,15 +286,68 @@ public:
         m_y += height + lineHeight() * 0.5;
     }
 
-    double remaining() const { return m_page.height() - m_y; }
-    double pageHeight() const { return m_page.height(); }
+    double remaining() const { return m_page.bottom() - m_y; }
+
+    /// Draws the last page's footer; call once after the last block.
+    void finish() { drawFooter(); }
 
 private:
+    void block(const QString& text, const QFont& font, double gapLines) {
+        const WrappedText wrapped(text, font, &m_writer, width());
+        ensure(wrapped.height());
+        m_painter.setFont(font);
+        wrapped.draw(m_painter, QPointF(0, m_y));
+        m_y += wrapped.height() + QFontMetricsF(font, &m_writer).lineSpacing() * gapLines;
+    }
+
+    void startPage() {
+        ++m_pageNumber;
+        m_y = m_page.top();
+        // Header: who and which session, on every page, so a loose page can be filed.
+        m_painter.save();
+        m_painter.setFont(m_small);
+        m_painter.setPen(QColor(60, 60, 60));
+        const double lh = QFontMetricsF(m_small, &m_writer).lineSpacing();
+        const double half = width() / 2.0;
+        const QFontMetricsF fm(m_small, &m_writer);
+        // Both halves are short (a record number, a name, an id, a date); a name wider than
+        // its half is wrapped to a second line, which the header band has room for.
+        const WrappedText left(m_headerLeft, m_small, &m_writer, half - fm.averageCharWidth());
+        left.draw(m_painter, QPointF(0, 0));
+        m_painter.drawText(QRectF(half, 0, half, lh), Qt::AlignRight | Qt::AlignVCenter,
+                           m_headerRight);
+        m_painter.setPen(QPen(QColor(170, 170, 170), 1));
+        const double rule = m_page.top() - lh * 0.45;
+        m_painter.drawLine(QPointF(0, rule), QPointF(width(), rule));
+        m_painter.restore();
+    }
+
+    void drawFooter() {
+        m_painter.save();
+        m_painter.setFont(m_small);
+        m_painter.setPen(QColor(60, 60, 60));
+        const double lh = QFontMetricsF(m_small, &m_writer).lineSpacing();
+        m_painter.drawText(QRectF(0, m_footerY, width(), lh), Qt::AlignLeft | Qt::AlignVCenter,
+                           tr("SoftCPM session report"));
+        const QString page = m_pageCount > 0
+                                 ? tr("Page %1 of %2").arg(m_pageNumber).arg(m_pageCount)
+                                 : tr("Page %1").arg(m_pageNumber);
+        m_painter.drawText(QRectF(0, m_footerY, width(), lh), Qt::AlignRight | Qt::AlignVCenter,
+                           page);
+        m_painter.restore();
+    }
+
     QPdfWriter& m_writer;
     QPainter& m_painter;
-    QRectF m_page;
+    QString m_headerLeft;
+    QString m_headerRight;
+    int m_pageCount;
+    int m_pageNumber = 0;
+    QRectF m_page;  ///< the content area between header and footer
+    double m_footerY = 0;
     double m_y = 0;
     QFont m_base;
+    QFont m_small;
 };
 
 struct CurveSpec {
@@ -236,7 +358,7 @@ struct CurveSpec {
 };
 
 /// One QwtPlot with its curves; the plot owns and deletes the items.
-void buildPlot(QwtPlot& plot, const QString& title, const QString& yLabel,
+void buildPlot(QwtPlot& plot, const QString& title, const QString& xLabel, const QString& yLabel,
                const std::vector<CurveSpec>& curves) {
     plot.setAutoFillBackground(true);
     QPalette palette = plot.palette();
@@ -249,7 +371,7 @@ void buildPlot(QwtPlot& plot, const QString& title, const QString& yLabel,
     tf.setBold(true);
     t.setFont(tf);
     plot.setTitle(t);
-    QwtText xt(tr("time (s)"));
+    QwtText xt(xLabel);
     QwtText yt(yLabel);
     QFont af = xt.font();
     af.setPointSizeF(8.5);
@@ -296,12 +418,199 @@ void buildPlot(QwtPlot& plot, const QString& title, const QString& yLabel,
     plot.replot();
 }
 
-std::vector<std::pair<QString, QString>> pairsOf(const QJsonObject& o) {
+/// A value with its unit, "12.3 °", "4 s"; "-" when not finite.
+QString withUnit(double value, int decimals, const QString& unit) {
+    if (!std::isfinite(value)) {
+        return QStringLiteral("-");
+    }
+    const QString text = number(value, decimals);
+    return unit.isEmpty() ? text : text + QChar(0x00A0) + unit;  // no break between them
+}
+
+/// Unit suffixes of snake_case keys (settings, gains), longest first, and how they read.
+struct UnitSuffix {
+    const char* suffix;
+    const char* unit;
+};
+constexpr UnitSuffix kUnitSuffixes[] = {
+    {"_deg_per_s2_per_bar", "°/s² per bar"},
+    {"_bar_per_deg_s", "bar/(°·s)"},
+    {"_bar_s_per_deg", "bar·s/°"},
+    {"_bar_per_deg", "bar/°"},
+    {"_s_per_deg", "s/°"},
+    {"_deg_per_s2", "°/s²"},
+    {"_deg_per_s", "°/s"},
+    {"_deg_per_cycle", "°/cycle"},
+    {"_per_deg", "1/°"},
+    {"_per_s2", "1/s²"},
+    {"_per_s", "1/s"},
+    {"_deg", "°"},
+    {"_bar", "bar"},
+    {"_nm", "N·m"},
+    {"_hz", "Hz"},
+    {"_s", "s"},
+};
+
+/// "reverse_on_load_threshold_nm" -> {"Reverse on load threshold", "N·m"}: the key in words
+/// (first letter capital) and the unit its suffix names (empty when none).
+std::pair<QString, QString> keyInWords(const QString& key) {
+    QString stem = key;
+    QString unit;
+    for (const UnitSuffix& u : kUnitSuffixes) {
+        if (stem.endsWith(QLatin1String(u.suffix)) && stem.size() > int(qstrlen(u.suffix))) {
+            stem.chop(int(qstrlen(u.suffix)));
+            unit = QString::fromUtf8(u.unit);
+            break;
+        }
+    }
+    stem.replace(QLatin1Char('_'), QLatin1Char(' '));
+    if (!stem.isEmpty()) {
+        stem[0] = stem[0].toUpper();
+    }
+    return {stem, unit};
+}
+
+/// A JSON number with up to four significant decimals, trailing zeros dropped (a gain of
+/// 0.0025 stays 0.0025, a speed of 10 stays 10).
+QString compactNumber(double v) {
+    if (!std::isfinite(v)) {
+        return QStringLiteral("-");
+    }
+    if (v == std::floor(v) && std::abs(v) < 1e15) {
+        return QLocale::c().toString(v, 'f', 0);
+    }
+    const double magnitude = std::abs(v);
+    const int decimals = magnitude >= 100 ? 1 : magnitude >= 1 ? 3 : magnitude >= 0.01 ? 4 : 6;
+    QString text = QLocale::c().toString(v, 'f', decimals);
+    while (text.endsWith(QLatin1Char('0'))) {
+        text.chop(1);
+    }
+    if (text.endsWith(QLatin1Char('.'))) {
+        text.chop(1);
+    }
+    return text;
+}
+
+/// Every key of @p o in words with its value and unit (settings and gains).
+std::vector<std::pair<QString, QString>> pairsInWords(const QJsonObject& o) {
     std::vector<std::pair<QString, QString>> pairs;
     for (auto it = o.begin(); it != o.end(); ++it) {
-        pairs.emplace_back(it.key(), jsonValueText(it.value()));
+        const auto [label, unit] = keyInWords(it.key());
+        QString value = it.value().isDouble() ? compactNumber(it.value().toDouble())
+                                              : jsonValueText(it.value());
+        if (it.value().isDouble() && !unit.isEmpty()) {
+            value += QChar(0x00A0) + unit;
+        }
+        pairs.emplace_back(label, value);
     }
     return pairs;
+}
+
+/// The session metrics by their human names, with units and rounded to what they mean;
+/// keys this table does not know are shown in words after the known ones.
+std::vector<std::pair<QString, QString>> metricPairs(const QJsonObject& metrics) {
+    struct Metric {
+        const char* key;
+        QString label;
+        QString unit;
+        int decimals;
+    };
+    const Metric known[] = {
+        {"running_s", tr("Time in motion"), QStringLiteral("s"), 1},
+        {"cycles_done", tr("Cycles completed"), QString(), 0},
+        {"min_angle_deg", tr("Smallest angle"), QStringLiteral("°"), 1},
+        {"max_angle_deg", tr("Largest angle"), QStringLiteral("°"), 1},
+        {"range_reached_deg", tr("Range of motion reached"), QStringLiteral("°"), 1},
+        {"rms_error_deg", tr("Tracking error (RMS)"), QStringLiteral("°"), 2},
+        {"max_abs_error_deg", tr("Largest tracking error"), QStringLiteral("°"), 2},
+        {"peak_load_nm", tr("Peak load torque"), QStringLiteral("N·m"), 2},
+        {"mean_abs_load_nm", tr("Mean load torque (absolute)"), QStringLiteral("N·m"), 2},
+        {"reverse_on_load_count", tr("Reversals on load"), QString(), 0},
+        {"patient_stops", tr("Patient stops"), QString(), 0},
+        {"faults", tr("Faults"), QString(), 0},
+        {"samples", tr("Samples (1 kHz)"), QString(), 0},
+    };
+    std::vector<std::pair<QString, QString>> pairs;
+    QJsonObject rest = metrics;
+    rest.remove(QStringLiteral("duration_s"));  // the session block gives it, with its clock
+    for (const Metric& m : known) {
+        const QString key = QLatin1String(m.key);
+        if (!metrics.contains(key)) {
+            continue;
+        }
+        const QJsonValue v = metrics.value(key);
+        pairs.emplace_back(m.label, v.isDouble() ? withUnit(v.toDouble(), m.decimals, m.unit)
+                                                 : QStringLiteral("-"));
+        rest.remove(key);
+    }
+    if (rest.contains(QStringLiteral("final_state"))) {
+        pairs.emplace_back(tr("Final state"), rest.value(QStringLiteral("final_state")).toString());
+        rest.remove(QStringLiteral("final_state"));
+    }
+    for (auto& pair : pairsInWords(rest)) {
+        pairs.push_back(std::move(pair));
+    }
+    return pairs;
+}
+
+/// The event's value with the unit its kind carries: fault units from the supervisor, torque
+/// for a reverse on load; empty when the event has no measurement.
+QString eventValue(const RecordedEvent& e, double value) {
+    if (!std::isfinite(value)) {
+        return {};
+    }
+    QString unit;
+    if (const std::optional<FaultKind> fault = faultKindFromName(e.cause)) {
+        unit = faultValueUnit(*fault, e.channel);
+    }
+    if (e.kind == QLatin1String(eventKindName(EventKind::ReverseOnLoad))) {
+        unit = QStringLiteral("N·m");
+    }
+    return withUnit(value, 3, unit);
+}
+
+/// The outcome in words for page 1: completed, stopped, interrupted, or aborted with the cause,
+/// its session time and the measurement against its limit.
+QString outcomeText(const SessionReportData& data, QColor* colour) {
+    const SessionRecord& s = data.session;
+    *colour = QColor(30, 120, 60);
+    switch (s.status) {
+        case SessionStatus::Completed:
+            return tr("Completed as planned.");
+        case SessionStatus::Stopped:
+            *colour = QColor(150, 110, 0);
+            return tr("Stopped before the plan was completed.");
+        case SessionStatus::Interrupted:
+            *colour = QColor(170, 80, 0);
+            return tr(
+                "Interrupted: the program ended while the session was recorded; the record "
+                "ends with the last samples saved.");
+        case SessionStatus::Running:
+            *colour = QColor(150, 110, 0);
+            return tr("Still running when this report was written.");
+        case SessionStatus::Aborted:
+            break;
+    }
+    *colour = QColor(180, 30, 30);
+    const QString fault = QLatin1String(eventKindName(EventKind::Fault));
+    for (const RecordedEvent& e : data.events) {
+        if (e.kind != fault) {
+            continue;
+        }
+        const std::optional<FaultKind> kind = faultKindFromName(e.cause);
+        const QString cause = kind ? faultText(*kind) : e.cause;
+        QString text = tr("Aborted at %1 s of session time: %2.").arg(number(e.timeS, 1), cause);
+        const QString value = eventValue(e, e.value);
+        const QString limit = eventValue(e, e.limit);
+        if (!value.isEmpty() && !limit.isEmpty()) {
+            text += QLatin1Char(' ') + tr("Measured %1, limit %2.").arg(value, limit);
+        } else if (!value.isEmpty()) {
+            text += QLatin1Char(' ') + tr("Measured %1.").arg(value);
+        }
+        text += QLatin1Char(' ') + tr("The machine went to the safe state.");
+        return text;
+    }
+    return tr("Aborted: the machine went to the safe state (no fault event recorded).");
 }
 
 }  // namespace
@@ -395,6 +704,171 @@ SessionReportData loadSessionReportData(Database& db, qint64 sessionId) {
 
 // --- rendering ------------------------------------------------------------------------------
 
+namespace {
+
+/// Paints every page of the report; returns the number of pages. @p pageCount is what the
+/// footers say ("Page N of M"); 0 on the first, counting pass.
+int paintReport(const SessionReportData& data, QPdfWriter& writer, QPainter& painter,
+                int pageCount) {
+    const SessionRecord& s = data.session;
+    const QString date = s.startedAt.isValid()
+                             ? s.startedAt.toUTC().toString(QStringLiteral("yyyy-MM-dd"))
+                             : QStringLiteral("-");
+    const QString who =
+        data.patient ? tr("Patient %1: %2").arg(data.patient->recordNumber, data.patient->name)
+                     : tr("No patient (simulation training)");
+    ReportLayout layout(writer, painter, who, tr("Session %1, %2").arg(s.id).arg(date), pageCount);
+
+    const double sessionTimeS = s.metrics.value(QStringLiteral("duration_s")).toDouble(NAN);
+    const double wallS =
+        s.endedAt.isValid() ? s.startedAt.msecsTo(s.endedAt) / 1000.0 : std::nan("");
+    layout.title(tr("SoftCPM session report"),
+                 tr("Session %1, %2, started %3")
+                     .arg(s.id)
+                     .arg(sessionStatusName(s.status), localTime(s.startedAt)));
+    QColor outcomeColour;
+    layout.notice(outcomeText(data, &outcomeColour), outcomeColour);
+
+    layout.heading(tr("Session"));
+    QString device = s.device;
+    if (s.simulation && !device.contains(QLatin1String("SIMULATION"))) {
+        device += tr(" (SIMULATION)");
+    }
+    // A simulation runs faster than the clock: its own time and the wall clock differ, so
+    // both are given, each labelled. On hardware the two agree.
+    std::vector<std::pair<QString, QString>> session = {
+        {tr("Status"), sessionStatusName(s.status)},
+        {tr("Started (wall clock)"), localTime(s.startedAt)},
+        {tr("Ended (wall clock)"), localTime(s.endedAt)},
+    };
+    if (s.simulation) {
+        session.emplace_back(tr("Session time (simulated)"), withUnit(sessionTimeS, 1, "s"));
+        session.emplace_back(tr("Wall-clock time"), withUnit(wallS, 1, "s"));
+    } else {
+        session.emplace_back(tr("Duration (wall clock)"), withUnit(wallS, 1, "s"));
+    }
+    session.insert(session.end(),
+                   {{tr("Samples"), QString::number(data.samples)},
+                    {tr("Device"), device},
+                    {tr("Station"), s.station},
+                    {tr("User"), data.userName.isEmpty() ? data.userLogin
+                                                         : QStringLiteral("%1 (%2)").arg(
+                                                               data.userName, data.userLogin)},
+                    {tr("Program version"), s.programVersion}});
+    layout.grid(session, 1, 0.3);
+
+    layout.heading(tr("Patient"));
+    if (data.patient) {
+        const Patient& p = *data.patient;
+        layout.grid({{tr("Record number"), p.recordNumber},
+                     {tr("Name"), p.name},
+                     {tr("Date of birth"), p.dateOfBirth.toString(Qt::ISODate)},
+                     {tr("Joint"), p.joint},
+                     {tr("Side"), p.side}},
+                    2, 0.3);
+        if (!p.notes.isEmpty()) {
+            layout.paragraph(tr("Notes: %1").arg(p.notes));
+        }
+    } else {
+        layout.paragraph(tr("No patient: a simulation training session."));
+    }
+
+    layout.heading(tr("Prescription"));
+    if (data.prescription) {
+        const Prescription& p = *data.prescription;
+        layout.grid(
+            {{tr("Range"),
+              tr("%1 to %2").arg(withUnit(p.lowerDeg, 1, "°"), withUnit(p.upperDeg, 1, "°"))},
+             {tr("Maximum speed"), withUnit(p.maxSpeedDegPerS, 1, "°/s")},
+             {tr("Session time"), withUnit(p.sessionMinutes, 0, "min")},
+             {tr("Valid from"), p.validFrom.toString(Qt::ISODate)}},
+            2, 0.4);
+    } else {
+        const QJsonObject& c = s.cpmSettings;
+        auto degrees = [&](const char* key, const char* unit) {
+            return withUnit(c.value(QLatin1String(key)).toDouble(NAN), 1, unit);
+        };
+        layout.paragraph(tr("No prescription on record; the session's limits: %1 to %2, at most "
+                            "%3.")
+                             .arg(degrees("prescribed_lower_deg", "°"),
+                                  degrees("prescribed_upper_deg", "°"),
+                                  degrees("prescribed_max_speed_deg_per_s", "°/s")));
+    }
+
+    layout.heading(tr("Results"));
+    layout.grid(metricPairs(s.metrics), 2, 0.55);
+
+    layout.heading(tr("CPM settings"));
+    layout.grid(pairsInWords(s.cpmSettings), 2, 0.65);
+
+    layout.heading(tr("Controller %1%2")
+                       .arg(s.controllerKind, s.gainSetName.isEmpty()
+                                                  ? QString()
+                                                  : tr(" (gain set \"%1\")").arg(s.gainSetName)));
+    layout.grid(pairsInWords(s.gains), 2, 0.55);
+
+    layout.newPage();
+    layout.heading(tr("Tracking and pressures"));
+    const QString timeAxis =
+        s.simulation ? tr("session time, simulated (s)") : tr("session time (s)");
+    const double plotHeight = (layout.remaining() - layout.lineHeight() * 3) / 3.0;
+    {
+        QwtPlot plot;
+        buildPlot(plot, tr("Angle and reference"), timeAxis, tr("angle (°)"),
+                  {{tr("reference"), &data.reference, QColor(120, 120, 120), true},
+                   {tr("measured angle"), &data.angle, QColor(0, 90, 200), false}});
+        layout.plot(plot, plotHeight);
+    }
+    {
+        QwtPlot plot;
+        buildPlot(plot, tr("Tracking error"), timeAxis, tr("error (°)"),
+                  {{tr("angle - reference"), &data.error, QColor(200, 40, 40), false}});
+        layout.plot(plot, plotHeight);
+    }
+    {
+        QwtPlot plot;
+        buildPlot(plot, tr("Muscle pressures"), timeAxis, tr("pressure (bar)"),
+                  {{tr("muscle A"), &data.pressureA, QColor(0, 140, 70), false},
+                   {tr("muscle B"), &data.pressureB, QColor(200, 120, 0), false}});
+        layout.plot(plot, plotHeight);
+    }
+
+    layout.newPage();
+    layout.heading(tr("Events (%1)").arg(data.events.size()));
+    std::vector<QStringList> rows;
+    rows.reserve(data.events.size());
+    for (const RecordedEvent& e : data.events) {
+        const QString states = e.fromState == e.toState
+                                   ? e.toState
+                                   : QStringLiteral("%1 -> %2").arg(e.fromState, e.toState);
+        const std::optional<FaultKind> fault = faultKindFromName(e.cause);
+        const QString cause = e.cause == QLatin1String("none") ? QString()
+                              : fault                          ? faultText(*fault)
+                                                               : e.cause;
+        rows.push_back({withUnit(e.timeS, 3, "s"), keyInWords(e.kind).first, cause, states,
+                        eventValue(e, e.value), eventValue(e, e.limit), QString::number(e.channel),
+                        e.detail});
+    }
+    layout.paragraph(s.simulation ? tr("Times are session time from the start, simulated "
+                                       "(faster than the wall clock).")
+                                  : tr("Times are session time from the start."));
+    layout.table({tr("time"), tr("event"), tr("cause"), tr("state"), tr("value"), tr("limit"),
+                  tr("ch."), tr("detail")},
+                 {0.1, 0.13, 0.22, 0.15, 0.1, 0.1, 0.05, 0.15}, rows);
+    layout.finish();
+    return layout.pageNumber();
+}
+
+void setUpWriter(QPdfWriter& writer, qint64 sessionId) {
+    writer.setResolution(300);
+    writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
+                                     QMarginsF(15, 12, 15, 12), QPageLayout::Millimeter));
+    writer.setTitle(tr("SoftCPM session %1").arg(sessionId));
+    writer.setCreator(QStringLiteral("SoftCPM"));
+}
+
+}  // namespace
+
 bool renderSessionReportPdf(const SessionReportData& data, const QString& path, QString* error) {
     auto fail = [&](const QString& message) {
         if (error != nullptr) {
@@ -405,139 +879,34 @@ bool renderSessionReportPdf(const SessionReportData& data, const QString& path, 
     if (qobject_cast<QApplication*>(QCoreApplication::instance()) == nullptr) {
         return fail(tr("the PDF report needs a QApplication (Qwt plots are widgets)"));
     }
+    // First pass into memory, only to learn the page count for the footers.
+    int pageCount = 0;
+    {
+        QBuffer scratch;
+        scratch.open(QIODevice::WriteOnly);
+        QPdfWriter writer(&scratch);
+        setUpWriter(writer, data.session.id);
+        QPainter painter;
+        if (!painter.begin(&writer)) {
+            return fail(tr("%1: the PDF cannot be started").arg(path));
+        }
+        pageCount = paintReport(data, writer, painter, 0);
+        painter.end();
+    }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
         return fail(tr("%1: cannot be written: %2").arg(path, file.errorString()));
     }
-    const SessionRecord& s = data.session;
     {
         QPdfWriter writer(&file);
-        writer.setResolution(300);
-        writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
-                                         QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter));
-        writer.setTitle(tr("SoftCPM session %1").arg(s.id));
-        writer.setCreator(QStringLiteral("SoftCPM"));
+        setUpWriter(writer, data.session.id);
         QPainter painter;
         if (!painter.begin(&writer)) {
             return fail(tr("%1: the PDF cannot be started").arg(path));
         }
         painter.setRenderHint(QPainter::Antialiasing, true);
         painter.setRenderHint(QPainter::TextAntialiasing, true);
-        ReportLayout layout(writer, painter);
-
-        const double durationS =
-            s.metrics.value(QStringLiteral("duration_s"))
-                .toDouble(s.endedAt.isValid() ? s.startedAt.msecsTo(s.endedAt) / 1000.0 : 0.0);
-        layout.title(tr("SoftCPM session report"),
-                     tr("Session %1 - %2 - %3")
-                         .arg(s.id)
-                         .arg(sessionStatusName(s.status), localTime(s.startedAt)));
-        layout.heading(tr("Session"));
-        QString device = s.device;
-        if (s.simulation && !device.contains(QLatin1String("SIMULATION"))) {
-            device += tr(" (SIMULATION)");
-        }
-        layout.grid({{tr("Status"), sessionStatusName(s.status)},
-                     {tr("Started"), localTime(s.startedAt)},
-                     {tr("Ended"), localTime(s.endedAt)},
-                     {tr("Duration"), tr("%1 s").arg(number(durationS, 1))},
-                     {tr("Samples"), QString::number(data.samples)},
-                     {tr("Device"), device},
-                     {tr("Station"), s.station},
-                     {tr("User"), data.userName.isEmpty() ? data.userLogin
-                                                          : QStringLiteral("%1 (%2)").arg(
-                                                                data.userName, data.userLogin)},
-                     {tr("Program version"), s.programVersion}},
-                    2, 0.3);
-
-        layout.heading(tr("Patient"));
-        if (data.patient) {
-            const Patient& p = *data.patient;
-            layout.grid({{tr("Record number"), p.recordNumber},
-                         {tr("Name"), p.name},
-                         {tr("Born"), p.dateOfBirth.toString(Qt::ISODate)},
-                         {tr("Joint"), p.joint},
-                         {tr("Side"), p.side}},
-                        3);
-            if (!p.notes.isEmpty()) {
-                layout.paragraph(tr("Notes: %1").arg(p.notes));
-            }
-        } else {
-            layout.paragraph(tr("No patient: a simulation training session."));
-        }
-
-        layout.heading(tr("Prescription"));
-        if (data.prescription) {
-            const Prescription& p = *data.prescription;
-            layout.grid({{tr("Range"),
-                          tr("%1 .. %2 deg").arg(number(p.lowerDeg, 1), number(p.upperDeg, 1))},
-                         {tr("Maximum speed"), tr("%1 deg/s").arg(number(p.maxSpeedDegPerS, 1))},
-                         {tr("Session time"), tr("%1 min").arg(number(p.sessionMinutes, 0))},
-                         {tr("Valid from"), p.validFrom.toString(Qt::ISODate)}},
-                        2);
-        } else {
-            const QJsonObject& c = s.cpmSettings;
-            layout.paragraph(
-                tr("No prescription on record; the session's limits: %1 .. %2 deg, at most "
-                   "%3 deg/s.")
-                    .arg(jsonValueText(c.value(QStringLiteral("prescribed_lower_deg"))),
-                         jsonValueText(c.value(QStringLiteral("prescribed_upper_deg"))),
-                         jsonValueText(c.value(QStringLiteral("prescribed_max_speed_deg_per_s")))));
-        }
-
-        layout.heading(tr("Metrics"));
-        layout.grid(pairsOf(s.metrics), 3);
-
-        layout.heading(tr("CPM settings"));
-        layout.grid(pairsOf(s.cpmSettings), 2, 0.7);
-
-        layout.heading(
-            tr("Controller %1%2")
-                .arg(s.controllerKind, s.gainSetName.isEmpty()
-                                           ? QString()
-                                           : tr(" (gain set \"%1\")").arg(s.gainSetName)));
-        layout.grid(pairsOf(s.gains), 2, 0.7);
-
-        layout.newPage();
-        layout.heading(tr("Tracking and pressures"));
-        const double plotHeight = (layout.remaining() - layout.lineHeight() * 3) / 3.0;
-        {
-            QwtPlot plot;
-            buildPlot(plot, tr("Angle and reference"), tr("angle (deg)"),
-                      {{tr("reference"), &data.reference, QColor(120, 120, 120), true},
-                       {tr("measured angle"), &data.angle, QColor(0, 90, 200), false}});
-            layout.plot(plot, plotHeight);
-        }
-        {
-            QwtPlot plot;
-            buildPlot(plot, tr("Tracking error"), tr("error (deg)"),
-                      {{tr("angle - reference"), &data.error, QColor(200, 40, 40), false}});
-            layout.plot(plot, plotHeight);
-        }
-        {
-            QwtPlot plot;
-            buildPlot(plot, tr("Muscle pressures"), tr("pressure (bar)"),
-                      {{tr("muscle A"), &data.pressureA, QColor(0, 140, 70), false},
-                       {tr("muscle B"), &data.pressureB, QColor(200, 120, 0), false}});
-            layout.plot(plot, plotHeight);
-        }
-
-        layout.newPage();
-        layout.heading(tr("Events (%1)").arg(data.events.size()));
-        std::vector<QStringList> rows;
-        rows.reserve(data.events.size());
-        for (const RecordedEvent& e : data.events) {
-            const QString states = e.fromState == e.toState
-                                       ? e.toState
-                                       : QStringLiteral("%1 -> %2").arg(e.fromState, e.toState);
-            rows.push_back({number(e.timeS, 3), e.kind,
-                            e.cause == QLatin1String("none") ? QString() : e.cause, states,
-                            number(e.value, 3), number(e.limit, 3), QString::number(e.channel),
-                            e.detail});
-        }
-        layout.table({tr("time (s)"), tr("event"), tr("cause"), tr("state"), tr("value"),
-                      tr("limit"), tr("channel"), tr("detail")},
-                     {0.09, 0.15, 0.17, 0.17, 0.09, 0.09, 0.07, 0.17}, rows);
+        paintReport(data, writer, painter, pageCount);
         painter.end();
     }
     if (!file.commit()) {

@@ -233,10 +233,17 @@ void SessionsPage::reload() {
         m_table->setItem(
             row, kPatientColumn,
             new QTableWidgetItem(s.patientId == 0 ? tr("training") : recordNumbers[s.patientId]));
-        const qint64 seconds = s.endedAt.isValid() ? s.startedAt.secsTo(s.endedAt) : -1;
-        m_table->setItem(
-            row, kDurationColumn,
-            new QTableWidgetItem(seconds >= 0 ? formatDuration(seconds) : tr("running")));
+        // A simulation runs faster than the clock: its duration is the session's own time
+        // (what the report and the metrics say), labelled, with the wall clock beside it.
+        const qint64 wallS = s.endedAt.isValid() ? s.startedAt.secsTo(s.endedAt) : -1;
+        const double sessionS = s.metrics.value(QStringLiteral("duration_s")).toDouble(-1.0);
+        auto* duration = new QTableWidgetItem(wallS >= 0 ? formatDuration(wallS) : tr("running"));
+        if (wallS >= 0 && s.simulation && sessionS >= 0.0) {
+            duration->setText(tr("%1 (simulated)").arg(formatDuration(qRound64(sessionS))));
+            duration->setToolTip(
+                tr("Session time in the simulation; wall clock %1").arg(formatDuration(wallS)));
+        }
+        m_table->setItem(row, kDurationColumn, duration);
         const auto login = logins.find(s.userId);
         m_table->setItem(row, kUserColumn,
                          new QTableWidgetItem(login != logins.end() ? login->second
