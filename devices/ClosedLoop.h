@@ -1,8 +1,9 @@
 #pragma once
 /// @file ClosedLoop.h
 /// One controller, one reference and one joint device in a loop, tick by tick. Used in
-/// lock-step by the CLI, the tests and the benchmarks; the real-time engine drives the same
-/// ClosedLoopStepper from its 1 kHz thread.
+/// lock-step by the CLI's scenario runs, the tests and the benchmarks. ControlEngine does not
+/// use it: its tick adds the session state machine, the safety supervisor and the rings around
+/// the same read, control, write sequence.
 
 #include <string>
 #include <vector>

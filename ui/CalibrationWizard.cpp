@@ -544,7 +544,6 @@ bool CalibrationWizard::save() {
                               .arg(QString::fromUtf8(e.what()));
         }
     }
-    emit saved(m_channel, *fresh);
     return true;
 }
 

@@ -86,8 +86,6 @@ public:
 signals:
     /// A capture finished (ok false: the device gave no raw reading; see lastError()).
     void captureFinished(int point, bool ok);
-    /// The calibration was saved.
-    void saved(softcpm::CalibrationChannel channel, softcpm::LinearCalibration calibration);
 
 protected:
     void changeEvent(QEvent* event) override;

@@ -65,7 +65,6 @@ bool LanguageManager::setLanguage(const QString& code) {
     if (m_translator) QCoreApplication::installTranslator(m_translator.get());
     m_language = code;
     QSettings().setValue(QLatin1String(kSettingsKey), code);
-    emit languageChanged(code);
     return true;
 }
 

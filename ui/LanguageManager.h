@@ -34,9 +34,6 @@ public:
     QString savedLanguage() const;
     QString language() const { return m_language; }
 
-signals:
-    void languageChanged(const QString& code);
-
 private:
     std::unique_ptr<QTranslator> m_translator;
     std::unique_ptr<QTranslator> m_qtTranslator;

@@ -103,9 +103,7 @@ public:
     LivePlot* anglePlot() const { return m_anglePlot; }
     LivePlot* errorPlot() const { return m_errorPlot; }
     LivePlot* pressurePlot() const { return m_pressurePlot; }
-    LivePlot* controlPlot() const { return m_controlPlot; }
     LivePlot* slidingPlot() const { return m_slidingPlot; }
-    LivePlot* fHatPlot() const { return m_fHatPlot; }
     LivePlot* activationPlot() const { return m_activationPlot; }
     std::vector<LivePlot*> plots() const;
 

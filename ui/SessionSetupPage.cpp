@@ -833,7 +833,6 @@ void SessionSetupPage::revalidate() {
         m_summary->setText(text);
     }
     m_start->setAccessibleDescription(m_start->toolTip());
-    emit validityChanged(valid);
 }
 
 QString SessionSetupPage::firstProblem() const {

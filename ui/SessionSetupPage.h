@@ -71,10 +71,6 @@ public slots:
     /// Validates and starts the session through ctx.session(). False when refused.
     bool startSession();
 
-signals:
-    /// Emitted after every revalidation (tests and the main window's status).
-    void validityChanged(bool valid);
-
 protected:
     void changeEvent(QEvent* event) override;
     void showEvent(QShowEvent* event) override;

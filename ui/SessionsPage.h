@@ -52,7 +52,6 @@ public:
     QString statusText() const;
     /// True when the last background job ran on a thread other than the GUI thread (tests).
     bool lastJobRanOffGuiThread() const { return m_lastJobOffGuiThread; }
-    ProgressView* progressView() const { return m_progress; }
     /// The replay window opened last (nullptr when closed or none).
     ReplayPlotWindow* replayWindow() const { return m_replay; }
 

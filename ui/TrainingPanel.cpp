@@ -174,8 +174,6 @@ void TrainingPanel::setPulse(double torqueNm, double durationS) {
     m_duration->setValue(durationS);
 }
 
-void TrainingPanel::setAngleOffsetDeg(double offsetDeg) { m_offset->setValue(offsetDeg); }
-
 QString TrainingPanel::patientLabel(const QString& id) {
     if (id == QLatin1String("typical")) {
         return tr("typical limb");

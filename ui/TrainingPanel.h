@@ -59,9 +59,8 @@ public:
     /// Injects @p action into the running simulated session. False (and a log line saying why)
     /// when nothing runs or the device is not simulated. GUI thread.
     bool inject(TrainingAction action);
-    /// Torque and duration of the next pulse (N*m, s); offset of the angle-offset fault (deg).
+    /// Torque and duration of the next pulse (N*m, s).
     void setPulse(double torqueNm, double durationS);
-    void setAngleOffsetDeg(double offsetDeg);
 
     /// The log, oldest first. GUI thread.
     QStringList logLines() const { return m_log; }

@@ -196,14 +196,6 @@ void TuningPanel::setControllerKind(const QString& kind) {
     }
 }
 
-QStringList TuningPanel::parameterNames() const {
-    QStringList names;
-    for (const auto& spec : m_specs) {
-        names << QString::fromStdString(spec.name);
-    }
-    return names;
-}
-
 int TuningPanel::rowOf(const QString& name) const {
     for (std::size_t i = 0; i < m_specs.size(); ++i) {
         if (QString::fromStdString(m_specs[i].name) == name) {

@@ -37,8 +37,6 @@ public:
     /// Shows the parameters of @p kind (one of the factory's kinds). GUI thread.
     void setControllerKind(const QString& kind);
 
-    /// The names of the rows, in table order. GUI thread.
-    QStringList parameterNames() const;
     /// The value in the editor of @p name (NaN for an unknown name). GUI thread.
     double editedValue(const QString& name) const;
     /// Puts @p value into the editor of @p name (bounded to its range, like typing). GUI thread.
