@@ -506,16 +506,18 @@ private slots:
         struct Column {
             double firstX, lastX, lowY, highY;
         };
-        std::map<int, Column> expected;
-        for (const QPointF& p : slice) {
-            if (std::isnan(p.y())) {
-                continue;
-            }
+        auto addToColumn = [&](std::map<int, Column>& columns, QPointF p) {
             const int pixel = qRound(xMap.transform(p.x()));
-            auto [it, inserted] = expected.try_emplace(pixel, Column{p.x(), p.x(), p.y(), p.y()});
+            auto [it, inserted] = columns.try_emplace(pixel, Column{p.x(), p.x(), p.y(), p.y()});
             it->second.lastX = p.x();
             it->second.lowY = std::min(it->second.lowY, p.y());
             it->second.highY = std::max(it->second.highY, p.y());
+        };
+        std::map<int, Column> expected;
+        for (const QPointF& p : slice) {
+            if (!std::isnan(p.y())) {
+                addToColumn(expected, p);
+            }
         }
         std::map<int, Column> got;
         double previousX = -1.0;
@@ -528,11 +530,7 @@ private slots:
                 ++nanCount;
                 continue;
             }
-            const int pixel = qRound(xMap.transform(p.x()));
-            auto [it, inserted] = got.try_emplace(pixel, Column{p.x(), p.x(), p.y(), p.y()});
-            it->second.lastX = p.x();
-            it->second.lowY = std::min(it->second.lowY, p.y());
-            it->second.highY = std::max(it->second.highY, p.y());
+            addToColumn(got, p);
         }
         QCOMPARE(nanCount, 1);
         QCOMPARE(got.size(), expected.size());

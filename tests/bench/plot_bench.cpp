@@ -224,21 +224,15 @@ void BM_PanelCanvasDraw(benchmark::State& state) {
     state.counters["p90_ms"] = percentile(ms, 0.9);
     state.counters["points_in_view"] = pointsInView(*fixture.panel);
 }
-// {engineer plots, decimation}: each pair decimated and not, measured in the same run.
-BENCHMARK(BM_PanelCanvasDraw)
-    ->Args({0, 1})
-    ->Args({0, 0})
-    ->Args({1, 1})
-    ->Args({1, 0})
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(3.0);
-BENCHMARK(BM_PanelReplot)
-    ->Args({0, 1})
-    ->Args({0, 0})
-    ->Args({1, 1})
-    ->Args({1, 0})
-    ->Unit(benchmark::kMillisecond)
-    ->MinTime(3.0);
+/// {engineer plots, decimation}: each panel decimated and not, measured in the same run.
+void decimationPairs(benchmark::internal::Benchmark* b) {
+    for (const int engineer : {0, 1}) {
+        b->Args({engineer, 1})->Args({engineer, 0});
+    }
+    b->Unit(benchmark::kMillisecond)->MinTime(3.0);
+}
+BENCHMARK(BM_PanelCanvasDraw)->Apply(decimationPairs);
+BENCHMARK(BM_PanelReplot)->Apply(decimationPairs);
 
 void BM_PanelFrame(benchmark::State& state) {
     Fixture fixture(state.range(0) != 0);
