@@ -124,7 +124,15 @@ DemoUsers createDemoRecords(RecordStore& store) {
 /// The --screenshots run: returns the exit code.
 int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, const QDir& dir) {
     bool ok = true;
-    window.resize(1680, 1050);  // a common clinic monitor
+    // A common clinic monitor, or SOFTCPM_SCREENSHOT_SIZE=WxH (scripts/screenshots.sh also
+    // takes every screen at 1366x768, the smallest laptop screen the pages must fit).
+    QSize size(1680, 1050);
+    const QStringList requested =
+        qEnvironmentVariable("SOFTCPM_SCREENSHOT_SIZE").split(QLatin1Char('x'));
+    if (requested.size() == 2 && requested[0].toInt() >= 640 && requested[1].toInt() >= 480) {
+        size = QSize(requested[0].toInt(), requested[1].toInt());
+    }
+    window.resize(size);
     ctx.setUser(demo.engineer);
     settle(200);
 

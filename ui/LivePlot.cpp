@@ -170,9 +170,9 @@ void LivePlot::setCurveTitle(int index, const QString& title) {
     m_curves.at(static_cast<std::size_t>(index)).curve->setTitle(title);
 }
 
-void LivePlot::showLegend() {
+void LivePlot::showLegend(Qt::Alignment alignment) {
     auto* legend = new QwtPlotLegendItem();
-    legend->setAlignmentInCanvas(Qt::AlignTop | Qt::AlignRight);
+    legend->setAlignmentInCanvas(alignment);
     legend->setMaxColumns(0);  // one row
     legend->setBackgroundMode(QwtPlotLegendItem::LegendBackground);
     legend->setBackgroundBrush(QColor(255, 255, 255, 230));

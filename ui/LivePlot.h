@@ -86,8 +86,9 @@ public:
     /// Unit appended to values in the cursor readout, e.g. "°" or " bar". GUI thread.
     void setValueUnit(const QString& unit) { m_valueUnit = unit; }
 
-    /// Shows a legend with line samples in the top right corner of the canvas. GUI thread.
-    void showLegend();
+    /// Shows a legend with line samples inside the canvas at @p alignment (top right unless a
+    /// limit line's label sits there). GUI thread.
+    void showLegend(Qt::Alignment alignment = Qt::AlignTop | Qt::AlignRight);
 
     /// Fixes the y axis to [@p minimum, @p maximum] with major ticks every @p step (0: Qwt
     /// chooses), when autoscale is off. GUI thread.

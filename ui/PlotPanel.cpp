@@ -270,7 +270,8 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
     m_anglePlot = makePlot("anglePlot", 3, 7);
     m_anglePlot->addCurve(QString(), kReferenceColor, kLiveWidth, true);
     m_anglePlot->addCurve(QString(), kMeasuredColor, kLiveWidth);
-    m_anglePlot->showLegend();
+    // Top centre: the corners carry the range limits' labels (setRangeLimits()).
+    m_anglePlot->showLegend(Qt::AlignTop | Qt::AlignHCenter);
     m_anglePlot->setFixedYRange(-kMaxAngleAxisDeg, kMaxAngleAxisDeg);
     m_anglePlot->setValueUnit(QStringLiteral("°"));
     m_anglePlot->setEventLabelsVisible(true);

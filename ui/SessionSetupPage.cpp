@@ -261,6 +261,9 @@ void SessionSetupPage::buildUi() {
     // --- preview, summary, start ---
     m_preview = new MotionPreview();
     m_preview->setObjectName(QStringLiteral("motionPreview"));
+    // Tall enough for its axes and titles: on a short screen the page scrolls instead of
+    // squeezing the plot until its labels are cut.
+    m_preview->setMinimumHeight(fontMetrics().height() * 16);
     m_summary = new QLabel();
     m_summary->setObjectName(QStringLiteral("setupSummary"));
     m_summary->setWordWrap(true);
