@@ -26,6 +26,8 @@ public:
 
     /// The typed parameter struct. Off the loop.
     const Params& params() const noexcept { return m_params; }
+    /// Replaces every parameter; takes effect at the next configure(). Off the loop.
+    void setParams(const Params& params) noexcept { m_params = params; }
 
 protected:
     explicit TunableController(const ParameterTable<Params>& table)

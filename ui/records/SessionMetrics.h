@@ -41,6 +41,7 @@ public:
     double maxAngleDeg() const { return m_haveAngle ? m_maxAngle : 0.0; }
     double rmsErrorDeg() const;
     int faults() const { return m_faults; }
+    int patientStops() const { return m_patientStops; }
     /// True when the state machine went from Running to Finishing other than by a patient
     /// stop or a fault. The events do not tell the end of the profile from the operator's Stop
     /// command; sessionStatusFor() compares the cycles (or time) with the plan for that.
