@@ -659,7 +659,6 @@ bool CalibrationWizard::save() {
                               .arg(QString::fromUtf8(e.what()));
         }
     }
-    emit saved(m_channel, *fresh);
     return true;
 }
 
