@@ -371,11 +371,11 @@ DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
 /// samples. It writes samples.csv.partial (owner-only) and renames it over samples.csv when the
 /// session is over: a crash leaves a file that says it is incomplete, never a samples.csv that
 /// looks whole, and a failed write leaves the previous samples.csv as it was. The layout is
-/// the records' export layout (kSamplesCsvHeader), so importSamplesCsv() reads both.
+/// the records' export layout (samplesCsvHeader()), so importSamplesCsv() reads both.
 class SampleCsvWriter {
 public:
     explicit SampleCsvWriter(const QString& path) : m_file(path) {
-        m_file.write(QByteArray(kSamplesCsvHeader) + '\n');
+        m_file.write(QByteArray(samplesCsvHeader()) + '\n');
         m_buffer.reserve(1 << 20);
     }
     void append(const EngineSample& e) {

@@ -1,8 +1,8 @@
 #pragma once
 /// @file RecordsTestSupport.h
 /// Shared by the records and recorder tests and the records benchmark: the PostgreSQL test
-/// server, and a running session to record into without RecordStore's slow password hash (a
-/// test user is inserted directly).
+/// server (a database of its own per test), and a running session to record into without
+/// RecordStore's slow password hash (a test user is inserted directly).
 
 #include <QCoreApplication>
 #include <QDateTime>

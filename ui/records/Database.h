@@ -57,7 +57,7 @@ public:
 /// its own with openAnother() on that thread.
 class Database {
 public:
-    static constexpr int kSchemaVersion = 2;  ///< the schema this program writes
+    static constexpr int kSchemaVersion = 3;  ///< the schema this program writes
 
     /// Whether open() may create a missing SQLite file (and its missing folders, 0700).
     enum class OpenMode {
@@ -65,7 +65,8 @@ public:
         OpenExisting,     ///< every command that works on existing records
     };
 
-    /// Opens (creates a missing SQLite file only with CreateIfMissing), verifies and migrates.
+    /// Opens (creates a missing SQLite file only with CreateIfMissing), verifies and migrates (a
+    /// long migration step reports through reportMigrationProgress(), MigrationProgress.h).
     /// SQLite: WAL, foreign_keys=ON, synchronous=FULL, busy_timeout; the file and its -wal/-shm
     /// are mode 0600. Throws DatabaseMissing (OpenExisting and no file), DatabaseReadOnly (the
     /// file or its folder may not be written), RecordsError: cannot open, not a SoftCPM
@@ -105,7 +106,7 @@ public:
     bool integrityOk(QString* detail = nullptr);
 
     /// Opening an existing SQLite file runs PRAGMA quick_check on the whole file up to this
-    /// size; a larger file is checked table by table except the samples (the bulk of it),
+    /// size; a larger file is checked table by table except the sample blocks (the bulk of it),
     /// which integrityOk() covers on demand.
     static constexpr qint64 kDefaultQuickCheckLimitBytes = 512LL * 1024 * 1024;
     /// Changes that limit (tools and tests). Any thread.

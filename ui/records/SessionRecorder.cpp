@@ -1,6 +1,7 @@
 #include "ui/records/SessionRecorder.h"
 
 #include "ui/records/SessionExport.h"
+#include "ui/records/SampleStorage.h"
 
 #include <pthread.h>
 #include <sqlite3.h>
@@ -27,15 +28,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kSampleColumns = 16;
-constexpr int kMaxRowsPerStatement = 256;
-constexpr int kStatementSizes = 9;  // 1, 2, 4, ... 256 rows
-
-const char* const kSampleInsertHead =
-    "INSERT INTO samples (session_id, sequence, time_s, state, reference_deg, angle_deg, "
-    "error_deg, pressure_a_bar, pressure_b_bar, command_a_bar, command_b_bar, control_bar, "
-    "s_deg_per_s, f_hat_deg_per_s2, load_nm, flags) VALUES ";
-
 const char* const kEventInsert =
     "INSERT INTO events (session_id, time_s, kind, cause, from_state, to_state, value, "
     "limit_value, channel, detail) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
@@ -43,31 +35,10 @@ const char* const kEventInsert =
 const char* const kSessionUpdate =
     "UPDATE sessions SET sample_count = ?, last_sample_time_s = ? WHERE id = ?";
 
-QString multiRowSampleInsert(int rows) {
-    QString row = QStringLiteral("(");
-    for (int c = 0; c < kSampleColumns; ++c) {
-        row += c == 0 ? QStringLiteral("?") : QStringLiteral(",?");
-    }
-    row += QLatin1Char(')');
-    QString sql = QString::fromLatin1(kSampleInsertHead);
-    sql.reserve(sql.size() + rows * (row.size() + 1));
-    for (int r = 0; r < rows; ++r) {
-        if (r > 0) {
-            sql += QLatin1Char(',');
-        }
-        sql += row;
-    }
-    return sql;
-}
-
 /// NaN and infinity (a sensor fault's reading) are stored as NULL: SQLite cannot hold NaN and
 /// both databases then read the same.
 QVariant real(double value) {
     return std::isfinite(value) ? QVariant(value) : QVariant(QMetaType(QMetaType::Double));
-}
-
-int sampleFlags(const EngineSample& s) {
-    return (s.controllerActive ? 1 : 0) | (s.loop.saturated ? 2 : 0);
 }
 
 /// The driver's message in words a clinician can act on; SQLite's own texts already are
@@ -120,11 +91,6 @@ struct SessionRecorder::Impl {
           eventRing(events),
           options(std::move(opts)),
           failed(failedFlag) {
-        int rows = 1;
-        while (rows < std::clamp(options.rowsPerStatement, 1, kMaxRowsPerStatement)) {
-            rows *= 2;
-        }
-        maxRows = rows;
         sampleBuffer.reserve(sampleRing.capacity());
         eventBuffer.reserve(eventRing.capacity());
     }
@@ -135,16 +101,13 @@ struct SessionRecorder::Impl {
     SpscRing<SessionEvent>& eventRing;
     const RecorderOptions options;
     std::atomic<bool>& failed;
-    int maxRows = 128;
 
     // --- the writer's side (its thread, or the lock-step caller) ------------------------
     std::unique_ptr<Database> db;
-    std::array<std::optional<QSqlQuery>, kStatementSizes> sampleInserts;  // 2^i rows
-    // SQLite: the sample INSERTs go straight to the SQLite API on Qt's connection. Qt's
-    // positional binding costs about 0.5 us per value (a string and a hash look-up each),
-    // more than SQLite's whole insert; see docs/benchmarks.md, "Records".
+    // SQLite: the transaction statements go straight to the SQLite API on Qt's connection
+    // (BEGIN IMMEDIATE, and a rollback only when one is open).
     sqlite3* lite = nullptr;
-    std::array<sqlite3_stmt*, kStatementSizes> liteInserts{};  // 2^i rows
+    std::optional<SampleBlockWriter> blockWriter;  // one block per batch (<= 128 samples)
     std::optional<QSqlQuery> eventInsert;
     std::optional<QSqlQuery> sessionUpdate;
     bool connectionTried = false;
@@ -199,14 +162,8 @@ struct SessionRecorder::Impl {
     }
 
     void closeConnection() {
-        for (sqlite3_stmt*& stmt : liteInserts) {
-            sqlite3_finalize(stmt);  // before Qt closes the connection
-            stmt = nullptr;
-        }
         lite = nullptr;
-        for (auto& q : sampleInserts) {
-            q.reset();
-        }
+        blockWriter.reset();
         eventInsert.reset();
         sessionUpdate.reset();
         db.reset();
@@ -280,118 +237,15 @@ struct SessionRecorder::Impl {
         }
     }
 
-    void bindSample(QSqlQuery& q, int row, const EngineSample& e) {
-        const ClosedLoopSample& s = e.loop;
-        const int p = row * kSampleColumns;
-        q.bindValue(p + 0, sessionId);
-        q.bindValue(p + 1, static_cast<qint64>(e.sequence));
-        q.bindValue(p + 2, s.timeS);
-        q.bindValue(p + 3, static_cast<int>(e.state));
-        q.bindValue(p + 4, real(s.referenceDeg));
-        q.bindValue(p + 5, real(s.angleDeg));
-        q.bindValue(p + 6, real(s.errorDeg));
-        q.bindValue(p + 7, real(s.pressureABar));
-        q.bindValue(p + 8, real(s.pressureBBar));
-        q.bindValue(p + 9, real(s.commandABar));
-        q.bindValue(p + 10, real(s.commandBBar));
-        q.bindValue(p + 11, real(s.controlBar));
-        q.bindValue(p + 12, real(s.slidingVariable));
-        q.bindValue(p + 13, real(s.fHat));
-        q.bindValue(p + 14, real(e.loadTorqueNm));
-        q.bindValue(p + 15, sampleFlags(e));
-    }
-
-    static void bindReal(sqlite3_stmt* stmt, int position, double value) {
-        if (std::isfinite(value)) {
-            sqlite3_bind_double(stmt, position, value);
-        } else {
-            sqlite3_bind_null(stmt, position);
-        }
-    }
-
-    void bindSampleLite(sqlite3_stmt* stmt, int row, const EngineSample& e) {
-        const ClosedLoopSample& s = e.loop;
-        const int p = row * kSampleColumns + 1;  // SQLite counts from 1
-        sqlite3_bind_int64(stmt, p + 0, sessionId);
-        sqlite3_bind_int64(stmt, p + 1, static_cast<sqlite3_int64>(e.sequence));
-        sqlite3_bind_double(stmt, p + 2, s.timeS);
-        sqlite3_bind_int(stmt, p + 3, static_cast<int>(e.state));
-        bindReal(stmt, p + 4, s.referenceDeg);
-        bindReal(stmt, p + 5, s.angleDeg);
-        bindReal(stmt, p + 6, s.errorDeg);
-        bindReal(stmt, p + 7, s.pressureABar);
-        bindReal(stmt, p + 8, s.pressureBBar);
-        bindReal(stmt, p + 9, s.commandABar);
-        bindReal(stmt, p + 10, s.commandBBar);
-        bindReal(stmt, p + 11, s.controlBar);
-        bindReal(stmt, p + 12, s.slidingVariable);
-        bindReal(stmt, p + 13, s.fHat);
-        bindReal(stmt, p + 14, e.loadTorqueNm);
-        sqlite3_bind_int(stmt, p + 15, sampleFlags(e));
-    }
-
-    /// Runs one prepared multi-row INSERT of @p rows samples from @p first on SQLite.
-    bool insertSamplesLite(int index, int rows, std::size_t first, QSqlError* error) {
-        sqlite3_stmt*& stmt = liteInserts[static_cast<std::size_t>(index)];
-        if (stmt == nullptr) {
-            const QByteArray sql = multiRowSampleInsert(rows).toLatin1();
-            if (sqlite3_prepare_v3(lite, sql.constData(), static_cast<int>(sql.size()),
-                                   SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) != SQLITE_OK) {
-                *error = sqliteError(lite);
-                sqlite3_finalize(stmt);
-                stmt = nullptr;
-                return false;
-            }
-        }
-        for (int r = 0; r < rows; ++r) {
-            bindSampleLite(stmt, r, sampleBuffer[first + static_cast<std::size_t>(r)]);
-        }
-        const int rc = sqlite3_step(stmt);
-        if (rc != SQLITE_DONE) {
-            *error = sqliteError(lite);
-            sqlite3_reset(stmt);
+    bool insertSamples(QSqlError* error) {
+        if (!blockWriter) blockWriter.emplace(db->sql());
+        try {
+            return blockWriter->insert(sessionId, sampleBuffer, error);
+        } catch (const std::exception& e) {  // the compressor could not allocate
+            *error =
+                QSqlError(QString::fromLocal8Bit(e.what()), QString(), QSqlError::UnknownError);
             return false;
         }
-        sqlite3_reset(stmt);
-        return true;
-    }
-
-    bool insertSamples(QSqlError* error) {
-        std::size_t done = 0;
-        const std::size_t n = sampleBuffer.size();
-        while (done < n) {
-            // The largest prepared size that fits what is left: full blocks, then one
-            // statement per set bit of the remainder.
-            int rows = maxRows;
-            while (static_cast<std::size_t>(rows) > n - done) {
-                rows /= 2;
-            }
-            int index = 0;
-            while ((1 << index) < rows) {
-                ++index;
-            }
-            if (lite != nullptr) {
-                if (!insertSamplesLite(index, rows, done, error)) {
-                    return false;
-                }
-                done += static_cast<std::size_t>(rows);
-                continue;
-            }
-            QSqlQuery* q = prepared(sampleInserts[static_cast<std::size_t>(index)],
-                                    multiRowSampleInsert(rows), error);
-            if (q == nullptr) {
-                return false;
-            }
-            for (int r = 0; r < rows; ++r) {
-                bindSample(*q, r, sampleBuffer[done + static_cast<std::size_t>(r)]);
-            }
-            if (!q->exec()) {
-                *error = q->lastError();
-                return false;
-            }
-            done += static_cast<std::size_t>(rows);
-        }
-        return true;
     }
 
     bool insertEvents(QSqlError* error) {
