@@ -28,10 +28,6 @@
         <translation>Sensorwert außerhalb des Messbereichs</translation>
     </message>
     <message>
-        <source>angle sensor stuck</source>
-        <translation>Winkelsensor hängt</translation>
-    </message>
-    <message>
         <source>pressure not following its command (leak or stuck valve)</source>
         <translation>Druck folgt dem Befehl nicht (Leck oder klemmendes Ventil)</translation>
     </message>
@@ -66,6 +62,38 @@
     <message>
         <source>pre-start checks failed</source>
         <translation>Prüfungen vor dem Start fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>angle reading not moving while the motion runs (stuck or slipped sensor, or blocked joint)</source>
+        <translation>Winkelmesswert bewegt sich nicht, obwohl die Bewegung läuft (klemmender oder verrutschter Sensor oder blockiertes Gelenk)</translation>
+    </message>
+    <message>
+        <source>the device refused a request (Modbus exception)</source>
+        <translation>das Gerät hat eine Anfrage abgelehnt (Modbus-Ausnahme)</translation>
+    </message>
+    <message>
+        <source>no reply from the device in time</source>
+        <translation>keine rechtzeitige Antwort des Geräts</translation>
+    </message>
+    <message>
+        <source>connection to the device lost</source>
+        <translation>Verbindung zum Gerät verloren</translation>
+    </message>
+    <message>
+        <source>the device reports a fault</source>
+        <translation>das Gerät meldet einen Fehler</translation>
+    </message>
+    <message>
+        <source>DAQ card error (Comedi)</source>
+        <translation>Fehler der Messkarte (Comedi)</translation>
+    </message>
+    <message>
+        <source>muscles at full pressure but the joint does not move (blocked joint or a stop)</source>
+        <translation>Muskeln am vollen Druck, aber das Gelenk bewegt sich nicht (blockiertes Gelenk oder Anschlag)</translation>
+    </message>
+    <message>
+        <source>joint not following the planned motion</source>
+        <translation>Gelenk folgt der geplanten Bewegung nicht</translation>
     </message>
 </context>
 <context>
@@ -187,6 +215,10 @@
     <message>
         <source>Create the SQLite file given with --db when it does not exist (otherwise a missing file is refused).</source>
         <translation>Die mit --db angegebene SQLite-Datei anlegen, wenn es sie nicht gibt (sonst wird eine fehlende Datei abgelehnt).</translation>
+    </message>
+    <message>
+        <source>Updating the records database: %1</source>
+        <translation>Die Datenbank der Aufzeichnungen wird aktualisiert: %1</translation>
     </message>
 </context>
 <context>
@@ -1085,98 +1117,6 @@
     <message>
         <source>SAFE STOP</source>
         <translation>SICHERHEITSSTOPP</translation>
-    </message>
-    <message>
-        <source>angle outside the prescribed range</source>
-        <translation>Winkel außerhalb des verordneten Bereichs</translation>
-    </message>
-    <message>
-        <source>angle outside the machine&apos;s range</source>
-        <translation>Winkel außerhalb des Maschinenbereichs</translation>
-    </message>
-    <message>
-        <source>speed above the limit</source>
-        <translation>Geschwindigkeit über dem Grenzwert</translation>
-    </message>
-    <message>
-        <source>pressure outside its limits</source>
-        <translation>Druck außerhalb seiner Grenzen</translation>
-    </message>
-    <message>
-        <source>sensor reading invalid (not a number)</source>
-        <translation>Sensorwert ungültig (keine Zahl)</translation>
-    </message>
-    <message>
-        <source>sensor reading outside its span</source>
-        <translation>Sensorwert außerhalb des Messbereichs</translation>
-    </message>
-    <message>
-        <source>angle reading not moving while the motion runs (stuck or slipped sensor, or blocked joint)</source>
-        <translation>Winkelmesswert bewegt sich nicht, obwohl die Bewegung läuft (klemmender oder verrutschter Sensor oder blockiertes Gelenk)</translation>
-    </message>
-    <message>
-        <source>muscles at full pressure but the joint does not move (blocked joint or a stop)</source>
-        <translation>Muskeln am vollen Druck, aber das Gelenk bewegt sich nicht (blockiertes Gelenk oder Anschlag)</translation>
-    </message>
-    <message>
-        <source>joint not following the planned motion</source>
-        <translation>Gelenk folgt der geplanten Bewegung nicht</translation>
-    </message>
-    <message>
-        <source>pressure not following its command (leak or stuck valve)</source>
-        <translation>Druck folgt dem Befehl nicht (Leck oder klemmendes Ventil)</translation>
-    </message>
-    <message>
-        <source>the device refused a request (Modbus exception)</source>
-        <translation>das Gerät hat eine Anfrage abgelehnt (Modbus-Ausnahme)</translation>
-    </message>
-    <message>
-        <source>no reply from the device in time</source>
-        <translation>keine rechtzeitige Antwort des Geräts</translation>
-    </message>
-    <message>
-        <source>connection to the device lost</source>
-        <translation>Verbindung zum Gerät verloren</translation>
-    </message>
-    <message>
-        <source>the device reports a fault</source>
-        <translation>das Gerät meldet einen Fehler</translation>
-    </message>
-    <message>
-        <source>DAQ card error (Comedi)</source>
-        <translation>Fehler der Messkarte (Comedi)</translation>
-    </message>
-    <message>
-        <source>device read error</source>
-        <translation>Lesefehler des Geräts</translation>
-    </message>
-    <message>
-        <source>device write error</source>
-        <translation>Schreibfehler des Geräts</translation>
-    </message>
-    <message>
-        <source>device too slow (timeout)</source>
-        <translation>Gerät zu langsam (Zeitüberschreitung)</translation>
-    </message>
-    <message>
-        <source>control loop overruns</source>
-        <translation>Überläufe der Regelschleife</translation>
-    </message>
-    <message>
-        <source>user interface not responding</source>
-        <translation>Benutzeroberfläche reagiert nicht</translation>
-    </message>
-    <message>
-        <source>patient stop button</source>
-        <translation>Patientenstopp-Taster</translation>
-    </message>
-    <message>
-        <source>emergency stop by the operator</source>
-        <translation>NOT-AUS durch den Bediener</translation>
-    </message>
-    <message>
-        <source>pre-start checks failed</source>
-        <translation>Prüfungen vor dem Start fehlgeschlagen</translation>
     </message>
     <message>
         <source>Preparing the device…</source>
@@ -2887,6 +2827,34 @@
         <source>Cannot connect to %1: %2%3</source>
         <translation>Keine Verbindung zu %1: %2%3</translation>
     </message>
+    <message>
+        <source>compacting the records file</source>
+        <translation>die Datei der Aufzeichnungen wird verdichtet</translation>
+    </message>
+    <message>
+        <source>Error while reading the samples of session %1: %2</source>
+        <translation>Fehler beim Lesen der Messwerte von Sitzung %1: %2</translation>
+    </message>
+    <message>
+        <source>session %1, %2-%3 s (samples %4-%5): damaged block: %6</source>
+        <translation>Sitzung %1, %2-%3 s (Messwerte %4-%5): beschädigter Block: %6</translation>
+    </message>
+    <message>
+        <source>the block holds %1 samples from %2, its row says %3 from %4</source>
+        <translation>der Block enthält %1 Messwerte ab %2, seine Zeile nennt %3 ab %4</translation>
+    </message>
+    <message>
+        <source>converting the samples to blocks</source>
+        <translation>die Messwerte werden in Blöcke umgewandelt</translation>
+    </message>
+    <message>
+        <source>Converting the samples to blocks stored %1 of %2 samples; the database was not changed.</source>
+        <translation>Beim Umwandeln in Blöcke wurden %1 von %2 Messwerten gespeichert; die Datenbank wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>adding the sample blocks table</source>
+        <translation>die Tabelle der Messwertblöcke wird angelegt</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3736,10 +3704,6 @@
         <translation>Sitzung %1 wird exportiert…</translation>
     </message>
     <message>
-        <source>Session %1 exported to %2 (samples.csv, events.csv, session.json).</source>
-        <translation>Sitzung %1 exportiert nach %2 (samples.csv, events.csv, session.json).</translation>
-    </message>
-    <message>
         <source>PDF report of session %1</source>
         <translation>PDF-Bericht der Sitzung %1</translation>
     </message>
@@ -3778,6 +3742,17 @@
     <message>
         <source>Session time in the simulation; wall clock %1</source>
         <translation>Sitzungszeit in der Simulation; Uhrzeit %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Session %1 exported to %2 without %n damaged sample block(s): %3</source>
+        <translation>
+            <numerusform>Sitzung %1 nach %2 exportiert, ohne %n beschädigten Messwertblock: %3</numerusform>
+            <numerusform>Sitzung %1 nach %2 exportiert, ohne %n beschädigte Messwertblöcke: %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Session %1 exported to %2 (samples.csv, events.csv, session.json, session.h5).</source>
+        <translation>Sitzung %1 nach %2 exportiert (samples.csv, events.csv, session.json, session.h5).</translation>
     </message>
 </context>
 <context>

@@ -46,6 +46,16 @@
     </message>
 </context>
 <context>
+    <name>softcpm::SessionsPage</name>
+    <message numerus="yes">
+        <source>Session %1 exported to %2 without %n damaged sample block(s): %3</source>
+        <translation>
+            <numerusform>Session %1 exported to %2 without %n damaged sample block: %3</numerusform>
+            <numerusform>Session %1 exported to %2 without %n damaged sample blocks: %3</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>softcpm::TuningPanel</name>
     <message numerus="yes">
         <source>The next session uses the %1 controller with %n changed value(s).</source>

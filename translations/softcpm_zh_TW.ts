@@ -28,10 +28,6 @@
         <translation>感測器讀數超出量程</translation>
     </message>
     <message>
-        <source>angle sensor stuck</source>
-        <translation>角度感測器卡住</translation>
-    </message>
-    <message>
         <source>pressure not following its command (leak or stuck valve)</source>
         <translation>壓力未跟隨指令（洩漏或閥門卡住）</translation>
     </message>
@@ -66,6 +62,38 @@
     <message>
         <source>pre-start checks failed</source>
         <translation>啟動前檢查未通過</translation>
+    </message>
+    <message>
+        <source>angle reading not moving while the motion runs (stuck or slipped sensor, or blocked joint)</source>
+        <translation>運動進行中角度讀數卻不變（感測器卡住或滑脫，或關節受阻）</translation>
+    </message>
+    <message>
+        <source>the device refused a request (Modbus exception)</source>
+        <translation>裝置拒絕了請求（Modbus 例外）</translation>
+    </message>
+    <message>
+        <source>no reply from the device in time</source>
+        <translation>裝置未及時回應</translation>
+    </message>
+    <message>
+        <source>connection to the device lost</source>
+        <translation>與裝置的連線中斷</translation>
+    </message>
+    <message>
+        <source>the device reports a fault</source>
+        <translation>裝置回報故障</translation>
+    </message>
+    <message>
+        <source>DAQ card error (Comedi)</source>
+        <translation>資料擷取卡錯誤（Comedi）</translation>
+    </message>
+    <message>
+        <source>muscles at full pressure but the joint does not move (blocked joint or a stop)</source>
+        <translation>肌肉已達全壓但關節不動（關節受阻或抵達止擋）</translation>
+    </message>
+    <message>
+        <source>joint not following the planned motion</source>
+        <translation>關節未跟隨規劃的運動</translation>
     </message>
 </context>
 <context>
@@ -186,6 +214,10 @@
     <message>
         <source>Create the SQLite file given with --db when it does not exist (otherwise a missing file is refused).</source>
         <translation>若 --db 指定的 SQLite 檔案不存在則建立（否則拒絕不存在的檔案）。</translation>
+    </message>
+    <message>
+        <source>Updating the records database: %1</source>
+        <translation>正在更新紀錄資料庫：%1</translation>
     </message>
 </context>
 <context>
@@ -1084,98 +1116,6 @@
     <message>
         <source>SAFE STOP</source>
         <translation>安全停止</translation>
-    </message>
-    <message>
-        <source>angle outside the prescribed range</source>
-        <translation>角度超出處方範圍</translation>
-    </message>
-    <message>
-        <source>angle outside the machine&apos;s range</source>
-        <translation>角度超出機器範圍</translation>
-    </message>
-    <message>
-        <source>speed above the limit</source>
-        <translation>速度超過限值</translation>
-    </message>
-    <message>
-        <source>pressure outside its limits</source>
-        <translation>壓力超出限值</translation>
-    </message>
-    <message>
-        <source>sensor reading invalid (not a number)</source>
-        <translation>感測器讀數無效（非數值）</translation>
-    </message>
-    <message>
-        <source>sensor reading outside its span</source>
-        <translation>感測器讀數超出量程</translation>
-    </message>
-    <message>
-        <source>angle reading not moving while the motion runs (stuck or slipped sensor, or blocked joint)</source>
-        <translation>運動進行中角度讀數卻不變（感測器卡住或滑脫，或關節受阻）</translation>
-    </message>
-    <message>
-        <source>muscles at full pressure but the joint does not move (blocked joint or a stop)</source>
-        <translation>肌肉已達全壓但關節不動（關節受阻或抵達止擋）</translation>
-    </message>
-    <message>
-        <source>joint not following the planned motion</source>
-        <translation>關節未跟隨規劃的運動</translation>
-    </message>
-    <message>
-        <source>pressure not following its command (leak or stuck valve)</source>
-        <translation>壓力未跟隨指令（洩漏或閥門卡住）</translation>
-    </message>
-    <message>
-        <source>the device refused a request (Modbus exception)</source>
-        <translation>裝置拒絕了請求（Modbus 例外）</translation>
-    </message>
-    <message>
-        <source>no reply from the device in time</source>
-        <translation>裝置未及時回應</translation>
-    </message>
-    <message>
-        <source>connection to the device lost</source>
-        <translation>與裝置的連線中斷</translation>
-    </message>
-    <message>
-        <source>the device reports a fault</source>
-        <translation>裝置回報故障</translation>
-    </message>
-    <message>
-        <source>DAQ card error (Comedi)</source>
-        <translation>資料擷取卡錯誤（Comedi）</translation>
-    </message>
-    <message>
-        <source>device read error</source>
-        <translation>裝置讀取錯誤</translation>
-    </message>
-    <message>
-        <source>device write error</source>
-        <translation>裝置寫入錯誤</translation>
-    </message>
-    <message>
-        <source>device too slow (timeout)</source>
-        <translation>裝置回應過慢（逾時）</translation>
-    </message>
-    <message>
-        <source>control loop overruns</source>
-        <translation>控制迴圈超時</translation>
-    </message>
-    <message>
-        <source>user interface not responding</source>
-        <translation>使用者介面沒有回應</translation>
-    </message>
-    <message>
-        <source>patient stop button</source>
-        <translation>病患停止按鈕</translation>
-    </message>
-    <message>
-        <source>emergency stop by the operator</source>
-        <translation>操作者緊急停止</translation>
-    </message>
-    <message>
-        <source>pre-start checks failed</source>
-        <translation>啟動前檢查未通過</translation>
     </message>
     <message>
         <source>Preparing the device…</source>
@@ -2884,6 +2824,34 @@
         <source>Cannot connect to %1: %2%3</source>
         <translation>無法連線至 %1：%2%3</translation>
     </message>
+    <message>
+        <source>compacting the records file</source>
+        <translation>正在壓縮紀錄檔案</translation>
+    </message>
+    <message>
+        <source>Error while reading the samples of session %1: %2</source>
+        <translation>讀取療程 %1 的取樣時發生錯誤：%2</translation>
+    </message>
+    <message>
+        <source>session %1, %2-%3 s (samples %4-%5): damaged block: %6</source>
+        <translation>療程 %1，%2-%3 秒（取樣 %4-%5）：損壞的區塊：%6</translation>
+    </message>
+    <message>
+        <source>the block holds %1 samples from %2, its row says %3 from %4</source>
+        <translation>區塊含有自 %2 起的 %1 筆取樣，其資料列記載自 %4 起的 %3 筆</translation>
+    </message>
+    <message>
+        <source>converting the samples to blocks</source>
+        <translation>正在將取樣轉換為區塊</translation>
+    </message>
+    <message>
+        <source>Converting the samples to blocks stored %1 of %2 samples; the database was not changed.</source>
+        <translation>轉換為區塊時僅儲存了 %2 筆取樣中的 %1 筆；資料庫未被變更。</translation>
+    </message>
+    <message>
+        <source>adding the sample blocks table</source>
+        <translation>正在新增取樣區塊資料表</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3731,10 +3699,6 @@
         <translation>正在匯出療程 %1…</translation>
     </message>
     <message>
-        <source>Session %1 exported to %2 (samples.csv, events.csv, session.json).</source>
-        <translation>療程 %1 已匯出至 %2（samples.csv、events.csv、session.json）。</translation>
-    </message>
-    <message>
         <source>PDF report of session %1</source>
         <translation>療程 %1 的 PDF 報告</translation>
     </message>
@@ -3773,6 +3737,16 @@
     <message>
         <source>Session time in the simulation; wall clock %1</source>
         <translation>模擬中的療程時間；時鐘時間 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Session %1 exported to %2 without %n damaged sample block(s): %3</source>
+        <translation>
+            <numerusform>療程 %1 已匯出至 %2，缺少 %n 個損壞的取樣區塊：%3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Session %1 exported to %2 (samples.csv, events.csv, session.json, session.h5).</source>
+        <translation>療程 %1 已匯出至 %2（samples.csv、events.csv、session.json、session.h5）。</translation>
     </message>
 </context>
 <context>
