@@ -261,12 +261,12 @@ DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
 /// Streams samples.csv as the samples are drained, so a long session needs no memory for its
 /// samples. It writes samples.csv.partial and renames it when the session is over: a crash
 /// leaves a file that says it is incomplete, never a samples.csv that looks whole. The layout
-/// is the records' export layout (kSamplesCsvHeader), so importSamplesCsv() reads both.
+/// is the records' export layout (samplesCsvHeader()), so importSamplesCsv() reads both.
 class SampleCsvWriter {
 public:
     explicit SampleCsvWriter(const QString& path) : m_path(path), m_file(path + ".partial") {
         m_ok = m_file.open(QIODevice::WriteOnly | QIODevice::Truncate) &&
-               m_file.write(QByteArray(kSamplesCsvHeader) + '\n') > 0;
+               m_file.write(samplesCsvHeader() + '\n') > 0;
         m_buffer.reserve(1 << 20);
     }
     void append(const EngineSample& e) {

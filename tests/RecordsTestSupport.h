@@ -1,13 +1,18 @@
 #pragma once
 /// @file RecordsTestSupport.h
-/// Shared by the recorder test and the records benchmark: a running session to record into,
-/// without RecordStore's slow password hash (a test user is inserted directly).
+/// Shared by the recorder tests and the records benchmark: a running session to record into,
+/// without RecordStore's slow password hash (a test user is inserted directly), and a
+/// PostgreSQL database of its own on the test server.
 
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QRandomGenerator>
+#include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QString>
+#include <chrono>
+#include <thread>
 
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
@@ -49,5 +54,65 @@ inline qint64 beginScratchSession(Database& db, const QString& programVersion) {
     RecordStore store(db);
     return store.beginSession(actor, r);
 }
+
+/// A database of its own on the test server (created here, dropped afterwards), so parallel
+/// tests never share tables. Throws RecordsError when it cannot be created.
+class PostgresScratchDatabase {
+public:
+    explicit PostgresScratchDatabase(const DatabaseLocation& server)
+        : m_server(server),
+          m_name(QStringLiteral("softcpm_recorder_%1_%2")
+                     .arg(QCoreApplication::applicationPid())
+                     .arg(QRandomGenerator::global()->generate())) {
+        QString error;
+        if (!adminExec(QStringLiteral("CREATE DATABASE ") + m_name, &error)) {
+            throw RecordsError(error);
+        }
+        location = server;
+        location.databaseName = m_name;
+    }
+    ~PostgresScratchDatabase() {
+        // An autovacuum worker may still be on it for a moment (FORCE cannot end those).
+        QString error;
+        bool dropped = false;
+        for (int attempt = 0; attempt < 20 && !dropped; ++attempt) {
+            if (attempt > 0) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(250));
+            }
+            dropped = adminExec(
+                QStringLiteral("DROP DATABASE IF EXISTS %1 WITH (FORCE)").arg(m_name), &error);
+        }
+        if (!dropped) {
+            qWarning("scratch database not dropped: %s", qPrintable(error));
+        }
+    }
+    DatabaseLocation location;
+
+private:
+    bool adminExec(const QString& sql, QString* error) {
+        const QString connection = QStringLiteral("recorder-admin-") + m_name;
+        bool ok = false;
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection);
+            db.setHostName(m_server.host);
+            db.setPort(m_server.port);
+            db.setUserName(m_server.user);
+            db.setPassword(m_server.password);
+            db.setDatabaseName(m_server.databaseName);
+            QSqlQuery q(db);
+            ok = db.open() && q.exec(sql);
+            if (!ok) {
+                *error = sql + QStringLiteral(": ") +
+                         (db.isOpen() ? q.lastError().text() : db.lastError().text());
+            }
+            q.finish();
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(connection);
+        return ok;
+    }
+    DatabaseLocation m_server;
+    QString m_name;
+};
 
 }  // namespace softcpm::test_support

@@ -217,7 +217,7 @@ TEST_F(Export, TheSessionListShowsItWithPatientAndStatus) {
 TEST_F(Export, SamplesCsvHasOneRowPerTickAndEqualsTheCliFile) {
     ASSERT_EQ(s_exportRun.exitCode, 0) << s_exportRun.all().toStdString();
     const QByteArray csv = readAll(exported("samples.csv"));
-    ASSERT_TRUE(csv.startsWith(QByteArray(kSamplesCsvHeader) + '\n'));
+    ASSERT_TRUE(csv.startsWith(samplesCsvHeader() + '\n'));
     auto db = Database::open(DatabaseLocation::parse(s_db));
     const std::optional<SessionRecord> session = RecordStore(*db).session(s_sessionId);
     ASSERT_TRUE(session);

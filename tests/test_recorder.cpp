@@ -513,66 +513,7 @@ TEST_F(RecorderTest, ForeignFileIsRefusedAtStartAndLeftUntouched) {
 
 // --- PostgreSQL ----------------------------------------------------------------------------
 
-namespace {
-
-/// A database of its own on the test server (created here, dropped afterwards), so parallel
-/// tests never share tables.
-class PostgresScratchDatabase {
-public:
-    explicit PostgresScratchDatabase(const DatabaseLocation& server)
-        : m_server(server),
-          m_name(QStringLiteral("softcpm_recorder_%1_%2")
-                     .arg(QCoreApplication::applicationPid())
-                     .arg(QRandomGenerator::global()->generate())) {
-        QString error;
-        EXPECT_TRUE(adminExec(QStringLiteral("CREATE DATABASE ") + m_name, &error))
-            << error.toStdString();
-        location = server;
-        location.databaseName = m_name;
-    }
-    ~PostgresScratchDatabase() {
-        // An autovacuum worker may still be on it for a moment (FORCE cannot end those).
-        QString error;
-        bool dropped = false;
-        for (int attempt = 0; attempt < 20 && !dropped; ++attempt) {
-            if (attempt > 0) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(250));
-            }
-            dropped = adminExec(
-                QStringLiteral("DROP DATABASE IF EXISTS %1 WITH (FORCE)").arg(m_name), &error);
-        }
-        EXPECT_TRUE(dropped) << error.toStdString();
-    }
-    DatabaseLocation location;
-
-private:
-    bool adminExec(const QString& sql, QString* error) {
-        const QString connection = QStringLiteral("recorder-admin-") + m_name;
-        bool ok = false;
-        {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), connection);
-            db.setHostName(m_server.host);
-            db.setPort(m_server.port);
-            db.setUserName(m_server.user);
-            db.setPassword(m_server.password);
-            db.setDatabaseName(m_server.databaseName);
-            QSqlQuery q(db);
-            ok = db.open() && q.exec(sql);
-            if (!ok) {
-                *error = sql + QStringLiteral(": ") +
-                         (db.isOpen() ? q.lastError().text() : db.lastError().text());
-            }
-            q.finish();
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(connection);
-        return ok;
-    }
-    DatabaseLocation m_server;
-    QString m_name;
-};
-
-}  // namespace
+using test_support::PostgresScratchDatabase;
 
 TEST(RecorderPostgres, ThreadStoresEveryTickAndEventOnce) {
     const QByteArray url = qgetenv("SOFTCPM_TEST_POSTGRES_URL");

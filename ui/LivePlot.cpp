@@ -224,6 +224,10 @@ void LivePlot::setAutoscale(bool on) {
 }
 
 void LivePlot::append(double tS, std::initializer_list<double> values) {
+    append(tS, std::span<const double>(values.begin(), values.size()));
+}
+
+void LivePlot::append(double tS, std::span<const double> values) {
     auto value = values.begin();
     for (std::size_t i = 0; i < m_curves.size() && value != values.end(); ++i, ++value) {
         m_curves[i].data->append(QPointF(tS, *value));

@@ -13,6 +13,7 @@
 #include <deque>
 #include <functional>
 #include <initializer_list>
+#include <span>
 #include <vector>
 
 class QwtPlotCurve;
@@ -106,6 +107,8 @@ public:
     /// Appends one time step: time @p tS (not decreasing) and one value per curve, in the
     /// order of addCurve(); missing values are not plotted, extra ones ignored. GUI thread.
     void append(double tS, std::initializer_list<double> values);
+    /// The same for a run of values (curve i gets values[i]). GUI thread.
+    void append(double tS, std::span<const double> values);
 
     /// Forgets all points and event markers and unfreezes (a new session starts at t = 0).
     /// Limit lines stay. GUI thread.

@@ -24,6 +24,7 @@
 #include "ui/AppContext.h"
 #include "ui/LivePlot.h"
 #include "ui/SessionHost.h"
+#include "ui/records/SampleSchema.h"
 
 namespace softcpm {
 
@@ -442,19 +443,38 @@ std::vector<LivePlot*> PlotPanel::plots() const {
 }
 
 void PlotPanel::appendSamples(const std::vector<EngineSample>& samples) {
+    constexpr std::size_t kMaxCurvesPerPlot = 4;
+    const std::array<std::pair<LivePlot*, SamplePlotGroup>, 6> groupPlots{{
+        {m_anglePlot, SamplePlotGroup::Angle},
+        {m_errorPlot, SamplePlotGroup::Error},
+        {m_pressurePlot, SamplePlotGroup::Pressure},
+        {m_controlPlot, SamplePlotGroup::Control},
+        {m_slidingPlot, SamplePlotGroup::Sliding},
+        {m_fHatPlot, SamplePlotGroup::FHat},
+    }};
     for (const EngineSample& sample : samples) {
         const ClosedLoopSample& s = sample.loop;
         const double t = s.timeS;
         if (t < m_anglePlot->latestTimeS() - 0.5 && m_anglePlot->plottedSampleCount() > 0) {
             clear();  // time went back: a new session we were not told about
         }
-        const double phi = sample.internals.boundaryLayer;
-        m_anglePlot->append(t, {s.referenceDeg, s.angleDeg});
-        m_errorPlot->append(t, {s.errorDeg});
-        m_pressurePlot->append(t, {s.commandABar, s.pressureABar, s.commandBBar, s.pressureBBar});
-        m_controlPlot->append(t, {s.controlBar});
-        m_slidingPlot->append(t, {s.slidingVariable, phi, -phi});
-        m_fHatPlot->append(t, {s.fHat});
+        // The curves of each plot are its plot group's channels in the sample schema, in
+        // their slot order; the sliding plot adds its boundary layer ±φ after them.
+        for (const auto& [plot, group] : groupPlots) {
+            std::array<double, kMaxCurvesPerPlot> values{};
+            std::size_t count = 0;
+            for (const SampleChannel& c : sampleChannels()) {
+                if (c.plotGroup == group) {
+                    values[static_cast<std::size_t>(c.plotSlot)] = c.fromEngine(sample);
+                    ++count;
+                }
+            }
+            if (group == SamplePlotGroup::Sliding) {
+                values[count++] = sample.internals.boundaryLayer;
+                values[count++] = -sample.internals.boundaryLayer;
+            }
+            plot->append(t, std::span<const double>(values.data(), count));
+        }
         m_activationPlot->append(t, {});
         m_activationStrip->append(t, sample.internals.activations);
     }

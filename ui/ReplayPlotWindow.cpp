@@ -66,10 +66,13 @@ ReplayData ReplayPlotWindow::load(const QString& path) {
     const std::uint64_t bucket = std::max<std::uint64_t>(
         1, (samples.size() * 2 + kReportMaxPointsPerCurve - 1) / kReportMaxPointsPerCurve);
     MinMaxDecimator reference(bucket), angle(bucket), error(bucket);
+    const SampleChannel& referenceChannel = sampleChannel(SampleChannelId::Reference);
+    const SampleChannel& angleChannel = sampleChannel(SampleChannelId::Angle);
+    const SampleChannel& errorChannel = sampleChannel(SampleChannelId::Error);
     for (const RecordedSample& s : samples) {
-        reference.add(s.timeS, s.referenceDeg);
-        angle.add(s.timeS, s.angleDeg);
-        error.add(s.timeS, s.errorDeg);
+        reference.add(s.timeS, referenceChannel.get(s));
+        angle.add(s.timeS, angleChannel.get(s));
+        error.add(s.timeS, errorChannel.get(s));
     }
     data.reference = reference.finish();
     data.angle = angle.finish();

@@ -377,12 +377,16 @@ SessionReportData loadSessionReportData(Database& db, qint64 sessionId) {
     const std::uint64_t bucket = std::max<std::uint64_t>(
         1, (expected + kReportMaxPointsPerCurve / 2 - 1) / (kReportMaxPointsPerCurve / 2));
     MinMaxDecimator reference(bucket), angle(bucket), error(bucket), pa(bucket), pb(bucket);
+    // The report's curves by channel (SampleSchema.h), not by field.
+    const std::pair<MinMaxDecimator*, SampleChannelId> curves[] = {
+        {&reference, SampleChannelId::Reference},
+        {&angle, SampleChannelId::Angle},
+        {&error, SampleChannelId::Error},
+        {&pa, SampleChannelId::PressureA},
+        {&pb, SampleChannelId::PressureB}};
     forEachSample(db, sessionId, [&](const RecordedSample& s) {
-        reference.add(s.timeS, s.referenceDeg);
-        angle.add(s.timeS, s.angleDeg);
-        error.add(s.timeS, s.errorDeg);
-        pa.add(s.timeS, s.pressureABar);
-        pb.add(s.timeS, s.pressureBBar);
+        for (const auto& [decimator, id] : curves)
+            decimator->add(s.timeS, sampleChannel(id).get(s));
         ++data.samples;
     });
     data.reference = reference.finish();

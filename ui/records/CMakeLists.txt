@@ -9,6 +9,7 @@ add_library(softcpm_records STATIC
   RecordStore.h RecordStore.cpp
   SessionMetrics.h SessionMetrics.cpp
   SessionRecorder.h SessionRecorder.cpp
+  SampleSchema.h SampleSchema.cpp
   SessionExport.h SessionExport.cpp
 )
 find_package(Threads REQUIRED)

@@ -18,37 +18,13 @@
 
 namespace softcpm {
 
-const char* const kSamplesCsvHeader =
-    "sequence,time_s,state,reference_deg,angle_deg,error_deg,pressure_a_bar,pressure_b_bar,"
-    "command_a_bar,command_b_bar,control_bar,s_deg_per_s,f_hat_deg_per_s2,load_nm,flags";
 const char* const kEventsCsvHeader =
     "time_s,kind,cause,from_state,to_state,value,limit,channel,detail";
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kSampleColumns = 15;
-constexpr int kLastSessionState = static_cast<int>(SessionState::SafeStop);
-
-/// The state names as shared QStrings, so a million samples share eight strings.
-const std::array<QString, kLastSessionState + 1>& stateNames() {
-    static const std::array<QString, kLastSessionState + 1> names = [] {
-        std::array<QString, kLastSessionState + 1> n;
-        for (int i = 0; i <= kLastSessionState; ++i) {
-            n[static_cast<std::size_t>(i)] =
-                QString::fromLatin1(sessionStateName(static_cast<SessionState>(i)));
-        }
-        return n;
-    }();
-    return names;
-}
-
-QString stateName(int value) {
-    if (value < 0 || value > kLastSessionState) {
-        return QStringLiteral("unknown");
-    }
-    return stateNames()[static_cast<std::size_t>(value)];
-}
+const int kSampleColumns = static_cast<int>(SampleChannelId::Count);
 
 /// Appends a number with a fixed number of decimals (or "nan", "inf", "-inf").
 void appendFixed(QByteArray& out, double value, int decimals) {
@@ -135,7 +111,7 @@ void writeOrThrow(const QString& path, const QByteArray& bytes) {
 // --- import ---------------------------------------------------------------------------------
 
 const QList<QByteArray>& sampleColumnNames() {
-    static const QList<QByteArray> names = QByteArray(kSamplesCsvHeader).split(',');
+    static const QList<QByteArray> names = samplesCsvHeader().split(',');
     return names;
 }
 
@@ -213,29 +189,66 @@ void splitFields(const QByteArray& line, std::vector<QByteArrayView>& fields) {
     }
 }
 
+/// Parses column @p column of a samples.csv row as channel @p c into @p s (checks against
+/// the row before, @p previous, where the channel must increase or not go back).
+void parseSampleField(const SampleChannel& c, QByteArrayView field, const RecordedSample* previous,
+                      RecordedSample& s, const CsvProblem& problem, qint64 line, int column) {
+    switch (c.type) {
+        case SampleValueType::Sequence: {
+            const std::uint64_t value = parseUnsigned(field, problem, line, column,
+                                                      std::numeric_limits<std::int64_t>::max());
+            if (previous != nullptr && value <= previous->sequence) {
+                problem.fail(line, column,
+                             QStringLiteral("sequence %1 after %2: the sequence must increase")
+                                 .arg(value)
+                                 .arg(previous->sequence));
+            }
+            c.set(s, static_cast<double>(value));
+            return;
+        }
+        case SampleValueType::Time: {
+            const double value = parseReal(field, problem, line, column);
+            if (!std::isfinite(value) || value < 0.0) {
+                problem.fail(line, column,
+                             QStringLiteral("%1 must be a finite time >= 0 s").arg(quoted(field)));
+            }
+            if (previous != nullptr && value < c.get(*previous)) {
+                problem.fail(line, column,
+                             QStringLiteral("time %1 s goes back from %2 s")
+                                 .arg(value)
+                                 .arg(c.get(*previous)));
+            }
+            c.set(s, value);
+            return;
+        }
+        case SampleValueType::State: {
+            const int state = sessionStateNumber(QString::fromLatin1(field.data(), field.size()));
+            if (state < 0) {
+                problem.fail(
+                    line, column,
+                    QStringLiteral("%1 is not a session state (%2)")
+                        .arg(quoted(field), sessionStateTexts().join(QStringLiteral(", "))));
+            }
+            c.set(s, state);
+            return;
+        }
+        case SampleValueType::Real:
+            c.set(s, parseReal(field, problem, line, column));
+            return;
+        case SampleValueType::Flags:
+            c.set(s, static_cast<double>(
+                         parseUnsigned(field, problem, line, column, sampleFlagsMask())));
+            return;
+    }
+}
+
 }  // namespace
 
 // --- rows -----------------------------------------------------------------------------------
 
 RecordedSample toRecordedSample(const EngineSample& e) {
-    const ClosedLoopSample& s = e.loop;
     RecordedSample r;
-    r.sequence = e.sequence;
-    r.timeS = s.timeS;
-    r.state = stateName(static_cast<int>(e.state));
-    r.referenceDeg = s.referenceDeg;
-    r.angleDeg = s.angleDeg;
-    r.errorDeg = s.errorDeg;
-    r.pressureABar = s.pressureABar;
-    r.pressureBBar = s.pressureBBar;
-    r.commandABar = s.commandABar;
-    r.commandBBar = s.commandBBar;
-    r.controlBar = s.controlBar;
-    r.slidingVariable = s.slidingVariable;
-    r.fHat = s.fHat;
-    r.loadNm = e.loadTorqueNm;
-    r.flags = (e.controllerActive ? kSampleFlagControllerActive : 0u) |
-              (s.saturated ? kSampleFlagSaturated : 0u);
+    for (const SampleChannel& c : sampleChannels()) c.set(r, c.fromEngine(e));
     return r;
 }
 
@@ -245,8 +258,8 @@ RecordedEvent toRecordedEvent(const SessionEvent& e) {
     r.kind = QString::fromLatin1(eventKindName(e.kind));
     // As the recorder stores it: no cause is an empty field, a refused command is named.
     r.cause = e.fault == FaultKind::None ? QString() : QString::fromLatin1(faultKindName(e.fault));
-    r.fromState = stateName(static_cast<int>(e.fromState));
-    r.toState = stateName(static_cast<int>(e.toState));
+    r.fromState = sessionStateText(static_cast<int>(e.fromState));
+    r.toState = sessionStateText(static_cast<int>(e.toState));
     r.value = e.value;
     r.limit = e.limit;
     r.channel = e.channel;
@@ -259,31 +272,31 @@ RecordedEvent toRecordedEvent(const SessionEvent& e) {
 
 void appendSamplesCsvRow(QByteArray& csv, const RecordedSample& s) {
     char buffer[32];
-    const auto seq = std::to_chars(buffer, buffer + sizeof buffer, s.sequence);
-    csv.append(buffer, seq.ptr - buffer);
-    csv += ',';
-    appendFixed(csv, s.timeS, 4);
-    csv += ',';
-    csv += s.state.toLatin1();
-    for (const double v : {s.referenceDeg, s.angleDeg, s.errorDeg}) {
-        csv += ',';
-        appendFixed(csv, v, 5);
+    bool first = true;
+    for (const SampleChannel& c : sampleChannels()) {
+        if (!first) csv += ',';
+        first = false;
+        switch (c.type) {
+            case SampleValueType::Sequence:
+            case SampleValueType::Flags: {
+                const auto end = std::to_chars(buffer, buffer + sizeof buffer,
+                                               static_cast<std::uint64_t>(c.get(s)));
+                csv.append(buffer, end.ptr - buffer);
+                break;
+            }
+            case SampleValueType::State:
+                csv += s.state.toLatin1();
+                break;
+            case SampleValueType::Time:
+            case SampleValueType::Real:
+                if (c.csvDecimals >= 0) {
+                    appendFixed(csv, c.get(s), c.csvDecimals);
+                } else {
+                    appendGeneral(csv, c.get(s), 6);
+                }
+                break;
+        }
     }
-    for (const double v : {s.pressureABar, s.pressureBBar, s.commandABar, s.commandBBar}) {
-        csv += ',';
-        appendFixed(csv, v, 4);
-    }
-    csv += ',';
-    appendFixed(csv, s.controlBar, 5);
-    csv += ',';
-    appendGeneral(csv, s.slidingVariable, 6);
-    csv += ',';
-    appendGeneral(csv, s.fHat, 6);
-    csv += ',';
-    appendFixed(csv, s.loadNm, 4);
-    csv += ',';
-    const auto flags = std::to_chars(buffer, buffer + sizeof buffer, s.flags);
-    csv.append(buffer, flags.ptr - buffer);
     csv += '\n';
 }
 
@@ -343,38 +356,35 @@ QJsonObject controllerGainsToJson(const Controller& controller) {
 
 // --- reading the records --------------------------------------------------------------------
 
+QString sampleSelectSql() {
+    QStringList columns;
+    for (const SampleChannel& c : sampleChannels()) {
+        columns << QString::fromLatin1(c.dbColumn.data(),
+                                       static_cast<qsizetype>(c.dbColumn.size()));
+    }
+    return QStringLiteral("SELECT %1 FROM samples WHERE session_id = ? ORDER BY sequence")
+        .arg(columns.join(QStringLiteral(", ")));
+}
+
 void forEachSample(Database& db, qint64 sessionId,
                    const std::function<void(const RecordedSample&)>& visit) {
     QSqlQuery query(db.sql());
     query.setForwardOnly(true);  // streamed: the driver need not keep every row
-    if (!query.prepare(QStringLiteral(
-            "SELECT sequence, time_s, state, reference_deg, angle_deg, error_deg, "
-            "pressure_a_bar, pressure_b_bar, command_a_bar, command_b_bar, control_bar, "
-            "s_deg_per_s, f_hat_deg_per_s2, load_nm, flags FROM samples "
-            "WHERE session_id = ? ORDER BY sequence"))) {
+    if (!query.prepare(sampleSelectSql())) {
         throwQueryError(QStringLiteral("reading the samples of session %1").arg(sessionId), query);
     }
     query.addBindValue(sessionId);
     if (!query.exec()) {
         throwQueryError(QStringLiteral("reading the samples of session %1").arg(sessionId), query);
     }
+    const std::span<const SampleChannel> channels = sampleChannels();
     RecordedSample s;
     while (query.next()) {
-        s.sequence = query.value(0).toULongLong();
-        s.timeS = query.value(1).toDouble();
-        s.state = stateName(query.value(2).toInt());
-        s.referenceDeg = realOrNaN(query.value(3));
-        s.angleDeg = realOrNaN(query.value(4));
-        s.errorDeg = realOrNaN(query.value(5));
-        s.pressureABar = realOrNaN(query.value(6));
-        s.pressureBBar = realOrNaN(query.value(7));
-        s.commandABar = realOrNaN(query.value(8));
-        s.commandBBar = realOrNaN(query.value(9));
-        s.controlBar = realOrNaN(query.value(10));
-        s.slidingVariable = realOrNaN(query.value(11));
-        s.fHat = realOrNaN(query.value(12));
-        s.loadNm = realOrNaN(query.value(13));
-        s.flags = query.value(14).toUInt();
+        for (std::size_t i = 0; i < channels.size(); ++i) {
+            const QVariant v = query.value(static_cast<int>(i));
+            channels[i].set(
+                s, channels[i].type == SampleValueType::Real ? realOrNaN(v) : v.toDouble());
+        }
         visit(s);
     }
     if (query.lastError().isValid()) {
@@ -490,7 +500,7 @@ void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir) {
         throw RecordsError(
             QStringLiteral("%1: cannot be written: %2").arg(samplesPath, samples.errorString()));
     }
-    QByteArray buffer = QByteArray(kSamplesCsvHeader) + '\n';
+    QByteArray buffer = samplesCsvHeader() + '\n';
     buffer.reserve(1 << 20);
     bool writeOk = true;
     forEachSample(db, sessionId, [&](const RecordedSample& s) {
@@ -550,7 +560,7 @@ std::vector<RecordedSample> importSamplesCsv(const QString& path) {
             if (line.isEmpty()) {
                 problem.fail(1, 1,
                              QStringLiteral("empty; expected the header '%1'")
-                                 .arg(QString::fromLatin1(kSamplesCsvHeader)));
+                                 .arg(QString::fromLatin1(samplesCsvHeader())));
             }
             for (int c = 0; c < std::max<int>(static_cast<int>(fields.size()), kSampleColumns);
                  ++c) {
@@ -558,14 +568,14 @@ std::vector<RecordedSample> importSamplesCsv(const QString& path) {
                     problem.fail(1, c + 1,
                                  QStringLiteral("header column missing: not a samples.csv of "
                                                 "SoftCPM (expected '%1')")
-                                     .arg(QString::fromLatin1(kSamplesCsvHeader)));
+                                     .arg(QString::fromLatin1(samplesCsvHeader())));
                 }
                 if (c >= kSampleColumns || fields[c] != names[c]) {
                     problem.fail(
                         1, c + 1,
                         QStringLiteral("header is %1: not a samples.csv of SoftCPM "
                                        "(expected '%2')")
-                            .arg(quoted(fields[c]), QString::fromLatin1(kSamplesCsvHeader)));
+                            .arg(quoted(fields[c]), QString::fromLatin1(samplesCsvHeader())));
                 }
             }
             continue;
@@ -580,59 +590,18 @@ std::vector<RecordedSample> importSamplesCsv(const QString& path) {
                              .arg(kSampleColumns));
         }
         RecordedSample s;
-        s.sequence = parseUnsigned(fields[0], problem, lineNumber, 1,
-                                   std::numeric_limits<std::int64_t>::max());
-        if (!samples.empty() && s.sequence <= samples.back().sequence) {
-            problem.fail(lineNumber, 1,
-                         QStringLiteral("sequence %1 after %2: the sequence must increase")
-                             .arg(s.sequence)
-                             .arg(samples.back().sequence));
+        const RecordedSample* previous = samples.empty() ? nullptr : &samples.back();
+        const std::span<const SampleChannel> channels = sampleChannels();
+        for (int c = 0; c < kSampleColumns; ++c) {
+            parseSampleField(channels[static_cast<std::size_t>(c)], fields[c], previous, s, problem,
+                             lineNumber, c + 1);
         }
-        s.timeS = parseReal(fields[1], problem, lineNumber, 2);
-        if (!std::isfinite(s.timeS) || s.timeS < 0.0) {
-            problem.fail(lineNumber, 2,
-                         QStringLiteral("%1 must be a finite time >= 0 s").arg(quoted(fields[1])));
-        }
-        if (!samples.empty() && s.timeS < samples.back().timeS) {
-            problem.fail(lineNumber, 2,
-                         QStringLiteral("time %1 s goes back from %2 s")
-                             .arg(s.timeS)
-                             .arg(samples.back().timeS));
-        }
-        const QString state = QString::fromLatin1(fields[2].data(), fields[2].size());
-        bool known = false;
-        for (const QString& name : stateNames()) {
-            if (name == state) {
-                s.state = name;  // shared string
-                known = true;
-                break;
-            }
-        }
-        if (!known) {
-            QStringList allowed;
-            for (const QString& name : stateNames()) {
-                allowed << name;
-            }
-            problem.fail(lineNumber, 3,
-                         QStringLiteral("%1 is not a session state (%2)")
-                             .arg(quoted(fields[2]), allowed.join(QStringLiteral(", "))));
-        }
-        double* const reals[] = {&s.referenceDeg, &s.angleDeg,     &s.errorDeg,
-                                 &s.pressureABar, &s.pressureBBar, &s.commandABar,
-                                 &s.commandBBar,  &s.controlBar,   &s.slidingVariable,
-                                 &s.fHat,         &s.loadNm};
-        for (int i = 0; i < 11; ++i) {
-            *reals[i] = parseReal(fields[3 + i], problem, lineNumber, 4 + i);
-        }
-        s.flags = static_cast<std::uint32_t>(
-            parseUnsigned(fields[14], problem, lineNumber, 15,
-                          kSampleFlagControllerActive | kSampleFlagSaturated));
         samples.push_back(std::move(s));
     }
     if (lineNumber == 0) {
         problem.fail(1, 1,
                      QStringLiteral("the file is empty; expected the header '%1'")
-                         .arg(QString::fromLatin1(kSamplesCsvHeader)));
+                         .arg(QString::fromLatin1(samplesCsvHeader())));
     }
     return samples;
 }

@@ -1,7 +1,7 @@
 #pragma once
 /// @file SessionExport.h
 /// A recorded session out of the database as files, and a CSV back in for replay.
-///   samples.csv  one row per 1 kHz tick (header kSamplesCsvHeader)
+///   samples.csv  one row per 1 kHz tick (header samplesCsvHeader(), channels in SampleSchema.h)
 ///   events.csv   one row per event (header kEventsCsvHeader)
 ///   session.json settings, controller and gains, calibration, metrics, patient, prescription
 /// (The PDF report is ui/SessionReport: it needs Qwt.) The same row writers serve
@@ -20,31 +20,13 @@
 #include "core/EngineSample.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
+#include "ui/records/SampleSchema.h"
 
 namespace softcpm {
 
-/// Columns of samples.csv (no line end), the same layout softcpm-cli session writes:
-/// sequence,time_s,state,reference_deg,angle_deg,error_deg,pressure_a_bar,pressure_b_bar,
-/// command_a_bar,command_b_bar,control_bar,s_deg_per_s,f_hat_deg_per_s2,load_nm,flags
-extern const char* const kSamplesCsvHeader;
 /// Columns of events.csv (no line end):
 /// time_s,kind,cause,from_state,to_state,value,limit,channel,detail
 extern const char* const kEventsCsvHeader;
-
-/// samples.flags bits.
-constexpr std::uint32_t kSampleFlagControllerActive = 1u << 0;
-constexpr std::uint32_t kSampleFlagSaturated = 1u << 1;
-
-/// One recorded sample as read back (the columns of samples.csv).
-struct RecordedSample {
-    std::uint64_t sequence = 0;
-    double timeS = 0.0;
-    QString state;  ///< sessionStateName()
-    double referenceDeg = 0.0, angleDeg = 0.0, errorDeg = 0.0;
-    double pressureABar = 0.0, pressureBBar = 0.0, commandABar = 0.0, commandBBar = 0.0;
-    double controlBar = 0.0, slidingVariable = 0.0, fHat = 0.0, loadNm = 0.0;
-    std::uint32_t flags = 0;  ///< bit 0 controller active, bit 1 saturated
-};
 
 struct RecordedEvent {
     double timeS = 0.0;

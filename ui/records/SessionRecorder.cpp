@@ -1,5 +1,7 @@
 #include "ui/records/SessionRecorder.h"
 
+#include "ui/records/SampleSchema.h"
+
 #include <pthread.h>
 #include <sqlite3.h>
 
@@ -22,14 +24,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kSampleColumns = 16;
+// session_id, then every channel of the sample schema.
+const int kSampleColumns = 1 + static_cast<int>(SampleChannelId::Count);
 constexpr int kMaxRowsPerStatement = 256;
 constexpr int kStatementSizes = 9;  // 1, 2, 4, ... 256 rows
 
-const char* const kSampleInsertHead =
-    "INSERT INTO samples (session_id, sequence, time_s, state, reference_deg, angle_deg, "
-    "error_deg, pressure_a_bar, pressure_b_bar, command_a_bar, command_b_bar, control_bar, "
-    "s_deg_per_s, f_hat_deg_per_s2, load_nm, flags) VALUES ";
+QString sampleInsertHead() {
+    QString head = QStringLiteral("INSERT INTO samples (session_id");
+    for (const SampleChannel& c : sampleChannels()) {
+        head += QStringLiteral(", ") +
+                QString::fromLatin1(c.dbColumn.data(), static_cast<qsizetype>(c.dbColumn.size()));
+    }
+    return head + QStringLiteral(") VALUES ");
+}
 
 const char* const kEventInsert =
     "INSERT INTO events (session_id, time_s, kind, cause, from_state, to_state, value, "
@@ -44,7 +51,7 @@ QString multiRowSampleInsert(int rows) {
         row += c == 0 ? QStringLiteral("?") : QStringLiteral(",?");
     }
     row += QLatin1Char(')');
-    QString sql = QString::fromLatin1(kSampleInsertHead);
+    QString sql = sampleInsertHead();
     sql.reserve(sql.size() + rows * (row.size() + 1));
     for (int r = 0; r < rows; ++r) {
         if (r > 0) {
@@ -61,8 +68,39 @@ QVariant real(double value) {
     return std::isfinite(value) ? QVariant(value) : QVariant(QMetaType(QMetaType::Double));
 }
 
-int sampleFlags(const EngineSample& s) {
-    return (s.controllerActive ? 1 : 0) | (s.loop.saturated ? 2 : 0);
+/// Binds a row's values through Qt SQL (PostgreSQL). 0-based positions.
+struct QtSampleBinder {
+    QSqlQuery& query;
+    void integer(int position, qint64 v) { query.bindValue(position, v); }
+    void real(int position, double v) { query.bindValue(position, softcpm::real(v)); }
+};
+
+/// Binds a row's values through the SQLite API (SQLite counts from 1).
+struct LiteSampleBinder {
+    sqlite3_stmt* stmt;
+    void integer(int position, qint64 v) { sqlite3_bind_int64(stmt, position + 1, v); }
+    void real(int position, double v) {
+        if (std::isfinite(v)) {
+            sqlite3_bind_double(stmt, position + 1, v);
+        } else {
+            sqlite3_bind_null(stmt, position + 1);
+        }
+    }
+};
+
+/// Binds row @p row of a multi-row INSERT: session_id, then each channel as the schema says.
+template <typename Binder>
+void bindSampleRow(Binder binder, int row, qint64 sessionId, const EngineSample& e) {
+    int p = row * kSampleColumns;
+    binder.integer(p++, sessionId);
+    for (const SampleChannel& c : sampleChannels()) {
+        const double v = c.fromEngine(e);
+        if (c.type == SampleValueType::Real || c.type == SampleValueType::Time) {
+            binder.real(p++, v);
+        } else {
+            binder.integer(p++, static_cast<qint64>(v));
+        }
+    }
 }
 
 /// The driver's message in words a clinician can act on; SQLite's own texts already are
@@ -273,56 +311,6 @@ struct SessionRecorder::Impl {
         }
     }
 
-    void bindSample(QSqlQuery& q, int row, const EngineSample& e) {
-        const ClosedLoopSample& s = e.loop;
-        const int p = row * kSampleColumns;
-        q.bindValue(p + 0, sessionId);
-        q.bindValue(p + 1, static_cast<qint64>(e.sequence));
-        q.bindValue(p + 2, s.timeS);
-        q.bindValue(p + 3, static_cast<int>(e.state));
-        q.bindValue(p + 4, real(s.referenceDeg));
-        q.bindValue(p + 5, real(s.angleDeg));
-        q.bindValue(p + 6, real(s.errorDeg));
-        q.bindValue(p + 7, real(s.pressureABar));
-        q.bindValue(p + 8, real(s.pressureBBar));
-        q.bindValue(p + 9, real(s.commandABar));
-        q.bindValue(p + 10, real(s.commandBBar));
-        q.bindValue(p + 11, real(s.controlBar));
-        q.bindValue(p + 12, real(s.slidingVariable));
-        q.bindValue(p + 13, real(s.fHat));
-        q.bindValue(p + 14, real(e.loadTorqueNm));
-        q.bindValue(p + 15, sampleFlags(e));
-    }
-
-    static void bindReal(sqlite3_stmt* stmt, int position, double value) {
-        if (std::isfinite(value)) {
-            sqlite3_bind_double(stmt, position, value);
-        } else {
-            sqlite3_bind_null(stmt, position);
-        }
-    }
-
-    void bindSampleLite(sqlite3_stmt* stmt, int row, const EngineSample& e) {
-        const ClosedLoopSample& s = e.loop;
-        const int p = row * kSampleColumns + 1;  // SQLite counts from 1
-        sqlite3_bind_int64(stmt, p + 0, sessionId);
-        sqlite3_bind_int64(stmt, p + 1, static_cast<sqlite3_int64>(e.sequence));
-        sqlite3_bind_double(stmt, p + 2, s.timeS);
-        sqlite3_bind_int(stmt, p + 3, static_cast<int>(e.state));
-        bindReal(stmt, p + 4, s.referenceDeg);
-        bindReal(stmt, p + 5, s.angleDeg);
-        bindReal(stmt, p + 6, s.errorDeg);
-        bindReal(stmt, p + 7, s.pressureABar);
-        bindReal(stmt, p + 8, s.pressureBBar);
-        bindReal(stmt, p + 9, s.commandABar);
-        bindReal(stmt, p + 10, s.commandBBar);
-        bindReal(stmt, p + 11, s.controlBar);
-        bindReal(stmt, p + 12, s.slidingVariable);
-        bindReal(stmt, p + 13, s.fHat);
-        bindReal(stmt, p + 14, e.loadTorqueNm);
-        sqlite3_bind_int(stmt, p + 15, sampleFlags(e));
-    }
-
     /// Runs one prepared multi-row INSERT of @p rows samples from @p first on SQLite.
     bool insertSamplesLite(int index, int rows, std::size_t first, QSqlError* error) {
         sqlite3_stmt*& stmt = liteInserts[static_cast<std::size_t>(index)];
@@ -337,7 +325,8 @@ struct SessionRecorder::Impl {
             }
         }
         for (int r = 0; r < rows; ++r) {
-            bindSampleLite(stmt, r, sampleBuffer[first + static_cast<std::size_t>(r)]);
+            bindSampleRow(LiteSampleBinder{stmt}, r, sessionId,
+                          sampleBuffer[first + static_cast<std::size_t>(r)]);
         }
         const int rc = sqlite3_step(stmt);
         if (rc != SQLITE_DONE) {
@@ -376,7 +365,8 @@ struct SessionRecorder::Impl {
                 return false;
             }
             for (int r = 0; r < rows; ++r) {
-                bindSample(*q, r, sampleBuffer[done + static_cast<std::size_t>(r)]);
+                bindSampleRow(QtSampleBinder{*q}, r, sessionId,
+                              sampleBuffer[done + static_cast<std::size_t>(r)]);
             }
             if (!q->exec()) {
                 *error = q->lastError();
