@@ -16,6 +16,7 @@ add_library(softcpm_app STATIC
   SimulatedPatients.h SimulatedPatients.cpp
   AppRigFactory.h AppRigFactory.cpp
   RecordsCommands.h RecordsCommands.cpp
+  LoadTest.h LoadTest.cpp
   ApplicationLog.h ApplicationLog.cpp
   ModbusTcpFramer.h ModbusTcpFramer.cpp
   ModbusRequestHandler.h ModbusRequestHandler.cpp

@@ -5,13 +5,16 @@
 #include <QFileInfo>
 #include <QMap>
 #include <QSet>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "app/JsonReader.h"
+#include "app/LoadTest.h"
 #include "ui/SessionReport.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionExport.h"
+#include "ui/records/SessionHdf5Export.h"
 
 namespace softcpm {
 
@@ -405,10 +408,21 @@ int sessionsCommand(const QStringList& args) {
 int exportCommand(const QStringList& args) {
     return guarded([&] {
         const QString usage = QStringLiteral(
-            "softcpm-cli export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]");
+            "softcpm-cli export --db DB --user LOGIN --session ID --out DIR "
+            "[--pdf-only|--no-pdf|--format hdf5]");
         const Options o(args,
-                        {kDb, kAs, kUser, QStringLiteral("--session"), QStringLiteral("--out")},
+                        {kDb, kAs, kUser, QStringLiteral("--session"), QStringLiteral("--out"),
+                         QStringLiteral("--format")},
                         {QStringLiteral("--pdf-only"), QStringLiteral("--no-pdf")}, usage);
+        const QString format = o.has(QStringLiteral("--format"))
+                                   ? o.value(QStringLiteral("--format"))
+                                   : QStringLiteral("files");
+        if (format != QLatin1String("files") && format != QLatin1String("hdf5")) {
+            throw InputError(text(QStringLiteral("--format: '%1' is not a format (hdf5; without "
+                                                 "--format: CSV, JSON and PDF)")
+                                      .arg(format)));
+        }
+        const bool hdf5 = format == QLatin1String("hdf5");
         const QString dbText =
             o.required(kDb, QStringLiteral("an SQLite file or postgresql://..."));
         const QString idText =
@@ -424,6 +438,9 @@ int exportCommand(const QStringList& args) {
         const bool noPdf = o.flag(QStringLiteral("--no-pdf"));
         if (pdfOnly && noPdf) {
             throw InputError("--pdf-only and --no-pdf: give at most one");
+        }
+        if (hdf5 && (pdfOnly || noPdf)) {
+            throw InputError("--format hdf5 writes only session.h5: without --pdf-only, --no-pdf");
         }
         const QFileInfo info(outDir);
         if (info.exists() && !info.isDir()) {
@@ -442,8 +459,27 @@ int exportCommand(const QStringList& args) {
                          outDir.toLocal8Bit().constData());
             return 1;
         }
+        int status = 0;
+        if (hdf5) {
+            const QString file = QDir(outDir).filePath(QStringLiteral("session.h5"));
+            for (const DamagedSampleBlock& block :
+                 exportSessionHdf5(*records.db, sessionId, file)) {
+                std::fprintf(stderr, "softcpm-cli: session.h5 lacks %s\n",
+                             block.describe().toLocal8Bit().constData());
+                status = 1;
+            }
+            std::printf("session %lld exported to %s\n", static_cast<long long>(sessionId),
+                        file.toLocal8Bit().constData());
+            return status;
+        }
         if (!pdfOnly) {
-            exportSessionFiles(*records.db, sessionId, outDir);  // RecordsError -> 1
+            // RecordsError -> 1; a damaged block is left out, named, and the exit status is 1.
+            for (const DamagedSampleBlock& block :
+                 exportSessionFiles(*records.db, sessionId, outDir)) {
+                std::fprintf(stderr, "softcpm-cli: samples.csv lacks %s\n",
+                             block.describe().toLocal8Bit().constData());
+                status = 1;
+            }
         }
         if (!noPdf) {
             QString error;
@@ -458,7 +494,78 @@ int exportCommand(const QStringList& args) {
                     pdfOnly ? "report.pdf"
                     : noPdf ? "samples.csv, events.csv, session.json"
                             : "samples.csv, events.csv, session.json, report.pdf");
-        return 0;
+        return status;
+    });
+}
+
+int loadtestCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage =
+            QStringLiteral("softcpm-cli loadtest --db DB --stations N --minutes M");
+        const Options o(args, {kDb, QStringLiteral("--stations"), QStringLiteral("--minutes")}, {},
+                        usage);
+        LoadTestConfig config;
+        config.location = DatabaseLocation::parse(
+            o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")));
+        const double stations = o.number(QStringLiteral("--stations"), 1, 1000, QStringLiteral(""));
+        if (stations != std::floor(stations)) {
+            throw InputError(
+                text(QStringLiteral("--stations: '%1' is not a whole number").arg(stations)));
+        }
+        config.stations = static_cast<int>(stations);
+        config.minutes = o.number(QStringLiteral("--minutes"), 0.05, 600, QStringLiteral("min"));
+        std::printf("loadtest: %d station(s) at 1 kHz for %.2f min into %s\n", config.stations,
+                    config.minutes, config.location.displayName().toLocal8Bit().constData());
+        std::fflush(stdout);
+        double nextPrint = 10.0;
+        const LoadTestResult r = runLoadTest(config, [&](double t, const LoadTestResult& now) {
+            if (t < nextPrint) return;
+            nextPrint += 10.0;
+            double lag = 0.0;
+            std::uint64_t behind = 0;
+            for (const LoadTestStation& s : now.stations) {
+                lag = std::max(lag, s.maxLagS);
+                behind += s.produced - s.committed;
+            }
+            std::printf("  %5.0f s: worst lag so far %.3f s, %llu samples not yet committed\n", t,
+                        lag, static_cast<unsigned long long>(behind));
+            std::fflush(stdout);
+        });
+        std::printf("station session  produced committed  lost ring_full max_lag_s\n");
+        std::uint64_t produced = 0;
+        std::uint64_t lost = 0;
+        double worstLag = 0.0;
+        int failures = 0;
+        for (std::size_t i = 0; i < r.stations.size(); ++i) {
+            const LoadTestStation& s = r.stations[i];
+            std::printf(
+                "%7zu %7lld %9llu %9llu %5llu %9llu %9.3f%s%s\n", i + 1,
+                static_cast<long long>(s.sessionId), static_cast<unsigned long long>(s.produced),
+                static_cast<unsigned long long>(s.committed),
+                static_cast<unsigned long long>(s.lost()),
+                static_cast<unsigned long long>(s.ringFull), s.maxLagS,
+                s.failure.isEmpty() ? "" : " failed: ", s.failure.toLocal8Bit().constData());
+            produced += s.produced;
+            lost += s.lost();
+            worstLag = std::max(worstLag, s.maxLagS);
+            failures += s.failure.isEmpty() ? 0 : 1;
+        }
+        const double seconds = std::max(r.seconds, 1e-9);
+        std::printf(
+            "total: %d stations, %.1f s, %llu samples (%.0f/s), lost %llu, worst lag %.3f s\n"
+            "server: %lld sample_blocks rows (%.1f rows/s), %lld bytes (%.0f bytes/s, %.2f bytes "
+            "per sample)\n",
+            config.stations, r.seconds, static_cast<unsigned long long>(produced),
+            static_cast<double>(produced) / seconds, static_cast<unsigned long long>(lost),
+            worstLag, static_cast<long long>(r.serverRows),
+            static_cast<double>(r.serverRows) / seconds, static_cast<long long>(r.serverBytes),
+            static_cast<double>(r.serverBytes) / seconds,
+            produced > 0 ? static_cast<double>(r.serverBytes) / static_cast<double>(produced)
+                         : 0.0);
+        const bool ok = lost == 0 && worstLag <= 1.0 && failures == 0;
+        std::printf("%s\n", ok ? "PASS: no sample lost, lag <= 1 s"
+                               : "LIMIT: samples lost, a station failed or lag > 1 s");
+        return ok ? 0 : 1;
     });
 }
 

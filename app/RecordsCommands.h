@@ -40,6 +40,9 @@ int sessionsCommand(const QStringList& args);
 /// softcpm-cli export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]
 /// (the PDF needs a QApplication; cli_main creates one for this command).
 int exportCommand(const QStringList& args);
+/// softcpm-cli loadtest --db DB --stations N --minutes M (app/LoadTest.h): exit 0 when every
+/// station lost nothing and lagged at most 1 s, 1 otherwise, 2 for bad input.
+int loadtestCommand(const QStringList& args);
 
 /// Maps a records exception to the exit code: 2 for PermissionDenied and InvalidRecord (the
 /// request was wrong), 1 for any other RecordsError (the database failed). Prints it.

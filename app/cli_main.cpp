@@ -8,6 +8,7 @@
 #include "app/CommissioningCommands.h"
 #include "app/RecordsCommands.h"
 #include "app/SessionCommandLine.h"
+#include "ui/records/MigrationProgress.h"
 
 #ifndef SOFTCPM_VERSION
 #define SOFTCPM_VERSION "unknown"
@@ -50,9 +51,11 @@ const char* const kUsage =
     "  patient prescribe --db DB --as LOGIN --record-number R --lower DEG --upper DEG\n"
     "           --max-speed DEG/S --minutes MIN [--valid-from YYYY-MM-DD]   a new prescription\n"
     "  sessions --db DB --as LOGIN [--patient R]          list the recorded sessions\n"
-    "  export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]\n"
+    "  export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf|--format hdf5]\n"
     "                                                     samples.csv, events.csv, session.json,\n"
     "                                                     report.pdf\n"
+    "  loadtest --db DB --stations N --minutes M          N stations recording at 1 kHz into one\n"
+    "                                                     (scratch) database: lag, loss, load\n"
     "exit codes: 0 ok, 1 run failed or ended by a fault, 2 bad input (nothing written)\n";
 }  // namespace
 
@@ -85,6 +88,16 @@ int main(int argc, char* argv[]) {
         return args.isEmpty() ? 2 : 0;
     }
     const QString command = args.takeFirst();
+    // A database of an older schema is migrated when a command opens it: say how far it got,
+    // on one line of stderr that is rewritten (a conversion of many sessions takes minutes).
+    softcpm::setMigrationProgressHandler([](const softcpm::MigrationProgress& p) {
+        const int percent = p.total > 0 ? static_cast<int>(100 * p.done / p.total) : 100;
+        std::fprintf(stderr, "\rsoftcpm-cli: migrating the records: %s: %3d %% (%lld of %lld)",
+                     p.what.toLocal8Bit().constData(), percent, static_cast<long long>(p.done),
+                     static_cast<long long>(p.total));
+        if (p.done >= p.total) std::fputc('\n', stderr);
+        std::fflush(stderr);
+    });
     if (command == QLatin1String("run")) {
         return softcpm::runScenarioCommand(args);
     }
@@ -117,6 +130,9 @@ int main(int argc, char* argv[]) {
     }
     if (command == QLatin1String("export")) {
         return softcpm::exportCommand(args);
+    }
+    if (command == QLatin1String("loadtest")) {
+        return softcpm::loadtestCommand(args);
     }
     std::fprintf(stderr, "softcpm-cli: unknown command '%s'\n%s", command.toLocal8Bit().constData(),
                  kUsage);

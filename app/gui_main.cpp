@@ -18,6 +18,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPixmap>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -36,6 +37,7 @@
 #include "ui/SessionHost.h"
 #include "ui/SessionSetupPage.h"
 #include "ui/records/Database.h"
+#include "ui/records/MigrationProgress.h"
 #include "ui/records/RecordStore.h"
 
 namespace {
@@ -299,7 +301,34 @@ int main(int argc, char* argv[]) {
         if (location.kind == DatabaseLocation::Kind::Sqlite) {
             QDir().mkpath(QFileInfo(location.sqlitePath).absolutePath());
         }
-        database = Database::open(location);
+        {
+            // An older schema is migrated here (minutes for a year of samples): show how far.
+            std::unique_ptr<QProgressDialog> progress;
+            const MigrationProgressHandler previous =
+                setMigrationProgressHandler([&](const MigrationProgress& p) {
+                    if (!progress) {
+                        progress = std::make_unique<QProgressDialog>();
+                        progress->setWindowTitle(
+                            QCoreApplication::translate("main", "SoftCPM — records"));
+                        progress->setCancelButton(nullptr);  // a half migration is never kept
+                        progress->setMinimumDuration(0);
+                        progress->setRange(0, 1000);
+                    }
+                    progress->setLabelText(
+                        QCoreApplication::translate("main", "Updating the records database: %1")
+                            .arg(p.what));
+                    progress->setValue(p.total > 0 ? static_cast<int>(1000 * p.done / p.total)
+                                                   : 1000);
+                    QCoreApplication::processEvents();
+                });
+            try {
+                database = Database::open(location);
+            } catch (...) {
+                setMigrationProgressHandler(previous);
+                throw;
+            }
+            setMigrationProgressHandler(previous);
+        }
         qInfo().noquote() << "records database:" << location.displayName();
         const int interrupted = database->markInterruptedSessions();
         if (interrupted > 0) {

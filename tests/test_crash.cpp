@@ -14,11 +14,13 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QThread>
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
 
 namespace softcpm {
 namespace {
@@ -57,17 +59,15 @@ struct SampleRange {
     qint64 maxSequence = -1;
 };
 
+/// Decodes every stored block of the session (a damaged one would throw).
 SampleRange sampleRange(Database& db, qint64 sessionId) {
-    QSqlQuery q(db.sql());
-    q.prepare(QStringLiteral(
-        "SELECT COUNT(*), MIN(sequence), MAX(sequence) FROM samples WHERE session_id = ?"));
-    q.addBindValue(sessionId);
     SampleRange r;
-    if (q.exec() && q.next()) {
-        r.count = q.value(0).toLongLong();
-        r.minSequence = q.value(1).isNull() ? -1 : q.value(1).toLongLong();
-        r.maxSequence = q.value(2).isNull() ? -1 : q.value(2).toLongLong();
-    }
+    forEachSample(db, sessionId, [&](const RecordedSample& s) {
+        const auto sequence = static_cast<qint64>(s.sequence);
+        if (r.count == 0) r.minSequence = sequence;
+        r.maxSequence = std::max(r.maxSequence, sequence);
+        ++r.count;
+    });
     return r;
 }
 

@@ -322,6 +322,95 @@ TEST_F(Export, ImportOfTheExportedSamplesRoundTrips) {
     EXPECT_GT(running, 5000u);
 }
 
+TEST_F(Export, Hdf5HasOneDatasetPerChannelWithUnitsEventsAndSettingsReadByH5py) {
+    const QString dir = s_dir->filePath(QStringLiteral("hdf5"));
+    const CliRun r = cli({"export", "--db", s_db, "--user", "tina", "--session",
+                          QString::number(s_sessionId), "--out", dir, "--format", "hdf5"},
+                         kTherapistPassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    const QString file = QDir(dir).filePath(QStringLiteral("session.h5"));
+    ASSERT_TRUE(QFile::exists(file));
+    EXPECT_EQ(QFile::permissions(file) & (QFileDevice::ReadGroup | QFileDevice::ReadOther), 0)
+        << "patient data: owner only";
+    // Debian's h5py (python3-h5py) reads it back; the script prints what it found as JSON.
+    const char* script = R"(
+import h5py, json, math, sys
+f = h5py.File(sys.argv[1], "r")
+out = {"channels": {}, "attrs": {}}
+for name, d in f["samples"].items():
+    values = d[()]
+    finite = [float(v) for v in values if math.isfinite(float(v))]
+    out["channels"][name] = {"unit": d.attrs["unit"].decode() if isinstance(d.attrs["unit"], bytes) else str(d.attrs["unit"]),
+                             "len": int(values.shape[0]), "sum": sum(finite),
+                             "dtype": str(values.dtype)}
+ev = f["events"][()]
+out["events"] = int(ev.shape[0])
+out["kinds"] = sorted(set(k.decode() if isinstance(k, bytes) else str(k) for k in ev["kind"]))
+def text(v):
+    return v.decode() if isinstance(v, bytes) else (v if isinstance(v, str) else float(v))
+out["controller_kind"] = text(f["controller"].attrs["kind"])
+out["gains"] = {k: float(v) for k, v in f["controller"]["gains"].attrs.items()}
+out["lower_deg"] = float(f["cpm_settings"].attrs["lower_deg"])
+out["record_number"] = text(f["patient"].attrs["record_number"])
+out["session_id"] = float(f["session"].attrs["id"])
+print(json.dumps(out))
+)";
+    QProcess python;
+    python.start(QStringLiteral("/usr/bin/python3"),
+                 {QStringLiteral("-c"), QString::fromLatin1(script), file});
+    ASSERT_TRUE(python.waitForFinished(60000));
+    ASSERT_EQ(python.exitCode(), 0) << python.readAllStandardError().toStdString();
+    const QJsonObject found = QJsonDocument::fromJson(python.readAllStandardOutput()).object();
+    auto db = Database::open(DatabaseLocation::parse(s_db));
+    const std::vector<RecordedSample> stored = loadSamples(*db, s_sessionId);
+    const QJsonObject channels = found.value(QStringLiteral("channels")).toObject();
+    ASSERT_EQ(channels.size(), static_cast<qsizetype>(sampleChannels().size()));
+    for (const SampleChannel& c : sampleChannels()) {
+        const QString name =
+            QString::fromLatin1(c.name.data(), static_cast<qsizetype>(c.name.size()));
+        const QJsonObject ch = channels.value(name).toObject();
+        ASSERT_FALSE(ch.isEmpty()) << name.toStdString();
+        EXPECT_EQ(ch.value(QStringLiteral("unit")).toString(),
+                  QString::fromLatin1(c.unit.data(), static_cast<qsizetype>(c.unit.size())));
+        EXPECT_EQ(ch.value(QStringLiteral("len")).toInt(), static_cast<int>(stored.size()));
+        double sum = 0.0;
+        for (const RecordedSample& s : stored) {
+            if (std::isfinite(c.get(s))) sum += c.get(s);
+        }
+        EXPECT_NEAR(ch.value(QStringLiteral("sum")).toDouble(), sum, 1e-6 * (1.0 + std::abs(sum)))
+            << name.toStdString();
+    }
+    EXPECT_EQ(channels.value(QStringLiteral("sequence"))
+                  .toObject()
+                  .value(QStringLiteral("dtype"))
+                  .toString(),
+              QStringLiteral("uint64"));
+    EXPECT_EQ(channels.value(QStringLiteral("angle"))
+                  .toObject()
+                  .value(QStringLiteral("dtype"))
+                  .toString(),
+              QStringLiteral("float64"));
+    EXPECT_EQ(found.value(QStringLiteral("events")).toInt(),
+              static_cast<int>(loadEvents(*db, s_sessionId).size()));
+    EXPECT_TRUE(
+        found.value(QStringLiteral("kinds")).toArray().contains(QStringLiteral("state_changed")));
+    EXPECT_EQ(found.value(QStringLiteral("controller_kind")).toString(), QStringLiteral("ASTFC"));
+    EXPECT_FALSE(found.value(QStringLiteral("gains")).toObject().isEmpty());
+    EXPECT_EQ(found.value(QStringLiteral("record_number")).toString(), QStringLiteral("K-1001"));
+    EXPECT_EQ(found.value(QStringLiteral("session_id")).toDouble(),
+              static_cast<double>(s_sessionId));
+}
+
+TEST_F(Export, Hdf5OptionsAreChecked) {
+    const CliRun r =
+        cli({"export", "--db", s_db, "--user", "tina", "--session", QString::number(s_sessionId),
+             "--out", s_dir->filePath("h5bad"), "--format", "xls"},
+            kTherapistPassword);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--format: 'xls' is not a format")))
+        << r.all().toStdString();
+}
+
 /// A malformed copy of the exported file must be refused with this line, column and name.
 struct Malformation {
     const char* name;

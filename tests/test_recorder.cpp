@@ -29,6 +29,7 @@
 #include "devices/SimulatedJointDevice.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
 #include "ui/records/SessionMetrics.h"
 #include "ui/records/SessionRecorder.h"
 
@@ -135,23 +136,34 @@ qint64 beginTestSession(Database& db) {
     return test_support::beginScratchSession(db, QStringLiteral("test"));
 }
 
+/// How many samples a session has stored, and whether their sequences run 0..count-1.
+struct StoredSamples {
+    std::uint64_t count = 0;
+    bool contiguousFromZero = true;
+};
+
+StoredSamples storedSamples(Database& db, qint64 sessionId) {
+    StoredSamples r;
+    forEachSample(db, sessionId, [&](const RecordedSample& s) {
+        r.contiguousFromZero = r.contiguousFromZero && s.sequence == r.count;
+        ++r.count;
+    });
+    return r;
+}
+
 /// What a fully recorded session must look like in the database.
 void expectStoredCompletely(Database& db, qint64 sessionId, std::uint64_t ticks,
                             const RecorderStats& stats) {
     const QVariantList id{sessionId};
-    QSqlQuery q = mustExec(db.sql(),
-                           QStringLiteral("SELECT COUNT(*), MIN(sequence), MAX(sequence) FROM "
-                                          "samples WHERE session_id = ?"),
-                           id);
-    ASSERT_TRUE(q.next());
-    EXPECT_EQ(q.value(0).toULongLong(), ticks) << "every tick stored once";
-    EXPECT_EQ(q.value(1).toLongLong(), 0);
-    EXPECT_EQ(q.value(2).toULongLong(), ticks - 1) << "sequences contiguous 0..N-1";
-    q.finish();
+    const std::vector<RecordedSample> samples = loadSamples(db, sessionId);
+    ASSERT_EQ(samples.size(), ticks) << "every tick stored once";
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        ASSERT_EQ(samples[i].sequence, i) << "sequences contiguous 0..N-1";
+    }
     EXPECT_EQ(stats.samplesCommitted, ticks);
     EXPECT_EQ(stats.sequenceGaps, 0u);
 
-    q = mustExec(
+    QSqlQuery q = mustExec(
         db.sql(),
         QStringLiteral("SELECT sample_count, last_sample_time_s FROM sessions WHERE id = ?"), id);
     ASSERT_TRUE(q.next());
@@ -159,25 +171,24 @@ void expectStoredCompletely(Database& db, qint64 sessionId, std::uint64_t ticks,
     EXPECT_NEAR(q.value(1).toDouble(), (static_cast<double>(ticks) - 1.0) * kPeriodS, 1e-9);
     q.finish();
 
-    // Columns in their places: error = angle - reference, the controller drives while Running.
-    EXPECT_LT(scalar(db.sql(),
-                     QStringLiteral("SELECT MAX(ABS(error_deg - (angle_deg - reference_deg))) "
-                                    "FROM samples WHERE session_id = ?"),
-                     id)
-                  .toDouble(),
-              1e-9);
-    EXPECT_EQ(scalar(db.sql(),
-                     QStringLiteral("SELECT COUNT(*) FROM samples WHERE session_id = ? AND "
-                                    "state = ? AND (flags & 1) = 0"),
-                     {sessionId, static_cast<int>(SessionState::Running)})
-                  .toInt(),
-              0);
-    EXPECT_GT(scalar(db.sql(),
-                     QStringLiteral("SELECT COUNT(*) FROM samples WHERE session_id = ? AND "
-                                    "state = ? AND (flags & 1) = 1"),
-                     {sessionId, static_cast<int>(SessionState::Running)})
-                  .toInt(),
-              20000);
+    // Channels in their places: error = angle - reference (each kept at its resolution), the
+    // controller drives while Running.
+    const double errorTolerance = 0.5 * (sampleChannel(SampleChannelId::Error).resolution +
+                                         sampleChannel(SampleChannelId::Angle).resolution +
+                                         sampleChannel(SampleChannelId::Reference).resolution);
+    double worstError = 0.0;
+    std::size_t runningPassive = 0;
+    std::size_t runningDriven = 0;
+    const QString running = QString::fromLatin1(sessionStateName(SessionState::Running));
+    for (const RecordedSample& s : samples) {
+        worstError = std::max(worstError, std::abs(s.errorDeg - (s.angleDeg - s.referenceDeg)));
+        if (s.state == running) {
+            ((s.flags & kSampleFlagControllerActive) != 0 ? runningDriven : runningPassive) += 1;
+        }
+    }
+    EXPECT_LE(worstError, errorTolerance * 1.0001);
+    EXPECT_EQ(runningPassive, 0u);
+    EXPECT_GT(runningDriven, 20000u);
 
     // Events: the state machine's way through the session, in order.
     q = mustExec(db.sql(),
@@ -354,17 +365,14 @@ TEST_F(RecorderTest, ThreadAndDrainOnceStoreEveryTickAndEventOnce) {
 
     // The simulation is deterministic: both recordings hold the same numbers.
     EXPECT_EQ(ticks, threadTicks);
-    const QString sums = QStringLiteral(
-        "SELECT SUM(angle_deg), SUM(pressure_a_bar), SUM(load_nm), SUM(flags), SUM(state) "
-        "FROM samples WHERE session_id = ?");
-    QSqlQuery a = mustExec(m_db->sql(), sums, {threadSession});
-    QSqlQuery b = mustExec(m_db->sql(), sums, {lockStepSession});
-    ASSERT_TRUE(a.next() && b.next());
-    for (int i = 0; i < 5; ++i) {
-        EXPECT_DOUBLE_EQ(a.value(i).toDouble(), b.value(i).toDouble()) << "column " << i;
+    const std::vector<RecordedSample> a = loadSamples(*m_db, threadSession);
+    const std::vector<RecordedSample> b = loadSamples(*m_db, lockStepSession);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        for (const SampleChannel& c : sampleChannels()) {
+            ASSERT_EQ(c.get(a[i]), c.get(b[i])) << std::string(c.name) << " of sample " << i;
+        }
     }
-    a.finish();
-    b.finish();
     QString detail;
     EXPECT_TRUE(m_db->integrityOk(&detail)) << detail.toStdString();
 }
@@ -377,10 +385,11 @@ TEST_F(RecorderTest, DiskFullStopsWritingKeepsDrainingAndLeavesAnIntactFile) {
     RecorderOptions options;
     std::uint64_t pagesAllowed = 0;
     options.connectionSetup = [&pagesAllowed](Database& writer) {
-        // A disk with room for a few batches: SQLite refuses to grow the file past this.
+        // A disk with room for a few seconds of blocks (about 1.2 kB per 100 samples): SQLite
+        // refuses to grow the file past this.
         QSqlQuery q(writer.sql());
         ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA page_count")) && q.next());
-        const std::uint64_t pages = q.value(0).toULongLong() + 150;
+        const std::uint64_t pages = q.value(0).toULongLong() + 20;
         q.finish();
         ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA max_page_count = %1").arg(pages)) && q.next());
         pagesAllowed = q.value(0).toULongLong();
@@ -396,7 +405,7 @@ TEST_F(RecorderTest, DiskFullStopsWritingKeepsDrainingAndLeavesAnIntactFile) {
                              rig.engine->eventRing(), options);
     QString error;
     ASSERT_TRUE(recorder.start(&error)) << error.toStdString();
-    EXPECT_GT(pagesAllowed, 150u);
+    EXPECT_GT(pagesAllowed, 20u);
     rig.engine->post(SessionCommand::Start);
     std::uint64_t ticks = rig.runPaced(20.0, 60000, [&] { return recorder.failed(); });
     ASSERT_TRUE(recorder.failed()) << "the tiny disk never filled";
@@ -422,14 +431,9 @@ TEST_F(RecorderTest, DiskFullStopsWritingKeepsDrainingAndLeavesAnIntactFile) {
 
     // Exactly the committed batches are there, counters included, and the file is intact.
     const QVariantList id{sessionId};
-    QSqlQuery q = mustExec(m_db->sql(),
-                           QStringLiteral("SELECT COUNT(*), MAX(sequence) FROM samples WHERE "
-                                          "session_id = ?"),
-                           id);
-    ASSERT_TRUE(q.next());
-    EXPECT_EQ(q.value(0).toULongLong(), stats.samplesCommitted);
-    EXPECT_EQ(q.value(1).toULongLong(), stats.samplesCommitted - 1);
-    q.finish();
+    const StoredSamples stored = storedSamples(*m_db, sessionId);
+    EXPECT_EQ(stored.count, stats.samplesCommitted);
+    EXPECT_TRUE(stored.contiguousFromZero);
     EXPECT_EQ(
         scalar(m_db->sql(), QStringLiteral("SELECT sample_count FROM sessions WHERE id = ?"), id)
             .toULongLong(),
@@ -484,11 +488,7 @@ TEST_F(RecorderTest, LockedDatabaseFailsAfterTheBusyTimeoutAndKeepsDraining) {
     EXPECT_EQ(stats.samplesDrained, ticks);
     EXPECT_EQ(stats.sequenceGaps, 0u);
     EXPECT_GE(stats.samplesCommitted, committedBefore);
-    EXPECT_EQ(
-        scalar(m_db->sql(), QStringLiteral("SELECT COUNT(*) FROM samples WHERE session_id = ?"),
-               {sessionId})
-            .toULongLong(),
-        stats.samplesCommitted);
+    EXPECT_EQ(storedSamples(*m_db, sessionId).count, stats.samplesCommitted);
     QString detail;
     EXPECT_TRUE(m_db->integrityOk(&detail)) << detail.toStdString();
 }

@@ -16,6 +16,7 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QUuid>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -24,6 +25,7 @@
 #include "ui/records/RecordStore.h"
 #include "ui/records/RecordTypes.h"
 #include "ui/records/Schema.h"
+#include "ui/records/SessionExport.h"
 
 using namespace softcpm;
 
@@ -347,7 +349,7 @@ TEST_F(SqliteFileTest, MigratesVersion1KeepingData) {
         EXPECT_FALSE(rawExec(db, "SELECT count(*) FROM cpm_presets", &error));
     });
     auto db = Database::open(location());
-    EXPECT_EQ(db->schemaVersion(), 2);
+    EXPECT_EQ(db->schemaVersion(), Database::kSchemaVersion);
     RecordStore store(*db);
     auto patient = store.patientByRecordNumber("P-1");
     ASSERT_TRUE(patient.has_value());
@@ -611,11 +613,31 @@ TEST_P(BackendTest, MigratesVersion1ToCurrentKeepingData) {
                             " program_version, started_at, status) VALUES (1, 1, 'SIMULATION',"
                             " 1, 'st', '{}', 'ASTFC', '{}', '0.1', '2025-01-01T00:00:00.000Z',"
                             " 'completed')"));
+        // Two samples in the row table of schema <= 2 (one with a sensor fault, NULL).
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO samples (session_id, sequence, time_s, state,"
+                            " reference_deg, angle_deg, error_deg, pressure_a_bar, pressure_b_bar,"
+                            " command_a_bar, command_b_bar, control_bar, s_deg_per_s,"
+                            " f_hat_deg_per_s2, load_nm, flags) VALUES"
+                            " (1, 0, 0.0, 3, 10.0, 10.25, 0.25, 2.5, 2.75, 2.4, 2.6, -0.2, 0.5,"
+                            " 1500.25, 0.125, 1),"
+                            " (1, 1, 0.001, 3, 10.5, NULL, 0.125, 2.5, 2.75, 2.4, 2.6, -0.2, 0.5,"
+                            " 1500.5, 0.25, 3)"));
         QString error;
         EXPECT_FALSE(rawExec(db, "SELECT count(*) FROM cpm_presets", &error));
     });
     m_db = Database::open(m_location);
-    EXPECT_EQ(m_db->schemaVersion(), 2);
+    EXPECT_EQ(m_db->schemaVersion(), Database::kSchemaVersion);
+    // The samples were converted into blocks (schema 3), values kept.
+    const std::vector<RecordedSample> samples = loadSamples(*m_db, 1);
+    ASSERT_EQ(samples.size(), 2u);
+    EXPECT_EQ(samples[0].sequence, 0u);
+    EXPECT_DOUBLE_EQ(samples[0].angleDeg, 10.25);
+    EXPECT_DOUBLE_EQ(samples[0].fHat, 1500.25);
+    EXPECT_EQ(samples[0].state, QStringLiteral("running"));
+    EXPECT_TRUE(std::isnan(samples[1].angleDeg));
+    EXPECT_DOUBLE_EQ(samples[1].referenceDeg, 10.5);
+    EXPECT_EQ(samples[1].flags, 3u);
     RecordStore store(*m_db);
     auto patient = store.patientByRecordNumber("P-1");
     ASSERT_TRUE(patient.has_value());

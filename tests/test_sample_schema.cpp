@@ -1,8 +1,8 @@
 /// @file test_sample_schema.cpp
 /// Every consumer of the recorded sample against the one table of channels (SampleSchema.h):
-/// the CSV header, writer and importer, the samples table's columns, the recorder's binding and
-/// the database read, the flag bits and the plot groups. A channel added to the table but not
-/// to a consumer (or the other way round) fails here.
+/// the CSV header, writer and importer, the sample blocks (recorder and database read, every
+/// channel at its resolution), the flag bits and the plot groups. A channel added to the table but
+/// not to a consumer (or the other way round) fails here.
 
 #include <gtest/gtest.h>
 
@@ -78,6 +78,9 @@ TEST(SampleSchema, ChannelsAreUniqueAndComplete) {
         EXPECT_NE(c.get, nullptr);
         EXPECT_NE(c.set, nullptr);
         EXPECT_GT(c.resolution, 0.0);
+        // A whole number of steps per unit: blocks store value * (1 / resolution) as integers.
+        EXPECT_NEAR(1.0 / c.resolution, std::round(1.0 / c.resolution), 1e-6)
+            << std::string(c.name);
         if (c.type == SampleValueType::Real && c.csvDecimals >= 0) {
             // The CSV keeps at least the stored resolution.
             EXPECT_LE(std::pow(10.0, -c.csvDecimals), c.resolution * 1.0001) << std::string(c.name);
@@ -151,17 +154,19 @@ TEST(SampleSchema, CsvWriterAndImporterKeepEveryChannelAtItsCsvPrecision) {
     }
 }
 
-/// The samples table's columns on this connection, in order.
-QStringList sampleTableColumns(Database& db) {
+/// The columns of @p table on this connection, in order.
+QStringList tableColumns(Database& db, const QString& table) {
     QSqlQuery q(db.sql());
     if (db.isPostgres()) {
-        q.exec(
+        q.prepare(
             QStringLiteral("SELECT column_name FROM information_schema.columns WHERE "
-                           "table_schema = current_schema() AND table_name = 'samples' "
+                           "table_schema = current_schema() AND table_name = ? "
                            "ORDER BY ordinal_position"));
     } else {
-        q.exec(QStringLiteral("SELECT name FROM pragma_table_info('samples') ORDER BY cid"));
+        q.prepare(QStringLiteral("SELECT name FROM pragma_table_info(?) ORDER BY cid"));
     }
+    q.addBindValue(table);
+    q.exec();
     QStringList columns;
     while (q.next()) columns << q.value(0).toString();
     return columns;
@@ -179,12 +184,13 @@ void ensureApplication() {
 void checkDatabaseAgainstTheTable(const DatabaseLocation& location) {
     ensureApplication();
     auto db = Database::open(location);
-    QStringList expected{QStringLiteral("session_id")};
-    for (const SampleChannel& c : sampleChannels()) {
-        expected << QString::fromLatin1(c.dbColumn.data(),
-                                        static_cast<qsizetype>(c.dbColumn.size()));
-    }
-    EXPECT_EQ(sampleTableColumns(*db), expected);
+    // Schema 3 keeps the channels inside each block's payload, in table order (the block says
+    // how many it has); the row table of schema 2, whose columns were the channels' dbColumns,
+    // is converted by the migration and gone.
+    EXPECT_EQ(tableColumns(*db, QStringLiteral("sample_blocks")),
+              (QStringList{"session_id", "first_sequence", "sample_count", "first_time_s",
+                           "last_time_s", "encoding", "payload"}));
+    EXPECT_TRUE(tableColumns(*db, QStringLiteral("samples")).isEmpty());
 
     const qint64 session = test_support::beginScratchSession(*db, QStringLiteral("schema-test"));
     SpscRing<EngineSample> samples(1024);

@@ -28,6 +28,7 @@
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionExport.h"
+#include "ui/records/SessionHdf5Export.h"
 
 namespace softcpm {
 
@@ -386,13 +387,29 @@ bool SessionsPage::exportSelected(const QString& dir) {
     }
     const DatabaseLocation location = m_context.database()->location();
     return startJob(tr("Exporting session %1…").arg(id), [this, location, id, target] {
+        QStringList damaged;
         {
             const std::unique_ptr<Database> db = Database::open(location);
-            exportSessionFiles(*db, id, target);
+            for (const DamagedSampleBlock& block : exportSessionFiles(*db, id, target)) {
+                damaged << block.describe();
+            }
+            // The engineers' file beside them: one dataset per channel with its unit (the
+            // same blocks are missing from it as from samples.csv).
+            exportSessionHdf5(*db, id, QDir(target).filePath(QStringLiteral("session.h5")));
         }
-        return Continuation([this, id, target] {
+        return Continuation([this, id, target, damaged] {
+            if (!damaged.isEmpty()) {
+                // Everything readable was exported; say which samples are missing and why.
+                finishJob(false, tr("Session %1 exported to %2 without %n damaged sample "
+                                    "block(s): %3",
+                                    nullptr, static_cast<int>(damaged.size()))
+                                     .arg(id)
+                                     .arg(QDir::toNativeSeparators(target),
+                                          damaged.join(QStringLiteral("; "))));
+                return;
+            }
             finishJob(true, tr("Session %1 exported to %2 (samples.csv, events.csv, "
-                               "session.json).")
+                               "session.json, session.h5).")
                                 .arg(id)
                                 .arg(QDir::toNativeSeparators(target)));
         });

@@ -13,12 +13,15 @@
 
 #include <QCoreApplication>
 #include <QDateTime>
+#include <QFileInfo>
 #include <QRandomGenerator>
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -32,6 +35,7 @@
 #include "devices/SimulatedJointDevice.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionExport.h"
 #include "ui/records/SessionRecorder.h"
 
 using namespace softcpm;
@@ -86,7 +90,7 @@ struct BenchDatabase {
             // Otherwise an autovacuum worker (which DROP DATABASE ... FORCE may not end) is
             // often still busy on the samples when the benchmark drops its database.
             QSqlQuery q(db->sql());
-            q.exec(QStringLiteral("ALTER TABLE samples SET (autovacuum_enabled = false)"));
+            q.exec(QStringLiteral("ALTER TABLE sample_blocks SET (autovacuum_enabled = false)"));
         }
     }
     ~BenchDatabase() {
@@ -180,11 +184,10 @@ const std::vector<EngineSample>& recordedSamples() {
 
 // --- (a) sustained insert rate ---------------------------------------------------------------
 
-/// range(0): rows per transaction (100 = a 100 ms batch at 1 kHz); range(1): rows per INSERT
-/// statement; range(2): 1 = PostgreSQL.
+/// range(0): samples per transaction (100 = a 100 ms batch at 1 kHz); range(1): 1 = PostgreSQL.
 void BM_RecorderInsert(benchmark::State& state) {
     const auto rowsPerBatch = static_cast<std::size_t>(state.range(0));
-    const bool postgres = state.range(2) != 0;
+    const bool postgres = state.range(1) != 0;
     if (postgres && !havePostgres()) {
         state.SkipWithError("SOFTCPM_TEST_POSTGRES_URL is not set");
         return;
@@ -194,9 +197,7 @@ void BM_RecorderInsert(benchmark::State& state) {
     const qint64 sessionId = bench.beginSession();
     SpscRing<EngineSample> ring(16384);
     SpscRing<SessionEvent> events(64);
-    RecorderOptions options;
-    options.rowsPerStatement = static_cast<int>(state.range(1));
-    SessionRecorder recorder(bench.location, sessionId, ring, events, options);
+    SessionRecorder recorder(bench.location, sessionId, ring, events);
     std::uint64_t sequence = 0;
     for (auto _ : state) {
         state.PauseTiming();
@@ -222,20 +223,13 @@ void BM_RecorderInsert(benchmark::State& state) {
     state.counters["max_batch_ms"] = stats.maxBatchMs;
 }
 BENCHMARK(BM_RecorderInsert)
-    ->ArgNames({"rows_per_txn", "rows_per_insert", "pg"})
-    ->Args({100, 1, 0})
-    ->Args({100, 16, 0})
-    ->Args({100, 64, 0})
-    ->Args({100, 128, 0})
-    ->Args({1000, 1, 0})
-    ->Args({1000, 16, 0})
-    ->Args({1000, 64, 0})
-    ->Args({1000, 128, 0})
-    ->Args({1000, 256, 0})
-    ->Args({10000, 128, 0})
-    ->Args({100, 128, 1})
-    ->Args({1000, 128, 1})
-    ->Args({10000, 128, 1})
+    ->ArgNames({"rows_per_txn", "pg"})
+    ->Args({100, 0})
+    ->Args({1000, 0})
+    ->Args({10000, 0})
+    ->Args({100, 1})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
@@ -325,6 +319,80 @@ BENCHMARK(BM_RecordedSession30Min)
     ->Args({0, 1})
     ->Iterations(1)
     ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
+// --- (c) bytes per stored sample ---------------------------------------------------------------
+
+/// Bytes the database grew by for 5 minutes of realistic samples recorded in 100-sample
+/// batches (one block each), divided by the samples: SQLite the file after a checkpoint
+/// (blocks, their index, free space in pages), PostgreSQL pg_total_relation_size of
+/// sample_blocks (heap, index, TOAST). Also reads them all back and checks every channel
+/// against what was recorded at its resolution. range(0): 1 = PostgreSQL.
+void BM_StoredBytesPerSample(benchmark::State& state) {
+    const bool postgres = state.range(0) != 0;
+    if (postgres && !havePostgres()) {
+        state.SkipWithError("SOFTCPM_TEST_POSTGRES_URL is not set");
+        return;
+    }
+    constexpr std::uint64_t kSamples = 300000;
+    const std::vector<EngineSample>& source = recordedSamples();
+    for (auto _ : state) {
+        BenchDatabase bench(postgres);
+        auto size = [&] {
+            QSqlQuery q(bench.db->sql());
+            if (postgres) {
+                q.exec(QStringLiteral("SELECT pg_total_relation_size('sample_blocks')"));
+                return q.next() ? q.value(0).toDouble() : 0.0;
+            }
+            q.exec(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
+            q.finish();
+            return static_cast<double>(QFileInfo(bench.location.sqlitePath).size());
+        };
+        const double before = size();
+        const qint64 sessionId = bench.beginSession();
+        SpscRing<EngineSample> ring(16384);
+        SpscRing<SessionEvent> events(64);
+        std::vector<EngineSample> recorded;
+        recorded.reserve(kSamples);
+        {
+            SessionRecorder recorder(bench.location, sessionId, ring, events);
+            for (std::uint64_t k = 0; k < kSamples; ++k) {
+                EngineSample e = source[k % source.size()];
+                e.sequence = k;
+                e.loop.timeS = static_cast<double>(k) * kPeriodS;
+                recorded.push_back(e);
+                ring.tryPush(e);
+                if (k % 100 == 99 && !recorder.drainOnce()) break;
+            }
+            recorder.finish();
+            if (recorder.failed()) {
+                state.SkipWithError(recorder.failure().toLocal8Bit().constData());
+                return;
+            }
+        }
+        const double after = size();
+        double worst = 0.0;  // in units of each channel's resolution
+        std::uint64_t read = 0;
+        forEachSample(*bench.db, sessionId, [&](const RecordedSample& r) {
+            const EngineSample& e = recorded[r.sequence];
+            for (const SampleChannel& c : sampleChannels()) {
+                const double want = c.fromEngine(e);
+                if (std::isfinite(want)) {
+                    worst = std::max(worst, std::abs(c.get(r) - want) / c.resolution);
+                }
+            }
+            ++read;
+        });
+        state.counters["bytes_per_sample"] = (after - before) / static_cast<double>(kSamples);
+        state.counters["worst_error_in_resolutions"] = worst;
+        state.counters["samples_read_back"] = static_cast<double>(read);
+    }
+}
+BENCHMARK(BM_StoredBytesPerSample)
+    ->ArgNames({"pg"})
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
 }  // namespace

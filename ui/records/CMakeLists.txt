@@ -10,12 +10,21 @@ add_library(softcpm_records STATIC
   SessionMetrics.h SessionMetrics.cpp
   SessionRecorder.h SessionRecorder.cpp
   SampleSchema.h SampleSchema.cpp
+  SampleBlockCodec.h SampleBlockCodec.cpp
+  SampleStorage.h SampleStorage.cpp
+  MigrationProgress.h
   SessionExport.h SessionExport.cpp
+  SessionHdf5Export.h SessionHdf5Export.cpp
 )
 find_package(Threads REQUIRED)
 # The session recorder's sample INSERTs use the SQLite API on Qt's own connection (Qt's
 # binding costs more than SQLite's insert); Qt's SQLite plugin links this same system library.
 find_package(SQLite3 REQUIRED)
+# The sample blocks are compressed with zstd (Debian: libzstd-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# HDF5 export for engineers (Debian: libhdf5-dev, the serial build).
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_include_directories(softcpm_records PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(softcpm_records PUBLIC softcpm_core Qt6::Core Qt6::Sql
-  Qt6::Network Threads::Threads SQLite::SQLite3)
+  Qt6::Network Threads::Threads SQLite::SQLite3 PkgConfig::ZSTD PkgConfig::HDF5)

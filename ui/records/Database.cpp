@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "ui/records/MigrationProgress.h"
 #include "ui/records/Schema.h"
 
 namespace softcpm {
@@ -167,8 +168,9 @@ bool inspectExistingSqliteFile(const QString& path) {
                                .arg(path, db.lastError().text()));
     }
     // The whole file when it is small; beyond that the samples (nearly all of the bytes: about
-    // 250 MB per 30-minute session) are left to integrityOk() so that a start does not take
-    // minutes. Everything else, the records themselves, is still checked.
+    // 20 MB per 30-minute session in blocks, 250 MB in schema 2's rows) are left to integrityOk()
+    // so that a start does not take minutes. Everything else, the records themselves, is still
+    // checked.
     const bool wholeFile = QFileInfo(path).size() <= quickCheckLimit().load();
     QStringList problems;
     if (wholeFile) {
@@ -177,8 +179,9 @@ bool inspectExistingSqliteFile(const QString& path) {
         QStringList tables;
         {
             QSqlQuery list(db);
-            if (!list.exec(QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table'"
-                                          " AND name <> 'samples' ORDER BY name"))) {
+            if (!list.exec(QStringLiteral(
+                    "SELECT name FROM sqlite_master WHERE type = 'table'"
+                    " AND name NOT IN ('samples', 'sample_blocks') ORDER BY name"))) {
                 problems << list.lastError().text();
             }
             while (list.next()) tables << list.value(0).toString();
@@ -398,7 +401,24 @@ std::unique_ptr<Database> Database::open(const DatabaseLocation& location) {
         throw RecordsError(foreignMessage(name));
     }
     if (version > kSchemaVersion) throw RecordsError(newerSchemaMessage(name, version));
-    if (version < kSchemaVersion) migrateSchema(sql, postgres, version, kSchemaVersion);
+    if (version < kSchemaVersion) {
+        migrateSchema(sql, postgres, version, kSchemaVersion);
+        if (!postgres && version >= 1 && version < 3) {
+            // The sample rows became blocks: give the freed pages back to the disk. Best
+            // effort (VACUUM needs free space of the file's size); the migration is complete.
+            reportMigrationProgress(
+                {QCoreApplication::translate("softcpm::Records", "compacting the records file"), 0,
+                 1});
+            QSqlQuery vacuum(sql);
+            if (!vacuum.exec(QStringLiteral("VACUUM"))) {
+                qWarning("VACUUM after the migration to sample blocks failed: %s",
+                         qPrintable(vacuum.lastError().text()));
+            }
+            reportMigrationProgress(
+                {QCoreApplication::translate("softcpm::Records", "compacting the records file"), 1,
+                 1});
+        }
+    }
     db->m_schemaVersion = readSchemaVersion(sql, postgres);
     if (db->m_schemaVersion > kSchemaVersion) {
         throw RecordsError(newerSchemaMessage(name, db->m_schemaVersion));

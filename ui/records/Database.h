@@ -39,9 +39,10 @@ struct DatabaseLocation {
 /// its own with openAnother() on that thread.
 class Database {
 public:
-    static constexpr int kSchemaVersion = 2;  ///< the schema this program writes
+    static constexpr int kSchemaVersion = 3;  ///< the schema this program writes
 
-    /// Opens (creates on first use), verifies and migrates. SQLite: WAL, foreign_keys=ON,
+    /// Opens (creates on first use), verifies and migrates (a long migration step reports
+    /// through reportMigrationProgress(), MigrationProgress.h). SQLite: WAL, foreign_keys=ON,
     /// synchronous=FULL, busy_timeout; the file and its -wal/-shm are mode 0600.
     /// Throws RecordsError: cannot open, not a SoftCPM database, damaged, schema newer than
     /// kSchemaVersion ("was written by a newer SoftCPM (schema N); this program knows M").
@@ -78,7 +79,7 @@ public:
     bool integrityOk(QString* detail = nullptr);
 
     /// Opening an existing SQLite file runs PRAGMA quick_check on the whole file up to this
-    /// size; a larger file is checked table by table except the samples (the bulk of it),
+    /// size; a larger file is checked table by table except the sample blocks (the bulk of it),
     /// which integrityOk() covers on demand.
     static constexpr qint64 kDefaultQuickCheckLimitBytes = 512LL * 1024 * 1024;
     /// Changes that limit (tools and tests). Any thread.

@@ -6,8 +6,9 @@
 /// window and the PDF report all walk sampleChannels() instead of naming the fields again;
 /// tests/test_sample_schema.cpp checks each of them against it.
 ///
-/// Adding a channel: one row in sampleChannels() (SampleSchema.cpp) and the field in
-/// RecordedSample, plus a schema migration that adds its database column (Schema.cpp).
+/// Adding a channel: one row at the end of sampleChannels() (SampleSchema.cpp) and the field in
+/// RecordedSample. Blocks stored before it decode with it NaN (or 0); a migration is needed
+/// only to fill it in old blocks.
 ///
 /// Everything here is constant data and pure functions: any thread.
 
@@ -19,7 +20,7 @@
 #include <span>
 #include <string_view>
 
-#include "devices/ControlEngine.h"
+#include "core/EngineSample.h"
 
 namespace softcpm {
 
@@ -75,7 +76,7 @@ struct SampleChannel {
     std::string_view name;       ///< short name ("angle")
     std::string_view unit;       ///< SI-style unit text ("deg", "bar"); empty when none
     std::string_view csvColumn;  ///< samples.csv header
-    std::string_view dbColumn;   ///< samples table column
+    std::string_view dbColumn;   ///< its column in schema 2's row table (the migration reads it)
     SampleValueType type;
     /// The step the value is kept at (> 0): the recorded value and what is read back differ
     /// by at most half of it.
@@ -89,8 +90,8 @@ struct SampleChannel {
     void (*set)(RecordedSample&, double);       ///< stores a read-back value
 };
 
-/// Every channel in CSV and database column order. The samples table is
-/// (session_id, then these dbColumns).
+/// Every channel, in CSV column order.
+/// Stored blocks keep the channels in this order (SampleBlockCodec.h).
 std::span<const SampleChannel> sampleChannels();
 
 /// Indexes into sampleChannels(), for the few places that need one channel by name.

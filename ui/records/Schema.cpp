@@ -3,21 +3,25 @@
 #include <QCoreApplication>
 #include <QSqlError>
 #include <QStringList>
+#include <mutex>
 
 #include "ui/records/Database.h"
+#include "ui/records/MigrationProgress.h"
 #include "ui/records/RecordTypes.h"
+#include "ui/records/SampleStorage.h"
 
 namespace softcpm {
 
 namespace {
 
 /// The dialect tokens of the DDL below: {ID} the surrogate key, {REAL} a double,
-/// {WITHOUT_ROWID} SQLite's clustered primary key table.
+/// {BLOB} bytes, {WITHOUT_ROWID} SQLite's clustered primary key table.
 QString dialect(QString sql, bool postgres) {
     sql.replace(QLatin1String("{ID}"), postgres ? QLatin1String("BIGSERIAL PRIMARY KEY")
                                                 : QLatin1String("INTEGER PRIMARY KEY"));
     sql.replace(QLatin1String("{REAL}"),
                 postgres ? QLatin1String("DOUBLE PRECISION") : QLatin1String("REAL"));
+    sql.replace(QLatin1String("{BLOB}"), postgres ? QLatin1String("BYTEA") : QLatin1String("BLOB"));
     sql.replace(QLatin1String("{WITHOUT_ROWID}"),
                 postgres ? QLatin1String("") : QLatin1String(" WITHOUT ROWID"));
     return sql;
@@ -124,6 +128,22 @@ void migrationPresetsAndLastSample(QSqlDatabase& db, bool postgres) {
                                        "adding CPM presets to the records schema"));
 }
 
+/// Version 3: the samples as compressed column chunks, one row per block of about 100 ms
+/// (SampleStorage.h); every row of the old table is converted, checked and the table dropped,
+/// in this one transaction.
+void migrationSampleBlocks(QSqlDatabase& db, bool postgres) {
+    runAll(db, postgres,
+           {
+               "CREATE TABLE sample_blocks (session_id BIGINT NOT NULL REFERENCES sessions(id),"
+               " first_sequence BIGINT NOT NULL, sample_count INTEGER NOT NULL,"
+               " first_time_s {REAL} NOT NULL, last_time_s {REAL} NOT NULL,"
+               " encoding SMALLINT NOT NULL, payload {BLOB} NOT NULL,"
+               " PRIMARY KEY (session_id, first_sequence))",
+           },
+           QCoreApplication::translate("softcpm::Records", "adding the sample blocks table"));
+    convertSampleRowsToBlocks(db, postgres);
+}
+
 bool tableExists(QSqlDatabase& db, bool postgres, const QString& table) {
     QSqlQuery query = prepareSql(
         db,
@@ -158,8 +178,29 @@ const std::vector<Migration>& schemaMigrations() {
         {0, QStringLiteral("create the schema"), migrationCreateSchema},
         {1, QStringLiteral("CPM presets, sessions.last_sample_time_s"),
          migrationPresetsAndLastSample},
+        {2, QStringLiteral("samples as compressed blocks"), migrationSampleBlocks},
     };
     return migrations;
+}
+
+namespace {
+std::mutex g_progressMutex;
+MigrationProgressHandler g_progressHandler;
+}  // namespace
+
+MigrationProgressHandler setMigrationProgressHandler(MigrationProgressHandler handler) {
+    std::lock_guard lock(g_progressMutex);
+    std::swap(g_progressHandler, handler);
+    return handler;
+}
+
+void reportMigrationProgress(const MigrationProgress& progress) {
+    MigrationProgressHandler handler;
+    {
+        std::lock_guard lock(g_progressMutex);
+        handler = g_progressHandler;
+    }
+    if (handler) handler(progress);
 }
 
 int readSchemaVersion(QSqlDatabase& db, bool postgres) {

@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "ui/records/RecordStore.h"
+#include "ui/records/SampleStorage.h"
 
 namespace softcpm {
 
@@ -248,7 +249,7 @@ void parseSampleField(const SampleChannel& c, QByteArrayView field, const Record
 
 RecordedSample toRecordedSample(const EngineSample& e) {
     RecordedSample r;
-    for (const SampleChannel& c : sampleChannels()) c.set(r, c.fromEngine(e));
+    for (const SampleChannel& c : sampleChannels()) c.set(r, storedValue(c, c.fromEngine(e)));
     return r;
 }
 
@@ -356,40 +357,9 @@ QJsonObject controllerGainsToJson(const Controller& controller) {
 
 // --- reading the records --------------------------------------------------------------------
 
-QString sampleSelectSql() {
-    QStringList columns;
-    for (const SampleChannel& c : sampleChannels()) {
-        columns << QString::fromLatin1(c.dbColumn.data(),
-                                       static_cast<qsizetype>(c.dbColumn.size()));
-    }
-    return QStringLiteral("SELECT %1 FROM samples WHERE session_id = ? ORDER BY sequence")
-        .arg(columns.join(QStringLiteral(", ")));
-}
-
 void forEachSample(Database& db, qint64 sessionId,
                    const std::function<void(const RecordedSample&)>& visit) {
-    QSqlQuery query(db.sql());
-    query.setForwardOnly(true);  // streamed: the driver need not keep every row
-    if (!query.prepare(sampleSelectSql())) {
-        throwQueryError(QStringLiteral("reading the samples of session %1").arg(sessionId), query);
-    }
-    query.addBindValue(sessionId);
-    if (!query.exec()) {
-        throwQueryError(QStringLiteral("reading the samples of session %1").arg(sessionId), query);
-    }
-    const std::span<const SampleChannel> channels = sampleChannels();
-    RecordedSample s;
-    while (query.next()) {
-        for (std::size_t i = 0; i < channels.size(); ++i) {
-            const QVariant v = query.value(static_cast<int>(i));
-            channels[i].set(
-                s, channels[i].type == SampleValueType::Real ? realOrNaN(v) : v.toDouble());
-        }
-        visit(s);
-    }
-    if (query.lastError().isValid()) {
-        throwQueryError(QStringLiteral("reading the samples of session %1").arg(sessionId), query);
-    }
+    forEachStoredSample(db, sessionId, {}, visit, nullptr);
 }
 
 std::vector<RecordedSample> loadSamples(Database& db, qint64 sessionId) {
@@ -487,7 +457,8 @@ QJsonObject sessionSummaryJson(Database& db, qint64 sessionId) {
     return summary;
 }
 
-void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir) {
+std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionId,
+                                                   const QString& dir) {
     const QJsonObject summary = sessionSummaryJson(db, sessionId);  // throws if it is not there
     if (!QDir().mkpath(dir)) {
         throw RecordsError(QStringLiteral("%1: cannot create the directory").arg(dir));
@@ -503,13 +474,17 @@ void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir) {
     QByteArray buffer = samplesCsvHeader() + '\n';
     buffer.reserve(1 << 20);
     bool writeOk = true;
-    forEachSample(db, sessionId, [&](const RecordedSample& s) {
-        appendSamplesCsvRow(buffer, s);
-        if (buffer.size() > (1 << 20) - 512) {
-            writeOk = writeOk && samples.write(buffer) == buffer.size();
-            buffer.clear();
-        }
-    });
+    std::vector<DamagedSampleBlock> damaged;
+    forEachStoredSample(
+        db, sessionId, {},
+        [&](const RecordedSample& s) {
+            appendSamplesCsvRow(buffer, s);
+            if (buffer.size() > (1 << 20) - 512) {
+                writeOk = writeOk && samples.write(buffer) == buffer.size();
+                buffer.clear();
+            }
+        },
+        &damaged);
     writeOk = writeOk && samples.write(buffer) == buffer.size();
     if (!writeOk || !samples.commit()) {
         throw RecordsError(
@@ -523,6 +498,7 @@ void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir) {
     writeOrThrow(out.filePath(QStringLiteral("events.csv")), events);
     writeOrThrow(out.filePath(QStringLiteral("session.json")),
                  QJsonDocument(summary).toJson(QJsonDocument::Indented));
+    return damaged;
 }
 
 // --- import ---------------------------------------------------------------------------------

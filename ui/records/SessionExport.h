@@ -21,6 +21,7 @@
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
 #include "ui/records/SampleSchema.h"
+#include "ui/records/SampleStorage.h"
 
 namespace softcpm {
 
@@ -36,7 +37,8 @@ struct RecordedEvent {
     QString detail;
 };
 
-/// The sample of an engine tick as the records keep it. Any thread.
+/// The sample of an engine tick as the records keep it (each channel at its resolution,
+/// storedValue()). Any thread.
 RecordedSample toRecordedSample(const EngineSample& sample);
 /// The event as the records keep it. Any thread.
 RecordedEvent toRecordedEvent(const SessionEvent& event);
@@ -54,7 +56,9 @@ QJsonObject controllerGainsToJson(const Controller& controller);
 std::vector<RecordedSample> loadSamples(Database& db, qint64 sessionId);
 std::vector<RecordedEvent> loadEvents(Database& db, qint64 sessionId);
 /// Streams the samples in sequence order without holding them all (a 30-minute session has
-/// 1.8 million). Throws RecordsError. The thread that owns @p db.
+/// 1.8 million), decoding one block at a time. Throws RecordsError, also for a damaged block
+/// (naming its session and time range); forEachStoredSample() (SampleStorage.h) reads a time
+/// range and skips and lists damaged blocks instead. The thread that owns @p db.
 void forEachSample(Database& db, qint64 sessionId,
                    const std::function<void(const RecordedSample&)>& visit);
 
@@ -68,8 +72,11 @@ std::optional<Prescription> prescriptionAtSessionStart(Database& db, const Sessi
 QJsonObject sessionSummaryJson(Database& db, qint64 sessionId);
 
 /// Writes samples.csv, events.csv and session.json into @p dir (each written to a temporary
-/// file and renamed). Throws RecordsError naming the file. The thread that owns @p db.
-void exportSessionFiles(Database& db, qint64 sessionId, const QString& dir);
+/// file and renamed). A damaged sample block is left out of samples.csv and returned (the
+/// caller says which); everything else is exported. Throws RecordsError naming the file. The
+/// thread that owns @p db.
+std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionId,
+                                                   const QString& dir);
 
 /// Reads a samples.csv written by this program (export or softcpm-cli session). Throws
 /// InvalidRecord "FILE: line L, column C (NAME): why" on the first problem; nothing is

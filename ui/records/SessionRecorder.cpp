@@ -1,6 +1,6 @@
 #include "ui/records/SessionRecorder.h"
 
-#include "ui/records/SampleSchema.h"
+#include "ui/records/SampleStorage.h"
 
 #include <pthread.h>
 #include <sqlite3.h>
@@ -24,20 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// session_id, then every channel of the sample schema.
-const int kSampleColumns = 1 + static_cast<int>(SampleChannelId::Count);
-constexpr int kMaxRowsPerStatement = 256;
-constexpr int kStatementSizes = 9;  // 1, 2, 4, ... 256 rows
-
-QString sampleInsertHead() {
-    QString head = QStringLiteral("INSERT INTO samples (session_id");
-    for (const SampleChannel& c : sampleChannels()) {
-        head += QStringLiteral(", ") +
-                QString::fromLatin1(c.dbColumn.data(), static_cast<qsizetype>(c.dbColumn.size()));
-    }
-    return head + QStringLiteral(") VALUES ");
-}
-
 const char* const kEventInsert =
     "INSERT INTO events (session_id, time_s, kind, cause, from_state, to_state, value, "
     "limit_value, channel, detail) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)";
@@ -45,62 +31,10 @@ const char* const kEventInsert =
 const char* const kSessionUpdate =
     "UPDATE sessions SET sample_count = ?, last_sample_time_s = ? WHERE id = ?";
 
-QString multiRowSampleInsert(int rows) {
-    QString row = QStringLiteral("(");
-    for (int c = 0; c < kSampleColumns; ++c) {
-        row += c == 0 ? QStringLiteral("?") : QStringLiteral(",?");
-    }
-    row += QLatin1Char(')');
-    QString sql = sampleInsertHead();
-    sql.reserve(sql.size() + rows * (row.size() + 1));
-    for (int r = 0; r < rows; ++r) {
-        if (r > 0) {
-            sql += QLatin1Char(',');
-        }
-        sql += row;
-    }
-    return sql;
-}
-
 /// NaN and infinity (a sensor fault's reading) are stored as NULL: SQLite cannot hold NaN and
 /// both databases then read the same.
 QVariant real(double value) {
     return std::isfinite(value) ? QVariant(value) : QVariant(QMetaType(QMetaType::Double));
-}
-
-/// Binds a row's values through Qt SQL (PostgreSQL). 0-based positions.
-struct QtSampleBinder {
-    QSqlQuery& query;
-    void integer(int position, qint64 v) { query.bindValue(position, v); }
-    void real(int position, double v) { query.bindValue(position, softcpm::real(v)); }
-};
-
-/// Binds a row's values through the SQLite API (SQLite counts from 1).
-struct LiteSampleBinder {
-    sqlite3_stmt* stmt;
-    void integer(int position, qint64 v) { sqlite3_bind_int64(stmt, position + 1, v); }
-    void real(int position, double v) {
-        if (std::isfinite(v)) {
-            sqlite3_bind_double(stmt, position + 1, v);
-        } else {
-            sqlite3_bind_null(stmt, position + 1);
-        }
-    }
-};
-
-/// Binds row @p row of a multi-row INSERT: session_id, then each channel as the schema says.
-template <typename Binder>
-void bindSampleRow(Binder binder, int row, qint64 sessionId, const EngineSample& e) {
-    int p = row * kSampleColumns;
-    binder.integer(p++, sessionId);
-    for (const SampleChannel& c : sampleChannels()) {
-        const double v = c.fromEngine(e);
-        if (c.type == SampleValueType::Real || c.type == SampleValueType::Time) {
-            binder.real(p++, v);
-        } else {
-            binder.integer(p++, static_cast<qint64>(v));
-        }
-    }
 }
 
 /// The driver's message in words a clinician can act on; SQLite's own texts already are
@@ -153,11 +87,6 @@ struct SessionRecorder::Impl {
           eventRing(events),
           options(std::move(opts)),
           failed(failedFlag) {
-        int rows = 1;
-        while (rows < std::clamp(options.rowsPerStatement, 1, kMaxRowsPerStatement)) {
-            rows *= 2;
-        }
-        maxRows = rows;
         sampleBuffer.reserve(sampleRing.capacity());
         eventBuffer.reserve(eventRing.capacity());
     }
@@ -168,16 +97,13 @@ struct SessionRecorder::Impl {
     SpscRing<SessionEvent>& eventRing;
     const RecorderOptions options;
     std::atomic<bool>& failed;
-    int maxRows = 128;
 
     // --- the writer's side (its thread, or the lock-step caller) ------------------------
     std::unique_ptr<Database> db;
-    std::array<std::optional<QSqlQuery>, kStatementSizes> sampleInserts;  // 2^i rows
-    // SQLite: the sample INSERTs go straight to the SQLite API on Qt's connection. Qt's
-    // positional binding costs about 0.5 us per value (a string and a hash look-up each),
-    // more than SQLite's whole insert; see docs/benchmarks.md, "Records".
+    // SQLite: the transaction statements go straight to the SQLite API on Qt's connection
+    // (BEGIN IMMEDIATE, and a rollback only when one is open).
     sqlite3* lite = nullptr;
-    std::array<sqlite3_stmt*, kStatementSizes> liteInserts{};  // 2^i rows
+    std::optional<SampleBlockWriter> blockWriter;  // one block per batch (<= 128 samples)
     std::optional<QSqlQuery> eventInsert;
     std::optional<QSqlQuery> sessionUpdate;
     bool connectionTried = false;
@@ -230,14 +156,8 @@ struct SessionRecorder::Impl {
     }
 
     void closeConnection() {
-        for (sqlite3_stmt*& stmt : liteInserts) {
-            sqlite3_finalize(stmt);  // before Qt closes the connection
-            stmt = nullptr;
-        }
         lite = nullptr;
-        for (auto& q : sampleInserts) {
-            q.reset();
-        }
+        blockWriter.reset();
         eventInsert.reset();
         sessionUpdate.reset();
         db.reset();
@@ -311,70 +231,15 @@ struct SessionRecorder::Impl {
         }
     }
 
-    /// Runs one prepared multi-row INSERT of @p rows samples from @p first on SQLite.
-    bool insertSamplesLite(int index, int rows, std::size_t first, QSqlError* error) {
-        sqlite3_stmt*& stmt = liteInserts[static_cast<std::size_t>(index)];
-        if (stmt == nullptr) {
-            const QByteArray sql = multiRowSampleInsert(rows).toLatin1();
-            if (sqlite3_prepare_v3(lite, sql.constData(), static_cast<int>(sql.size()),
-                                   SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) != SQLITE_OK) {
-                *error = sqliteError(lite);
-                sqlite3_finalize(stmt);
-                stmt = nullptr;
-                return false;
-            }
-        }
-        for (int r = 0; r < rows; ++r) {
-            bindSampleRow(LiteSampleBinder{stmt}, r, sessionId,
-                          sampleBuffer[first + static_cast<std::size_t>(r)]);
-        }
-        const int rc = sqlite3_step(stmt);
-        if (rc != SQLITE_DONE) {
-            *error = sqliteError(lite);
-            sqlite3_reset(stmt);
+    bool insertSamples(QSqlError* error) {
+        if (!blockWriter) blockWriter.emplace(db->sql());
+        try {
+            return blockWriter->insert(sessionId, sampleBuffer, error);
+        } catch (const std::exception& e) {  // the compressor could not allocate
+            *error =
+                QSqlError(QString::fromLocal8Bit(e.what()), QString(), QSqlError::UnknownError);
             return false;
         }
-        sqlite3_reset(stmt);
-        return true;
-    }
-
-    bool insertSamples(QSqlError* error) {
-        std::size_t done = 0;
-        const std::size_t n = sampleBuffer.size();
-        while (done < n) {
-            // The largest prepared size that fits what is left: full blocks, then one
-            // statement per set bit of the remainder.
-            int rows = maxRows;
-            while (static_cast<std::size_t>(rows) > n - done) {
-                rows /= 2;
-            }
-            int index = 0;
-            while ((1 << index) < rows) {
-                ++index;
-            }
-            if (lite != nullptr) {
-                if (!insertSamplesLite(index, rows, done, error)) {
-                    return false;
-                }
-                done += static_cast<std::size_t>(rows);
-                continue;
-            }
-            QSqlQuery* q = prepared(sampleInserts[static_cast<std::size_t>(index)],
-                                    multiRowSampleInsert(rows), error);
-            if (q == nullptr) {
-                return false;
-            }
-            for (int r = 0; r < rows; ++r) {
-                bindSampleRow(QtSampleBinder{*q}, r, sessionId,
-                              sampleBuffer[done + static_cast<std::size_t>(r)]);
-            }
-            if (!q->exec()) {
-                *error = q->lastError();
-                return false;
-            }
-            done += static_cast<std::size_t>(rows);
-        }
-        return true;
     }
 
     bool insertEvents(QSqlError* error) {

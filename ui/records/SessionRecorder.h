@@ -1,8 +1,8 @@
 #pragma once
 /// @file SessionRecorder.h
 /// The writer thread of one recorded session: it drains the engine's logger ring and event
-/// ring and inserts what it took into the samples and events tables in one transaction about
-/// every 100 ms (synchronous=FULL: a committed batch survives a crash or power loss). The
+/// ring and inserts what it took into the sample_blocks and events tables in one transaction
+/// about every 100 ms (synchronous=FULL: a committed batch survives a crash or power loss). The
 /// control thread never touches the database; when the database fails (disk full, locked,
 /// gone) the recorder stops writing, keeps draining so the engine never sees a full ring, and
 /// reports failed() so the owner puts the session in its safe state and shows the cause.
@@ -13,11 +13,10 @@
 /// writes, add a "recording_failed" note (RecordStore::addSessionNote) with that text. Stop the
 /// engine before finish(), then store the status (sessionStatusFor()) and metrics().
 ///
-/// Each batch transaction inserts the samples, the events and the session's sample_count /
-/// last_sample_time_s, so a crash leaves a session whose counters match its committed rows.
-/// The samples go in as multi-row INSERTs of up to rowsPerStatement rows with bound parameters,
-/// prepared once; on SQLite through the SQLite API on Qt's own connection, because Qt's binding
-/// costs more than SQLite's insert (docs/benchmarks.md, "Records").
+/// Each batch transaction inserts the samples as one compressed block (SampleStorage.h; a batch
+/// of more than 128 samples, after a stall, as several), the events and the session's
+/// sample_count / last_sample_time_s, so a crash leaves a session whose counters match its
+/// committed blocks and loses at most the batch in progress (about 100 ms).
 /// The metrics see every drained sample, also those drained after a failure.
 
 #include <QString>
@@ -39,10 +38,6 @@ namespace softcpm {
 
 struct RecorderOptions {
     double batchPeriodS = 0.1;  ///< one transaction about this often (thread mode)
-    /// Largest multi-row INSERT; a batch of n rows runs n / this statements of this size and
-    /// one statement per set bit of the remainder (all prepared once). A power of two, 1..256;
-    /// 1 is one row per statement (benchmarks compare).
-    int rowsPerStatement = 128;
     /// Runs on the writer's thread right after its connection opened, before any write
     /// (tests: PRAGMA max_page_count to simulate a full disk). Empty by default.
     std::function<void(Database&)> connectionSetup;
