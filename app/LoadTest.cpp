@@ -41,6 +41,7 @@ std::vector<EngineSample> simulatedSamples() {
     c.accelerationDegPerS2 = 16.0;
     c.pauseLowerS = 2.0;
     c.pauseUpperS = 2.0;
+    c.cycles = 0;  // by duration
     c.durationS = 600.0;
     c.prescribedLowerDeg = -30.0;
     c.prescribedUpperDeg = 30.0;
@@ -84,7 +85,7 @@ qint64 scalar(Database& db, const QString& sql) {
 }
 
 /// Rows inserted into sample_blocks so far and its size in bytes (server statistics on
-/// PostgreSQL; the block count and the file with its WAL on SQLite).
+/// PostgreSQL; the block count and the file on SQLite).
 std::pair<qint64, qint64> serverCounters(Database& db) {
     if (db.isPostgres()) {
         // The statistics of this backend's own view are cached per transaction: read afresh.
@@ -93,9 +94,11 @@ std::pair<qint64, qint64> serverCounters(Database& db) {
                                           "pg_stat_user_tables WHERE relname = 'sample_blocks'")),
                 scalar(db, QStringLiteral("SELECT pg_total_relation_size('sample_blocks')"))};
     }
-    const QString path = db.location().sqlitePath;
+    // Called before the stations write and after they finished: the WAL is folded into the
+    // file first, so the growth is the blocks' pages, not the journal's copies of them.
+    QSqlQuery(db.sql()).exec(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
     return {scalar(db, QStringLiteral("SELECT COUNT(*) FROM sample_blocks")),
-            QFileInfo(path).size() + QFileInfo(path + QStringLiteral("-wal")).size()};
+            QFileInfo(db.location().sqlitePath).size()};
 }
 
 /// A user for the load test's sessions that can never log in (its hash is no hash).
@@ -141,7 +144,13 @@ LoadTestResult runLoadTest(const LoadTestConfig& config,
                                            "a scratch database")
                                 .arg(config.location.displayName()));
     }
-    const std::vector<EngineSample> source = simulatedSamples();
+    std::vector<EngineSample> source;
+    try {
+        source = simulatedSamples();
+    } catch (const std::exception& e) {  // a configuration the session or engine refuses
+        throw RecordsError(
+            QStringLiteral("the simulated session: %1").arg(QString::fromLocal8Bit(e.what())));
+    }
     const User user = loadTestUser(*db);
     RecordStore store(*db);
     std::vector<std::unique_ptr<Station>> stations;
