@@ -9,8 +9,8 @@
 #include "app/CommissioningCommands.h"
 #include "app/RecordsCommands.h"
 #include "app/SessionCommandLine.h"
-#include "ui/records/PrivateFiles.h"
 #include "ui/records/MigrationProgress.h"
+#include "ui/records/PrivateFiles.h"
 
 #ifndef SOFTCPM_VERSION
 #define SOFTCPM_VERSION "unknown"

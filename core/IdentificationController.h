@@ -37,6 +37,9 @@ public:
     void applyLiveParameter(std::size_t index, double value) noexcept override {
         m_hold.applyLiveParameter(index, value);
     }
+    double liveParameter(std::size_t index) const noexcept override {
+        return m_hold.liveParameter(index);
+    }
     double parameter(std::string_view name) const override { return m_hold.parameter(name); }
     void configure(const ControllerContext& context) override;
     void reset() noexcept override;

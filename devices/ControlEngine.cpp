@@ -19,6 +19,19 @@ namespace softcpm {
 
 namespace {
 
+/// How fast an engine mode may change a valve command it gives directly. A step from empty
+/// muscles (or from p0) to a calibration pressure swings the free limb past the supervisor's
+/// speed limit; at 2 bar/s the limb follows the pressures instead.
+constexpr double kModeValveSlewBarPerS = 2.0;
+
+ValveCommand slewValves(ValveCommand target, double lastABar, double lastBBar,
+                        double dtS) noexcept {
+    const double step = kModeValveSlewBarPerS * dtS;
+    target.pressureABar = std::clamp(target.pressureABar, lastABar - step, lastABar + step);
+    target.pressureBBar = std::clamp(target.pressureBBar, lastBBar - step, lastBBar + step);
+    return target;
+}
+
 using Clock = std::chrono::steady_clock;
 
 double microsecondsBetween(Clock::time_point a, Clock::time_point b) {
@@ -498,10 +511,12 @@ void ControlEngine::tick(double wakeLatencyUs) noexcept {
                 if (!std::isfinite(valves.pressureABar) || !std::isfinite(valves.pressureBBar)) {
                     valves = {tm.lastCommandABar, tm.lastCommandBBar};
                 }
+                valves = slewValves(valves, tm.lastCommandABar, tm.lastCommandBBar, dt);
                 break;
             case ModeDrive::OpenLoop:
                 control = std::isfinite(mo.controlBar) ? mo.controlBar : 0.0;
-                valves = mapping.toValves(control);
+                valves = slewValves(mapping.toValves(control), tm.lastCommandABar,
+                                    tm.lastCommandBBar, dt);
                 break;
             case ModeDrive::ClosedLoop:
                 reference = mo.reference;

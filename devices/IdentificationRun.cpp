@@ -14,6 +14,12 @@ namespace softcpm {
 
 namespace {
 
+/// The lock-step simulator's time advances per write, whatever the wall clock does.
+bool advancesPerWrite(JointDevice& device) noexcept {
+    const SimulationHooks* hooks = device.simulationHooks();
+    return hooks != nullptr && hooks->advancesPerWrite();
+}
+
 /// No patient is attached during identification: there is no load to reverse on.
 class NoLoad final : public LoadEstimator {
 public:
@@ -105,7 +111,11 @@ IdentificationRunOutcome runIdentification(JointDevice& device,
     limits.prescribedUpperDeg = config.machineLimitDeg;
     limits.machineLimitDeg = config.machineLimitDeg;
     limits.maxPressureBar = config.supplyPressureBar + 0.4;
-    if (device.advancesPerWrite()) {
+    // The identification controller holds its own angles (and steps between them); the session's
+    // reference, which the tracking check compares with, is not its target. The machine range,
+    // velocity, pressure, stuck and saturation checks still watch every tick.
+    limits.trackingErrorLimitDeg = 2.0 * config.machineLimitDeg;
+    if (advancesPerWrite(device)) {
         // Lock-step virtual time: how long a call takes on a loaded computer says nothing about
         // the simulated machine, whose time advances by one period per write whatever happens.
         limits.deviceTimeoutS = 60.0;
@@ -169,7 +179,7 @@ IdentificationRunOutcome runIdentification(JointDevice& device,
             engine.post(SessionCommand::Stop);
         }
     };
-    if (device.advancesPerWrite()) {
+    if (advancesPerWrite(device)) {
         while (!ended() && engine.timeS() < capS) {
             engine.runTicks(100, true);
             drain();

@@ -1,9 +1,10 @@
 #pragma once
 /// @file SimulationHooks.h
 /// What only a simulated joint offers, apart from the generic JointDevice interface: its
-/// lock-step clock, the training torque and a blocked joint for fault injection. Hardware devices have none of it
-/// (JointDevice::simulationHooks() returns nullptr), so code that holds a production device
-/// cannot reach these hooks, and the hooks cannot be mistaken for a hardware feature.
+/// lock-step clock, the training torque and a blocked joint for fault injection. Hardware devices
+/// have none of it (JointDevice::simulationHooks() returns nullptr), so code that holds a
+/// production device cannot reach these hooks, and the hooks cannot be mistaken for a hardware
+/// feature.
 
 namespace softcpm {
 

@@ -406,7 +406,7 @@ private slots:
         view.resize(760, 520);
         view.show();
         QVERIFY(startSession());
-        ctx().session().advance(2.0);
+        ctx().session().advance(5.0);
         QVERIFY(view.framesShown() > 0);
         const EngineSample& s = view.shownSample();
         QVERIFY(s.controllerActive);
@@ -464,14 +464,28 @@ private slots:
         QVERIFY(!wizard.save());
 
         // Move the joint with the valves, then point 2.
-        wizard.setValveDrive(true, 5.5, 0.5);
-        QTest::qWait(1500);
-        wizard.setValveDrive(false, 5.5, 0.5);
+        // In small steps: one jump from p0 to near the supply swings the joint past the
+        // supervisor's speed limit, which ends the calibration in the safe state.
+        for (const double dp : {0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4}) {
+            wizard.setValveDrive(true, 3.0 + dp, 3.0 - dp);
+            QTest::qWait(400);
+        }
+        // Point 2 while the valves hold the joint there (the engineer's goniometer reading),
+        // then back down in steps as well: a release in one step swings the joint just as fast.
+        QTest::qWait(2500);  // settled, so the capture sees the angle read here
+        QVERIFY2(!wizard.lastError().contains("Safety stop"), qPrintable(wizard.lastError()));
         const double angle2 = joint->plant()->state().angleDeg;
         QVERIFY2(std::abs(angle2 - angle1) > 5.0, qPrintable(QString::number(angle2)));
         wizard.setKnownValue(2, angle2);
         wizard.startCapture(2);
         QTRY_VERIFY_WITH_TIMEOUT(!wizard.isCapturing(), 5000);
+        for (const double dp : {1.2, 1.0, 0.8, 0.6, 0.4, 0.2}) {
+            wizard.setValveDrive(true, 3.0 + dp, 3.0 - dp);
+            QTest::qWait(400);
+        }
+        wizard.setValveDrive(false, 3.2, 2.8);
+        QTest::qWait(400);
+        QVERIFY2(!wizard.lastError().contains("Safety stop"), qPrintable(wizard.lastError()));
         const auto fresh = wizard.newCalibration();
         QVERIFY2(fresh.has_value(), qPrintable(wizard.resultProblem()));
         QVERIFY2(std::abs(fresh->gain - 30.0) < 0.05, qPrintable(QString::number(fresh->gain)));
@@ -538,8 +552,10 @@ private slots:
         QVERIFY(startSession());
         ctx().session().advance(0.3);  // the reference moves
         QVERIFY(panel.inject(TrainingAction::AngleStuck));
-        ctx().session().advance(0.5);
-        QCOMPARE(ctx().session().state(), SessionState::SafeStop);
+        // The stuck check needs the reference to move (after Checks and the approach): 5 s.
+        ctx().session().advance(5.0);
+        QVERIFY2(ctx().session().state() == SessionState::SafeStop,
+                 qPrintable(panel.logLines().join('\n')));
         QVERIFY2(panel.logLines().join('\n').contains("fault sensor_stuck"),
                  qPrintable(panel.logLines().join('\n')));
     }
@@ -609,6 +625,7 @@ private slots:
         double minDisturbance = 0.0;
         long burstTicks = 0;
         int reversals = 0;
+        int therapistResumes = 0;
         QStringList faults;
         for (int k = 0; k < 120 && session.state() != SessionState::Done &&
                         session.state() != SessionState::SafeStop;
@@ -634,11 +651,18 @@ private slots:
             }
             while (engine.guiEventRing().tryPop(e)) {
             }
+            if (session.state() == SessionState::Paused) {
+                // The reverse-on-load limit paused the session for the therapist: go on.
+                engine.post(SessionCommand::Resume);
+                ++therapistResumes;
+            }
         }
         rig.device->deactivate();
         const double rms = running > 0 ? std::sqrt(sumSquares / running) : 1e9;
-        qInfo("%s: rms error %.3f deg over %ld ticks, %d reversals, min disturbance %.2f N*m",
-              qPrintable(patient), rms, running, reversals, minDisturbance);
+        qInfo(
+            "%s: rms error %.3f deg over %ld ticks, %d reversals (%d resumes), min disturbance "
+            "%.2f N*m",
+            qPrintable(patient), rms, running, reversals, therapistResumes, minDisturbance);
         QVERIFY2(faults.isEmpty(), qPrintable(faults.join(", ")));
         QCOMPARE(session.state(), SessionState::Done);
         if (patient == "resisting") {

@@ -51,12 +51,12 @@ struct SessionRun {
         // the thread can be preempted inside one; the wall clock is not under test here.
         limits.deviceTimeoutS = 1.0;
         supervisor = std::make_unique<SafetySupervisor>(limits);
-        device = std::make_unique<FaultInjectingDevice>(*rig.device);
         std::string error;
-        EXPECT_TRUE(device->configure(&error) && device->activate(&error)) << error;
+        EXPECT_TRUE(rig.device->configure(&error) && rig.device->activate(&error)) << error;
         EngineConfig config;
         config.tryRealtimeScheduling = false;
-        engine = std::make_unique<ControlEngine>(*device, *rig.controller, session, *supervisor,
+        // The handle's own fault injector, armed through the engine (injectFault()).
+        engine = std::make_unique<ControlEngine>(*rig.device, *rig.controller, session, *supervisor,
                                                  *rig.load, config);
     }
 
@@ -102,7 +102,6 @@ struct SessionRun {
     int therapistStops = 0;  ///< pauses answered with a stop
     SessionRig rig;
     std::unique_ptr<SafetySupervisor> supervisor;
-    std::unique_ptr<FaultInjectingDevice> device;
     std::unique_ptr<ControlEngine> engine;
 };
 
@@ -183,7 +182,7 @@ TEST(NotFollowing, AJointBlockedMidStrokeStopsEverySessionWithinHalfASecond) {
             SessionEvent ignored;
             run.drain(ignored);
             const double blockedAt = run.engine->timeS();
-            run.device->inject(InjectedFault::JointBlocked);
+            ASSERT_TRUE(run.engine->injectFault(InjectedFault::JointBlocked));
             const SessionEvent fault = run.runToEnd(2.0);
             ASSERT_NE(fault.fault, FaultKind::None);
             EXPECT_EQ(fault.fault, FaultKind::SensorStuck) << faultKindName(fault.fault);

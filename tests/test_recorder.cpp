@@ -555,7 +555,8 @@ TEST_F(RecorderTest, LiveGainChangeIsAuditedOnTheRecorderThreadWithTheValuesTheE
     QString error;
     ASSERT_TRUE(recorder.start(&error)) << error.toStdString();
     rig.engine->post(SessionCommand::Start);
-    rig.runPaced(50.0, 4000, [] { return false; });
+    // Checks and the approach take about 4 s of session time: well past them.
+    rig.runPaced(50.0, 6000, [] { return false; });
     ASSERT_EQ(rig.session.state(), SessionState::Running);
 
     // The GUI's side: queue the change and hand the audit to the recorder, while another
