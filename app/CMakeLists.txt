@@ -2,6 +2,7 @@
 # only place that knows concrete controller, plant and device types.
 add_library(softcpm_app STATIC
   JsonReader.h JsonReader.cpp
+  StrictJsonParser.h StrictJsonParser.cpp
   Scenario.h Scenario.cpp
   PlantFamily.h PlantFamily.cpp
   Evaluation.h Evaluation.cpp

@@ -6,6 +6,7 @@
 #include <QSaveFile>
 
 #include "app/JsonReader.h"
+#include "app/StrictJsonParser.h"
 
 namespace softcpm {
 
@@ -149,9 +150,7 @@ ComediDeviceConfig deviceConfigFromJson(const QJsonObject& object, const QString
         }
         c.deviceFile = v.toString().toStdString();
     }
-    if (object.contains(kDescription) && !object.value(kDescription).isString()) {
-        top.fail(kDescription, QStringLiteral("must be a string"));
-    }
+    top.freeText(kDescription, kMaxDescriptionChars);
 
     c.analogInputSubdevice =
         readIndex(top, "analog_input_subdevice", 0, C::kMaxSubdevice, c.analogInputSubdevice);
@@ -186,7 +185,7 @@ ComediDeviceConfig deviceConfigFromJson(const QJsonObject& object, const QString
         top.fail(kIdentifiedModel,
                  QStringLiteral("must be the object softcpm-cli identify wrote (model.json)"));
     }
-    top.finish({kDevice, kDescription, kIdentifiedModel});
+    top.finish({kDevice, kIdentifiedModel});
 
     // What no single key shows: two signals on one channel, a subdevice used twice, ...
     const std::string error = ComediJointDevice::validate(c);
@@ -200,9 +199,7 @@ ModbusJointConfig modbusDeviceConfigFromJson(const QJsonObject& object, const QS
     ModbusJointConfig c;
     JsonObjectReader top(object, file, QString());
     top.choice(QStringLiteral("type"), {QStringLiteral("modbus")});
-    if (object.contains(kDescription) && !object.value(kDescription).isString()) {
-        top.fail(kDescription, QStringLiteral("must be a string"));
-    }
+    top.freeText(kDescription, kMaxDescriptionChars);
     const QString ms = QStringLiteral("ms");
     c.responseTimeoutS = top.number(QStringLiteral("response_timeout_ms"), 0.1, 1000.0,
                                     c.responseTimeoutS * 1000.0, ms) /
@@ -220,7 +217,7 @@ ModbusJointConfig modbusDeviceConfigFromJson(const QJsonObject& object, const QS
         top.integer(QStringLiteral("watchdog_timeout_ms"), 0, 65535, c.watchdogTimeoutMs));
     c.frozenTicks =
         static_cast<int>(top.integer(QStringLiteral("frozen_reads"), 0, 1000000, c.frozenTicks));
-    top.finish({kDescription});
+    top.finish();
     return c;
 }
 
@@ -282,7 +279,13 @@ bool saveDeviceConfig(const QString& path, const ComediDeviceConfig& config, QSt
     // Keep the engineer's note about this rig; a file that cannot be read has none to keep.
     QFile old(path);
     if (old.open(QIODevice::ReadOnly)) {
-        const QJsonObject previous = QJsonDocument::fromJson(old.readAll()).object();
+        QJsonObject previous;
+        try {
+            const QJsonValue value = StrictJsonParser(old.readAll(), path).parse();
+            previous = value.toObject();
+        } catch (const InputError&) {
+            // a file that does not parse has nothing to keep
+        }
         if (previous.value(kDescription).isString()) {
             object.insert(kDescription, previous.value(kDescription));
         }

@@ -106,10 +106,13 @@ std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>
         std::vector<std::pair<std::string, double>> parameters;
         readControllerParameters(entry, entry.object(QStringLiteral("parameters"), true),
                                  QStringLiteral("parameters"), kind.toStdString(), parameters);
-        entry.finish({QStringLiteral("description"), QStringLiteral("predicted_margins")});
+        entry.freeText(QStringLiteral("description"), kMaxDescriptionChars);
+        entry.object(QStringLiteral("predicted_margins"));  // kept for people, not read
+        entry.finish();
         gains.emplace_back(kind.toStdString(), std::move(parameters));
     }
-    top.finish({QStringLiteral("description")});
+    top.freeText(QStringLiteral("description"), kMaxDescriptionChars);
+    top.finish();
     if (gains.empty()) {
         top.fail(QString(), QStringLiteral("names no controller (allowed keys: %1)")
                                 .arg(controllerKindNames().join(QStringLiteral(", "))));

@@ -121,7 +121,8 @@ IdentifiedModel identifiedModelFromJson(const QJsonObject& object, const QString
         const QJsonArray at = g.array(QStringLiteral("at_angles"));
         for (int i = 0; i < at.size(); ++i) {
             const QString key = QStringLiteral("at_angles[%1]").arg(i);
-            JsonObjectReader a(at[i].toObject(), file, g.childPath(key));
+            JsonObjectReader a(g.objectAt(at, i, QStringLiteral("at_angles")), file,
+                               g.childPath(key));
             ControlGainFit fit;
             fit.angleDeg = a.number(QStringLiteral("angle_deg"), -90, 90, std::nullopt, "deg");
             fit.gain = readEstimate(a, QStringLiteral("b_deg_per_s2_per_bar"), -1e6, 1e6,
@@ -137,18 +138,14 @@ IdentifiedModel identifiedModelFromJson(const QJsonObject& object, const QString
     {
         JsonObjectReader s(top.object(QStringLiteral("static_map")), file,
                            QStringLiteral("static_map"));
-        for (const QJsonValue& c : s.array(QStringLiteral("hold_dp_coefficients_bar"))) {
-            m.staticMap.coefficients.push_back(c.toDouble());
-        }
-        for (const QJsonValue& c : s.array(QStringLiteral("angles_deg"))) {
-            m.staticMap.anglesDeg.push_back(c.toDouble());
-        }
-        for (const QJsonValue& c : s.array(QStringLiteral("up_stroke_dp_bar"))) {
-            m.staticMap.upBar.push_back(c.toDouble());
-        }
-        for (const QJsonValue& c : s.array(QStringLiteral("down_stroke_dp_bar"))) {
-            m.staticMap.downBar.push_back(c.toDouble());
-        }
+        m.staticMap.coefficients =
+            s.numbers(QStringLiteral("hold_dp_coefficients_bar"), -1e6, 1e6, QStringLiteral("bar"));
+        m.staticMap.anglesDeg =
+            s.numbers(QStringLiteral("angles_deg"), -360, 360, QStringLiteral("deg"));
+        m.staticMap.upBar =
+            s.numbers(QStringLiteral("up_stroke_dp_bar"), -20, 20, QStringLiteral("bar"));
+        m.staticMap.downBar =
+            s.numbers(QStringLiteral("down_stroke_dp_bar"), -20, 20, QStringLiteral("bar"));
         m.staticMap.vafPercent = s.number(QStringLiteral("vaf_percent"), -1e9, 100.0, 0.0, "%");
     }
     {
@@ -165,6 +162,11 @@ IdentifiedModel identifiedModelFromJson(const QJsonObject& object, const QString
 IdentifiedModel loadIdentifiedModel(const QString& path) {
     const QJsonObject object = readJsonObjectFile(path);
     if (object.contains(QStringLiteral("identified_model"))) {
+        if (!object.value(QStringLiteral("identified_model")).isObject()) {
+            JsonObjectReader(object, path, QString())
+                .fail(QStringLiteral("identified_model"),
+                      QStringLiteral("must be the object softcpm-cli identify wrote (model.json)"));
+        }
         return identifiedModelFromJson(object.value(QStringLiteral("identified_model")).toObject(),
                                        path + QStringLiteral(": identified_model"));
     }

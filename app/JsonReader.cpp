@@ -2,15 +2,22 @@
 
 #include <QFile>
 #include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonParseError>
 #include <cmath>
+
+#include "app/StrictJsonParser.h"
 
 namespace softcpm {
 
 namespace {
 QString formatNumber(double v) { return QString::number(v, 'g', 10); }
 }  // namespace
+
+QString elidedForMessage(const QString& text) {
+    if (text.size() <= kMaxEchoedChars) {
+        return text;
+    }
+    return text.left(kMaxEchoedChars) + QStringLiteral("...");
+}
 
 QJsonObject readJsonObjectFile(const QString& path) {
     QFile file(path);
@@ -22,39 +29,21 @@ QJsonObject readJsonObjectFile(const QString& path) {
             QStringLiteral("%1: cannot be read: %2").arg(path, file.errorString()).toStdString());
     }
     const QByteArray bytes = file.readAll();
-    QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
-    if (parseError.error != QJsonParseError::NoError) {
-        int line = 1;
-        int column = 1;
-        for (int i = 0; i < parseError.offset && i < bytes.size(); ++i) {
-            if (bytes[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        throw InputError(QStringLiteral("%1:%2:%3: malformed JSON: %4")
-                             .arg(path)
-                             .arg(line)
-                             .arg(column)
-                             .arg(parseError.errorString())
-                             .toStdString());
-    }
-    if (!doc.isObject()) {
+    const QJsonValue value = StrictJsonParser(bytes, path).parse();
+    if (!value.isObject()) {
         throw InputError(QStringLiteral("%1: the top level must be a JSON object { ... }")
                              .arg(path)
                              .toStdString());
     }
-    return doc.object();
+    return value.toObject();
 }
 
 JsonObjectReader::JsonObjectReader(QJsonObject object, QString file, QString path)
     : m_object(std::move(object)), m_file(std::move(file)), m_path(std::move(path)) {}
 
 QString JsonObjectReader::childPath(const QString& key) const {
-    return m_path.isEmpty() ? key : m_path + QLatin1Char('.') + key;
+    const QString shown = elidedForMessage(key);
+    return m_path.isEmpty() ? shown : m_path + QLatin1Char('.') + shown;
 }
 
 void JsonObjectReader::fail(const QString& key, const QString& message) const {
@@ -167,6 +156,44 @@ QString JsonObjectReader::text(const QString& key, int maxLength, std::optional<
         fail(key, QStringLiteral("must be %1").arg(allowed));
     }
     return v.toString();
+}
+
+QString JsonObjectReader::freeText(const QString& key, int maxLength) {
+    const QJsonValue& v = valueOf(key);
+    if (v.isUndefined()) {
+        return {};
+    }
+    if (!v.isString() || v.toString().size() > maxLength) {
+        fail(key, QStringLiteral("must be a string of at most %1 characters").arg(maxLength));
+    }
+    return v.toString();
+}
+
+std::vector<double> JsonObjectReader::numbers(const QString& key, double minValue, double maxValue,
+                                              const QString& unit) {
+    const QJsonArray values = array(key);
+    std::vector<double> out;
+    out.reserve(static_cast<std::size_t>(values.size()));
+    for (int i = 0; i < values.size(); ++i) {
+        const double value = values[i].toDouble(std::nan(""));
+        if (!values[i].isDouble() || !(value >= minValue && value <= maxValue)) {
+            fail(QStringLiteral("%1[%2]").arg(key).arg(i),
+                 QStringLiteral("must be a number between %1 and %2%3")
+                     .arg(formatNumber(minValue), formatNumber(maxValue),
+                          unit.isEmpty() ? QString() : QLatin1Char(' ') + unit));
+        }
+        out.push_back(value);
+    }
+    return out;
+}
+
+QJsonObject JsonObjectReader::objectAt(const QJsonArray& array, int index,
+                                       const QString& key) const {
+    if (!array[index].isObject()) {
+        fail(QStringLiteral("%1[%2]").arg(key).arg(index),
+             QStringLiteral("must be an object { ... }"));
+    }
+    return array[index].toObject();
 }
 
 QJsonObject JsonObjectReader::object(const QString& key, bool required) {

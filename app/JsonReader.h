@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/ParameterSpec.h"
 
@@ -21,8 +22,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Parses a whole file into a JSON object; throws InputError with the line and column of a
-/// syntax error, or when the file is missing or not an object. GUI or main thread.
+/// Longest key or value (in characters) a message quotes; a longer one is cut with "...", so
+/// that a 1 MB key is never echoed back.
+constexpr int kMaxEchoedChars = 64;
+
+/// Longest "description" (free text) a file may carry, in characters.
+constexpr int kMaxDescriptionChars = 2000;
+
+/// @p text cut to kMaxEchoedChars characters with "..." appended when cut. Any thread.
+QString elidedForMessage(const QString& text);
+
+/// Parses a whole file into a JSON object with StrictJsonParser (duplicate keys, non-JSON
+/// numbers and the like refused with file, line, column and key); throws InputError, also when
+/// the file is missing or not an object. Any thread but the real-time loop.
 QJsonObject readJsonObjectFile(const QString& path);
 
 /// Reads the keys of one JSON object, remembering which were used so that finish() can refuse
@@ -51,6 +63,14 @@ public:
     /// A non-empty string of at most @p maxLength characters; the default when absent
     /// (nullopt = required).
     QString text(const QString& key, int maxLength, std::optional<QString> fallback = std::nullopt);
+    /// Optional free text (a "description"): a string, possibly empty, of at most @p maxLength
+    /// characters; empty when absent.
+    QString freeText(const QString& key, int maxLength);
+    /// An array of numbers, each within [minValue, maxValue] (empty when absent).
+    std::vector<double> numbers(const QString& key, double minValue, double maxValue,
+                                const QString& unit = {});
+    /// Element @p index of the array @p array read from @p key, which must be an object.
+    QJsonObject objectAt(const QJsonArray& array, int index, const QString& key) const;
     /// A nested object (empty when absent and optional).
     QJsonObject object(const QString& key, bool required = false);
     /// A nested array (empty when absent and optional).

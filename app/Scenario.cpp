@@ -272,7 +272,8 @@ Scenario loadScenarioOnPlant(const QString& scenarioPath, const PlantParameters&
         s.initialAngleDeg =
             top.number(QStringLiteral("initial_angle_deg"), -40.0, 40.0, 0.0, "deg");
     }
-    top.finish({QStringLiteral("description")});
+    top.freeText(QStringLiteral("description"), kMaxDescriptionChars);
+    top.finish();
     return s;
 }
 

@@ -469,7 +469,8 @@ SessionScenario loadSessionScenario(const QString& path) {
         static_cast<std::uint64_t>(top.integer(QStringLiteral("seed"), 0, 9007199254740991LL, 1));
     readScript(top, s);
     s.maxDurationS = top.number(QStringLiteral("max_duration_s"), 0, 86400, 0.0, "s");
-    top.finish({QStringLiteral("description")});
+    top.freeText(QStringLiteral("description"), kMaxDescriptionChars);
+    top.finish();
     return s;
 }
 

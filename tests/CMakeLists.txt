@@ -57,6 +57,10 @@ softcpm_add_test(test_calibration SOURCES test_calibration.cpp LIBS softcpm_devi
 if(SOFTCPM_WITH_QT)
   softcpm_add_test(test_engine SERIAL SOURCES test_engine.cpp AllocationCounter.cpp LIBS softcpm_app)
   softcpm_add_test(test_device_config SOURCES test_device_config.cpp LIBS softcpm_app)
+  softcpm_add_test(test_json_input SOURCES test_json_input.cpp LIBS softcpm_app)
+  target_compile_definitions(test_json_input PRIVATE SOFTCPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
+  add_dependencies(test_json_input softcpm-cli)
   softcpm_add_test(test_not_following SOURCES test_not_following.cpp LIBS softcpm_app)
   target_compile_definitions(test_not_following PRIVATE SOFTCPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   softcpm_add_test(test_modbus SERIAL SOURCES test_modbus.cpp AllocationCounter.cpp LIBS softcpm_app)
