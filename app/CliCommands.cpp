@@ -113,25 +113,39 @@ int runScenarioCommand(const QStringList& args) {
         return 2;
     }
 
-    const RunResult result = runScenario(scenario);
+    // samples.csv is written row by row as the run makes them (to samples.csv.partial, renamed
+    // when complete) and the metrics are computed on the way: memory stays flat in duration_s.
+    const QString samplesPath = QDir(outDir).filePath(QStringLiteral("samples.csv"));
+    PrivateFileWriter samples(samplesPath);
+    QByteArray chunk = runSamplesCsvHeader();
+    constexpr qsizetype kChunkBytes = 1 << 20;
+    chunk.reserve(kChunkBytes + 512);
+    const StreamedRunResult result = streamScenario(scenario, [&](const ClosedLoopSample& s) {
+        appendSamplesCsvRow(chunk, s);
+        if (chunk.size() < kChunkBytes) {
+            return true;
+        }
+        const bool written = samples.write(chunk);
+        chunk.clear();
+        return written;
+    });
     QString error;
     const QJsonObject metrics = runMetricsToJson(result.metrics);
-    if (!writeFileAtomically(QDir(outDir).filePath(QStringLiteral("samples.csv")),
-                             samplesToCsv(result.run.samples), &error) ||
+    if (!samples.write(chunk) || !samples.commit(&error) ||
         !writeFileAtomically(QDir(outDir).filePath(QStringLiteral("metrics.json")),
                              QJsonDocument(metrics).toJson(QJsonDocument::Indented), &error)) {
-        printError(error);
+        printError(samples.ok() ? error : samples.error());
         return 1;
     }
     std::printf(
-        "%s: %zu samples, peak-to-peak error %.3f %%, phase lag %.4f deg (%.2f ms), "
+        "%s: %lld samples, peak-to-peak error %.3f %%, phase lag %.4f deg (%.2f ms), "
         "RMS error %.4f deg, max |error| %.4f deg -> %s\n",
-        scenario.controllerKind.c_str(), result.run.samples.size(),
+        scenario.controllerKind.c_str(), result.end.sampleCount,
         result.metrics.whole.peakToPeakErrorPct, result.metrics.whole.phaseLagDeg,
         result.metrics.whole.phaseLagMs, result.metrics.whole.rmsErrorDeg,
         result.metrics.whole.maxAbsErrorDeg, outDir.toLocal8Bit().constData());
-    if (!result.run.deviceOk) {
-        printError(QString::fromStdString(result.run.error));
+    if (!result.end.error.empty()) {
+        printError(QString::fromStdString(result.end.error));
         return 1;
     }
     return 0;

@@ -1,6 +1,7 @@
 #include "app/RunOutputs.h"
 
 #include <QJsonArray>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -79,24 +80,31 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
     return writePrivateFile(path, bytes, error);
 }
 
+QByteArray runSamplesCsvHeader() {
+    return QByteArrayLiteral(
+        "time_s,reference_deg,angle_deg,error_deg,pressure_a_bar,pressure_b_bar,"
+        "command_a_bar,command_b_bar,control_bar,s_deg_per_s,f_hat_deg_per_s2,"
+        "fuzzy_deg_per_s2,disturbance_nm,true_angle_deg,saturated\n");
+}
+
+void appendSamplesCsvRow(QByteArray& csv, const ClosedLoopSample& s) {
+    char line[512];
+    const int n =
+        std::snprintf(line, sizeof line,
+                      "%.4f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.5f,%.6f,%.6g,%.6g,%.6g,%.5f,%.6f,%d\n",
+                      s.timeS, s.referenceDeg, s.angleDeg, s.errorDeg, s.pressureABar,
+                      s.pressureBBar, s.commandABar, s.commandBBar, s.controlBar, s.slidingVariable,
+                      s.fHat, s.fuzzyTerm, s.disturbanceNm, s.trueAngleDeg, s.saturated ? 1 : 0);
+    csv.append(line, std::clamp(n, 0, static_cast<int>(sizeof line) - 1));
+}
+
 QByteArray samplesToCsv(const std::vector<ClosedLoopSample>& samples, int decimation) {
     QByteArray csv;
     csv.reserve(static_cast<qsizetype>(samples.size() / std::max(1, decimation) * 160 + 256));
-    csv +=
-        "time_s,reference_deg,angle_deg,error_deg,pressure_a_bar,pressure_b_bar,"
-        "command_a_bar,command_b_bar,control_bar,s_deg_per_s,f_hat_deg_per_s2,"
-        "fuzzy_deg_per_s2,disturbance_nm,true_angle_deg,saturated\n";
-    char line[512];
+    csv += runSamplesCsvHeader();
     for (std::size_t i = 0; i < samples.size();
          i += static_cast<std::size_t>(std::max(1, decimation))) {
-        const auto& s = samples[i];
-        const int n = std::snprintf(
-            line, sizeof line,
-            "%.4f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.5f,%.6f,%.6g,%.6g,%.6g,%.5f,%.6f,%d\n", s.timeS,
-            s.referenceDeg, s.angleDeg, s.errorDeg, s.pressureABar, s.pressureBBar, s.commandABar,
-            s.commandBBar, s.controlBar, s.slidingVariable, s.fHat, s.fuzzyTerm, s.disturbanceNm,
-            s.trueAngleDeg, s.saturated ? 1 : 0);
-        csv.append(line, n);
+        appendSamplesCsvRow(csv, samples[i]);
     }
     return csv;
 }

@@ -30,6 +30,12 @@ QJsonObject runMetricsToJson(const RunMetrics& metrics);
 /// rename); false with a message naming the OS error, the old file then unchanged.
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error);
 
+/// samples.csv's header line (with its newline): every column with its unit.
+QByteArray runSamplesCsvHeader();
+
+/// Appends one samples.csv row (with its newline) for @p sample to @p csv.
+void appendSamplesCsvRow(QByteArray& csv, const ClosedLoopSample& sample);
+
 /// samples.csv: one row per tick, header names every column with its unit. Every
 /// @p decimation-th sample is written (1 = all).
 QByteArray samplesToCsv(const std::vector<ClosedLoopSample>& samples, int decimation = 1);

@@ -229,6 +229,15 @@ private:
     double m_omega;
 };
 
+void checkPeriodAndStart(double periodS, double analysisStartS) {
+    if (!(std::isfinite(periodS) && periodS > 0.0)) {
+        throw std::invalid_argument("computeTrackingMetrics: periodS must be finite and > 0");
+    }
+    if (std::isnan(analysisStartS)) {
+        throw std::invalid_argument("computeTrackingMetrics: analysisStartS is NaN");
+    }
+}
+
 void checkInputs(std::span<const double> timeS, std::span<const double> referenceDeg,
                  std::span<const double> outputDeg, double periodS, double analysisStartS) {
     if (timeS.empty()) {
@@ -238,12 +247,7 @@ void checkInputs(std::span<const double> timeS, std::span<const double> referenc
         throw std::invalid_argument(
             "computeTrackingMetrics: timeS, referenceDeg and outputDeg differ in length");
     }
-    if (!(std::isfinite(periodS) && periodS > 0.0)) {
-        throw std::invalid_argument("computeTrackingMetrics: periodS must be finite and > 0");
-    }
-    if (std::isnan(analysisStartS)) {
-        throw std::invalid_argument("computeTrackingMetrics: analysisStartS is NaN");
-    }
+    checkPeriodAndStart(periodS, analysisStartS);
     bool anyValid = false;
     for (std::size_t i = 0; i < timeS.size(); ++i) {
         if (!std::isfinite(timeS[i])) {
@@ -257,6 +261,135 @@ void checkInputs(std::span<const double> timeS, std::span<const double> referenc
     if (!anyValid) {
         throw std::invalid_argument("computeTrackingMetrics: no finite sample pair");
     }
+}
+
+/// The whole-run figures, assembled window by window in cycle order (the same sums for the
+/// batch and the streaming computation, so that both give the same figures).
+class CycleAccumulator {
+public:
+    CycleAccumulator(double periodS, double analysisStartS)
+        : m_periodS(periodS), m_analysisStartS(analysisStartS) {}
+
+    void add(const WindowResult& r, double t0, double t1) {
+        m_run.cycles.push_back(r.metrics);
+        // Relative tolerance so that analysisStartS = k * T admits cycle k despite rounding.
+        if (!r.valid || t0 < m_analysisStartS - 1e-9 * m_periodS) {
+            return;
+        }
+        const TrackingMetrics& m = m_run.cycles.back();
+        if (m_run.analysedCycleCount == 0) {
+            m_firstStartS = t0;
+        }
+        m_lastEndS = t1;
+        ++m_run.analysedCycleCount;
+        m_sumWeightedSquaredError += r.sumWeightedSquaredError;
+        m_sumWeight += r.sumWeight;
+        m_maxAbs = std::max(m_maxAbs, m.maxAbsErrorDeg);
+        m_samples += m.sampleCount;
+        if (std::isfinite(m.peakToPeakErrorSignedPct)) {
+            m_sumPeakToPeakAbs += m.peakToPeakErrorPct;
+            m_sumPeakToPeakSigned += m.peakToPeakErrorSignedPct;
+            ++m_peakToPeakCount;
+            if (m_worstPeakToPeak == kNone ||
+                m.peakToPeakErrorPct > m_run.cycles[m_worstPeakToPeak].peakToPeakErrorPct) {
+                m_worstPeakToPeak = m_run.cycles.size() - 1;
+            }
+        }
+        if (std::isfinite(m.phaseLagDeg)) {
+            m_sumPhaseDeg += m.phaseLagDeg;
+            ++m_phaseCount;
+            if (m_worstPhase == kNone ||
+                std::abs(m.phaseLagDeg) > std::abs(m_run.cycles[m_worstPhase].phaseLagDeg)) {
+                m_worstPhase = m_run.cycles.size() - 1;
+            }
+        }
+    }
+
+    int analysedCycleCount() const { return m_run.analysedCycleCount; }
+    std::size_t cycleCount() const { return m_run.cycles.size(); }
+    void reserve(std::size_t cycles) { m_run.cycles.reserve(cycles); }
+
+    /// The figures when at least one cycle was analysed; @p fallback (one window over what
+    /// exists after analysisStartS) otherwise.
+    RunMetrics finish(const TrackingMetrics& fallback) {
+        RunMetrics run = std::move(m_run);
+        if (run.analysedCycleCount == 0) {
+            run.whole = fallback;
+            run.wholeMean = fallback;
+            return run;
+        }
+        TrackingMetrics& whole = run.whole;
+        setFiguresNaN(whole);
+        whole.tStartS = m_firstStartS;
+        whole.tEndS = m_lastEndS;
+        whole.cycleIndex = -1;
+        whole.sampleCount = m_samples;
+        whole.maxAbsErrorDeg = m_maxAbs;
+        if (m_sumWeight > 0.0) {
+            whole.rmsErrorDeg = std::sqrt(m_sumWeightedSquaredError / m_sumWeight);
+        }
+        TrackingMetrics& mean = run.wholeMean;
+        mean = whole;
+        if (m_worstPeakToPeak != kNone) {
+            whole.peakToPeakErrorPct = run.cycles[m_worstPeakToPeak].peakToPeakErrorPct;
+            whole.peakToPeakErrorSignedPct = run.cycles[m_worstPeakToPeak].peakToPeakErrorSignedPct;
+            mean.peakToPeakErrorPct = m_sumPeakToPeakAbs / m_peakToPeakCount;
+            mean.peakToPeakErrorSignedPct = m_sumPeakToPeakSigned / m_peakToPeakCount;
+        }
+        if (m_worstPhase != kNone) {
+            whole.phaseLagDeg = run.cycles[m_worstPhase].phaseLagDeg;
+            whole.phaseLagMs = run.cycles[m_worstPhase].phaseLagMs;
+            mean.phaseLagDeg = m_sumPhaseDeg / m_phaseCount;
+            mean.phaseLagMs = mean.phaseLagDeg / 360.0 * m_periodS * 1000.0;
+        }
+        return run;
+    }
+
+private:
+    static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    double m_periodS;
+    double m_analysisStartS;
+    RunMetrics m_run;
+    double m_sumWeightedSquaredError = 0.0;
+    double m_sumWeight = 0.0;
+    double m_maxAbs = 0.0;
+    int m_samples = 0;
+    std::size_t m_worstPeakToPeak = kNone;  // indices into m_run.cycles
+    std::size_t m_worstPhase = kNone;
+    double m_sumPeakToPeakAbs = 0.0;
+    double m_sumPeakToPeakSigned = 0.0;
+    double m_sumPhaseDeg = 0.0;
+    int m_peakToPeakCount = 0;
+    int m_phaseCount = 0;
+    double m_firstStartS = 0.0;
+    double m_lastEndS = 0.0;
+};
+
+/// First window index k >= 0 whose window starts inside the data (see computeTrackingMetrics).
+double firstWindow(double frontS, double toleranceS, double periodS) {
+    return std::max(0.0, std::ceil((frontS - toleranceS) / periodS));
+}
+
+/// One past the last window index whose window ends inside the data.
+double endWindow(double backS, double toleranceS, double periodS) {
+    return std::floor((backS + toleranceS) / periodS);
+}
+
+void checkWindowCount(double firstK, double endK, std::size_t sampleCount) {
+    if (std::max(0.0, endK - firstK) > static_cast<double>(sampleCount)) {
+        throw std::invalid_argument(
+            "computeTrackingMetrics: periodS is shorter than the sample spacing");
+    }
+}
+
+/// The window over what exists at or after analysisStartS, when no cycle could be analysed.
+TrackingMetrics fallbackWindow(const Analyser& analyser, std::span<const double> timeS,
+                               double analysisStartS) {
+    const std::size_t n = timeS.size();
+    const std::size_t begin = analyser.indexAtOrAfter(analysisStartS);
+    const double t0 = begin < n ? timeS[begin] : analysisStartS;
+    const double t1 = begin < n ? timeS.back() : analysisStartS;
+    return analyser.analyse(begin, n, t0, t1, -1).metrics;
 }
 
 }  // namespace
@@ -274,105 +407,143 @@ RunMetrics computeTrackingMetrics(std::span<const double> timeS,
     const double meanStepS =
         n > 1 ? (timeS.back() - timeS.front()) / static_cast<double>(n - 1) : 0.0;
     const double toleranceS = 1.5 * meanStepS;
-    const double firstK = std::max(0.0, std::ceil((timeS.front() - toleranceS) / periodS));
-    const double endK = std::floor((timeS.back() + toleranceS) / periodS);  // exclusive
-    const double windowCount = std::max(0.0, endK - firstK);
-    if (windowCount > static_cast<double>(n)) {
-        throw std::invalid_argument(
-            "computeTrackingMetrics: periodS is shorter than the sample spacing");
-    }
+    const double firstK = firstWindow(timeS.front(), toleranceS, periodS);
+    const double endK = endWindow(timeS.back(), toleranceS, periodS);  // exclusive
+    checkWindowCount(firstK, endK, n);
 
-    RunMetrics run;
-    run.cycles.reserve(static_cast<std::size_t>(windowCount));
-    double sumWeightedSquaredError = 0.0;
-    double sumWeight = 0.0;
-    double maxAbs = 0.0;
-    int samples = 0;
-    constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-    std::size_t worstPeakToPeak = kNone;  // indices into run.cycles
-    std::size_t worstPhase = kNone;
-    double sumPeakToPeakAbs = 0.0;
-    double sumPeakToPeakSigned = 0.0;
-    double sumPhaseDeg = 0.0;
-    int peakToPeakCount = 0;
-    int phaseCount = 0;
-    double firstStartS = 0.0;
-    double lastEndS = 0.0;
-
+    CycleAccumulator cycles(periodS, analysisStartS);
+    cycles.reserve(static_cast<std::size_t>(std::max(0.0, endK - firstK)));
     for (double k = firstK; k < endK; k += 1.0) {
         const double t0 = k * periodS;
         const double t1 = (k + 1.0) * periodS;
-        const WindowResult r = analyser.analyse(
-            analyser.indexAtOrAfter(t0), analyser.indexAtOrAfter(t1), t0, t1, static_cast<int>(k));
-        run.cycles.push_back(r.metrics);
-        // Relative tolerance so that analysisStartS = k * T admits cycle k despite rounding.
-        if (!r.valid || t0 < analysisStartS - 1e-9 * periodS) {
-            continue;
-        }
-        const TrackingMetrics& m = run.cycles.back();
-        if (run.analysedCycleCount == 0) {
-            firstStartS = t0;
-        }
-        lastEndS = t1;
-        ++run.analysedCycleCount;
-        sumWeightedSquaredError += r.sumWeightedSquaredError;
-        sumWeight += r.sumWeight;
-        maxAbs = std::max(maxAbs, m.maxAbsErrorDeg);
-        samples += m.sampleCount;
-        if (std::isfinite(m.peakToPeakErrorSignedPct)) {
-            sumPeakToPeakAbs += m.peakToPeakErrorPct;
-            sumPeakToPeakSigned += m.peakToPeakErrorSignedPct;
-            ++peakToPeakCount;
-            if (worstPeakToPeak == kNone ||
-                m.peakToPeakErrorPct > run.cycles[worstPeakToPeak].peakToPeakErrorPct) {
-                worstPeakToPeak = run.cycles.size() - 1;
-            }
-        }
-        if (std::isfinite(m.phaseLagDeg)) {
-            sumPhaseDeg += m.phaseLagDeg;
-            ++phaseCount;
-            if (worstPhase == kNone ||
-                std::abs(m.phaseLagDeg) > std::abs(run.cycles[worstPhase].phaseLagDeg)) {
-                worstPhase = run.cycles.size() - 1;
-            }
-        }
+        cycles.add(analyser.analyse(analyser.indexAtOrAfter(t0), analyser.indexAtOrAfter(t1), t0,
+                                    t1, static_cast<int>(k)),
+                   t0, t1);
     }
+    if (cycles.analysedCycleCount() > 0) {
+        return cycles.finish({});
+    }
+    return cycles.finish(fallbackWindow(analyser, timeS, analysisStartS));
+}
 
-    if (run.analysedCycleCount == 0) {
-        // Less than one analysable cycle: one window over what exists after analysisStartS.
-        const std::size_t begin = analyser.indexAtOrAfter(analysisStartS);
-        const double t0 = begin < n ? timeS[begin] : analysisStartS;
-        const double t1 = begin < n ? timeS.back() : analysisStartS;
-        run.whole = analyser.analyse(begin, n, t0, t1, -1).metrics;
-        run.wholeMean = run.whole;
-        return run;
-    }
+// --- TrackingMetricsStream ------------------------------------------------------------------
 
-    TrackingMetrics& whole = run.whole;
-    setFiguresNaN(whole);
-    whole.tStartS = firstStartS;
-    whole.tEndS = lastEndS;
-    whole.cycleIndex = -1;
-    whole.sampleCount = samples;
-    whole.maxAbsErrorDeg = maxAbs;
-    if (sumWeight > 0.0) {
-        whole.rmsErrorDeg = std::sqrt(sumWeightedSquaredError / sumWeight);
+struct TrackingMetricsStream::State {
+    State(double periodS, double analysisStartS) : cycles(periodS, analysisStartS) {}
+    CycleAccumulator cycles;
+};
+
+TrackingMetricsStream::TrackingMetricsStream(double periodS, double analysisStartS,
+                                             std::size_t fallbackLimit)
+    : m_periodS(periodS),
+      m_analysisStartS(analysisStartS),
+      m_fallbackLimit(fallbackLimit),
+      m_halfPeakWindowS(kPeakHalfWindowFraction * periodS) {
+    checkPeriodAndStart(periodS, analysisStartS);
+    m_state = std::make_unique<State>(periodS, analysisStartS);
+}
+
+TrackingMetricsStream::~TrackingMetricsStream() = default;
+
+void TrackingMetricsStream::add(double timeS, double referenceDeg, double outputDeg) {
+    if (!std::isfinite(timeS)) {
+        throw std::invalid_argument("computeTrackingMetrics: non-finite time stamp");
     }
-    TrackingMetrics& mean = run.wholeMean;
-    mean = whole;
-    if (worstPeakToPeak != kNone) {
-        whole.peakToPeakErrorPct = run.cycles[worstPeakToPeak].peakToPeakErrorPct;
-        whole.peakToPeakErrorSignedPct = run.cycles[worstPeakToPeak].peakToPeakErrorSignedPct;
-        mean.peakToPeakErrorPct = sumPeakToPeakAbs / peakToPeakCount;
-        mean.peakToPeakErrorSignedPct = sumPeakToPeakSigned / peakToPeakCount;
+    if (m_count > 0 && timeS < m_t.back()) {
+        throw std::invalid_argument("computeTrackingMetrics: time stamps decrease");
     }
-    if (worstPhase != kNone) {
-        whole.phaseLagDeg = run.cycles[worstPhase].phaseLagDeg;
-        whole.phaseLagMs = run.cycles[worstPhase].phaseLagMs;
-        mean.phaseLagDeg = sumPhaseDeg / phaseCount;
-        mean.phaseLagMs = mean.phaseLagDeg / 360.0 * periodS * 1000.0;
+    if (m_count == 0) {
+        m_frontS = timeS;
     }
-    return run;
+    m_t.push_back(timeS);
+    m_ref.push_back(referenceDeg);
+    m_out.push_back(outputDeg);
+    ++m_count;
+    m_anyValid = m_anyValid || (std::isfinite(referenceDeg) && std::isfinite(outputDeg));
+    if (m_count == 2 && !m_started) {
+        // The first window from the first step; finish() uses the mean step instead when no
+        // window has been analysed by then (the same for uniform sampling).
+        m_nextK = firstWindow(m_frontS, 1.5 * (m_t[1] - m_t[0]), m_periodS);
+    }
+    if (m_count < 2) {
+        return;
+    }
+    // A window is analysed once three samples lie beyond its end plus the peak fit's half
+    // window: then every sample its fits and weights use has arrived.
+    for (;;) {
+        const std::size_t n = m_t.size();
+        const double t1 = (m_nextK + 1.0) * m_periodS;
+        if (n < 3 || !(m_t[n - 3] > t1 + m_halfPeakWindowS)) {
+            break;
+        }
+        analyseNextWindow();
+        dropUnneeded();
+        m_started = true;
+    }
+}
+
+void TrackingMetricsStream::analyseNextWindow() {
+    const Analyser analyser(m_t, m_ref, m_out, m_periodS);
+    const double t0 = m_nextK * m_periodS;
+    const double t1 = (m_nextK + 1.0) * m_periodS;
+    m_state->cycles.add(analyser.analyse(analyser.indexAtOrAfter(t0), analyser.indexAtOrAfter(t1),
+                                         t0, t1, static_cast<int>(m_nextK)),
+                        t0, t1);
+    m_nextK += 1.0;
+}
+
+void TrackingMetricsStream::dropUnneeded() {
+    const Analyser analyser(m_t, m_ref, m_out, m_periodS);
+    // Keep what the next window needs: its peak fits reach half a peak window and
+    // kMinPeakNeighbours samples before its start, its weights one more.
+    const auto margin = static_cast<std::size_t>(kMinPeakNeighbours) + 1;
+    const auto firstNeeded = [&](double tS) {
+        const std::size_t i = analyser.indexAtOrAfter(tS);
+        return i > margin ? i - margin : 0;
+    };
+    std::size_t keepFrom = firstNeeded(m_nextK * m_periodS - m_halfPeakWindowS);
+    if (m_state->cycles.analysedCycleCount() == 0) {
+        // The fallback window may still be needed: what lies after analysisStartS, at most
+        // m_fallbackLimit samples of it.
+        std::size_t fallbackFrom = firstNeeded(m_analysisStartS - m_halfPeakWindowS);
+        if (m_fallbackLimit > 0 && m_t.size() > m_fallbackLimit) {
+            fallbackFrom = std::max(fallbackFrom, m_t.size() - m_fallbackLimit);
+        }
+        keepFrom = std::min(keepFrom, fallbackFrom);
+    }
+    // Erase in batches: each erase moves the retained samples.
+    if (keepFrom >= std::max<std::size_t>(1024, m_t.size() / 2)) {
+        const auto drop = static_cast<std::ptrdiff_t>(keepFrom);
+        m_t.erase(m_t.begin(), m_t.begin() + drop);
+        m_ref.erase(m_ref.begin(), m_ref.begin() + drop);
+        m_out.erase(m_out.begin(), m_out.begin() + drop);
+    }
+}
+
+RunMetrics TrackingMetricsStream::finish() {
+    if (m_count == 0) {
+        throw std::invalid_argument("computeTrackingMetrics: no samples");
+    }
+    if (!m_anyValid) {
+        throw std::invalid_argument("computeTrackingMetrics: no finite sample pair");
+    }
+    const double meanStepS =
+        m_count > 1 ? (m_t.back() - m_frontS) / static_cast<double>(m_count - 1) : 0.0;
+    const double toleranceS = 1.5 * meanStepS;
+    const double firstK = firstWindow(m_frontS, toleranceS, m_periodS);
+    if (!m_started) {
+        m_nextK = firstK;
+    }
+    const double endK = endWindow(m_t.back(), toleranceS, m_periodS);
+    checkWindowCount(firstK, endK, m_count);
+    while (m_nextK < endK) {
+        analyseNextWindow();  // the retained samples reach the end of the data, as in the batch
+    }
+    if (m_state->cycles.analysedCycleCount() > 0) {
+        return m_state->cycles.finish({});
+    }
+    const Analyser analyser(m_t, m_ref, m_out, m_periodS);
+    return m_state->cycles.finish(fallbackWindow(analyser, m_t, m_analysisStartS));
 }
 
 }  // namespace softcpm

@@ -25,6 +25,8 @@
 ///   dropouts). A window with fewer than 8 valid samples gets NaN figures and is left out of
 ///   the whole-run figures. Time stamps must be finite and non-decreasing.
 
+#include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -72,5 +74,52 @@ RunMetrics computeTrackingMetrics(std::span<const double> timeS,
                                   std::span<const double> referenceDeg,
                                   std::span<const double> outputDeg, double periodS,
                                   double analysisStartS = 0.0);
+
+/// The same figures computed while the samples arrive, keeping only the samples the current
+/// cycle's window needs (about one period plus the peak fit's margins), so that memory does not
+/// grow with the duration of a run (only the per-cycle figures, a few dozen bytes per period).
+/// Gives exactly computeTrackingMetrics's figures when the sampling is uniform; otherwise the
+/// first window is chosen from the first time step instead of the mean step (the two differ
+/// only when the data starts within 1.5 steps of a multiple of the period). Until a cycle has
+/// been analysed, the samples after analysisStartS are kept for the fallback window, at most
+/// @p fallbackLimit of them (0: all, as the batch does; else the fallback covers the last
+/// fallbackLimit samples). One thread at a time, off the loop (allocates).
+class TrackingMetricsStream {
+public:
+    /// Throws std::invalid_argument for a non-finite or non-positive period or a NaN start.
+    TrackingMetricsStream(double periodS, double analysisStartS, std::size_t fallbackLimit = 0);
+    ~TrackingMetricsStream();
+    TrackingMetricsStream(const TrackingMetricsStream&) = delete;
+    TrackingMetricsStream& operator=(const TrackingMetricsStream&) = delete;
+
+    /// The next sample. Throws std::invalid_argument for a non-finite or decreasing time.
+    void add(double timeS, double referenceDeg, double outputDeg);
+
+    /// The figures of everything added; throws std::invalid_argument where
+    /// computeTrackingMetrics would. Call once.
+    RunMetrics finish();
+
+    /// Samples held at the moment (what the memory of the stream grows with).
+    std::size_t retainedSampleCount() const { return m_t.size(); }
+
+private:
+    struct State;
+    void analyseNextWindow();
+    void dropUnneeded();
+
+    double m_periodS;
+    double m_analysisStartS;
+    std::size_t m_fallbackLimit;
+    double m_halfPeakWindowS;
+    std::unique_ptr<State> m_state;
+    std::vector<double> m_t;
+    std::vector<double> m_ref;
+    std::vector<double> m_out;
+    std::size_t m_count = 0;
+    double m_frontS = 0.0;
+    double m_nextK = 0.0;
+    bool m_started = false;
+    bool m_anyValid = false;
+};
 
 }  // namespace softcpm

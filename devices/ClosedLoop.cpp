@@ -1,5 +1,6 @@
 #include "devices/ClosedLoop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -57,23 +58,45 @@ bool ClosedLoopStepper::tick(ClosedLoopSample& sample) noexcept {
     return writeOk;
 }
 
-ClosedLoopRun runClosedLoop(Controller& controller, const Trajectory& trajectory,
-                            JointDevice& device, double durationS,
-                            const ClosedLoopOptions& options) {
+ClosedLoopEnd streamClosedLoop(Controller& controller, const Trajectory& trajectory,
+                               JointDevice& device, double durationS,
+                               const ClosedLoopOptions& options, const ClosedLoopSampleSink& sink) {
     ClosedLoopStepper stepper(controller, trajectory, device, options);
     const auto ticks = static_cast<long long>(std::llround(durationS / options.samplePeriodS));
-    ClosedLoopRun run;
-    run.samples.resize(static_cast<std::size_t>(std::max(0LL, ticks)));
+    ClosedLoopEnd end;
+    ClosedLoopSample sample;
     for (long long k = 0; k < ticks; ++k) {
-        if (!stepper.tick(run.samples[static_cast<std::size_t>(k)])) {
-            run.samples.resize(static_cast<std::size_t>(k + 1));
-            run.deviceOk = false;
-            run.error =
+        const bool ok = stepper.tick(sample);
+        ++end.sampleCount;
+        const bool wanted = sink(sample);
+        if (!ok) {
+            end.deviceOk = false;
+            end.error =
                 "device read/write failed at t = " + std::to_string(k * options.samplePeriodS) +
                 " s";
             break;
         }
+        if (!wanted) {
+            end.error = "stopped at t = " + std::to_string(k * options.samplePeriodS) + " s";
+            break;
+        }
     }
+    return end;
+}
+
+ClosedLoopRun runClosedLoop(Controller& controller, const Trajectory& trajectory,
+                            JointDevice& device, double durationS,
+                            const ClosedLoopOptions& options) {
+    ClosedLoopRun run;
+    const auto ticks = std::llround(durationS / options.samplePeriodS);
+    run.samples.reserve(static_cast<std::size_t>(std::max(0LL, static_cast<long long>(ticks))));
+    const ClosedLoopEnd end = streamClosedLoop(controller, trajectory, device, durationS, options,
+                                               [&run](const ClosedLoopSample& s) {
+                                                   run.samples.push_back(s);
+                                                   return true;
+                                               });
+    run.deviceOk = end.deviceOk;
+    run.error = end.error;
     return run;
 }
 

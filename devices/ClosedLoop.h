@@ -5,6 +5,7 @@
 /// use it: its tick adds the session state machine, the safety supervisor and the rings around
 /// the same read, control, write sequence.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,26 @@ struct ClosedLoopRun {
     std::string error;  ///< why the run ended early, empty when it completed
 };
 
+/// How a streamed lock-step run ended.
+struct ClosedLoopEnd {
+    long long sampleCount = 0;  ///< samples handed on
+    bool deviceOk = true;
+    std::string error;  ///< why the run ended early, empty when it completed
+};
+
+/// Receives each tick's sample as it is made; false stops the run (a full disk, say).
+using ClosedLoopSampleSink = std::function<bool(const ClosedLoopSample&)>;
+
 /// Runs durationS of closed loop in lock-step (the device must be configured and activated)
-/// and records every tick. Off the loop (allocates the sample buffer up front).
+/// and hands every tick's sample to @p sink, keeping none: memory does not grow with the
+/// duration. Off the loop; @p sink is called on the calling thread.
+ClosedLoopEnd streamClosedLoop(Controller& controller, const Trajectory& trajectory,
+                               JointDevice& device, double durationS,
+                               const ClosedLoopOptions& options, const ClosedLoopSampleSink& sink);
+
+/// Runs durationS of closed loop in lock-step (the device must be configured and activated)
+/// and records every tick. Off the loop (allocates the sample buffer up front: for runs of
+/// minutes; longer ones stream).
 ClosedLoopRun runClosedLoop(Controller& controller, const Trajectory& trajectory,
                             JointDevice& device, double durationS,
                             const ClosedLoopOptions& options);

@@ -9,8 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -174,6 +177,49 @@ TEST_F(Cli, PlantValuesThatCannotWorkTogetherAreRefusedNotAborted) {
       "amplitude_deg": 20, "frequency_hz": 0.5}, "duration_s": 5,
       "plant": {"supply_pressure_bar": 0.5, "link_mass_kg": 20}})",
                   {"scenario.json", "cannot run with these plant"});
+}
+
+TEST_F(Cli, EveryPlantParameterAtEitherEndOfItsRangeRunsOrIsRefusedNeverAborts) {
+    // Issue 12: values inside their documented ranges aborted run (SIGABRT). Each parameter at
+    // its min and its max, and all of them at once, must give exit 0, or exit 2 with a reason.
+    const Result params = runCli("plant-params");
+    ASSERT_EQ(params.exitCode, 0) << params.output;
+    // plant-params prints each parameter's keys sorted: ..., "max", "min", "name", ...
+    const std::regex entry(
+        R"re("max": ([-0-9.e+]+),\s*"min": ([-0-9.e+]+),\s*"name": "([a-z0-9_]+)")re");
+    std::vector<std::pair<std::string, std::string>> values;  // name, value
+    std::string allMax = "{";
+    std::string allMin = "{";
+    for (auto it = std::sregex_iterator(params.output.begin(), params.output.end(), entry);
+         it != std::sregex_iterator(); ++it) {
+        const std::string name = (*it)[3];
+        values.emplace_back(name, (*it)[1]);
+        values.emplace_back(name, (*it)[2]);
+        allMax += std::string(allMax.size() > 1 ? "," : "") + "\"" + name + "\": " + (*it)[1].str();
+        allMin += std::string(allMin.size() > 1 ? "," : "") + "\"" + name + "\": " + (*it)[2].str();
+    }
+    ASSERT_GE(values.size(), 40u) << params.output;
+    const fs::path scenario = write("scenario.json", R"({"controller": {"type": "ASTFC"},
+      "trajectory": {"type": "sine", "amplitude_deg": 30, "frequency_hz": 0.2},
+      "duration_s": 0.3, "disturbance": {"type": "paper"}, "seed": 1})");
+    const auto check = [&](const std::string& plant, const std::string& what) {
+        const fs::path plantFile = write("plant.json", plant);
+        const fs::path out = m_dir / "out";
+        fs::remove_all(out);
+        const Result r = runCli("run " + scenario.string() + " --plant " + plantFile.string() +
+                                " --out " + out.string());
+        EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 2) << what << ": " << r.output;
+        if (r.exitCode == 2) {
+            EXPECT_NE(r.output.find("cannot run with these plant"), std::string::npos)
+                << what << ": " << r.output;
+            EXPECT_FALSE(fs::exists(out)) << what;
+        }
+    };
+    for (const auto& [name, value] : values) {
+        check("{\"" + name + "\": " + value + "}", name + " = " + value);
+    }
+    check(allMax + "}", "every parameter at its max");
+    check(allMin + "}", "every parameter at its min");
 }
 
 TEST_F(Cli, BadPlantFileIsRefusedAndNamed) {

@@ -172,3 +172,61 @@ TEST(ClosedLoop, TenMinutesOfContinuousCpmStayBounded) {
         EXPECT_LE(std::abs(c), astfc.params().fuzzyConsequentLimitDegPerS2 + 1e-9);
     }
 }
+
+TEST(ClosedLoop, StreamedRunGivesTheSamplesAndMetricsOfTheStoredRun) {
+    Scenario s = paperScenario("ASTFC", true);
+    s.durationS = 22.0;
+    s.sine.durationS = 22.0;
+    s.metricsStartS = 5.0;
+    const RunResult stored = runScenario(s);
+    std::vector<ClosedLoopSample> samples;
+    const StreamedRunResult streamed = streamScenario(s, [&](const ClosedLoopSample& sample) {
+        samples.push_back(sample);
+        return true;
+    });
+    EXPECT_TRUE(streamed.end.deviceOk);
+    EXPECT_TRUE(streamed.end.error.empty());
+    ASSERT_EQ(streamed.end.sampleCount, static_cast<long long>(stored.run.samples.size()));
+    ASSERT_EQ(samples.size(), stored.run.samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        ASSERT_EQ(samples[i].angleDeg, stored.run.samples[i].angleDeg) << i;
+        ASSERT_EQ(samples[i].controlBar, stored.run.samples[i].controlBar) << i;
+    }
+    ASSERT_EQ(streamed.metrics.cycles.size(), stored.metrics.cycles.size());
+    EXPECT_EQ(streamed.metrics.analysedCycleCount, stored.metrics.analysedCycleCount);
+    EXPECT_EQ(streamed.metrics.whole.peakToPeakErrorPct, stored.metrics.whole.peakToPeakErrorPct);
+    EXPECT_EQ(streamed.metrics.whole.phaseLagDeg, stored.metrics.whole.phaseLagDeg);
+    EXPECT_EQ(streamed.metrics.whole.rmsErrorDeg, stored.metrics.whole.rmsErrorDeg);
+    EXPECT_EQ(streamed.metrics.wholeMean.phaseLagDeg, stored.metrics.wholeMean.phaseLagDeg);
+}
+
+TEST(ClosedLoop, StreamedRunKeepsNoMoreSamplesForALongerRun) {
+    // What the run holds does not grow with its duration: the same at 20 s and at 120 s.
+    const auto retained = [](double durationS) {
+        Scenario s = paperScenario("ASTFC", false);
+        s.durationS = durationS;
+        s.sine.durationS = durationS;
+        s.metricsStartS = 0.0;
+        long long seen = 0;
+        const StreamedRunResult r = streamScenario(s, [&](const ClosedLoopSample&) {
+            ++seen;
+            return true;
+        });
+        EXPECT_EQ(seen, r.end.sampleCount);
+        return r.maxRetainedSamples;
+    };
+    const std::size_t shortRun = retained(20.0);
+    const std::size_t longRun = retained(120.0);
+    EXPECT_EQ(longRun, shortRun);
+    EXPECT_LE(longRun, 2u * 5000u + 2048u);  // one 5 s period at 1 kHz and margins
+}
+
+TEST(ClosedLoop, StreamedRunStopsWhenItsSinkRefuses) {
+    Scenario s = paperScenario("ASTFC", false);
+    long long seen = 0;
+    const StreamedRunResult r =
+        streamScenario(s, [&](const ClosedLoopSample&) { return ++seen < 1500; });
+    EXPECT_EQ(r.end.sampleCount, 1500);
+    EXPECT_TRUE(r.end.deviceOk);
+    EXPECT_FALSE(r.end.error.empty());
+}

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -287,4 +288,118 @@ TEST(TrackingMetrics, NonSinusoidalCpmWaveWithKnownDelay) {
 }
 
 }  // namespace
+// --- TrackingMetricsStream: the same figures, sample by sample, in bounded memory ----------
+
+RunMetrics streamed(const Signals& s, double periodS = kPeriodS, double analysisStartS = 0.0,
+                    std::size_t* maxRetained = nullptr) {
+    TrackingMetricsStream stream(periodS, analysisStartS);
+    std::size_t most = 0;
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+        stream.add(s.t[i], s.ref[i], s.out[i]);
+        most = std::max(most, stream.retainedSampleCount());
+    }
+    if (maxRetained != nullptr) {
+        *maxRetained = most;
+    }
+    return stream.finish();
+}
+
+void expectSameFigures(const TrackingMetrics& a, const TrackingMetrics& b) {
+    const auto same = [](double x, double y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
+    EXPECT_TRUE(same(a.peakToPeakErrorPct, b.peakToPeakErrorPct));
+    EXPECT_TRUE(same(a.peakToPeakErrorSignedPct, b.peakToPeakErrorSignedPct));
+    EXPECT_TRUE(same(a.phaseLagDeg, b.phaseLagDeg));
+    EXPECT_TRUE(same(a.phaseLagMs, b.phaseLagMs));
+    EXPECT_TRUE(same(a.rmsErrorDeg, b.rmsErrorDeg));
+    EXPECT_TRUE(same(a.maxAbsErrorDeg, b.maxAbsErrorDeg));
+    EXPECT_EQ(a.tStartS, b.tStartS);
+    EXPECT_EQ(a.tEndS, b.tEndS);
+    EXPECT_EQ(a.cycleIndex, b.cycleIndex);
+    EXPECT_EQ(a.sampleCount, b.sampleCount);
+}
+
+void expectSameRun(const RunMetrics& a, const RunMetrics& b) {
+    expectSameFigures(a.whole, b.whole);
+    expectSameFigures(a.wholeMean, b.wholeMean);
+    EXPECT_EQ(a.analysedCycleCount, b.analysedCycleCount);
+    ASSERT_EQ(a.cycles.size(), b.cycles.size());
+    for (std::size_t i = 0; i < a.cycles.size(); ++i) {
+        SCOPED_TRACE(i);
+        expectSameFigures(a.cycles[i], b.cycles[i]);
+    }
+}
+
+TEST(TrackingMetricsStream, GivesTheBatchFiguresBitForBit) {
+    const Signals s = delayedSine(31.0, 7e-3, 0.98);
+    expectSameRun(streamed(s), compute(s));
+    expectSameRun(streamed(s, kPeriodS, 10.0), compute(s, kPeriodS, 10.0));
+    expectSameRun(streamed(s, 2.5, 0.0), compute(s, 2.5, 0.0));
+}
+
+TEST(TrackingMetricsStream, GivesTheBatchFiguresOnNaNsShortRunsAndLateStarts) {
+    Signals nans = delayedSine(15.0, 5e-3, 0.99);
+    for (std::size_t i = 0; i < nans.t.size(); i += 97) {
+        nans.out[i] = kNaN;
+    }
+    expectSameRun(streamed(nans), compute(nans));
+    const Signals shortRun = delayedSine(3.0, 5e-3, 0.99);  // less than a period: fallback
+    expectSameRun(streamed(shortRun), compute(shortRun));
+    const Signals s = delayedSine(23.0, 5e-3, 0.99);  // no complete cycle after 19 s: fallback
+    expectSameRun(streamed(s, kPeriodS, 19.0), compute(s, kPeriodS, 19.0));
+}
+
+TEST(TrackingMetricsStream, GivesTheBatchFiguresOnNonUniformSteps) {
+    std::mt19937 rng(11u);
+    std::uniform_real_distribution<double> step(0.5e-3, 1.5e-3);
+    Signals s;
+    for (double t = 0.0; t < 20.0; t += step(rng)) {
+        s.t.push_back(t);
+        s.ref.push_back(sineDeg(t));
+        s.out.push_back(0.99 * sineDeg(t - 5e-3));
+    }
+    expectSameRun(streamed(s), compute(s));
+}
+
+TEST(TrackingMetricsStream, RetainsAboutOnePeriodWhateverTheDuration) {
+    std::size_t retainedShort = 0;
+    std::size_t retainedLong = 0;
+    const Signals shorter = delayedSine(20.0, 5e-3, 0.99);
+    const Signals longer = delayedSine(200.0, 5e-3, 0.99);
+    expectSameRun(streamed(shorter, kPeriodS, 0.0, &retainedShort), compute(shorter));
+    expectSameRun(streamed(longer, kPeriodS, 0.0, &retainedLong), compute(longer));
+    // One 5 s period at 1 kHz plus the peak fit's margins and the batched erase.
+    EXPECT_LE(retainedLong, 2u * 5000u + 2048u);
+    EXPECT_EQ(retainedLong, retainedShort);
+}
+
+TEST(TrackingMetricsStream, BoundsTheFallbackWindow) {
+    // metrics_start_s past the data's last complete cycle: nothing is ever analysed, and the
+    // samples kept for the fallback window stay at the given limit.
+    const Signals s = delayedSine(60.0, 5e-3, 0.99);
+    TrackingMetricsStream stream(kPeriodS, 1000.0, 12000);
+    std::size_t most = 0;
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+        stream.add(s.t[i], s.ref[i], s.out[i]);
+        most = std::max(most, stream.retainedSampleCount());
+    }
+    EXPECT_LE(most, 2u * 12000u + 2048u);
+    const RunMetrics m = stream.finish();
+    EXPECT_EQ(m.analysedCycleCount, 0);
+}
+
+TEST(TrackingMetricsStream, RejectsInvalidInput) {
+    EXPECT_THROW(TrackingMetricsStream(0.0, 0.0), std::invalid_argument);
+    EXPECT_THROW(TrackingMetricsStream(kPeriodS, kNaN), std::invalid_argument);
+    TrackingMetricsStream empty(kPeriodS, 0.0);
+    EXPECT_THROW(empty.finish(), std::invalid_argument);
+    TrackingMetricsStream decreasing(kPeriodS, 0.0);
+    decreasing.add(1.0, 0.0, 0.0);
+    EXPECT_THROW(decreasing.add(0.5, 0.0, 0.0), std::invalid_argument);
+    EXPECT_THROW(decreasing.add(kNaN, 0.0, 0.0), std::invalid_argument);
+    TrackingMetricsStream allNaN(kPeriodS, 0.0);
+    allNaN.add(0.0, 1.0, kNaN);
+    allNaN.add(0.001, 1.0, kNaN);
+    EXPECT_THROW(allNaN.finish(), std::invalid_argument);
+}
+
 }  // namespace softcpm
