@@ -15,6 +15,7 @@
 #include "ui/SessionReport.h"
 #include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionArchive.h"
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionHdf5Export.h"
 
@@ -495,6 +496,7 @@ int exportCommand(const QStringList& args) {
                                       .arg(sessionId)
                                       .arg(records.db->location().displayName())));
         }
+        requireSamplesInDatabase(*records.db, sessionId);  // archived: exit 2, nothing written
         QString dirError;
         if (!makePrivateDirectory(outDir, &dirError)) {
             std::fprintf(stderr, "softcpm-cli: --out: %s\n", dirError.toLocal8Bit().constData());
@@ -536,6 +538,88 @@ int exportCommand(const QStringList& args) {
                     : noPdf ? "samples.csv, events.csv, session.json"
                             : "samples.csv, events.csv, session.json, report.pdf");
         return status;
+    });
+}
+
+int archiveCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage = QStringLiteral(
+            "softcpm-cli archive --db DB --as ADMIN --before YYYY-MM-DD --to DIR [--dry-run]");
+        const Options o(args, {kDb, kAs, kUser, QStringLiteral("--before"), QStringLiteral("--to")},
+                        {QStringLiteral("--dry-run")}, usage);
+        const QString dbText =
+            o.required(kDb, QStringLiteral("an SQLite file or postgresql://..."));
+        const QDate before = o.date(QStringLiteral("--before"), std::nullopt);
+        const QString dir = o.required(QStringLiteral("--to"), QStringLiteral("a directory"));
+        if (before > QDate::currentDate()) {
+            throw InputError(text(QStringLiteral("--before: %1 is in the future (today or earlier)")
+                                      .arg(before.toString(Qt::ISODate))));
+        }
+        const QFileInfo info(dir);
+        if (info.exists() && !info.isDir()) {
+            throw InputError(
+                text(QStringLiteral("--to %1: exists and is not a directory").arg(dir)));
+        }
+        CliRecords records = openRecordsAs(dbText, o.login(), o.loginOption());
+        RecordStore store(*records.db);
+        store.verifiedUser(records.user, Role::Administrator, QStringLiteral("archiving sessions"));
+        if (o.flag(QStringLiteral("--dry-run"))) {
+            const auto sessions = sessionsToArchive(*records.db, store, before);
+            for (const SessionRecord& s : sessions) {
+                std::printf("would archive session %lld (started %s, %lld samples)\n",
+                            static_cast<long long>(s.id),
+                            s.startedAt.toString(Qt::ISODate).toUtf8().constData(),
+                            static_cast<long long>(s.sampleCount));
+            }
+            std::printf("sessions that would be archived (started before %s): %zu\n",
+                        before.toString(Qt::ISODate).toUtf8().constData(), sessions.size());
+            return 0;
+        }
+        std::vector<SessionArchiveEntry> done;
+        try {
+            done = archiveSessions(*records.db, store, records.user, before, dir,
+                                   [](int n, int total, qint64 id) {
+                                       if (id != 0) {
+                                           std::fprintf(stderr,
+                                                        "softcpm-cli: archiving session %lld "
+                                                        "(%d of %d)\n",
+                                                        static_cast<long long>(id), n + 1, total);
+                                       }
+                                   });
+        } catch (const RecordsError&) {
+            std::fprintf(stderr,
+                         "softcpm-cli: the sessions before this one are archived; this "
+                         "one and those after it are unchanged\n");
+            throw;
+        }
+        for (const SessionArchiveEntry& e : done) {
+            std::printf("session %lld: %lld samples archived to %s\n",
+                        static_cast<long long>(e.sessionId), static_cast<long long>(e.sampleCount),
+                        e.file.toLocal8Bit().constData());
+        }
+        std::printf("sessions archived: %zu\n", done.size());
+        return 0;
+    });
+}
+
+int restoreCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage =
+            QStringLiteral("softcpm-cli restore --db DB --as ADMIN --file ARCHIVE");
+        const Options o(args, {kDb, kAs, kUser, QStringLiteral("--file")}, {}, usage);
+        const QString dbText =
+            o.required(kDb, QStringLiteral("an SQLite file or postgresql://..."));
+        const QString file =
+            o.required(QStringLiteral("--file"), QStringLiteral("an archive file"));
+        if (!QFileInfo(file).isFile()) {
+            throw InputError(text(QStringLiteral("--file %1: no such file").arg(file)));
+        }
+        CliRecords records = openRecordsAs(dbText, o.login(), o.loginOption());
+        RecordStore store(*records.db);
+        const qint64 id = restoreSession(*records.db, store, records.user, file);
+        std::printf("session %lld: samples restored from %s\n", static_cast<long long>(id),
+                    file.toLocal8Bit().constData());
+        return 0;
     });
 }
 

@@ -40,6 +40,11 @@ int sessionsCommand(const QStringList& args);
 /// softcpm-cli export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]
 /// (the PDF needs a QApplication; cli_main creates one for this command).
 int exportCommand(const QStringList& args);
+/// softcpm-cli archive --db DB --as ADMIN --before YYYY-MM-DD --to DIR [--dry-run]
+/// (ui/records/SessionArchive.h): one archive file per session, samples removed from DB.
+int archiveCommand(const QStringList& args);
+/// softcpm-cli restore --db DB --as ADMIN --file ARCHIVE: the samples back into DB.
+int restoreCommand(const QStringList& args);
 /// softcpm-cli loadtest --db DB --stations N --minutes M (app/LoadTest.h): exit 0 when every
 /// station lost nothing and lagged at most 1 s, 1 otherwise, 2 for bad input.
 int loadtestCommand(const QStringList& args);

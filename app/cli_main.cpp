@@ -62,6 +62,10 @@ const char* const kUsage =
     "  export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf|--format hdf5]\n"
     "                                                     samples.csv, events.csv, session.json,\n"
     "                                                     report.pdf\n"
+    "  archive --db DB --as ADMIN --before YYYY-MM-DD --to DIR [--dry-run]\n"
+    "                                                     move older sessions' samples into one\n"
+    "                                                     archive file each (administrator)\n"
+    "  restore --db DB --as ADMIN --file ARCHIVE          put an archived session's samples back\n"
     "  loadtest --db DB --stations N --minutes M          N stations recording at 1 kHz into one\n"
     "                                                     (scratch) database: lag, loss, load\n"
     "exit codes: 0 ok, 1 run failed or ended by a fault, 2 bad input (nothing written)\n";
@@ -103,6 +107,12 @@ int runCommand(const QString& command, const QStringList& args) {
     }
     if (command == QLatin1String("export")) {
         return softcpm::exportCommand(args);
+    }
+    if (command == QLatin1String("archive")) {
+        return softcpm::archiveCommand(args);
+    }
+    if (command == QLatin1String("restore")) {
+        return softcpm::restoreCommand(args);
     }
     if (command == QLatin1String("loadtest")) {
         return softcpm::loadtestCommand(args);

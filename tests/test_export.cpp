@@ -13,6 +13,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <cmath>
 #include <memory>
@@ -572,6 +573,82 @@ TEST_F(Export, BadOptionsExitTwoNamingTheOption) {
     RecordStore store(*db);
     EXPECT_EQ(store.recentSessions().size(), 1u);
     EXPECT_FALSE(store.patientByRecordNumber(QStringLiteral("X-1")));
+}
+
+TEST_F(Export, AdministratorArchivesAndRestoresFromTheCommandLine) {
+    ASSERT_GT(s_sessionId, 0);
+    auto setStart = [&](const QString& startedAt) {
+        auto db = Database::open(DatabaseLocation::parse(s_db));
+        QSqlQuery q(db->sql());
+        ASSERT_TRUE(q.prepare(QStringLiteral("UPDATE sessions SET started_at = ? WHERE id = ?")));
+        q.addBindValue(startedAt);
+        q.addBindValue(s_sessionId);
+        ASSERT_TRUE(q.exec());
+    };
+    setStart(QStringLiteral("2024-02-02T08:00:00.000Z"));
+    const QString dir = s_dir->filePath(QStringLiteral("archive"));
+    const QStringList archive{"archive",  "--db",       s_db,   "--as", "admin",
+                              "--before", "2025-01-01", "--to", dir};
+
+    // Bad input and a therapist: exit 2, nothing written.
+    const CliRun therapist =
+        cli({"archive", "--db", s_db, "--as", "tina", "--before", "2025-01-01", "--to", dir},
+            kTherapistPassword);
+    EXPECT_EQ(therapist.exitCode, 2) << therapist.all().toStdString();
+    EXPECT_TRUE(therapist.err.contains(QStringLiteral("administrator")))
+        << therapist.all().toStdString();
+    const CliRun badDate =
+        cli({"archive", "--db", s_db, "--as", "admin", "--before", "2025-13-01", "--to", dir},
+            kAdminPassword);
+    EXPECT_EQ(badDate.exitCode, 2);
+    EXPECT_TRUE(badDate.err.contains(QStringLiteral("--before"))) << badDate.all().toStdString();
+    const CliRun future =
+        cli({"archive", "--db", s_db, "--as", "admin", "--before", "2999-01-01", "--to", dir},
+            kAdminPassword);
+    EXPECT_EQ(future.exitCode, 2);
+    EXPECT_TRUE(future.err.contains(QStringLiteral("future"))) << future.all().toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir));
+
+    const CliRun dry = cli(archive + QStringList{"--dry-run"}, kAdminPassword);
+    EXPECT_EQ(dry.exitCode, 0) << dry.all().toStdString();
+    EXPECT_TRUE(dry.out.contains(QStringLiteral("would archive session %1").arg(s_sessionId)))
+        << dry.out.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir));
+
+    const CliRun done = cli(archive, kAdminPassword);
+    ASSERT_EQ(done.exitCode, 0) << done.all().toStdString();
+    EXPECT_TRUE(done.out.contains(QStringLiteral("sessions archived: 1")))
+        << done.out.toStdString();
+    const QStringList files = QDir(dir).entryList({QStringLiteral("*.softcpm-archive")});
+    ASSERT_EQ(files.size(), 1);
+    const QString file = QDir(dir).filePath(files.first());
+    EXPECT_EQ(QFileInfo(file).permissions() & (QFile::ReadGroup | QFile::ReadOther), 0);
+
+    // The session is still listed; its export is refused naming the archive.
+    const CliRun listed = cli({"sessions", "--db", s_db, "--as", "tina"}, kTherapistPassword);
+    EXPECT_TRUE(listed.out.contains(QStringLiteral("completed")));
+    const QString out = s_dir->filePath(QStringLiteral("export-archived"));
+    const CliRun refused = cli({"export", "--db", s_db, "--user", "tina", "--session",
+                                QString::number(s_sessionId), "--out", out},
+                               kTherapistPassword);
+    EXPECT_EQ(refused.exitCode, 2) << refused.all().toStdString();
+    EXPECT_TRUE(refused.err.contains(file)) << refused.all().toStdString();
+    EXPECT_FALSE(QFileInfo::exists(out));
+
+    const CliRun restored =
+        cli({"restore", "--db", s_db, "--as", "admin", "--file", file}, kAdminPassword);
+    ASSERT_EQ(restored.exitCode, 0) << restored.all().toStdString();
+    const CliRun again =
+        cli({"restore", "--db", s_db, "--as", "admin", "--file", file}, kAdminPassword);
+    EXPECT_EQ(again.exitCode, 2) << again.all().toStdString();
+    const CliRun exportedAgain = cli({"export", "--db", s_db, "--user", "tina", "--session",
+                                      QString::number(s_sessionId), "--out", out, "--no-pdf"},
+                                     kTherapistPassword);
+    EXPECT_EQ(exportedAgain.exitCode, 0) << exportedAgain.all().toStdString();
+    EXPECT_EQ(readAll(QDir(out).filePath(QStringLiteral("samples.csv"))),
+              readAll(exported("samples.csv")))
+        << "the restored samples are the recorded ones";
+    setStart(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
 }
 
 TEST_F(Export, TheFirstUserMustBeAnAdministrator) {

@@ -22,6 +22,8 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QSqlError>
+#include <QSqlQuery>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -46,6 +48,7 @@
 #include "ui/UsersPage.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionArchive.h"
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionRecorder.h"
 
@@ -89,6 +92,7 @@ private slots:
     void filesTheGuiWritesAreOwnerOnlyWhateverTheUmask();
     void replayImportOpensPlotWindow();
     void malformedCsvShowsLineAndColumn();
+    void administratorArchivesAndRestoresFromTheSessionsPage();
     void settingsDialogValidatesAndStores();
     void languageSwitchChangesVisibleTexts();
 
@@ -687,6 +691,75 @@ void TestGuiRecords::settingsDialogValidatesAndStores() {
     QCOMPARE(child<QSpinBox>(again, "autoLogoff")->value(), 20);
     m_context->factory().setDeviceSpec("sim");
     settings.remove(SettingsDialog::kLocationKey);
+}
+
+void TestGuiRecords::administratorArchivesAndRestoresFromTheSessionsPage() {
+    QVERIFY(!m_sessionIds.empty());
+    const qint64 id = m_sessionIds.front();
+    Database& db = *m_context->database();
+    QSqlQuery q(db.sql());
+    QVERIFY(q.prepare("SELECT started_at FROM sessions WHERE id = ?"));
+    q.addBindValue(id);
+    QVERIFY(q.exec() && q.next());
+    const QString startedAt = q.value(0).toString();
+    q.finish();
+    auto setStart = [&](const QString& value) {
+        QSqlQuery u(db.sql());
+        QVERIFY(u.prepare("UPDATE sessions SET started_at = ? WHERE id = ?"));
+        u.addBindValue(value);
+        u.addBindValue(id);
+        QVERIFY2(u.exec(), qPrintable(u.lastError().text()));
+    };
+    setStart(QStringLiteral("2024-01-05T09:00:00.000Z"));  // the one old session
+
+    m_context->setPatientId(m_patientId);
+    m_context->setUser(m_therapist);
+    {
+        SessionsPage page(*m_context);
+        page.show();
+        QVERIFY(!child<QPushButton>(page, "archiveSessions")->isVisible());
+        QVERIFY(!child<QPushButton>(page, "restoreArchive")->isVisible());
+        QVERIFY(!page.archiveSessionsBefore(QDate(2025, 1, 1), m_dir.filePath("archive")));
+        QVERIFY(page.statusText().contains("administrator"));
+    }
+    m_context->setUser(m_admin);
+    SessionsPage page(*m_context);
+    page.resize(1100, 600);
+    page.show();
+    QVERIFY(child<QPushButton>(page, "archiveSessions")->isVisible());
+    const QString dir = m_dir.filePath("archive");
+    QSignalSpy finished(&page, &SessionsPage::jobFinished);
+    QVERIFY(page.archiveSessionsBefore(QDate(2025, 1, 1), dir));
+    QVERIFY(finished.wait(30000));
+    QVERIFY2(finished.takeFirst().first().toBool(), qPrintable(page.statusText()));
+    QVERIFY2(page.statusText().contains("1 session"), qPrintable(page.statusText()));
+    const auto entry = sessionArchiveEntry(db, id);
+    QVERIFY(entry);
+    QVERIFY(QFile::exists(entry->file));
+    for (qint64 other : m_sessionIds) {
+        if (other != id) QVERIFY(!sessionArchiveEntry(db, other));
+    }
+    // The list says so; an export is refused with where the samples are, and writes nothing.
+    QVERIFY(page.selectSession(id));
+    auto* list = child<QTableWidget>(page, "sessionList");
+    const int row = list->selectedItems().first()->row();
+    QVERIFY2(list->item(row, 6)->text().contains("archived"),
+             qPrintable(list->item(row, 6)->text()));
+    QVERIFY(list->item(row, 6)->toolTip().contains(QDir::toNativeSeparators(entry->file)));
+    screenshot(page, "sessions-archived");
+    const QString out = m_dir.filePath("export-archived");
+    QVERIFY(page.exportSelected(out));
+    QVERIFY(finished.wait(30000));
+    QCOMPARE(finished.takeFirst().first().toBool(), false);
+    QVERIFY2(page.statusText().contains("archived"), qPrintable(page.statusText()));
+    QVERIFY(!QFileInfo::exists(QDir(out).filePath("samples.csv")));
+
+    QVERIFY(page.restoreFromArchive(entry->file));
+    QVERIFY(finished.wait(30000));
+    QVERIFY2(finished.takeFirst().first().toBool(), qPrintable(page.statusText()));
+    QVERIFY(!sessionArchiveEntry(db, id));
+    QVERIFY(!list->item(row, 6)->text().contains("archived"));
+    setStart(startedAt);
 }
 
 void TestGuiRecords::languageSwitchChangesVisibleTexts() {

@@ -2855,6 +2855,126 @@
         <source>adding the sample blocks table</source>
         <translation>die Tabelle der Messwertblöcke wird angelegt</translation>
     </message>
+    <message>
+        <source>adding the session archives table</source>
+        <translation>Anlegen der Tabelle der Sitzungsarchive</translation>
+    </message>
+    <message>
+        <source>copying %1</source>
+        <translation>Kopieren von %1</translation>
+    </message>
+    <message>
+        <source>reading the sample blocks</source>
+        <translation>Lesen der Messwertblöcke</translation>
+    </message>
+    <message>
+        <source>%1: there is no such archive file.</source>
+        <translation>%1: Diese Archivdatei gibt es nicht.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened as an archive: %2</source>
+        <translation>%1: kann nicht als Archiv geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>writing the archive</source>
+        <translation>Schreiben des Archivs</translation>
+    </message>
+    <message>
+        <source>There is no session %1.</source>
+        <translation>Es gibt keine Sitzung %1.</translation>
+    </message>
+    <message>
+        <source>closing the archive</source>
+        <translation>Schließen des Archivs</translation>
+    </message>
+    <message>
+        <source>reading the session archives</source>
+        <translation>Lesen der Sitzungsarchive</translation>
+    </message>
+    <message>
+        <source>--before: not a valid date (YYYY-MM-DD).</source>
+        <translation>--before: kein gültiges Datum (JJJJ-MM-TT).</translation>
+    </message>
+    <message>
+        <source>finding sessions to archive</source>
+        <translation>Suchen der zu archivierenden Sitzungen</translation>
+    </message>
+    <message>
+        <source>archiving sessions</source>
+        <translation>Archivieren von Sitzungen</translation>
+    </message>
+    <message>
+        <source>Session %1 is still running; it cannot be archived.</source>
+        <translation>Sitzung %1 läuft noch; sie kann nicht archiviert werden.</translation>
+    </message>
+    <message>
+        <source>Session %1 is already archived (%2).</source>
+        <translation>Sitzung %1 ist bereits archiviert (%2).</translation>
+    </message>
+    <message>
+        <source>Session %1 has no samples to archive.</source>
+        <translation>Sitzung %1 hat keine Messwerte zum Archivieren.</translation>
+    </message>
+    <message>
+        <source>Writing the archive %1 failed (%2); the samples were left in the database.</source>
+        <translation>Das Schreiben des Archivs %1 ist fehlgeschlagen (%2); die Messwerte bleiben in der Datenbank.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be synced: %2</source>
+        <translation>%1: kann nicht auf den Datenträger geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot be renamed to %2: %3</source>
+        <translation>%1: kann nicht in %2 umbenannt werden: %3</translation>
+    </message>
+    <message>
+        <source>%1: the archive read back differs from the database; the samples were left in the database.</source>
+        <translation>%1: Das zurückgelesene Archiv weicht von der Datenbank ab; die Messwerte bleiben in der Datenbank.</translation>
+    </message>
+    <message>
+        <source>archiving session samples</source>
+        <translation>Archivieren der Messwerte einer Sitzung</translation>
+    </message>
+    <message>
+        <source>Session %1&apos;s samples changed while it was archived; nothing was removed.</source>
+        <translation>Die Messwerte der Sitzung %1 haben sich während des Archivierens geändert; nichts wurde entfernt.</translation>
+    </message>
+    <message>
+        <source>restoring sessions</source>
+        <translation>Wiederherstellen von Sitzungen</translation>
+    </message>
+    <message>
+        <source>%1 is not a SoftCPM session archive.</source>
+        <translation>%1 ist kein SoftCPM-Sitzungsarchiv.</translation>
+    </message>
+    <message>
+        <source>reading the archive</source>
+        <translation>Lesen des Archivs</translation>
+    </message>
+    <message>
+        <source>%1 was written by a newer SoftCPM (schema %2); this program knows %3.</source>
+        <translation>%1 wurde von einem neueren SoftCPM geschrieben (Schema %2); dieses Programm kennt %3.</translation>
+    </message>
+    <message>
+        <source>%1 holds session %2 of %3 (started %4 on %5), which is not a session of this database; nothing was restored.</source>
+        <translation>%1 enthält Sitzung %2 von %3 (begonnen %4 auf %5), die keine Sitzung dieser Datenbank ist; nichts wurde wiederhergestellt.</translation>
+    </message>
+    <message>
+        <source>The samples of session %1 are in the database already; nothing was restored.</source>
+        <translation>Die Messwerte der Sitzung %1 sind bereits in der Datenbank; nichts wurde wiederhergestellt.</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 samples in %3 blocks of session %4; the database archived %5 in %6. Nothing was restored.</source>
+        <translation>%1 enthält %2 Messwerte in %3 Blöcken der Sitzung %4; die Datenbank hat %5 in %6 archiviert. Nichts wurde wiederhergestellt.</translation>
+    </message>
+    <message>
+        <source>restoring session samples</source>
+        <translation>Wiederherstellen der Messwerte einer Sitzung</translation>
+    </message>
+    <message>
+        <source>The samples of session %1 were archived on %2 to %3; restore them first (softcpm-cli restore, or Restore on the Sessions page).</source>
+        <translation>Die Messwerte der Sitzung %1 wurden am %2 nach %3 archiviert; stellen Sie sie zuerst wieder her (softcpm-cli restore oder „Wiederherstellen“ auf der Seite Sitzungen).</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3753,6 +3873,96 @@
     <message>
         <source>Session %1 exported to %2 (samples.csv, events.csv, session.json, session.h5).</source>
         <translation>Sitzung %1 nach %2 exportiert (samples.csv, events.csv, session.json, session.h5).</translation>
+    </message>
+    <message>
+        <source>Ar&amp;chive older…</source>
+        <translation>Ältere ar&amp;chivieren…</translation>
+    </message>
+    <message>
+        <source>Archive the samples of older sessions</source>
+        <translation>Die Messwerte älterer Sitzungen archivieren</translation>
+    </message>
+    <message>
+        <source>Moves the samples of sessions started before a date into one archive file each; the sessions, metrics and events stay</source>
+        <translation>Verschiebt die Messwerte der vor einem Datum begonnenen Sitzungen in je eine Archivdatei; Sitzungen, Kennwerte und Ereignisse bleiben</translation>
+    </message>
+    <message>
+        <source>Res&amp;tore…</source>
+        <translation>Wieder&amp;herstellen…</translation>
+    </message>
+    <message>
+        <source>Restore a session&apos;s samples from its archive file</source>
+        <translation>Die Messwerte einer Sitzung aus ihrer Archivdatei wiederherstellen</translation>
+    </message>
+    <message>
+        <source>%1, archived</source>
+        <translation>%1, archiviert</translation>
+    </message>
+    <message>
+        <source>The samples are in %1 (archived %2); Restore puts them back</source>
+        <translation>Die Messwerte sind in %1 (archiviert %2); „Wiederherstellen“ holt sie zurück</translation>
+    </message>
+    <message>
+        <source>Archiving sessions needs the administrator role.</source>
+        <translation>Das Archivieren von Sitzungen erfordert die Rolle Administrator.</translation>
+    </message>
+    <message>
+        <source>Archive older sessions</source>
+        <translation>Ältere Sitzungen archivieren</translation>
+    </message>
+    <message>
+        <source>Sessions started &amp;before:</source>
+        <translation>Sitzungen begonnen &amp;vor:</translation>
+    </message>
+    <message>
+        <source>Archive folder</source>
+        <translation>Archivordner</translation>
+    </message>
+    <message>
+        <source>Archive: the date %1 is in the future (today or earlier).</source>
+        <translation>Archivieren: Das Datum %1 liegt in der Zukunft (heute oder früher).</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move the samples of %n session(s) started before %1 into %2? The sessions, their metrics and events stay in the records.</source>
+        <translation>
+            <numerusform>Die Messwerte von %n vor dem %1 begonnenen Sitzung nach %2 verschieben? Die Sitzung, ihre Kennwerte und Ereignisse bleiben in den Akten.</numerusform>
+            <numerusform>Die Messwerte von %n vor dem %1 begonnenen Sitzungen nach %2 verschieben? Die Sitzungen, ihre Kennwerte und Ereignisse bleiben in den Akten.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Archiving sessions started before %1…</source>
+        <translation>Archivieren der vor dem %1 begonnenen Sitzungen…</translation>
+    </message>
+    <message>
+        <source>Archiving session %1 (%2 of %3)…</source>
+        <translation>Sitzung %1 wird archiviert (%2 von %3)…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s) archived to %1.</source>
+        <translation>
+            <numerusform>%n Sitzung nach %1 archiviert.</numerusform>
+            <numerusform>%n Sitzungen nach %1 archiviert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Restoring sessions needs the administrator role.</source>
+        <translation>Das Wiederherstellen von Sitzungen erfordert die Rolle Administrator.</translation>
+    </message>
+    <message>
+        <source>Session archive to restore</source>
+        <translation>Wiederherzustellendes Sitzungsarchiv</translation>
+    </message>
+    <message>
+        <source>SoftCPM archives (*%1);;All files (*)</source>
+        <translation>SoftCPM-Archive (*%1);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Restoring %1…</source>
+        <translation>%1 wird wiederhergestellt…</translation>
+    </message>
+    <message>
+        <source>The samples of session %1 were restored from %2.</source>
+        <translation>Die Messwerte der Sitzung %1 wurden aus %2 wiederhergestellt.</translation>
     </message>
 </context>
 <context>

@@ -54,6 +54,20 @@
             <numerusform>Session %1 exported to %2 without %n damaged sample blocks: %3</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Move the samples of %n session(s) started before %1 into %2? The sessions, their metrics and events stay in the records.</source>
+        <translation>
+            <numerusform>Move the samples of %n session started before %1 into %2? The session, its metrics and events stay in the records.</numerusform>
+            <numerusform>Move the samples of %n sessions started before %1 into %2? The sessions, their metrics and events stay in the records.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s) archived to %1.</source>
+        <translation>
+            <numerusform>%n session archived to %1.</numerusform>
+            <numerusform>%n sessions archived to %1.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>softcpm::TuningPanel</name>

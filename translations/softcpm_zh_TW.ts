@@ -2852,6 +2852,126 @@
         <source>adding the sample blocks table</source>
         <translation>正在新增取樣區塊資料表</translation>
     </message>
+    <message>
+        <source>adding the session archives table</source>
+        <translation>新增療程封存表</translation>
+    </message>
+    <message>
+        <source>copying %1</source>
+        <translation>複製 %1</translation>
+    </message>
+    <message>
+        <source>reading the sample blocks</source>
+        <translation>讀取樣本區塊</translation>
+    </message>
+    <message>
+        <source>%1: there is no such archive file.</source>
+        <translation>%1：沒有這個封存檔案。</translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened as an archive: %2</source>
+        <translation>%1：無法以封存檔開啟：%2</translation>
+    </message>
+    <message>
+        <source>writing the archive</source>
+        <translation>寫入封存檔</translation>
+    </message>
+    <message>
+        <source>There is no session %1.</source>
+        <translation>沒有療程 %1。</translation>
+    </message>
+    <message>
+        <source>closing the archive</source>
+        <translation>關閉封存檔</translation>
+    </message>
+    <message>
+        <source>reading the session archives</source>
+        <translation>讀取療程封存</translation>
+    </message>
+    <message>
+        <source>--before: not a valid date (YYYY-MM-DD).</source>
+        <translation>--before：不是有效的日期（YYYY-MM-DD）。</translation>
+    </message>
+    <message>
+        <source>finding sessions to archive</source>
+        <translation>尋找要封存的療程</translation>
+    </message>
+    <message>
+        <source>archiving sessions</source>
+        <translation>封存療程</translation>
+    </message>
+    <message>
+        <source>Session %1 is still running; it cannot be archived.</source>
+        <translation>療程 %1 仍在進行中；無法封存。</translation>
+    </message>
+    <message>
+        <source>Session %1 is already archived (%2).</source>
+        <translation>療程 %1 已封存（%2）。</translation>
+    </message>
+    <message>
+        <source>Session %1 has no samples to archive.</source>
+        <translation>療程 %1 沒有可封存的樣本。</translation>
+    </message>
+    <message>
+        <source>Writing the archive %1 failed (%2); the samples were left in the database.</source>
+        <translation>寫入封存檔 %1 失敗（%2）；樣本仍保留在資料庫中。</translation>
+    </message>
+    <message>
+        <source>%1: cannot be synced: %2</source>
+        <translation>%1：無法同步至磁碟：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot be renamed to %2: %3</source>
+        <translation>%1：無法重新命名為 %2：%3</translation>
+    </message>
+    <message>
+        <source>%1: the archive read back differs from the database; the samples were left in the database.</source>
+        <translation>%1：讀回的封存檔與資料庫不同；樣本仍保留在資料庫中。</translation>
+    </message>
+    <message>
+        <source>archiving session samples</source>
+        <translation>封存療程樣本</translation>
+    </message>
+    <message>
+        <source>Session %1&apos;s samples changed while it was archived; nothing was removed.</source>
+        <translation>療程 %1 的樣本在封存期間有所變更；未移除任何資料。</translation>
+    </message>
+    <message>
+        <source>restoring sessions</source>
+        <translation>還原療程</translation>
+    </message>
+    <message>
+        <source>%1 is not a SoftCPM session archive.</source>
+        <translation>%1 不是 SoftCPM 療程封存檔。</translation>
+    </message>
+    <message>
+        <source>reading the archive</source>
+        <translation>讀取封存檔</translation>
+    </message>
+    <message>
+        <source>%1 was written by a newer SoftCPM (schema %2); this program knows %3.</source>
+        <translation>%1 由較新版的 SoftCPM 寫入（結構描述 %2）；本程式只認得 %3。</translation>
+    </message>
+    <message>
+        <source>%1 holds session %2 of %3 (started %4 on %5), which is not a session of this database; nothing was restored.</source>
+        <translation>%1 包含 %3 的療程 %2（開始於 %4，站台 %5），並非本資料庫的療程；未還原任何資料。</translation>
+    </message>
+    <message>
+        <source>The samples of session %1 are in the database already; nothing was restored.</source>
+        <translation>療程 %1 的樣本已在資料庫中；未還原任何資料。</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 samples in %3 blocks of session %4; the database archived %5 in %6. Nothing was restored.</source>
+        <translation>%1 包含療程 %4 的 %2 筆樣本（%3 個區塊）；資料庫封存的是 %5 筆（%6 個區塊）。未還原任何資料。</translation>
+    </message>
+    <message>
+        <source>restoring session samples</source>
+        <translation>還原療程樣本</translation>
+    </message>
+    <message>
+        <source>The samples of session %1 were archived on %2 to %3; restore them first (softcpm-cli restore, or Restore on the Sessions page).</source>
+        <translation>療程 %1 的樣本已於 %2 封存至 %3；請先還原（softcpm-cli restore，或療程頁面上的「還原」）。</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3747,6 +3867,94 @@
     <message>
         <source>Session %1 exported to %2 (samples.csv, events.csv, session.json, session.h5).</source>
         <translation>療程 %1 已匯出至 %2（samples.csv、events.csv、session.json、session.h5）。</translation>
+    </message>
+    <message>
+        <source>Ar&amp;chive older…</source>
+        <translation>封存較舊療程(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Archive the samples of older sessions</source>
+        <translation>封存較舊療程的樣本</translation>
+    </message>
+    <message>
+        <source>Moves the samples of sessions started before a date into one archive file each; the sessions, metrics and events stay</source>
+        <translation>將某日期之前開始的療程樣本各自移至一個封存檔；療程、指標與事件保留</translation>
+    </message>
+    <message>
+        <source>Res&amp;tore…</source>
+        <translation>還原(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Restore a session&apos;s samples from its archive file</source>
+        <translation>從封存檔還原療程的樣本</translation>
+    </message>
+    <message>
+        <source>%1, archived</source>
+        <translation>%1，已封存</translation>
+    </message>
+    <message>
+        <source>The samples are in %1 (archived %2); Restore puts them back</source>
+        <translation>樣本位於 %1（封存於 %2）；「還原」可將其放回</translation>
+    </message>
+    <message>
+        <source>Archiving sessions needs the administrator role.</source>
+        <translation>封存療程需要管理員角色。</translation>
+    </message>
+    <message>
+        <source>Archive older sessions</source>
+        <translation>封存較舊療程</translation>
+    </message>
+    <message>
+        <source>Sessions started &amp;before:</source>
+        <translation>開始於此日期之前的療程(&amp;B)：</translation>
+    </message>
+    <message>
+        <source>Archive folder</source>
+        <translation>封存資料夾</translation>
+    </message>
+    <message>
+        <source>Archive: the date %1 is in the future (today or earlier).</source>
+        <translation>封存：日期 %1 在未來（須為今天或更早）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move the samples of %n session(s) started before %1 into %2? The sessions, their metrics and events stay in the records.</source>
+        <translation>
+            <numerusform>將 %1 之前開始的 %n 個療程的樣本移至 %2？療程及其指標與事件仍保留在紀錄中。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Archiving sessions started before %1…</source>
+        <translation>正在封存 %1 之前開始的療程…</translation>
+    </message>
+    <message>
+        <source>Archiving session %1 (%2 of %3)…</source>
+        <translation>正在封存療程 %1（第 %2 個，共 %3 個）…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s) archived to %1.</source>
+        <translation>
+            <numerusform>已將 %n 個療程封存至 %1。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Restoring sessions needs the administrator role.</source>
+        <translation>還原療程需要管理員角色。</translation>
+    </message>
+    <message>
+        <source>Session archive to restore</source>
+        <translation>要還原的療程封存檔</translation>
+    </message>
+    <message>
+        <source>SoftCPM archives (*%1);;All files (*)</source>
+        <translation>SoftCPM 封存檔 (*%1);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Restoring %1…</source>
+        <translation>正在還原 %1…</translation>
+    </message>
+    <message>
+        <source>The samples of session %1 were restored from %2.</source>
+        <translation>已從 %2 還原療程 %1 的樣本。</translation>
     </message>
 </context>
 <context>

@@ -1,13 +1,18 @@
 #include "ui/SessionsPage.h"
 
 #include <QCheckBox>
+#include <QDateEdit>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -27,6 +32,7 @@
 #include "ui/SessionReport.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionArchive.h"
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionHdf5Export.h"
 
@@ -113,7 +119,13 @@ void SessionsPage::buildUi() {
     m_importButton->setObjectName(QStringLiteral("importReplay"));
     buttons->addWidget(m_exportButton);
     buttons->addWidget(m_reportButton);
+    m_archiveButton = new QPushButton(m_listTab);
+    m_archiveButton->setObjectName(QStringLiteral("archiveSessions"));
+    m_restoreButton = new QPushButton(m_listTab);
+    m_restoreButton->setObjectName(QStringLiteral("restoreArchive"));
     buttons->addStretch(1);
+    buttons->addWidget(m_archiveButton);
+    buttons->addWidget(m_restoreButton);
     buttons->addWidget(m_importButton);
     layout->addLayout(buttons);
 
@@ -139,13 +151,17 @@ void SessionsPage::buildUi() {
     setTabOrder(m_allSessions, m_table);
     setTabOrder(m_table, m_exportButton);
     setTabOrder(m_exportButton, m_reportButton);
-    setTabOrder(m_reportButton, m_importButton);
+    setTabOrder(m_reportButton, m_archiveButton);
+    setTabOrder(m_archiveButton, m_restoreButton);
+    setTabOrder(m_restoreButton, m_importButton);
 
     connect(m_allSessions, &QCheckBox::toggled, this, &SessionsPage::reload);
     connect(m_table, &QTableWidget::itemSelectionChanged, this, &SessionsPage::updateEnabled);
     connect(m_exportButton, &QPushButton::clicked, this, [this] { exportSelected(); });
     connect(m_reportButton, &QPushButton::clicked, this, [this] { writeReport(); });
     connect(m_importButton, &QPushButton::clicked, this, [this] { importForReplay(); });
+    connect(m_archiveButton, &QPushButton::clicked, this, [this] { archiveSessionsBefore(); });
+    connect(m_restoreButton, &QPushButton::clicked, this, [this] { restoreFromArchive(); });
 }
 
 void SessionsPage::retranslateUi() {
@@ -164,6 +180,13 @@ void SessionsPage::retranslateUi() {
     m_reportButton->setAccessibleName(tr("Write the session's PDF report"));
     m_importButton->setText(tr("&Import CSV for replay…"));
     m_importButton->setAccessibleName(tr("Import a samples CSV for replay"));
+    m_archiveButton->setText(tr("Ar&chive older…"));
+    m_archiveButton->setAccessibleName(tr("Archive the samples of older sessions"));
+    m_archiveButton->setToolTip(
+        tr("Moves the samples of sessions started before a date into one "
+           "archive file each; the sessions, metrics and events stay"));
+    m_restoreButton->setText(tr("Res&tore…"));
+    m_restoreButton->setAccessibleName(tr("Restore a session's samples from its archive file"));
     m_busyBar->setAccessibleName(tr("Working"));
     m_statusLabel->setAccessibleName(tr("Export status"));
 }
@@ -278,7 +301,22 @@ void SessionsPage::reload() {
                 statusText = tr("interrupted");
                 break;
         }
+        std::optional<SessionArchiveEntry> archived;
+        if (Database* db = m_context.database()) {
+            try {
+                archived = sessionArchiveEntry(*db, s.id);
+            } catch (const RecordsError&) {
+                // an older database without archives: nothing is archived
+            }
+        }
+        if (archived) statusText = tr("%1, archived").arg(statusText);
         auto* status = new QTableWidgetItem(statusText);
+        if (archived) {
+            status->setToolTip(tr("The samples are in %1 (archived %2); Restore puts them back")
+                                   .arg(QDir::toNativeSeparators(archived->file),
+                                        locale.toString(archived->archivedAt.toLocalTime(),
+                                                        QLocale::ShortFormat)));
+        }
         if (s.status == SessionStatus::Interrupted) {
             status->setBackground(interruptedColor);
             status->setToolTip(tr("The program ended while this session was recorded"));
@@ -345,6 +383,11 @@ void SessionsPage::updateEnabled() {
     m_exportButton->setEnabled(haveSession && !m_busy);
     m_reportButton->setEnabled(haveSession && !m_busy);
     m_importButton->setEnabled(!m_busy);
+    const bool admin = m_context.database() != nullptr && m_context.can(Role::Administrator);
+    m_archiveButton->setVisible(admin);
+    m_restoreButton->setVisible(admin);
+    m_archiveButton->setEnabled(admin && !m_busy);
+    m_restoreButton->setEnabled(admin && !m_busy);
 }
 
 bool SessionsPage::startJob(const QString& busyText, std::function<Continuation()> work) {
@@ -379,6 +422,7 @@ bool SessionsPage::startJob(const QString& busyText, std::function<Continuation(
 void SessionsPage::finishJob(bool ok, const QString& message) {
     m_busy = false;
     m_busyBar->hide();
+    m_busyBar->setRange(0, 0);  // busy again for the next job, until it reports progress
     setStatus(message, !ok);
     updateEnabled();
     emit jobFinished(ok);
@@ -396,7 +440,8 @@ bool SessionsPage::exportSelected(const QString& dir) {
     return startJob(tr("Exporting session %1…").arg(id), [this, location, id, target] {
         QStringList damaged;
         {
-            const std::unique_ptr<Database> db = Database::open(location, Database::OpenMode::OpenExisting);
+            const std::unique_ptr<Database> db =
+                Database::open(location, Database::OpenMode::OpenExisting);
             for (const DamagedSampleBlock& block : exportSessionFiles(*db, id, target)) {
                 damaged << block.describe();
             }
@@ -476,6 +521,126 @@ bool SessionsPage::importForReplay(const QString& path) {
             finishJob(true, message);
         });
     });
+}
+
+bool SessionsPage::archiveSessionsBefore(const QDate& beforeDate, const QString& dir) {
+    if (!m_context.database() || !m_context.user() || m_busy) return false;
+    if (!m_context.can(Role::Administrator)) {
+        setStatus(tr("Archiving sessions needs the administrator role."), true);
+        return false;
+    }
+    QDate before = beforeDate;
+    QString target = dir;
+    const bool ask = !before.isValid() || target.isEmpty();
+    if (!before.isValid()) {
+        QDialog dialog(this);
+        dialog.setWindowTitle(tr("Archive older sessions"));
+        auto* form = new QFormLayout(&dialog);
+        auto* date = new QDateEdit(QDate::currentDate().addYears(-1), &dialog);
+        date->setObjectName(QStringLiteral("archiveBefore"));
+        date->setCalendarPopup(true);
+        date->setMaximumDate(QDate::currentDate());
+        form->addRow(tr("Sessions started &before:"), date);
+        auto* box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+        form->addRow(box);
+        connect(box, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+        connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+        if (dialog.exec() != QDialog::Accepted) return false;
+        before = date->date();
+    }
+    if (target.isEmpty()) {
+        target = QFileDialog::getExistingDirectory(this, tr("Archive folder"));
+        if (target.isEmpty()) return false;
+    }
+    if (before > QDate::currentDate()) {
+        setStatus(tr("Archive: the date %1 is in the future (today or earlier).")
+                      .arg(QLocale().toString(before, QLocale::ShortFormat)),
+                  true);
+        return false;
+    }
+    if (ask) {
+        int count = 0;
+        try {
+            RecordStore* store = m_context.records();
+            if (store)
+                count = static_cast<int>(
+                    sessionsToArchive(*m_context.database(), *store, before).size());
+        } catch (const RecordsError& error) {
+            setStatus(error.message(), true);
+            return false;
+        }
+        if (QMessageBox::question(
+                this, tr("Archive older sessions"),
+                tr("Move the samples of %n session(s) started before %1 into %2? The sessions, "
+                   "their metrics and events stay in the records.",
+                   nullptr, count)
+                    .arg(QLocale().toString(before, QLocale::ShortFormat),
+                         QDir::toNativeSeparators(target))) != QMessageBox::Yes) {
+            return false;
+        }
+    }
+    const DatabaseLocation location = m_context.database()->location();
+    const User actor = *m_context.user();
+    return startJob(tr("Archiving sessions started before %1…")
+                        .arg(QLocale().toString(before, QLocale::ShortFormat)),
+                    [this, location, actor, before, target] {
+                        const std::unique_ptr<Database> db =
+                            Database::open(location, Database::OpenMode::OpenExisting);
+                        RecordStore store(*db);
+                        const auto done = archiveSessions(
+                            *db, store, actor, before, target, [this](int n, int total, qint64 id) {
+                                QMetaObject::invokeMethod(
+                                    this,
+                                    [this, n, total, id] {
+                                        m_busyBar->setRange(0, std::max(total, 1));
+                                        m_busyBar->setValue(n);
+                                        if (id != 0) {
+                                            setStatus(tr("Archiving session %1 (%2 of %3)…")
+                                                          .arg(id)
+                                                          .arg(n + 1)
+                                                          .arg(total),
+                                                      false);
+                                        }
+                                    },
+                                    Qt::QueuedConnection);
+                            });
+                        const int count = static_cast<int>(done.size());
+                        return Continuation([this, count, target] {
+                            reload();
+                            finishJob(true, tr("%n session(s) archived to %1.", nullptr, count)
+                                                .arg(QDir::toNativeSeparators(target)));
+                        });
+                    });
+}
+
+bool SessionsPage::restoreFromArchive(const QString& file) {
+    if (!m_context.database() || !m_context.user() || m_busy) return false;
+    if (!m_context.can(Role::Administrator)) {
+        setStatus(tr("Restoring sessions needs the administrator role."), true);
+        return false;
+    }
+    QString source = file;
+    if (source.isEmpty()) {
+        source = QFileDialog::getOpenFileName(
+            this, tr("Session archive to restore"), QString(),
+            tr("SoftCPM archives (*%1);;All files (*)").arg(QLatin1String(kArchiveFileSuffix)));
+        if (source.isEmpty()) return false;
+    }
+    const DatabaseLocation location = m_context.database()->location();
+    const User actor = *m_context.user();
+    return startJob(tr("Restoring %1…").arg(QDir::toNativeSeparators(source)),
+                    [this, location, actor, source] {
+                        const std::unique_ptr<Database> db =
+                            Database::open(location, Database::OpenMode::OpenExisting);
+                        RecordStore store(*db);
+                        const qint64 id = restoreSession(*db, store, actor, source);
+                        return Continuation([this, id, source] {
+                            reload();
+                            finishJob(true, tr("The samples of session %1 were restored from %2.")
+                                                .arg(id)
+                                                .arg(QDir::toNativeSeparators(source)));
+                        });
+                    });
 }
 
 }  // namespace softcpm

@@ -3,7 +3,8 @@
 /// The recorded sessions: those of the context's patient (or the most recent of all), with
 /// start, duration, user, device (simulations marked), controller, status (interrupted and
 /// aborted coloured), range reached and RMS error. Exports a session's CSV/JSON files or its
-/// PDF report, and imports a samples.csv for replay; that work runs on a worker thread with
+/// PDF report, imports a samples.csv for replay, and (administrators) archives old sessions'
+/// samples and restores them; that work runs on a worker thread with
 /// its own database connection while a busy indicator shows, so the GUI never freezes. The
 /// patient's progress across sessions is the second tab (ProgressView).
 
@@ -17,6 +18,7 @@
 #include "ui/records/RecordTypes.h"
 
 class QCheckBox;
+class QDate;
 class QEvent;
 class QLabel;
 class QProgressBar;
@@ -64,6 +66,12 @@ public slots:
     /// Reads @p path (empty: asks) as a samples.csv and opens a replay window; a malformed
     /// file is refused with its line and column in the status line. Returns at once.
     bool importForReplay(const QString& path = QString());
+    /// Administrators: moves the samples of every ended session started before @p before into
+    /// one archive file each in @p dir (invalid/empty: asks, and asks to confirm), on the
+    /// worker with the progress in the bar (SessionArchive.h). Returns at once.
+    bool archiveSessionsBefore(const QDate& before = QDate(), const QString& dir = QString());
+    /// Administrators: puts the samples of the archive file @p file (empty: asks) back.
+    bool restoreFromArchive(const QString& file = QString());
 
 signals:
     /// A background job ended (@p ok false: statusText() says why).
@@ -103,6 +111,8 @@ private:
     QPushButton* m_exportButton = nullptr;
     QPushButton* m_reportButton = nullptr;
     QPushButton* m_importButton = nullptr;
+    QPushButton* m_archiveButton = nullptr;
+    QPushButton* m_restoreButton = nullptr;
     QProgressBar* m_busyBar = nullptr;
     QLabel* m_statusLabel = nullptr;
     ProgressView* m_progress = nullptr;

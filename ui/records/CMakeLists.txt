@@ -16,6 +16,7 @@ add_library(softcpm_records STATIC
   MigrationProgress.h
   SessionExport.h SessionExport.cpp
   SessionHdf5Export.h SessionHdf5Export.cpp
+  SessionArchive.h SessionArchive.cpp
 )
 find_package(Threads REQUIRED)
 # The session recorder's sample INSERTs use the SQLite API on Qt's own connection (Qt's

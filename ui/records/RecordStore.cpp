@@ -1193,4 +1193,14 @@ std::vector<AuditEntry> RecordStore::auditLog(const User& actor, int limit) {
         QCoreApplication::translate("softcpm::Records", "reading the audit log"));
 }
 
+void RecordStore::recordAudit(const User& actor, const QString& entity, qint64 entityId,
+                              const QString& field, const QString& oldValue,
+                              const QString& newValue) {
+    audit(m_db, actor, entity, entityId, field, oldValue, newValue);
+}
+
+User RecordStore::verifiedUser(const User& actor, Role needed, const QString& what) {
+    return verifiedActor(m_db, actor, needed, what);
+}
+
 }  // namespace softcpm

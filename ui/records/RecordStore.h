@@ -100,6 +100,13 @@ public:
     /// Newest first; administrator and engineer may read all, a therapist the entries of
     /// patients/prescriptions/presets. Throws PermissionDenied.
     std::vector<AuditEntry> auditLog(const User& actor, int limit = 1000);
+    /// Writes one audit row (inside the caller's transaction, if any): for changes made by
+    /// code outside this class, e.g. archiving (SessionArchive.h). Owner thread.
+    void recordAudit(const User& actor, const QString& entity, qint64 entityId,
+                     const QString& field, const QString& oldValue, const QString& newValue);
+    /// The actor as stored now; throws PermissionDenied unless active with at least @p needed
+    /// (@p what names the action in the message). Owner thread.
+    User verifiedUser(const User& actor, Role needed, const QString& what);
 
 private:
     Database& m_db;

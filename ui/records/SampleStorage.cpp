@@ -1,5 +1,7 @@
 #include "ui/records/SampleStorage.h"
 
+#include "ui/records/SessionArchive.h"
+
 #include <QCoreApplication>
 #include <QStringList>
 #include <QVariant>
@@ -88,6 +90,7 @@ bool SampleBlockWriter::insertBlocks(qint64 sessionId, std::span<const Sample> s
 void forEachStoredSample(Database& db, qint64 sessionId, const SampleTimeRange& range,
                          const std::function<void(const RecordedSample&)>& visit,
                          std::vector<DamagedSampleBlock>* damaged) {
+    requireSamplesInDatabase(db, sessionId);
     QSqlQuery query(db.sql());
     query.setForwardOnly(true);  // streamed: the driver need not keep every block
     if (!query.prepare(QStringLiteral(

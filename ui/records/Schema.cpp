@@ -144,6 +144,18 @@ void migrationSampleBlocks(QSqlDatabase& db, bool postgres) {
     convertSampleRowsToBlocks(db, postgres);
 }
 
+/// Version 4: where archived sessions' samples went (SessionArchive.h); the session row, its
+/// metrics and events stay in their tables.
+void migrationSessionArchives(QSqlDatabase& db, bool postgres) {
+    runAll(db, postgres,
+           {
+               "CREATE TABLE session_archives (session_id BIGINT PRIMARY KEY"
+               " REFERENCES sessions(id), archived_at TEXT NOT NULL, archive_file TEXT NOT NULL,"
+               " sample_count BIGINT NOT NULL, block_count BIGINT NOT NULL)",
+           },
+           QCoreApplication::translate("softcpm::Records", "adding the session archives table"));
+}
+
 bool tableExists(QSqlDatabase& db, bool postgres, const QString& table) {
     QSqlQuery query = prepareSql(
         db,
@@ -179,6 +191,7 @@ const std::vector<Migration>& schemaMigrations() {
         {1, QStringLiteral("CPM presets, sessions.last_sample_time_s"),
          migrationPresetsAndLastSample},
         {2, QStringLiteral("samples as compressed blocks"), migrationSampleBlocks},
+        {3, QStringLiteral("session archives"), migrationSessionArchives},
     };
     return migrations;
 }

@@ -17,6 +17,7 @@
 #include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SampleStorage.h"
+#include "ui/records/SessionArchive.h"
 
 namespace softcpm {
 
@@ -460,6 +461,7 @@ QJsonObject sessionSummaryJson(Database& db, qint64 sessionId) {
 
 std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionId,
                                                    const QString& dir) {
+    requireSamplesInDatabase(db, sessionId);  // archived: refused before anything is written
     const QJsonObject summary = sessionSummaryJson(db, sessionId);  // throws if it is not there
     QString error;
     if (!makePrivateDirectory(dir, &error)) throw RecordsError(error);

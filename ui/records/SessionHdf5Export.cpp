@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "ui/records/RecordStore.h"
+#include "ui/records/SessionArchive.h"
 #include "ui/records/SessionExport.h"
 
 namespace softcpm {
@@ -251,6 +252,7 @@ void writeEvents(const Writer& w, hid_t file, const std::vector<RecordedEvent>& 
 std::vector<DamagedSampleBlock> exportSessionHdf5(
     Database& db, qint64 sessionId, const QString& path,
     const std::function<void(qint64 done, qint64 total)>& progress) {
+    requireSamplesInDatabase(db, sessionId);  // archived: refused before anything is written
     const QJsonObject summary = sessionSummaryJson(db, sessionId);  // throws if not there
     const qint64 total = static_cast<qint64>(summary.value(QStringLiteral("session"))
                                                  .toObject()
