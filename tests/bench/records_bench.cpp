@@ -11,8 +11,10 @@
 
 #include "../RecordsTestSupport.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QDateTime>
+#include <QDir>
 #include <QFileInfo>
 #include <QRandomGenerator>
 #include <QSqlDatabase>
@@ -33,9 +35,13 @@
 #include "devices/ControlEngine.h"
 #include "devices/MuscleLoadEstimator.h"
 #include "devices/SimulatedJointDevice.h"
+#include "ui/SessionReport.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
+#include "ui/records/SampleStorage.h"
+#include "ui/records/Schema.h"
 #include "ui/records/SessionExport.h"
+#include "ui/records/SessionHdf5Export.h"
 #include "ui/records/SessionRecorder.h"
 
 using namespace softcpm;
@@ -393,10 +399,91 @@ BENCHMARK(BM_StoredBytesPerSample)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
+// --- (d) export of a 30-minute session ----------------------------------------------------------
+
+/// One SQLite database holding a 30-minute session (1 800 000 realistic samples in blocks),
+/// made once for the export benchmarks.
+struct ThirtyMinuteSession {
+    ThirtyMinuteSession() : bench(false) {
+        sessionId = bench.beginSession();
+        const std::vector<EngineSample>& source = recordedSamples();
+        constexpr std::uint64_t kSamples = 1800000;
+        std::vector<EngineSample> batch;
+        for (std::uint64_t k = 0; k < kSamples;) {
+            SqlTransaction t(bench.db->sql(), false, QStringLiteral("bench samples"));
+            SampleBlockWriter writer(bench.db->sql());
+            batch.clear();
+            for (std::uint64_t n = 0; n < 100000 && k < kSamples; ++n, ++k) {
+                EngineSample e = source[k % source.size()];
+                e.sequence = k;
+                e.loop.timeS = static_cast<double>(k) * kPeriodS;
+                batch.push_back(e);
+            }
+            QSqlError error;
+            if (!writer.insert(sessionId, batch, &error)) {
+                throw std::runtime_error(error.text().toStdString());
+            }
+            t.commit();
+        }
+        QSqlQuery q(bench.db->sql());
+        q.prepare(QStringLiteral("UPDATE sessions SET sample_count = ? WHERE id = ?"));
+        q.addBindValue(static_cast<qint64>(kSamples));
+        q.addBindValue(sessionId);
+        q.exec();
+        RecordStore(*bench.db).finishSession(sessionId, SessionStatus::Completed, QJsonObject());
+    }
+    BenchDatabase bench;
+    qint64 sessionId = 0;
+};
+
+/// range(0): 0 = samples.csv, events.csv and session.json; 1 = session.h5; 2 = report.pdf.
+/// Wall time of one export into a fresh folder (the target: <= 5 s each).
+void BM_Export30Min(benchmark::State& state) {
+    static ThirtyMinuteSession session;
+    const int format = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        QTemporaryDir out(QStringLiteral("/tmp/softcpm-export-bench-XXXXXX"));
+        const auto t0 = std::chrono::steady_clock::now();
+        QString error;
+        bool ok = true;
+        if (format == 0) {
+            ok = exportSessionFiles(*session.bench.db, session.sessionId, out.path()).empty();
+        } else if (format == 1) {
+            ok = exportSessionHdf5(*session.bench.db, session.sessionId,
+                                   QDir(out.path()).filePath(QStringLiteral("session.h5")))
+                     .empty();
+        } else {
+            ok = writeSessionReportPdf(*session.bench.db, session.sessionId,
+                                       QDir(out.path()).filePath(QStringLiteral("report.pdf")),
+                                       &error);
+        }
+        state.SetIterationTime(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (!ok) {
+            state.SkipWithError(error.isEmpty() ? "export failed"
+                                                : error.toLocal8Bit().constData());
+            return;
+        }
+        qint64 bytes = 0;
+        for (const QFileInfo& f : QDir(out.path()).entryInfoList(QDir::Files)) bytes += f.size();
+        state.counters["output_MB"] = static_cast<double>(bytes) / 1e6;
+    }
+}
+BENCHMARK(BM_Export30Min)
+    ->ArgNames({"format"})
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    // The PDF report renders Qwt plots (widgets): a GUI application, but no screen.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
         return 1;
