@@ -470,6 +470,7 @@ void TestGuiRecords::exportRunsOffTheGuiThreadAndWritesFiles() {
     connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
     ticker.start(1);
     QSignalSpy finished(&page, &SessionsPage::jobFinished);
+    QSignalSpy progress(&page, &SessionsPage::progressChanged);
     QVERIFY(page.exportSelected(out));
     QVERIFY(page.isBusy());
     QVERIFY(child<QProgressBar>(page, "sessionsBusy")->isVisible());
@@ -480,6 +481,15 @@ void TestGuiRecords::exportRunsOffTheGuiThreadAndWritesFiles() {
     QCOMPARE(finished.first().first().toBool(), true);
     QVERIFY(page.lastJobRanOffGuiThread());
     QVERIFY(ticks > 0);
+    // The bar showed how far the export was: the CSV half, then all of it, never backwards.
+    QVERIFY2(progress.size() >= 2, qPrintable(QString::number(progress.size())));
+    int last = 0;
+    for (const QList<QVariant>& p : progress) {
+        QVERIFY(p.first().toInt() >= last);
+        last = p.first().toInt();
+    }
+    QCOMPARE(last, 1000);
+    QCOMPARE(page.progressPerMille(), -1);  // busy-only again for the next job
     QVERIFY(!page.isBusy());
     QVERIFY(!child<QProgressBar>(page, "sessionsBusy")->isVisible());
     QVERIFY2(page.statusText().contains(QString::number(id)), qPrintable(page.statusText()));

@@ -370,6 +370,10 @@ qint64 SessionsPage::selectedSessionId() const {
 
 QString SessionsPage::statusText() const { return m_status; }
 
+int SessionsPage::progressPerMille() const {
+    return m_busyBar->maximum() == 0 ? -1 : m_busyBar->value();
+}
+
 void SessionsPage::setStatus(const QString& text, bool error) {
     m_status = text;
     m_statusIsError = error;
@@ -388,6 +392,19 @@ void SessionsPage::updateEnabled() {
     m_restoreButton->setVisible(admin);
     m_archiveButton->setEnabled(admin && !m_busy);
     m_restoreButton->setEnabled(admin && !m_busy);
+}
+
+void SessionsPage::reportProgress(qint64 done, qint64 total) {
+    // From the worker: the bar is the GUI thread's.
+    QMetaObject::invokeMethod(
+        this,
+        [this, done, total] {
+            if (!m_busy || total <= 0) return;
+            m_busyBar->setRange(0, 1000);
+            m_busyBar->setValue(static_cast<int>(std::clamp<qint64>(done * 1000 / total, 0, 1000)));
+            emit progressChanged(m_busyBar->value());
+        },
+        Qt::QueuedConnection);
 }
 
 bool SessionsPage::startJob(const QString& busyText, std::function<Continuation()> work) {
@@ -442,12 +459,17 @@ bool SessionsPage::exportSelected(const QString& dir) {
         {
             const std::unique_ptr<Database> db =
                 Database::open(location, Database::OpenMode::OpenExisting);
-            for (const DamagedSampleBlock& block : exportSessionFiles(*db, id, target)) {
+            // Two passes over the samples (CSV, then HDF5): the bar shows both in one.
+            for (const DamagedSampleBlock& block : exportSessionFiles(
+                     *db, id, target,
+                     [this](qint64 done, qint64 total) { reportProgress(done, 2 * total); })) {
                 damaged << block.describe();
             }
             // The engineers' file beside them: one dataset per channel with its unit (the
             // same blocks are missing from it as from samples.csv).
-            exportSessionHdf5(*db, id, QDir(target).filePath(QStringLiteral("session.h5")));
+            exportSessionHdf5(
+                *db, id, QDir(target).filePath(QStringLiteral("session.h5")),
+                [this](qint64 done, qint64 total) { reportProgress(total + done, 2 * total); });
         }
         return Continuation([this, id, target, damaged] {
             if (!damaged.isEmpty()) {

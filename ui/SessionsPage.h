@@ -52,6 +52,8 @@ public:
     bool isBusy() const { return m_busy; }
     /// The line under the buttons: what runs, what was done, or why it failed.
     QString statusText() const;
+    /// The bar's value in per mille while a job reports its progress, -1 while it is only busy.
+    int progressPerMille() const;
     /// True when the last background job ran on a thread other than the GUI thread (tests).
     bool lastJobRanOffGuiThread() const { return m_lastJobOffGuiThread; }
     /// The replay window opened last (nullptr when closed or none).
@@ -76,6 +78,8 @@ public slots:
 signals:
     /// A background job ended (@p ok false: statusText() says why).
     void jobFinished(bool ok);
+    /// A running export reported how far it is (0..1000, per mille of its work).
+    void progressChanged(int perMille);
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -92,6 +96,8 @@ private:
     /// the GUI thread. False when a job runs already.
     bool startJob(const QString& busyText, std::function<Continuation()> work);
     void finishJob(bool ok, const QString& message);
+    /// Any thread (the worker): shows @p done of @p total in the bar.
+    void reportProgress(qint64 done, qint64 total);
     void setStatus(const QString& text, bool error);
 
     AppContext& m_context;

@@ -459,8 +459,9 @@ QJsonObject sessionSummaryJson(Database& db, qint64 sessionId) {
     return summary;
 }
 
-std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionId,
-                                                   const QString& dir) {
+std::vector<DamagedSampleBlock> exportSessionFiles(
+    Database& db, qint64 sessionId, const QString& dir,
+    const std::function<void(qint64 done, qint64 total)>& progress) {
     requireSamplesInDatabase(db, sessionId);  // archived: refused before anything is written
     const QJsonObject summary = sessionSummaryJson(db, sessionId);  // throws if it is not there
     QString error;
@@ -474,10 +475,16 @@ std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionI
     buffer.reserve(1 << 20);
     bool writeOk = true;
     std::vector<DamagedSampleBlock> damaged;
+    const qint64 total = static_cast<qint64>(summary.value(QStringLiteral("session"))
+                                                 .toObject()
+                                                 .value(QStringLiteral("sample_count"))
+                                                 .toDouble());
+    qint64 done = 0;
     forEachStoredSample(
         db, sessionId, {},
         [&](const RecordedSample& s) {
             appendSamplesCsvRow(buffer, s);
+            if (progress && ++done % 10000 == 0) progress(done, total);
             if (buffer.size() > (1 << 20) - 512) {
                 writeOk = writeOk && samples.write(buffer) == buffer.size();
                 buffer.clear();
@@ -491,6 +498,7 @@ std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionI
                                .arg(samplesPath, samples.errorString()));
     }
     if (!commitPrivateSaveFile(samples, &error)) throw RecordsError(error);
+    if (progress) progress(total, total);
 
     QByteArray events = QByteArray(kEventsCsvHeader) + '\n';
     for (const RecordedEvent& e : loadEvents(db, sessionId)) {

@@ -73,10 +73,12 @@ QJsonObject sessionSummaryJson(Database& db, qint64 sessionId);
 
 /// Writes samples.csv, events.csv and session.json into @p dir (each written to a temporary
 /// file and renamed). A damaged sample block is left out of samples.csv and returned (the
-/// caller says which); everything else is exported. Throws RecordsError naming the file. The
-/// thread that owns @p db.
-std::vector<DamagedSampleBlock> exportSessionFiles(Database& db, qint64 sessionId,
-                                                   const QString& dir);
+/// caller says which); everything else is exported. @p progress (may be empty) gets samples
+/// written and the session's sample count, about every 10 000 samples. Throws RecordsError
+/// naming the file. The thread that owns @p db.
+std::vector<DamagedSampleBlock> exportSessionFiles(
+    Database& db, qint64 sessionId, const QString& dir,
+    const std::function<void(qint64 done, qint64 total)>& progress = {});
 
 /// Reads a samples.csv written by this program (export or softcpm-cli session). Throws
 /// InvalidRecord "FILE: line L, column C (NAME): why" on the first problem; nothing is
