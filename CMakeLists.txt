@@ -11,12 +11,24 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(SOFTCPM_BUILD_TESTS "Build unit, closed-loop and GUI tests" ON)
 option(SOFTCPM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(SOFTCPM_WITH_QT "Build the Qt parts (ui, app, translations); OFF builds core and sim only" ON)
+option(SOFTCPM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# The fuzz build (its own build folder, scripts/fuzz.sh): everything instrumented for
+# libFuzzer's coverage, AddressSanitizer and UBSan (which stops at the first report).
+if(SOFTCPM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOFTCPM_FUZZ needs clang (CXX=clang++ cmake -DSOFTCPM_FUZZ=ON ...)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(SOFTCPM_WITH_QT)

@@ -1,5 +1,7 @@
 // softcpm-hil: the simulated joint served over Modbus TCP on 127.0.0.1, for hardware-in-the-loop
 // tests of the control station (docs/modbus-hil.md).
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 
 #include <atomic>
@@ -36,10 +38,34 @@ const char* const kUsage =
     "                           word reports a fault (bit 1), 0..1000000\n"
     "  --drop-connection-after-s T  fault injection: after T s of simulated time, close the\n"
     "                           client's connection once, 0..1000000\n"
+    "  --realtime-priority P    run the plant and the server at SCHED_FIFO priority P, 1..99,\n"
+    "                           where permitted, else at normal priority (stderr says which)\n"
     "  --help                   this text\n"
     "exit codes: 0 stopped by a signal, 1 could not serve (e.g. port in use), 2 bad arguments\n";
 
 std::atomic<softcpm::HilServer*> g_server{nullptr};
+int g_realtimePriority = 0;  ///< --realtime-priority; 0: normal scheduling
+
+/// SCHED_FIFO for this thread, inherited by the threads it starts later (the plant loop), or
+/// normal priority where that is not permitted (no CAP_SYS_NICE, no rtprio limit): a test
+/// server on a loaded machine keeps its 1 kHz when it may, and still runs when it may not.
+void applyRealtimePriority() {
+    if (g_realtimePriority <= 0) {
+        return;
+    }
+    sched_param param{};
+    param.sched_priority = g_realtimePriority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+    if (rc == 0) {
+        std::fprintf(stderr, "softcpm-hil: real-time priority: SCHED_FIFO %d\n",
+                     g_realtimePriority);
+    } else {
+        std::fprintf(stderr,
+                     "softcpm-hil: real-time priority: SCHED_FIFO %d refused (%s), "
+                     "normal priority\n",
+                     g_realtimePriority, std::strerror(rc));
+    }
+}
 
 extern "C" void onStopSignal(int) {
     softcpm::HilServer* server = g_server.load();
@@ -104,7 +130,7 @@ bool parseArguments(int argc, char* argv[], softcpm::HilServerConfig& config) {
             (option != "--port" && option != "--plant" && option != "--seed" &&
              option != "--disturbance" && option != "--delay-ms" && option != "--freeze-after-s" &&
              option != "--exception-after-s" && option != "--fault-bit-after-s" &&
-             option != "--drop-connection-after-s")) {
+             option != "--drop-connection-after-s" && option != "--realtime-priority")) {
             refuse(option, "unknown option (see --help)");
         }
         if (i + 1 >= argc) {
@@ -137,6 +163,8 @@ bool parseArguments(int argc, char* argv[], softcpm::HilServerConfig& config) {
             config.faultBitAfterS = parseNumber(option, value, 0.0, 1.0e6);
         } else if (option == "--drop-connection-after-s") {
             config.dropConnectionAfterS = parseNumber(option, value, 0.0, 1.0e6);
+        } else if (option == "--realtime-priority") {
+            g_realtimePriority = static_cast<int>(parseInteger(option, value, 1, 99));
         }
     }
     if (!havePort) {
@@ -170,6 +198,7 @@ int main(int argc, char* argv[]) {
         return 2;
     }
 
+    applyRealtimePriority();  // before the server starts its plant thread, which inherits it
     softcpm::HilServer server(config);
     std::string error;
     if (!server.start(&error)) {

@@ -28,6 +28,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libfuzzylite-dev
   libmodbus-dev libcomedi-dev rt-tests
   python3-pymodbus python3-serial-asyncio
+  clang libclang-rt-14-dev
   xvfb xauth
   poppler-utils
 )

@@ -105,7 +105,9 @@ if(SOFTCPM_WITH_QT)
   add_executable(test_gui test_gui.cpp)
   target_link_libraries(test_gui PRIVATE softcpm_app softcpm_ui softcpm_devices Qt6::Test)
   add_test(NAME test_gui COMMAND test_gui)
-  set_tests_properties(test_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+  # RUN_SERIAL: a real-time session (the engine's own 1 kHz thread) and the inactivity timers.
+  set_tests_properties(test_gui PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120
+    RUN_SERIAL TRUE)
 endif()
 
 # --- records (issue 5) ------------------------------------------------------------------------
@@ -114,7 +116,9 @@ endif()
 # server; without it they are skipped.
 if(SOFTCPM_WITH_QT)
   softcpm_add_test(test_records SOURCES test_records.cpp LIBS softcpm_records)
-  softcpm_add_test(test_recorder SOURCES test_recorder.cpp LIBS softcpm_app)
+  # SERIAL: paced lock-step against the wall clock and the writer thread's lag (< 100 ms to
+  # hand over an audit).
+  softcpm_add_test(test_recorder SERIAL SOURCES test_recorder.cpp LIBS softcpm_app)
   softcpm_add_test(test_sample_schema SOURCES test_sample_schema.cpp LIBS softcpm_records)
   softcpm_add_test(test_sample_blocks SOURCES test_sample_blocks.cpp LIBS softcpm_records)
   softcpm_add_test(test_archive SOURCES test_archive.cpp LIBS softcpm_records)
@@ -134,17 +138,23 @@ if(SOFTCPM_WITH_QT)
 endif()
 
 # --- GUI (issue 4): Qt Test on the offscreen platform -------------------------------------------
-# softcpm_add_qt_test(NAME SOURCES... LIBS ...)
+# softcpm_add_qt_test(NAME [SERIAL] SOURCES... LIBS ...); SERIAL as for softcpm_add_test.
 function(softcpm_add_qt_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt6::Test)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300
+    RUN_SERIAL ${serial})
 endfunction()
 if(SOFTCPM_WITH_QT)
-  softcpm_add_qt_test(test_gui_setup SOURCES test_gui_setup.cpp LIBS softcpm_app)
-  softcpm_add_qt_test(test_gui_engineer SOURCES test_gui_engineer.cpp LIBS softcpm_app)
+  # SERIAL: real-time sessions of the session host and the calibration wizard's captures.
+  softcpm_add_qt_test(test_gui_setup SERIAL SOURCES test_gui_setup.cpp LIBS softcpm_app)
+  softcpm_add_qt_test(test_gui_engineer SERIAL SOURCES test_gui_engineer.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_gui_records SOURCES test_gui_records.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_plots SOURCES test_plots.cpp LIBS softcpm_ui)
   softcpm_add_qt_test(test_report SOURCES test_report.cpp LIBS softcpm_ui)
@@ -177,3 +187,8 @@ endif()
 # --- commissioning: identification (issue 9) ----------------------------------------------
 softcpm_add_test(test_identification SOURCES test_identification.cpp LIBS softcpm_devices)
 softcpm_add_test(test_tuning SOURCES test_tuning.cpp LIBS softcpm_devices)
+
+# --- fuzz harnesses (issue 12, item 7): libFuzzer with SOFTCPM_FUZZ, else corpus replay ------
+if(SOFTCPM_WITH_QT)
+  add_subdirectory(fuzz)
+endif()

@@ -312,7 +312,9 @@ public:
         if (m_pid == 0) {
             dup2(out[1], STDOUT_FILENO);
             close(out[0]);
-            std::vector<std::string> args = {SOFTCPM_HIL_PATH, "--port", "0"};
+            // Real-time priority where permitted; its stderr (the test log) says which it got.
+            std::vector<std::string> args = {SOFTCPM_HIL_PATH, "--port", "0", "--realtime-priority",
+                                             "20"};
             args.insert(args.end(), extraArgs.begin(), extraArgs.end());
             std::vector<char*> argv;
             for (auto& a : args) {
@@ -358,7 +360,11 @@ private:
 }  // namespace
 
 TEST_F(Cli, SessionOnTheSimulatorRunsThroughEveryStateAndWritesItsFiles) {
-    const fs::path file = write("session.json", kSession);
+    // In lock-step the supervisor still times each read with the wall clock; preempted reads
+    // took 12-56 ms here under load (docs/engine.md), so 1 s instead of the HIL's 50 ms.
+    std::string scenario = kSession;
+    scenario.replace(scenario.find("\"device_timeout_s\": 0.05"), 24, "\"device_timeout_s\": 1");
+    const fs::path file = write("session.json", scenario);
     const fs::path out = m_dir / "out";
     const Result r =
         runCli("session --device sim --scenario " + file.string() + " --out " + out.string());

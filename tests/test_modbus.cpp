@@ -115,7 +115,9 @@ public:
     /// the port it got, so no other process can take it between choosing and binding) and
     /// waits for its "listening" line.
     ::testing::AssertionResult start(const std::vector<std::string>& extraArgs = {}) {
-        std::vector<std::string> args{"--port", "0"};
+        // Real-time priority where permitted (docs/modbus-hil.md): a server preempted by a
+        // build beside the tests misses its 1 kHz; its stderr says which it got (test log).
+        std::vector<std::string> args{"--port", "0", "--realtime-priority", "20"};
         args.insert(args.end(), extraArgs.begin(), extraArgs.end());
         std::string error;
         if (!spawn(args, &error)) {
@@ -143,6 +145,7 @@ public:
             if (line.rfind(prefix, 0) == 0) {
                 m_port = std::stoi(line.substr(prefix.size()));
                 m_listeningAt = Clock::now();
+                std::fprintf(stderr, "%s", stderrText().c_str());  // the priority it runs at
                 return ::testing::AssertionSuccess();
             }
             line.clear();

@@ -144,12 +144,16 @@ private:
 };
 
 // 3 cycles of 10 deg at 10 deg/s, short pauses: about 10 s of simulated time.
+// --device sim runs in lock-step, but the supervisor still times each read with the wall
+// clock: under a parallel build a preempted read took 20 ms against the default 10 ms
+// (device_timeout at 0.72 s, measured here); 1 s leaves a margin of 50x.
 const char* const kSessionScenario = R"({
   "controller": { "type": "ASTFC" },
   "session": { "lower_deg": 0, "upper_deg": 10, "speed_deg_per_s": 10,
                "acceleration_deg_per_s2": 40, "pause_lower_s": 0.2, "pause_upper_s": 0.2,
                "cycles": 3, "rest_angle_deg": 0 },
   "prescription": { "lower_deg": -40, "upper_deg": 40, "max_speed_deg_per_s": 30 },
+  "supervisor": { "device_timeout_s": 1 },
   "seed": 3
 })";
 
