@@ -146,8 +146,8 @@ TEST(StrictJsonParser, RefusesNumbersOutsideJson) {
     for (const auto& c : cases) {
         const std::string error =
             parseError(QByteArray("{\n \"seed\": ") + c.number + QByteArray("\n}"));
-        EXPECT_CONTAINS(
-            error, "f.json:2:10: malformed JSON at 'seed': '" + std::string(c.number) + "' is not a JSON number");
+        EXPECT_CONTAINS(error, "f.json:2:10: malformed JSON at 'seed': '" + std::string(c.number) +
+                                   "' is not a JSON number");
         EXPECT_CONTAINS(error, c.why);
     }
     EXPECT_CONTAINS(parseError(R"({"x": NaN})"), "NaN is not a JSON number");
