@@ -7,8 +7,10 @@
 #include <QMap>
 #include <QSet>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "app/JsonReader.h"
 #include "app/LoadTest.h"
@@ -223,7 +225,21 @@ CliRecords openRecordsAs(const QString& dbText, const QString& login, const QStr
                      interrupted);
     }
     RecordStore store(*records.db);
-    const std::optional<User> user = store.authenticate(login, password);
+    std::optional<User> user;
+    try {
+        user = store.authenticate(login, password);
+    } catch (const LoginThrottled& e) {
+        // Too many failures in a row: wait as long as the records say, once (the wait is kept in
+        // the database, so a new process cannot skip it); still refused after that: exit 2.
+        std::fprintf(stderr, "softcpm-cli: %s Waiting.\n", e.what());
+        std::this_thread::sleep_for(std::chrono::milliseconds(e.retryAfterMs()));
+        try {
+            user = store.authenticate(login, password);
+        } catch (const LoginThrottled& again) {
+            throw InputError(
+                text(QStringLiteral("%1 %2: %3").arg(loginOption, login, again.message())));
+        }
+    }
     if (!user) {
         throw InputError(text(QStringLiteral("%1 %2: wrong login or password, or the user is "
                                              "inactive (password from SOFTCPM_PASSWORD)")
@@ -233,13 +249,57 @@ CliRecords openRecordsAs(const QString& dbText, const QString& login, const QStr
     return records;
 }
 
+namespace {
+
+/// user lockouts: the logins with failed sign-ins in a row (administrator).
+int userLockouts(const QStringList& args, const QString& usage) {
+    const Options o(args, {kDb, kAs, kUser}, {}, usage);
+    CliRecords records =
+        openRecordsAs(o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")),
+                      o.login(), o.loginOption());
+    RecordStore store(*records.db);
+    const std::vector<LoginFailures> rows = store.loginFailures(records.user);
+    std::printf("login\tfailures_in_a_row\tlast_failure_utc\tstation\tnext_attempt_utc\n");
+    for (const LoginFailures& f : rows) {
+        std::printf("%s\t%d\t%s\t%s\t%s\n", f.login.toUtf8().constData(), f.failures,
+                    f.lastFailure.toString(Qt::ISODate).toUtf8().constData(),
+                    f.station.toUtf8().constData(),
+                    f.nextAttempt.isValid()
+                        ? f.nextAttempt.toString(Qt::ISODateWithMs).toUtf8().constData()
+                        : "-");
+    }
+    return 0;
+}
+
+/// user unlock --login L: clears a login's failures and wait (administrator, audited).
+int userUnlock(const QStringList& args, const QString& usage) {
+    const Options o(args, {kDb, QStringLiteral("--login"), kAs, kUser}, {}, usage);
+    const QString login =
+        o.required(QStringLiteral("--login"), QStringLiteral("the login to unlock"));
+    CliRecords records =
+        openRecordsAs(o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")),
+                      o.login(), o.loginOption());
+    RecordStore store(*records.db);
+    store.clearLoginFailures(records.user, login);
+    std::printf("failed sign-ins of %s cleared\n", login.toUtf8().constData());
+    return 0;
+}
+
+}  // namespace
+
 int userCommand(const QStringList& args) {
     return guarded([&] {
         const QString usage = QStringLiteral(
             "softcpm-cli user add --db DB --login L --name NAME --role "
-            "therapist|engineer|administrator [--as ADMIN]");
-        if (args.isEmpty() || args.front() != QLatin1String("add")) {
-            throw InputError(text(QStringLiteral("user: expected 'add' (usage: %1)").arg(usage)));
+            "therapist|engineer|administrator [--as ADMIN] | softcpm-cli user lockouts --db DB "
+            "--as ADMIN | softcpm-cli user unlock --db DB --as ADMIN --login L");
+        const QString verb = args.isEmpty() ? QString() : args.front();
+        if (verb == QLatin1String("lockouts")) return userLockouts(args.mid(1), usage);
+        if (verb == QLatin1String("unlock")) return userUnlock(args.mid(1), usage);
+        if (verb != QLatin1String("add")) {
+            throw InputError(
+                text(QStringLiteral("user: expected 'add', 'lockouts' or 'unlock' (usage: %1)")
+                         .arg(usage)));
         }
         const Options o(args.mid(1),
                         {kDb, QStringLiteral("--login"), QStringLiteral("--name"),

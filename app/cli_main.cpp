@@ -53,6 +53,8 @@ const char* const kUsage =
     "  user add --db DB --login L --name NAME --role therapist|engineer|administrator\n"
     "           [--as ADMIN]                              (the first user: an administrator;\n"
     "                                                     creates DB when it does not exist)\n"
+    "  user lockouts --db DB --as ADMIN                   logins with failed sign-ins in a row\n"
+    "  user unlock --db DB --as ADMIN --login L           clears a login's failures and wait\n"
     "  patient add --db DB --as LOGIN --record-number R --name NAME --born YYYY-MM-DD\n"
     "           --joint knee --side left|right --lower DEG --upper DEG --max-speed DEG/S\n"
     "           --minutes MIN [--notes TEXT]              a patient and their prescription\n"

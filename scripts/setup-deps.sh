@@ -23,7 +23,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git bzip2 ca-certificates
   qt6-base-dev qt6-base-dev-tools qmake6 qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   qt6-svg-dev libgl-dev libqt6sql6-sqlite libqt6sql6-psql postgresql qt6-translations-l10n
-  libsqlite3-dev libzstd-dev libhdf5-dev python3-h5py
+  libsqlite3-dev libzstd-dev libhdf5-dev python3-h5py libssl-dev
   libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfuzzylite-dev
   libmodbus-dev libcomedi-dev rt-tests

@@ -653,6 +653,58 @@ TEST_F(Export, AdministratorArchivesAndRestoresFromTheCommandLine) {
               readAll(exported("samples.csv")))
         << "the restored samples are the recorded ones";
     setStart(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
+
+// Failed sign-ins through the command line: counted in the database, so a new process waits
+// like the last one did; an administrator lists and clears them (issue 13, item 5).
+TEST_F(Export, RepeatedFailedSignInsWaitAndAnAdministratorClearsThem) {
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("lockout.sqlite"));
+    const QString adminPassword = QStringLiteral("admin-password-1");
+    const QString theaPassword = QStringLiteral("thea-password-1");
+    ASSERT_EQ(cli({"user", "add", "--db", db, "--login", "admin", "--name", "A", "--role",
+                   "administrator"},
+                  QString(), adminPassword)
+                  .exitCode,
+              0);
+    ASSERT_EQ(cli({"user", "add", "--db", db, "--login", "thea", "--name", "T", "--role",
+                   "therapist", "--as", "admin"},
+                  adminPassword, theaPassword)
+                  .exitCode,
+              0);
+    const QStringList asThea{"sessions", "--db", db, "--as", "thea"};
+    for (int i = 0; i < 5; ++i) {
+        const CliRun wrong = cli(asThea, QStringLiteral("wrong-password"));
+        EXPECT_EQ(wrong.exitCode, 2) << wrong.all().toStdString();
+        EXPECT_FALSE(wrong.err.contains(QStringLiteral("Waiting"))) << wrong.all().toStdString();
+    }
+    const CliRun listed = cli({"user", "lockouts", "--db", db, "--as", "admin"}, adminPassword);
+    EXPECT_EQ(listed.exitCode, 0) << listed.all().toStdString();
+    EXPECT_TRUE(listed.out.contains(QStringLiteral("\nthea\t5\t"))) << listed.all().toStdString();
+    // A sixth attempt from a new process still waits for its turn.
+    const CliRun sixth = cli(asThea, QStringLiteral("wrong-password"));
+    EXPECT_EQ(sixth.exitCode, 2);
+    EXPECT_TRUE(sixth.err.contains(QStringLiteral("5 failed sign-in(s) in a row for \"thea\"")) &&
+                sixth.err.contains(QStringLiteral("Waiting")))
+        << sixth.all().toStdString();
+    EXPECT_TRUE(sixth.err.contains(QStringLiteral("wrong login or password")))
+        << sixth.all().toStdString();
+    const CliRun unlock =
+        cli({"user", "unlock", "--db", db, "--as", "admin", "--login", "thea"}, adminPassword);
+    EXPECT_EQ(unlock.exitCode, 0) << unlock.all().toStdString();
+    const CliRun after = cli({"user", "lockouts", "--db", db, "--as", "admin"}, adminPassword);
+    EXPECT_FALSE(after.out.contains(QStringLiteral("thea"))) << after.all().toStdString();
+    const CliRun right = cli(asThea, theaPassword);
+    EXPECT_EQ(right.exitCode, 0) << right.all().toStdString();
+    EXPECT_FALSE(right.err.contains(QStringLiteral("Waiting"))) << right.all().toStdString();
+    EXPECT_EQ(cli({"user", "unlock", "--db", db, "--as", "admin", "--login", "thea"}, adminPassword)
+                  .exitCode,
+              2)
+        << "nothing left to clear";
+    // Only an administrator sees or clears them.
+    const CliRun therapist = cli({"user", "lockouts", "--db", db, "--as", "thea"}, theaPassword);
+    EXPECT_EQ(therapist.exitCode, 2);
+    EXPECT_TRUE(therapist.err.contains(QStringLiteral("administrator")))
+        << therapist.all().toStdString();
 }
 
 TEST_F(Export, TheFirstUserMustBeAnAdministrator) {

@@ -10,6 +10,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDirIterator>
 #include <QDoubleSpinBox>
@@ -40,6 +41,7 @@
 #include "ui/AppContext.h"
 #include "ui/AuditPage.h"
 #include "ui/LanguageManager.h"
+#include "ui/LoginDialog.h"
 #include "ui/PatientsPage.h"
 #include "ui/ProgressView.h"
 #include "ui/ReplayPlotWindow.h"
@@ -47,6 +49,7 @@
 #include "ui/SettingsDialog.h"
 #include "ui/UsersPage.h"
 #include "ui/records/Database.h"
+#include "ui/records/PasswordHasher.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionArchive.h"
 #include "ui/records/SessionExport.h"
@@ -85,6 +88,7 @@ private slots:
     void prescriptionAddedNewestFirst();
     void therapistSeesNoUserActionsAndStoreRefuses();
     void administratorAddsUser();
+    void repeatedFailedSignInsWaitWithoutFreezingAndAdminClearsThem();
     void auditPageListsTheChanges();
     void progressViewHasOnePointPerSession();
     void exportRunsOffTheGuiThreadAndWritesFiles();
@@ -309,6 +313,52 @@ void TestGuiRecords::administratorAddsUser() {
     QVERIFY(page.messageIsError());
     QCOMPARE(store().user(m_admin.id)->role, Role::Administrator);
     screenshot(page, "users");
+}
+
+void TestGuiRecords::repeatedFailedSignInsWaitWithoutFreezingAndAdminClearsThem() {
+    const PasswordHasher::TestIterations fast(1000);
+    store().createUser(m_admin, "lara", "Lara Login", Role::Therapist, "lara-password");
+    LoginDialog dialog(store());
+    dialog.show();
+    auto* login = child<QLineEdit>(dialog, "loginEdit");
+    auto* password = child<QLineEdit>(dialog, "passwordEdit");
+    QPushButton* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    login->setText("lara");
+    for (int i = 0; i < RecordStore::kLoginFailuresBeforeDelay; ++i) {
+        password->setText("wrong-password");
+        dialog.submit();
+        QVERIFY(!dialog.user().has_value());
+        QVERIFY(!dialog.isWaiting());
+    }
+    // The sixth attempt is refused by the records; the dialog counts the wait down on its
+    // button. submit() returned while the wait still runs: nothing slept on the GUI thread.
+    password->setText("lara-password");
+    dialog.submit();
+    QVERIFY(!dialog.user().has_value());
+    QVERIFY2(dialog.errorText().contains("5 failed sign-in"), qPrintable(dialog.errorText()));
+    QVERIFY(dialog.isWaiting());
+    QVERIFY(!ok->isEnabled());
+    QVERIFY2(ok->text().startsWith("Wait"), qPrintable(ok->text()));
+    dialog.submit();  // ignored while waiting
+    QVERIFY(dialog.isWaiting());
+
+    // The administrator sees the login in the user management and clears it.
+    m_context->setUser(m_admin);
+    UsersPage page(*m_context);
+    page.resize(1000, 700);
+    page.show();
+    QCOMPARE(page.lockoutCount(), 1);
+    QVERIFY(page.selectLockout("lara"));
+    QVERIFY(child<QPushButton>(page, "clearLockout")->isEnabled());
+    QVERIFY2(page.clearLockout(), qPrintable(page.message()));
+    QCOMPARE(page.lockoutCount(), 0);
+    QVERIFY(store().loginFailures(m_admin).empty());
+
+    QTRY_VERIFY_WITH_TIMEOUT(!dialog.isWaiting(), 5000);
+    QVERIFY(ok->isEnabled());
+    dialog.submit();
+    QVERIFY(dialog.user().has_value());
+    QCOMPARE(dialog.user()->login, QStringLiteral("lara"));
 }
 
 void TestGuiRecords::auditPageListsTheChanges() {

@@ -448,7 +448,7 @@ TEST(PasswordHasher, SaltedSlowAndVerifiable) {
     const QStringList parts = a.split('$');
     ASSERT_EQ(parts.size(), 4);
     EXPECT_EQ(parts[0], QStringLiteral("pbkdf2-sha256"));
-    EXPECT_GE(parts[1].toInt(), 120000);
+    EXPECT_EQ(parts[1].toInt(), PasswordHasher::kIterations);
     EXPECT_EQ(QByteArray::fromBase64(parts[2].toLatin1()).size(), 16);
     EXPECT_EQ(QByteArray::fromBase64(parts[3].toLatin1()).size(), 32);
     EXPECT_TRUE(PasswordHasher::verify("correct horse battery", a));
@@ -759,6 +759,194 @@ TEST_P(StoreTest, UsersAuthenticateWithSaltedHashes) {
         [&] { m_store->createUser(m_admin, "u3", "X", Role::Therapist, "short"); });
     EXPECT_TRUE(shortPassword.contains("Password") && shortPassword.contains("8"))
         << shortPassword.toStdString();
+}
+
+TEST(PasswordHasher, DefaultIsAtLeast600000IterationsAndOnlyATestLowersIt) {
+    ensureApp();
+    EXPECT_GE(PasswordHasher::kIterations, 600000);
+    EXPECT_EQ(PasswordHasher::iterations(), PasswordHasher::kIterations);
+    {
+        const PasswordHasher::TestIterations fast(1000);
+        EXPECT_EQ(PasswordHasher::iterations(), 1000);
+        const QString hash = PasswordHasher::hash("pw-for-tests");
+        EXPECT_EQ(PasswordHasher::storedIterations(hash), 1000);
+        EXPECT_TRUE(PasswordHasher::verify("pw-for-tests", hash));
+    }
+    EXPECT_EQ(PasswordHasher::iterations(), PasswordHasher::kIterations);
+    // A stored hash at an older count verifies at that count and asks for an upgrade.
+    const QString old = PasswordHasher::hash("pw-for-tests", 120000);
+    EXPECT_EQ(PasswordHasher::storedIterations(old), 120000);
+    EXPECT_TRUE(PasswordHasher::verify("pw-for-tests", old));
+    EXPECT_TRUE(PasswordHasher::needsUpgrade(old));
+    // Outside a test, a weak count is refused both ways.
+    EXPECT_THROW(PasswordHasher::hash("pw-for-tests", 1000), std::invalid_argument);
+}
+
+TEST(LoginDelay, DoublesFromTheFifthFailureUpToThirtySeconds) {
+    EXPECT_EQ(RecordStore::loginDelayMs(0), 0);
+    EXPECT_EQ(RecordStore::loginDelayMs(4), 0);
+    EXPECT_EQ(RecordStore::loginDelayMs(5), 1000);
+    EXPECT_EQ(RecordStore::loginDelayMs(6), 2000);
+    EXPECT_EQ(RecordStore::loginDelayMs(7), 4000);
+    EXPECT_EQ(RecordStore::loginDelayMs(9), 16000);
+    EXPECT_EQ(RecordStore::loginDelayMs(10), 30000);
+    EXPECT_EQ(RecordStore::loginDelayMs(1000000), 30000);
+}
+
+namespace {
+/// Audit rows of sign-in events (entity "login"), oldest first, as "field|login|new value".
+QStringList loginAudit(QSqlDatabase& db) {
+    QSqlQuery q(db);
+    EXPECT_TRUE(
+        q.exec("SELECT field, login, old_value, new_value, user_id FROM audit_log"
+               " WHERE entity = 'login' ORDER BY id"));
+    QStringList rows;
+    while (q.next()) {
+        rows << q.value(0).toString() + '|' + q.value(1).toString() + '|' + q.value(2).toString() +
+                    '|' + q.value(3).toString();
+    }
+    return rows;
+}
+}  // namespace
+
+TEST_P(StoreTest, FailedLoginsAreAuditedCountedAndDelayed) {
+    const PasswordHasher::TestIterations fast(1000);
+    const User lena =
+        m_store->createUser(m_admin, "lena", "Lena", Role::Therapist, "lena-password");
+    const QString station = Database::stationName();
+    for (int i = 1; i <= RecordStore::kLoginFailuresBeforeDelay; ++i) {
+        EXPECT_FALSE(m_store->authenticate("lena", "wrong-password").has_value());
+    }
+    QStringList audit = loginAudit(m_db->sql());
+    ASSERT_EQ(audit.size(), 5);
+    EXPECT_EQ(audit[0], "failed|lena||failure 1 in a row; station " + station);
+    EXPECT_EQ(audit[4], "failed|lena||failure 5 in a row; station " + station);
+    EXPECT_EQ(countRows("SELECT count(*) FROM audit_log WHERE entity = 'login' AND user_id = " +
+                        QString::number(lena.id)),
+              5);
+
+    std::vector<LoginFailures> failures = m_store->loginFailures(m_admin);
+    ASSERT_EQ(failures.size(), 1u);
+    EXPECT_EQ(failures[0].login, "lena");
+    EXPECT_EQ(failures[0].failures, 5);
+    EXPECT_EQ(failures[0].station, station);
+    EXPECT_LE(std::abs(failures[0].lastFailure.secsTo(QDateTime::currentDateTimeUtc())), 60);
+    ASSERT_TRUE(failures[0].nextAttempt.isValid());
+    const qint64 waitMs = QDateTime::currentDateTimeUtc().msecsTo(failures[0].nextAttempt);
+    EXPECT_GT(waitMs, 0);
+    EXPECT_LE(waitMs, 1000);
+
+    // The next attempt comes too early: refused without looking at the password, the right one
+    // included, and audited; the count does not grow.
+    try {
+        m_store->authenticate("lena", "lena-password");
+        ADD_FAILURE() << "a throttled login was let through";
+    } catch (const LoginThrottled& e) {
+        EXPECT_GT(e.retryAfterMs(), 0);
+        EXPECT_LE(e.retryAfterMs(), 1000);
+        EXPECT_TRUE(e.message().contains("lena")) << e.message().toStdString();
+    }
+    audit = loginAudit(m_db->sql());
+    ASSERT_EQ(audit.size(), 6);
+    EXPECT_EQ(audit[5], "refused_waiting|lena||5 failures in a row; station " + station);
+    EXPECT_EQ(m_store->loginFailures(m_admin)[0].failures, 5);
+
+    // The wait is over (moved into the past rather than slept): a sixth failure doubles it.
+    QSqlQuery over(m_db->sql());
+    ASSERT_TRUE(over.exec("UPDATE login_failures SET next_attempt_ms = 1"));
+    over.finish();
+    EXPECT_FALSE(m_store->authenticate("lena", "wrong-password").has_value());
+    failures = m_store->loginFailures(m_admin);
+    EXPECT_EQ(failures[0].failures, 6);
+    const qint64 secondWait = QDateTime::currentDateTimeUtc().msecsTo(failures[0].nextAttempt);
+    EXPECT_GT(secondWait, 1000);
+    EXPECT_LE(secondWait, 2000);
+    EXPECT_THROW(m_store->authenticate("lena", "lena-password"), LoginThrottled);
+
+    // Other logins are not affected; an unknown login is counted under its name.
+    EXPECT_TRUE(m_store->authenticate("admin", kPassword).has_value());
+    EXPECT_FALSE(m_store->authenticate("ghost", "whatever-pw").has_value());
+    failures = m_store->loginFailures(m_admin);
+    ASSERT_EQ(failures.size(), 2u);
+    EXPECT_EQ(loginAudit(m_db->sql()).last(),
+              "failed|ghost||failure 1 in a row; station " + station);
+
+    // Only an administrator sees and clears them; clearing is audited.
+    EXPECT_THROW(m_store->loginFailures(m_therapist), PermissionDenied);
+    EXPECT_THROW(m_store->clearLoginFailures(m_therapist, "lena"), PermissionDenied);
+    m_store->clearLoginFailures(m_admin, "lena");
+    EXPECT_THROW(m_store->clearLoginFailures(m_admin, "lena"), InvalidRecord);
+    QSqlQuery unlocked(m_db->sql());
+    ASSERT_TRUE(
+        unlocked.exec("SELECT login, entity_id, old_value FROM audit_log WHERE entity ="
+                      " 'login' AND field = 'unlocked'"));
+    ASSERT_TRUE(unlocked.next());
+    EXPECT_EQ(unlocked.value(0).toString(), "admin");
+    EXPECT_EQ(unlocked.value(1).toLongLong(), lena.id);
+    EXPECT_EQ(unlocked.value(2).toString(), "6 failures in a row (lena)");
+    unlocked.finish();
+    EXPECT_TRUE(m_store->authenticate("lena", "lena-password").has_value());
+}
+
+TEST_P(StoreTest, ASuccessfulLoginResetsTheCount) {
+    const PasswordHasher::TestIterations fast(1000);
+    m_store->createUser(m_admin, "lena", "Lena", Role::Therapist, "lena-password");
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_FALSE(m_store->authenticate("lena", "wrong-password").has_value());
+    }
+    EXPECT_TRUE(m_store->authenticate("lena", "lena-password").has_value());
+    EXPECT_TRUE(m_store->loginFailures(m_admin).empty());
+    EXPECT_TRUE(
+        loginAudit(m_db->sql()).last().startsWith("failures_reset|lena|4 failures in a row|"));
+    // Counting starts again from zero: four more failures do not delay anything.
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_FALSE(m_store->authenticate("lena", "wrong-password").has_value());
+    }
+    EXPECT_FALSE(m_store->loginFailures(m_admin)[0].nextAttempt.isValid());
+    EXPECT_TRUE(m_store->authenticate("lena", "lena-password").has_value());
+}
+
+TEST_P(StoreTest, AnOldHashIsUpgradedAtTheNextSuccessfulLogin) {
+    // A database written by an older SoftCPM: a 120 000-iteration hash.
+    const QString old = PasswordHasher::hash("old-password", 120000);
+    QSqlQuery q(m_db->sql());
+    ASSERT_TRUE(q.prepare("UPDATE users SET password_hash = ? WHERE login = 'thea'"));
+    q.addBindValue(old);
+    ASSERT_TRUE(q.exec());
+    q.finish();
+    EXPECT_FALSE(m_store->authenticate("thea", "wrong-password").has_value());
+    const auto storedHash = [&] {
+        QSqlQuery read(m_db->sql());
+        EXPECT_TRUE(read.exec("SELECT password_hash FROM users WHERE login = 'thea'"));
+        return read.next() ? read.value(0).toString() : QString();
+    };
+    EXPECT_EQ(storedHash(), old) << "a failed login changes nothing";
+    ASSERT_TRUE(m_store->authenticate("thea", "old-password").has_value());
+    const QString upgraded = storedHash();
+    EXPECT_NE(upgraded, old);
+    EXPECT_EQ(PasswordHasher::storedIterations(upgraded), PasswordHasher::kIterations);
+    EXPECT_FALSE(upgraded.contains("old-password"));
+    EXPECT_TRUE(loginAudit(m_db->sql()).contains("password_hash_iterations|thea|120000|600000"));
+    EXPECT_TRUE(m_store->authenticate("thea", "old-password").has_value());
+    EXPECT_FALSE(m_store->authenticate("thea", "wrong-password").has_value());
+}
+
+TEST_P(BackendTest, MigrationFromSchema4AddsTheFailedSignInsTable) {
+    {
+        auto db = Database::open(m_location, Database::OpenMode::CreateIfMissing);
+        RecordStore(*db).createFirstAdministrator("admin", "Admin", kPassword);
+    }
+    withRaw([](QSqlDatabase& db) {
+        ASSERT_TRUE(rawExec(db, "DROP TABLE login_failures"));
+        ASSERT_TRUE(rawExec(db, "UPDATE schema_info SET value = '4' WHERE key = 'schema_version'"));
+    });
+    m_db = Database::open(m_location);
+    EXPECT_EQ(m_db->schemaVersion(), 5);
+    RecordStore store(*m_db);
+    EXPECT_FALSE(store.authenticate("admin", "wrong-password").has_value());
+    const auto admin = store.authenticate("admin", kPassword);
+    ASSERT_TRUE(admin.has_value());
+    EXPECT_TRUE(store.loginFailures(*admin).empty());
 }
 
 TEST_P(StoreTest, RolesAreEnforcedInEveryMutatingMethod) {

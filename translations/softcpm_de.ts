@@ -685,6 +685,10 @@
         <source>%1 #%2</source>
         <translation>%1 #%2</translation>
     </message>
+    <message>
+        <source>sign-in</source>
+        <translation>Anmeldung</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::CalibrationWizard</name>
@@ -1062,6 +1066,10 @@
     <message>
         <source>Wrong user name or password.</source>
         <translation>Falscher Benutzername oder falsches Passwort.</translation>
+    </message>
+    <message>
+        <source>Wait %1 s</source>
+        <translation>%1 s warten</translation>
     </message>
 </context>
 <context>
@@ -2974,6 +2982,37 @@
     <message>
         <source>The samples of session %1 were archived on %2 to %3; restore them first (softcpm-cli restore, or Restore on the Sessions page).</source>
         <translation>Die Messwerte der Sitzung %1 wurden am %2 nach %3 archiviert; stellen Sie sie zuerst wieder her (softcpm-cli restore oder „Wiederherstellen“ auf der Seite Sitzungen).</translation>
+    </message>
+    <message>
+        <source>reading failed sign-ins</source>
+        <translation>Lesen der fehlgeschlagenen Anmeldungen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n failed sign-in(s) in a row for &quot;%1&quot;: the next attempt is taken in %2 s.</source>
+        <translation>
+            <numerusform>%n fehlgeschlagene Anmeldung in Folge für „%1“: der nächste Versuch wird in %2 s angenommen.</numerusform>
+            <numerusform>%n fehlgeschlagene Anmeldungen in Folge für „%1“: der nächste Versuch wird in %2 s angenommen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reading failed sign-ins</source>
+        <translation>Das Lesen der fehlgeschlagenen Anmeldungen</translation>
+    </message>
+    <message>
+        <source>Clearing failed sign-ins</source>
+        <translation>Das Zurücksetzen fehlgeschlagener Anmeldungen</translation>
+    </message>
+    <message>
+        <source>clearing failed sign-ins</source>
+        <translation>Zurücksetzen der fehlgeschlagenen Anmeldungen</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; has no failed sign-ins on record.</source>
+        <translation>Für „%1“ sind keine fehlgeschlagenen Anmeldungen verzeichnet.</translation>
+    </message>
+    <message>
+        <source>adding the failed sign-ins table</source>
+        <translation>Hinzufügen der Tabelle der fehlgeschlagenen Anmeldungen</translation>
     </message>
 </context>
 <context>
@@ -4890,6 +4929,50 @@
     <message>
         <source>Add &amp;user</source>
         <translation>Benutzer hinzu&amp;fügen</translation>
+    </message>
+    <message>
+        <source>Failed sign-ins in a row (from 5 on, each attempt waits longer)</source>
+        <translation>Fehlgeschlagene Anmeldungen in Folge (ab 5 wartet jeder Versuch länger)</translation>
+    </message>
+    <message>
+        <source>Failures</source>
+        <translation>Fehlversuche</translation>
+    </message>
+    <message>
+        <source>Last failure</source>
+        <translation>Letzter Fehlversuch</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>Station</translation>
+    </message>
+    <message>
+        <source>Next attempt waits</source>
+        <translation>Nächster Versuch wartet</translation>
+    </message>
+    <message>
+        <source>Failed sign-ins</source>
+        <translation>Fehlgeschlagene Anmeldungen</translation>
+    </message>
+    <message>
+        <source>C&amp;lear failures</source>
+        <translation>Fehlversuche &amp;löschen</translation>
+    </message>
+    <message>
+        <source>Clear the failed sign-ins of the selected login</source>
+        <translation>Die fehlgeschlagenen Anmeldungen des gewählten Logins löschen</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Select a login in the failed sign-ins list first.</source>
+        <translation>Wählen Sie zuerst ein Login in der Liste der fehlgeschlagenen Anmeldungen.</translation>
+    </message>
+    <message>
+        <source>Failed sign-ins of %1 cleared.</source>
+        <translation>Fehlgeschlagene Anmeldungen von %1 gelöscht.</translation>
     </message>
 </context>
 </TS>

@@ -29,6 +29,16 @@
     </message>
 </context>
 <context>
+    <name>softcpm::Records</name>
+    <message numerus="yes">
+        <source>%n failed sign-in(s) in a row for &quot;%1&quot;: the next attempt is taken in %2 s.</source>
+        <translation>
+            <numerusform>%n failed sign-in in a row for &quot;%1&quot;: the next attempt is taken in %2 s.</numerusform>
+            <numerusform>%n failed sign-ins in a row for &quot;%1&quot;: the next attempt is taken in %2 s.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>softcpm::SessionSetupPage</name>
     <message numerus="yes">
         <source>%n problem(s) to fix before the start. First: %1</source>

@@ -684,6 +684,10 @@
         <source>%1 #%2</source>
         <translation>%1 #%2</translation>
     </message>
+    <message>
+        <source>sign-in</source>
+        <translation>登入</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::CalibrationWizard</name>
@@ -1061,6 +1065,10 @@
     <message>
         <source>Wrong user name or password.</source>
         <translation>使用者名稱或密碼錯誤。</translation>
+    </message>
+    <message>
+        <source>Wait %1 s</source>
+        <translation>請等候 %1 秒</translation>
     </message>
 </context>
 <context>
@@ -2972,6 +2980,36 @@
         <source>The samples of session %1 were archived on %2 to %3; restore them first (softcpm-cli restore, or Restore on the Sessions page).</source>
         <translation>療程 %1 的樣本已於 %2 封存至 %3；請先還原（softcpm-cli restore，或療程頁面上的「還原」）。</translation>
     </message>
+    <message>
+        <source>reading failed sign-ins</source>
+        <translation>讀取登入失敗紀錄</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n failed sign-in(s) in a row for &quot;%1&quot;: the next attempt is taken in %2 s.</source>
+        <translation>
+            <numerusform>「%1」已連續登入失敗 %n 次：下次嘗試將在 %2 秒後受理。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reading failed sign-ins</source>
+        <translation>讀取登入失敗紀錄</translation>
+    </message>
+    <message>
+        <source>Clearing failed sign-ins</source>
+        <translation>清除登入失敗紀錄</translation>
+    </message>
+    <message>
+        <source>clearing failed sign-ins</source>
+        <translation>清除登入失敗紀錄</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; has no failed sign-ins on record.</source>
+        <translation>「%1」沒有登入失敗紀錄。</translation>
+    </message>
+    <message>
+        <source>adding the failed sign-ins table</source>
+        <translation>新增登入失敗紀錄資料表</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -4881,6 +4919,50 @@
     <message>
         <source>Add &amp;user</source>
         <translation>新增使用者(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Failed sign-ins in a row (from 5 on, each attempt waits longer)</source>
+        <translation>連續登入失敗（從第 5 次起，每次嘗試等候更久）</translation>
+    </message>
+    <message>
+        <source>Failures</source>
+        <translation>失敗次數</translation>
+    </message>
+    <message>
+        <source>Last failure</source>
+        <translation>最近一次失敗</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>工作站</translation>
+    </message>
+    <message>
+        <source>Next attempt waits</source>
+        <translation>下次嘗試需等候</translation>
+    </message>
+    <message>
+        <source>Failed sign-ins</source>
+        <translation>登入失敗紀錄</translation>
+    </message>
+    <message>
+        <source>C&amp;lear failures</source>
+        <translation>清除失敗紀錄(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Clear the failed sign-ins of the selected login</source>
+        <translation>清除所選帳號的登入失敗紀錄</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>Select a login in the failed sign-ins list first.</source>
+        <translation>請先在登入失敗清單中選擇一個帳號。</translation>
+    </message>
+    <message>
+        <source>Failed sign-ins of %1 cleared.</source>
+        <translation>已清除 %1 的登入失敗紀錄。</translation>
     </message>
 </context>
 </TS>

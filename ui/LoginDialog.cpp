@@ -36,6 +36,15 @@ LoginDialog::LoginDialog(RecordStore& store, QWidget* parent) : QDialog(parent),
     }
     buildUi();
     retranslateUi();
+    m_waitTimer.setInterval(250);
+    connect(&m_waitTimer, &QTimer::timeout, this, &LoginDialog::updateWait);
+    // The wait belongs to one login; another one may try at once (the records enforce each).
+    connect(m_login, &QLineEdit::textEdited, this, [this] {
+        if (isWaiting()) {
+            m_waitMs = 0;
+            updateWait();
+        }
+    });
 }
 
 LoginDialog::~LoginDialog() = default;
@@ -138,7 +147,30 @@ void LoginDialog::showError(const QString& text) {
     m_error->setVisible(!text.isEmpty());
 }
 
+void LoginDialog::startWait(qint64 waitMs) {
+    m_waitUntil.start();
+    m_waitMs = waitMs;
+    updateWait();
+}
+
+void LoginDialog::updateWait() {
+    QPushButton* ok = m_buttons->button(QDialogButtonBox::Ok);
+    const qint64 left = m_waitMs - m_waitUntil.elapsed();
+    if (left <= 0) {
+        m_waitTimer.stop();
+        ok->setEnabled(true);
+        retranslateUi();
+        return;
+    }
+    ok->setEnabled(false);
+    ok->setText(tr("Wait %1 s").arg((left + 999) / 1000));
+    if (!m_waitTimer.isActive()) m_waitTimer.start();
+}
+
+bool LoginDialog::isWaiting() const { return m_waitTimer.isActive(); }
+
 void LoginDialog::submit() {
+    if (isWaiting()) return;
     const QString login = m_login->text().trimmed();
     if (login.isEmpty()) {
         showError(tr("User name: enter your user name."));
@@ -174,6 +206,11 @@ void LoginDialog::submit() {
         try {
             const WaitCursor wait;
             m_user = m_store.authenticate(login, m_password->text());
+        } catch (const LoginThrottled& e) {
+            // Not a sleep: the button waits out the delay while the window stays responsive.
+            startWait(e.retryAfterMs());
+            showError(e.message());
+            return;
         } catch (const std::exception& e) {
             showError(QString::fromStdString(e.what()));
             return;

@@ -6,6 +6,8 @@
 /// GUI thread only.
 
 #include <QDialog>
+#include <QElapsedTimer>
+#include <QTimer>
 #include <optional>
 
 #include "ui/records/RecordTypes.h"
@@ -34,6 +36,9 @@ public:
     bool isFirstAdministratorForm() const { return m_firstAdmin; }
     /// The message shown for the last failed attempt (empty: none).
     QString errorText() const;
+    /// True while the sign-in button waits out the delay after repeated failures
+    /// (RecordStore::authenticate threw LoginThrottled).
+    bool isWaiting() const;
 
 public slots:
     /// Checks the credentials (or creates the administrator); accepts on success, else shows
@@ -47,6 +52,8 @@ private:
     void buildUi();
     void retranslateUi();
     void showError(const QString& text);
+    void startWait(qint64 waitMs);
+    void updateWait();
 
     RecordStore& m_store;
     std::optional<User> m_user;
@@ -64,6 +71,9 @@ private:
     QLabel* m_repeatLabel = nullptr;
     QLabel* m_error = nullptr;
     QDialogButtonBox* m_buttons = nullptr;
+    QTimer m_waitTimer;         ///< ticks the countdown on the sign-in button
+    QElapsedTimer m_waitUntil;  ///< since the delay started
+    qint64 m_waitMs = 0;
 };
 
 }  // namespace softcpm

@@ -1,6 +1,7 @@
 #include "ui/UsersPage.h"
 
 #include <QComboBox>
+#include <QDateTime>
 #include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -8,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QTableWidget>
@@ -77,6 +79,21 @@ void UsersPage::buildUi() {
     m_messageLabel->setWordWrap(true);
     m_messageLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     left->addWidget(m_messageLabel);
+    m_lockoutBox = new QGroupBox(m_content);
+    auto* lockoutLayout = new QVBoxLayout(m_lockoutBox);
+    m_lockouts = new QTableWidget(0, 5, m_lockoutBox);
+    m_lockouts->setObjectName(QStringLiteral("lockoutList"));
+    m_lockouts->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_lockouts->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_lockouts->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_lockouts->verticalHeader()->setVisible(false);
+    m_lockouts->horizontalHeader()->setStretchLastSection(true);
+    m_lockouts->setTabKeyNavigation(false);
+    lockoutLayout->addWidget(m_lockouts);
+    m_clearLockoutButton = new QPushButton(m_lockoutBox);
+    m_clearLockoutButton->setObjectName(QStringLiteral("clearLockout"));
+    lockoutLayout->addWidget(m_clearLockoutButton, 0, Qt::AlignRight);
+    left->addWidget(m_lockoutBox);
     layout->addLayout(left, 3);
 
     auto* right = new QVBoxLayout;
@@ -163,6 +180,9 @@ void UsersPage::buildUi() {
     connect(m_roleButton, &QPushButton::clicked, this, &UsersPage::changeRole);
     connect(m_activeButton, &QPushButton::clicked, this, &UsersPage::toggleActive);
     connect(m_resetButton, &QPushButton::clicked, this, &UsersPage::resetPassword);
+    connect(m_clearLockoutButton, &QPushButton::clicked, this, &UsersPage::clearLockout);
+    connect(m_lockouts, &QTableWidget::itemSelectionChanged, this,
+            [this] { m_clearLockoutButton->setEnabled(!m_lockouts->selectedItems().isEmpty()); });
 }
 
 QString UsersPage::roleLabel(Role role) const {
@@ -183,6 +203,12 @@ void UsersPage::retranslateUi() {
            "users, change roles or reset passwords."));
     m_table->setHorizontalHeaderLabels({tr("Login"), tr("Full name"), tr("Role"), tr("Active")});
     m_table->setAccessibleName(tr("Users"));
+    m_lockoutBox->setTitle(tr("Failed sign-ins in a row (from 5 on, each attempt waits longer)"));
+    m_lockouts->setHorizontalHeaderLabels(
+        {tr("Login"), tr("Failures"), tr("Last failure"), tr("Station"), tr("Next attempt waits")});
+    m_lockouts->setAccessibleName(tr("Failed sign-ins"));
+    m_clearLockoutButton->setText(tr("C&lear failures"));
+    m_clearLockoutButton->setAccessibleName(tr("Clear the failed sign-ins of the selected login"));
     for (QComboBox* combo : {m_role, m_newRole}) {
         for (int i = 0; i < combo->count(); ++i) {
             combo->setItemText(i, roleLabel(static_cast<Role>(combo->itemData(i).toInt())));
@@ -285,6 +311,68 @@ void UsersPage::reload() {
     m_table->resizeColumnsToContents();
     m_table->horizontalHeader()->setStretchLastSection(true);
     onSelectionChanged();
+    reloadLockouts();
+}
+
+void UsersPage::reloadLockouts() {
+    std::vector<LoginFailures> rows;
+    if (m_context.records() && m_context.user() && m_context.can(Role::Administrator)) {
+        try {
+            rows = m_context.records()->loginFailures(*m_context.user());
+        } catch (const RecordsError& error) {
+            setMessage(error.message(), true);
+        }
+    }
+    const QSignalBlocker blocker(m_lockouts);
+    m_lockouts->clearContents();
+    m_lockouts->setRowCount(static_cast<int>(rows.size()));
+    const QDateTime now = QDateTime::currentDateTimeUtc();
+    for (int row = 0; row < static_cast<int>(rows.size()); ++row) {
+        const LoginFailures& f = rows[static_cast<std::size_t>(row)];
+        const QString waits = f.nextAttempt.isValid() && f.nextAttempt > now
+                                  ? tr("%1 s").arg((now.msecsTo(f.nextAttempt) + 999) / 1000)
+                                  : tr("no");
+        const QString cells[] = {
+            f.login, QString::number(f.failures),
+            QLocale().toString(f.lastFailure.toLocalTime(), QLocale::ShortFormat), f.station,
+            waits};
+        for (int column = 0; column < 5; ++column) {
+            m_lockouts->setItem(row, column, new QTableWidgetItem(cells[column]));
+        }
+    }
+    m_lockouts->resizeColumnsToContents();
+    m_lockouts->horizontalHeader()->setStretchLastSection(true);
+    m_clearLockoutButton->setEnabled(!m_lockouts->selectedItems().isEmpty());
+}
+
+int UsersPage::lockoutCount() const { return m_lockouts->rowCount(); }
+
+bool UsersPage::selectLockout(const QString& login) {
+    for (int row = 0; row < m_lockouts->rowCount(); ++row) {
+        if (m_lockouts->item(row, 0)->text() == login) {
+            m_lockouts->selectRow(row);
+            return true;
+        }
+    }
+    return false;
+}
+
+bool UsersPage::clearLockout() {
+    const QList<QTableWidgetItem*> items = m_lockouts->selectedItems();
+    if (items.isEmpty() || !m_context.records() || !m_context.user()) {
+        setMessage(tr("Select a login in the failed sign-ins list first."), true);
+        return false;
+    }
+    const QString login = m_lockouts->item(items.first()->row(), 0)->text();
+    try {
+        m_context.records()->clearLoginFailures(*m_context.user(), login);
+    } catch (const RecordsError& error) {
+        setMessage(error.message(), true);
+        return false;
+    }
+    setMessage(tr("Failed sign-ins of %1 cleared.").arg(login), false);
+    reloadLockouts();
+    return true;
 }
 
 int UsersPage::userCount() const { return m_table->rowCount(); }

@@ -3,6 +3,8 @@
 /// The administrator's user management: list the users, add one (login, name, role, password
 /// twice), change a role, deactivate or activate, reset a password. The RecordStore enforces
 /// the role (and keeps the last administrator); its refusals are shown next to the forms.
+/// Below the list, the logins with failed sign-ins in a row (their next attempt waits, see
+/// RecordStore::authenticate) and a button that clears the selected one (audited).
 /// Users below the administrator role see a notice and no actions.
 
 #include <QString>
@@ -51,6 +53,14 @@ public slots:
     bool toggleActive();
     /// Sets the selected user's password to the one entered twice.
     bool resetPassword();
+    /// Clears the failed sign-ins of the login selected in the failures list.
+    bool clearLockout();
+
+public:
+    /// Rows of the failed sign-ins list.
+    int lockoutCount() const;
+    /// Selects the failures row of @p login; false when it has none.
+    bool selectLockout(const QString& login);
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -64,6 +74,7 @@ private:
     void setMessage(const QString& text, bool error);
     QString roleLabel(Role role) const;
     std::optional<User> selectedUser() const;
+    void reloadLockouts();
 
     AppContext& m_context;
     std::vector<User> m_users;
@@ -74,6 +85,9 @@ private:
     QWidget* m_content = nullptr;
     QTableWidget* m_table = nullptr;
     QLabel* m_messageLabel = nullptr;
+    QGroupBox* m_lockoutBox = nullptr;
+    QTableWidget* m_lockouts = nullptr;
+    QPushButton* m_clearLockoutButton = nullptr;
 
     QGroupBox* m_addBox = nullptr;
     QLabel* m_loginLabel = nullptr;

@@ -19,6 +19,8 @@ add_library(softcpm_records STATIC
   SessionArchive.h SessionArchive.cpp
 )
 find_package(Threads REQUIRED)
+# PBKDF2-HMAC-SHA256 for the password hashes (Debian: libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # The session recorder's sample INSERTs use the SQLite API on Qt's own connection (Qt's
 # binding costs more than SQLite's insert); Qt's SQLite plugin links this same system library.
 find_package(SQLite3 REQUIRED)
@@ -29,4 +31,4 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_include_directories(softcpm_records PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(softcpm_records PUBLIC softcpm_core Qt6::Core Qt6::Sql
-  Qt6::Network Threads::Threads SQLite::SQLite3 PkgConfig::ZSTD PkgConfig::HDF5)
+  Qt6::Network Threads::Threads SQLite::SQLite3 OpenSSL::Crypto PkgConfig::ZSTD PkgConfig::HDF5)

@@ -421,8 +421,85 @@ User RecordStore::createFirstAdministrator(const QString& login, const QString& 
     return user;
 }
 
+namespace {
+
+/// The login name as counted and audited: what was typed, trimmed, cut to the longest valid
+/// login so that a huge input is not stored.
+QString attemptedLogin(const QString& login) { return login.trimmed().left(64); }
+
+struct FailureRow {
+    int failures = 0;
+    qint64 nextAttemptMs = 0;
+};
+
+std::optional<FailureRow> failureRow(Database& db, const QString& login) {
+    return selectOne<FailureRow>(
+        db, QStringLiteral("SELECT failures, next_attempt_ms FROM login_failures WHERE login = ?"),
+        {login},
+        [](const QSqlQuery& q) {
+            return FailureRow{q.value(0).toInt(), q.value(1).toLongLong()};
+        },
+        QCoreApplication::translate("softcpm::Records", "reading failed sign-ins"));
+}
+
+/// The audit row of a sign-in event: the acting "user" is the login tried (with its id when
+/// such a user exists).
+void auditLogin(Database& db, qint64 userId, const QString& login, const QString& field,
+                const QString& oldValue, const QString& newValue) {
+    User who;
+    who.id = userId;
+    who.login = login;
+    audit(db, who, QStringLiteral("login"), userId, field, oldValue, newValue);
+}
+
+}  // namespace
+
+qint64 RecordStore::loginDelayMs(int failures) {
+    if (failures < kLoginFailuresBeforeDelay) return 0;
+    const int doublings = std::min(failures - kLoginFailuresBeforeDelay, 15);
+    return std::min<qint64>(kMaxLoginDelayMs, qint64{1000} << doublings);
+}
+
 std::optional<User> RecordStore::authenticate(const QString& login, const QString& password) {
     const QString what = QCoreApplication::translate("softcpm::Records", "signing in");
+    const QString key = attemptedLogin(login);
+    const QString station = Database::stationName();
+
+    // A throttled login: take this attempt only when its wait is over, and claim the slot in
+    // the same statement (as if the attempt fails), so that parallel processes cannot try at
+    // once. A stored time further ahead than the longest wait (another station's clock) counts
+    // as over.
+    if (const std::optional<FailureRow> row = failureRow(m_db, key);
+        row && row->failures >= kLoginFailuresBeforeDelay) {
+        const qint64 now = QDateTime::currentMSecsSinceEpoch();
+        QSqlQuery claim = prepareSql(
+            m_db.sql(),
+            QStringLiteral("UPDATE login_failures SET next_attempt_ms = ? WHERE login = ? AND"
+                           " (next_attempt_ms <= ? OR next_attempt_ms > ?)"),
+            what);
+        claim.addBindValue(now + loginDelayMs(row->failures + 1));
+        claim.addBindValue(key);
+        claim.addBindValue(now);
+        claim.addBindValue(now + kMaxLoginDelayMs);
+        execPrepared(claim, what);
+        const bool claimed = claim.numRowsAffected() > 0;
+        claim.finish();
+        if (!claimed) {
+            const qint64 waitMs = std::clamp<qint64>(row->nextAttemptMs - now, 1, kMaxLoginDelayMs);
+            auditLogin(
+                m_db, 0, key, QStringLiteral("refused_waiting"), {},
+                QStringLiteral("%1 failures in a row; station %2").arg(row->failures).arg(station));
+            throw LoginThrottled(
+                QCoreApplication::translate("softcpm::Records",
+                                            "%n failed sign-in(s) in a row for \"%1\": the next "
+                                            "attempt is taken in %2 s.",
+                                            nullptr, row->failures)
+                    .arg(key)
+                    .arg((waitMs + 999) / 1000),
+                waitMs);
+        }
+    }
+
     QSqlQuery query =
         prepareSql(m_db.sql(),
                    QStringLiteral("SELECT %1, password_hash FROM users WHERE login = ?")
@@ -430,17 +507,133 @@ std::optional<User> RecordStore::authenticate(const QString& login, const QStrin
                    what);
     query.addBindValue(login.trimmed());
     execPrepared(query, what);
-    if (!query.next()) {
-        query.finish();
+    std::optional<User> user;
+    QString stored;
+    if (query.next()) {
+        user = userFromRow(query);
+        stored = query.value(5).toString();
+    }
+    query.finish();
+    bool matches = false;
+    if (user) {
+        matches = PasswordHasher::verify(password, stored);
+    } else {
         PasswordHasher::burnVerifyTime(password);
+    }
+    const qint64 userId = user ? user->id : 0;
+
+    if (!matches || !user->active) {
+        SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+        const std::optional<FailureRow> row = failureRow(m_db, key);
+        const int failures = (row ? row->failures : 0) + 1;
+        const qint64 delay = loginDelayMs(failures);
+        const qint64 next = delay > 0 ? QDateTime::currentMSecsSinceEpoch() + delay : 0;
+        QSqlQuery count = prepareSql(
+            m_db.sql(),
+            row ? QStringLiteral("UPDATE login_failures SET failures = ?, last_failure_at = ?,"
+                                 " station = ?, next_attempt_ms = ? WHERE login = ?")
+                : QStringLiteral("INSERT INTO login_failures (failures, last_failure_at, station,"
+                                 " next_attempt_ms, login) VALUES (?, ?, ?, ?, ?)"),
+            what);
+        count.addBindValue(failures);
+        count.addBindValue(nowText());
+        count.addBindValue(station);
+        count.addBindValue(next);
+        count.addBindValue(key);
+        execPrepared(count, what);
+        count.finish();
+        auditLogin(m_db, userId, key, QStringLiteral("failed"), {},
+                   QStringLiteral("failure %1 in a row; station %2").arg(failures).arg(station));
+        transaction.commit();
         return std::nullopt;
     }
-    const User user = userFromRow(query);
-    const QString stored = query.value(5).toString();
-    query.finish();
-    const bool matches = PasswordHasher::verify(password, stored);
-    if (!matches || !user.active) return std::nullopt;
+
+    const bool upgrade = PasswordHasher::needsUpgrade(stored);
+    // Slow: before the transaction, so that no write lock is held during the PBKDF2.
+    const QString upgraded = upgrade ? PasswordHasher::hash(password) : QString();
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    if (const std::optional<FailureRow> row = failureRow(m_db, key)) {
+        QSqlQuery reset = prepareSql(
+            m_db.sql(), QStringLiteral("DELETE FROM login_failures WHERE login = ?"), what);
+        reset.addBindValue(key);
+        execPrepared(reset, what);
+        reset.finish();
+        auditLogin(m_db, userId, key, QStringLiteral("failures_reset"),
+                   QStringLiteral("%1 failures in a row").arg(row->failures),
+                   QStringLiteral("signed in; station %1").arg(station));
+    }
+    if (upgrade) {
+        // Only if no one changed the password meanwhile.
+        QSqlQuery update = prepareSql(
+            m_db.sql(),
+            QStringLiteral("UPDATE users SET password_hash = ? WHERE id = ? AND password_hash = ?"),
+            what);
+        update.addBindValue(upgraded);
+        update.addBindValue(userId);
+        update.addBindValue(stored);
+        execPrepared(update, what);
+        const bool changed = update.numRowsAffected() > 0;
+        update.finish();
+        if (changed) {
+            auditLogin(m_db, userId, key, QStringLiteral("password_hash_iterations"),
+                       QString::number(PasswordHasher::storedIterations(stored)),
+                       QString::number(PasswordHasher::storedIterations(upgraded)));
+        }
+    }
+    transaction.commit();
     return user;
+}
+
+std::vector<LoginFailures> RecordStore::loginFailures(const User& actor) {
+    verifiedActor(m_db, actor, Role::Administrator,
+                  QCoreApplication::translate("softcpm::Records", "Reading failed sign-ins"));
+    const QString what = QCoreApplication::translate("softcpm::Records", "reading failed sign-ins");
+    QSqlQuery query = execSql(m_db.sql(),
+                              QStringLiteral("SELECT login, failures, last_failure_at, station,"
+                                             " next_attempt_ms FROM login_failures"
+                                             " ORDER BY last_failure_at DESC, login"),
+                              what);
+    std::vector<LoginFailures> out;
+    while (query.next()) {
+        LoginFailures f;
+        f.login = query.value(0).toString();
+        f.failures = query.value(1).toInt();
+        f.lastFailure = fromDbTimestamp(query.value(2).toString());
+        f.station = query.value(3).toString();
+        const qint64 next = query.value(4).toLongLong();
+        if (next > 0) f.nextAttempt = QDateTime::fromMSecsSinceEpoch(next, Qt::UTC);
+        out.push_back(f);
+    }
+    query.finish();
+    return out;
+}
+
+void RecordStore::clearLoginFailures(const User& actor, const QString& login) {
+    const User admin =
+        verifiedActor(m_db, actor, Role::Administrator,
+                      QCoreApplication::translate("softcpm::Records", "Clearing failed sign-ins"));
+    const QString what =
+        QCoreApplication::translate("softcpm::Records", "clearing failed sign-ins");
+    const QString key = attemptedLogin(login);
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    const std::optional<FailureRow> row = failureRow(m_db, key);
+    if (!row) {
+        throw InvalidRecord(QCoreApplication::translate("softcpm::Records",
+                                                        "\"%1\" has no failed sign-ins on record.")
+                                .arg(key));
+    }
+    QSqlQuery reset =
+        prepareSql(m_db.sql(), QStringLiteral("DELETE FROM login_failures WHERE login = ?"), what);
+    reset.addBindValue(key);
+    execPrepared(reset, what);
+    reset.finish();
+    const std::optional<qint64> userId = selectOne<qint64>(
+        m_db, QStringLiteral("SELECT id FROM users WHERE login = ?"), {key},
+        [](const QSqlQuery& q) { return q.value(0).toLongLong(); }, what);
+    audit(m_db, admin, QStringLiteral("login"), userId.value_or(0), QStringLiteral("unlocked"),
+          QStringLiteral("%1 failures in a row (%2)").arg(row->failures).arg(key),
+          QStringLiteral("0"));
+    transaction.commit();
 }
 
 User RecordStore::createUser(const User& actor, const QString& login, const QString& fullName,

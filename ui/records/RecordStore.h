@@ -31,8 +31,26 @@ public:
                                   const QString& password);
     /// The active user with these credentials, or nullopt (wrong login, wrong password or
     /// inactive: the same answer for all three). PBKDF2-HMAC-SHA256, per-user random salt,
-    /// >= 100000 iterations. Owner thread.
+    /// PasswordHasher::kIterations for new hashes; a hash made with fewer is verified at its own
+    /// count and replaced on success (audited). Every failure is audited (entity "login", the
+    /// login tried, the time and the station) and counted per login name in the database, so
+    /// that every process and station sees it; from kLoginFailuresBeforeDelay failures in a row
+    /// on, the next attempt for that login is taken only after loginDelayMs(): earlier ones
+    /// throw LoginThrottled without checking the password (audited too). A success resets the
+    /// count. Owner thread; blocks for the PBKDF2 (no sleeping: the caller waits).
     std::optional<User> authenticate(const QString& login, const QString& password);
+    /// Failed sign-ins in a row that start to delay the next attempt.
+    static constexpr int kLoginFailuresBeforeDelay = 5;
+    /// The longest wait between two attempts, ms.
+    static constexpr qint64 kMaxLoginDelayMs = 30000;
+    /// The wait before the next attempt after @p failures in a row: 0 below
+    /// kLoginFailuresBeforeDelay, then 1 s, 2 s, 4 s, ... up to kMaxLoginDelayMs. Any thread.
+    static qint64 loginDelayMs(int failures);
+    /// Logins with failed sign-ins in a row, most recent first. Administrator only.
+    std::vector<LoginFailures> loginFailures(const User& actor);
+    /// Clears the count (and the wait) of @p login. Administrator only; audited; InvalidRecord
+    /// when that login has no failures on record.
+    void clearLoginFailures(const User& actor, const QString& login);
     /// Administrator only. Throws InvalidRecord (duplicate login, bad field), PermissionDenied.
     User createUser(const User& actor, const QString& login, const QString& fullName, Role role,
                     const QString& password);

@@ -51,6 +51,27 @@ public:
     using RecordsError::RecordsError;
 };
 
+/// A sign-in refused without checking the password because this login failed too often in a
+/// row (RecordStore::authenticate); retryAfterMs says when the next attempt is taken.
+class LoginThrottled : public RecordsError {
+public:
+    LoginThrottled(const QString& message, qint64 retryAfterMs)
+        : RecordsError(message), m_retryAfterMs(retryAfterMs) {}
+    qint64 retryAfterMs() const { return m_retryAfterMs; }
+
+private:
+    qint64 m_retryAfterMs;
+};
+
+/// Failed sign-ins in a row for one login name (known or not), as an administrator sees them.
+struct LoginFailures {
+    QString login;
+    int failures = 0;       ///< in a row, since the last successful sign-in or unlock
+    QDateTime lastFailure;  ///< UTC
+    QString station;        ///< where the last one came from (Database::stationName())
+    QDateTime nextAttempt;  ///< UTC; the next attempt waits until then (invalid: no wait)
+};
+
 struct User {
     qint64 id = 0;
     QString login;     ///< unique, 1..64 characters [A-Za-z0-9._-]
@@ -135,7 +156,8 @@ struct AuditEntry {
     qint64 userId = 0;
     QString login;
     /// "patient", "prescription", "preset", "gain_set" (a named set, entityId = its id),
-    /// "gains" (a single change, entityId = session or 0), "calibration", "user"
+    /// "gains" (a single change, entityId = session or 0), "calibration", "user", "login" (a
+    /// failed or throttled sign-in, an unlock, a hash upgrade; entityId = the user or 0)
     QString entity;
     qint64 entityId = 0;
     QString field;     ///< which field, e.g. "name", "sigma"

@@ -156,6 +156,18 @@ void migrationSessionArchives(QSqlDatabase& db, bool postgres) {
            QCoreApplication::translate("softcpm::Records", "adding the session archives table"));
 }
 
+/// Version 5: failed sign-ins in a row per login name (RecordStore::authenticate), shared by
+/// every process and station on the database, so that no one can skip the wait.
+void migrationLoginFailures(QSqlDatabase& db, bool postgres) {
+    runAll(db, postgres,
+           {
+               "CREATE TABLE login_failures (login TEXT PRIMARY KEY,"
+               " failures INTEGER NOT NULL, last_failure_at TEXT NOT NULL,"
+               " station TEXT NOT NULL, next_attempt_ms BIGINT NOT NULL DEFAULT 0)",
+           },
+           QCoreApplication::translate("softcpm::Records", "adding the failed sign-ins table"));
+}
+
 bool tableExists(QSqlDatabase& db, bool postgres, const QString& table) {
     QSqlQuery query = prepareSql(
         db,
@@ -192,6 +204,7 @@ const std::vector<Migration>& schemaMigrations() {
          migrationPresetsAndLastSample},
         {2, QStringLiteral("samples as compressed blocks"), migrationSampleBlocks},
         {3, QStringLiteral("session archives"), migrationSessionArchives},
+        {4, QStringLiteral("failed sign-ins per login"), migrationLoginFailures},
     };
     return migrations;
 }
