@@ -32,6 +32,19 @@ QComboBox* makeRoleCombo(QWidget* parent) {
     return combo;
 }
 
+/// A read-only list whose rows are selected whole, one at a time.
+QTableWidget* makeRowTable(int columns, const char* name, QWidget* parent) {
+    auto* table = new QTableWidget(0, columns, parent);
+    table->setObjectName(QLatin1String(name));
+    table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table->setSelectionMode(QAbstractItemView::SingleSelection);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->verticalHeader()->setVisible(false);
+    table->horizontalHeader()->setStretchLastSection(true);
+    table->setTabKeyNavigation(false);
+    return table;
+}
+
 QLineEdit* makePasswordEdit(QWidget* parent) {
     auto* edit = new QLineEdit(parent);
     edit->setEchoMode(QLineEdit::Password);
@@ -65,14 +78,7 @@ void UsersPage::buildUi() {
     layout->setContentsMargins(0, 0, 0, 0);
 
     auto* left = new QVBoxLayout;
-    m_table = new QTableWidget(0, kColumnCount, m_content);
-    m_table->setObjectName(QStringLiteral("userList"));
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->verticalHeader()->setVisible(false);
-    m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->setTabKeyNavigation(false);
+    m_table = makeRowTable(kColumnCount, "userList", m_content);
     left->addWidget(m_table, 1);
     m_messageLabel = new QLabel(m_content);
     m_messageLabel->setObjectName(QStringLiteral("usersMessage"));
@@ -81,14 +87,7 @@ void UsersPage::buildUi() {
     left->addWidget(m_messageLabel);
     m_lockoutBox = new QGroupBox(m_content);
     auto* lockoutLayout = new QVBoxLayout(m_lockoutBox);
-    m_lockouts = new QTableWidget(0, 5, m_lockoutBox);
-    m_lockouts->setObjectName(QStringLiteral("lockoutList"));
-    m_lockouts->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_lockouts->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_lockouts->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_lockouts->verticalHeader()->setVisible(false);
-    m_lockouts->horizontalHeader()->setStretchLastSection(true);
-    m_lockouts->setTabKeyNavigation(false);
+    m_lockouts = makeRowTable(5, "lockoutList", m_lockoutBox);
     lockoutLayout->addWidget(m_lockouts);
     m_clearLockoutButton = new QPushButton(m_lockoutBox);
     m_clearLockoutButton->setObjectName(QStringLiteral("clearLockout"));

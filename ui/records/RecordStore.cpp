@@ -442,6 +442,14 @@ std::optional<FailureRow> failureRow(Database& db, const QString& login) {
         QCoreApplication::translate("softcpm::Records", "reading failed sign-ins"));
 }
 
+void deleteFailureRow(Database& db, const QString& login, const QString& what) {
+    QSqlQuery reset =
+        prepareSql(db.sql(), QStringLiteral("DELETE FROM login_failures WHERE login = ?"), what);
+    reset.addBindValue(login);
+    execPrepared(reset, what);
+    reset.finish();
+}
+
 /// The audit row of a sign-in event: the acting "user" is the login tried (with its id when
 /// such a user exists).
 void auditLogin(Database& db, qint64 userId, const QString& login, const QString& field,
@@ -553,11 +561,7 @@ std::optional<User> RecordStore::authenticate(const QString& login, const QStrin
     const QString upgraded = upgrade ? PasswordHasher::hash(password) : QString();
     SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
     if (const std::optional<FailureRow> row = failureRow(m_db, key)) {
-        QSqlQuery reset = prepareSql(
-            m_db.sql(), QStringLiteral("DELETE FROM login_failures WHERE login = ?"), what);
-        reset.addBindValue(key);
-        execPrepared(reset, what);
-        reset.finish();
+        deleteFailureRow(m_db, key, what);
         auditLogin(m_db, userId, key, QStringLiteral("failures_reset"),
                    QStringLiteral("%1 failures in a row").arg(row->failures),
                    QStringLiteral("signed in; station %1").arg(station));
@@ -622,11 +626,7 @@ void RecordStore::clearLoginFailures(const User& actor, const QString& login) {
                                                         "\"%1\" has no failed sign-ins on record.")
                                 .arg(key));
     }
-    QSqlQuery reset =
-        prepareSql(m_db.sql(), QStringLiteral("DELETE FROM login_failures WHERE login = ?"), what);
-    reset.addBindValue(key);
-    execPrepared(reset, what);
-    reset.finish();
+    deleteFailureRow(m_db, key, what);
     const std::optional<qint64> userId = selectOne<qint64>(
         m_db, QStringLiteral("SELECT id FROM users WHERE login = ?"), {key},
         [](const QSqlQuery& q) { return q.value(0).toLongLong(); }, what);
