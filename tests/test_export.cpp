@@ -653,6 +653,7 @@ TEST_F(Export, AdministratorArchivesAndRestoresFromTheCommandLine) {
               readAll(exported("samples.csv")))
         << "the restored samples are the recorded ones";
     setStart(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
+}
 
 // Failed sign-ins through the command line: counted in the database, so a new process waits
 // like the last one did; an administrator lists and clears them (issue 13, item 5).
