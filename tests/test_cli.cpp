@@ -291,9 +291,11 @@ TEST_F(Cli, ReproducePaperWritesTablesMetricsAndPlots) {
 
 namespace {
 
-// The HIL session's limits, measured 2026-12-17 under a libFuzzer run beside (load 10): the
-// longest tick with its Modbus round trip 10.2-10.9 ms against device_timeout_s 50 ms (4.6x);
-// 285-339 overruns in 16 s in all, never near 500 in a row (docs/engine.md).
+// The HIL session's limits, measured 2026-12-17 under load (load average 6-10): the longest
+// tick with its Modbus round trip was 10.2-10.9 ms in two runs against device_timeout_s 50 ms,
+// 285-339 overruns in 16 s in all; but 2 of 9 runs of the test still ended in device_timeout
+// (one with the HIL's watchdog reporting no valve write for 100 ms twice: the client stalled
+// > 100 ms despite SCHED_FIFO). Not yet deterministic under load (docs/engine.md).
 const char* const kSession = R"({
   "controller": {"type": "ASTFC"},
   "session": {"lower_deg": -15, "upper_deg": 15, "speed_deg_per_s": 15, "pause_lower_s": 0.3,
