@@ -293,7 +293,7 @@ namespace {
 
 // The HIL session's limits, measured 2026-12-17 under load (load average 6-10): the longest
 // tick with its Modbus round trip was 10.2-10.9 ms in two runs against device_timeout_s 50 ms,
-// 285-339 overruns in 16 s in all; but 2 of 9 runs of the test still ended in device_timeout
+// 285-339 overruns in 16 s in all; but 2 of 10 runs of the test still ended in device_timeout
 // (one with the HIL's watchdog reporting no valve write for 100 ms twice: the client stalled
 // > 100 ms despite SCHED_FIFO). Not yet deterministic under load (docs/engine.md).
 const char* const kSession = R"({
