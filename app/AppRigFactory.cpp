@@ -4,7 +4,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonObject>
-#include <QRegularExpression>
 #include <QStandardPaths>
 #include <stdexcept>
 
@@ -27,18 +26,6 @@ constexpr double kPeriodS = 0.001;
 
 QString tr(const char* text) { return QCoreApplication::translate("softcpm::AppRigFactory", text); }
 
-const QRegularExpression& modbusPattern() {
-    static const QRegularExpression re(QStringLiteral("^modbus://([^:/]+):(\\d{1,5})$"));
-    return re;
-}
-
-const QRegularExpression& comediPattern() {
-    static const QRegularExpression re(QStringLiteral("^comedi:(/dev/comedi\\d+)$"));
-    return re;
-}
-
-bool isSimSpec(const QString& spec) { return spec == QLatin1String("sim"); }
-
 /// The device config file, or the defaults when it does not exist yet. Throws InputError
 /// naming the file and key when it exists but is wrong.
 ComediDeviceConfig loadConfigOrDefault(const QString& path) {
@@ -52,16 +39,24 @@ QJsonObject calibrationJson(const ComediDeviceConfig& config) {
     return deviceConfigToJson(config).value(QStringLiteral("calibration")).toObject();
 }
 
-}  // namespace
-
-AppRigFactory::AppRigFactory(const QString& deviceSpec, const QString& deviceConfigPath)
-    : m_spec(deviceSpec),
-      m_configPath(deviceConfigPath.isEmpty() ? defaultDeviceConfigPath() : deviceConfigPath) {
-    const QString error = checkDeviceSpec(deviceSpec);
-    if (!error.isEmpty()) {
+DeviceSpec parseOrThrow(const QString& spec) {
+    QString error;
+    const std::optional<DeviceSpec> parsed = DeviceSpec::parse(spec, &error);
+    if (!parsed) {
         throw std::invalid_argument(error.toStdString());
     }
+    return *parsed;
 }
+
+}  // namespace
+
+AppRigFactory::AppRigFactory(const QString& deviceSpec, const QString& deviceConfigPath,
+                             ConfigFile configFile)
+    : m_spec(deviceSpec.trimmed()),
+      m_parsed(parseOrThrow(deviceSpec)),
+      m_configPath(deviceConfigPath.isEmpty() && configFile == ConfigFile::DefaultWhenEmpty
+                       ? defaultDeviceConfigPath()
+                       : deviceConfigPath) {}
 
 QString AppRigFactory::defaultDeviceConfigPath() {
     return QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation))
@@ -69,38 +64,24 @@ QString AppRigFactory::defaultDeviceConfigPath() {
 }
 
 QString AppRigFactory::checkDeviceSpec(const QString& spec) {
-    if (isSimSpec(spec) || comediPattern().match(spec).hasMatch()) {
-        return {};
-    }
-    if (const auto m = modbusPattern().match(spec); m.hasMatch()) {
-        const int port = m.captured(2).toInt();
-        if (port < 1 || port > 65535) {
-            return tr("Device '%1': the port must be between 1 and 65535.").arg(spec);
-        }
-        return {};
-    }
-    return tr("Device '%1': must be sim, modbus://HOST:PORT or comedi:/dev/comediN.").arg(spec);
+    QString error;
+    DeviceSpec::parse(spec, &error);
+    return error;
 }
 
-QString AppRigFactory::deviceName() const {
-    if (isSimSpec(m_spec)) {
-        return QStringLiteral("SIMULATION");
-    }
-    if (const auto m = modbusPattern().match(m_spec); m.hasMatch()) {
-        return QStringLiteral("Modbus %1:%2").arg(m.captured(1), m.captured(2));
-    }
-    if (const auto m = comediPattern().match(m_spec); m.hasMatch()) {
-        return QStringLiteral("Comedi %1").arg(m.captured(1));
-    }
-    return m_spec;
-}
+QString AppRigFactory::deviceName() const { return m_parsed.displayName(); }
 
-bool AppRigFactory::isSimulation() const { return isSimSpec(m_spec); }
+bool AppRigFactory::isSimulation() const { return m_parsed.isSimulation(); }
+
+bool AppRigFactory::needsRealTime() const {
+    return !m_parsed.isSimulation() || m_parsed.realTimeSimulation;
+}
 
 QString AppRigFactory::setDeviceSpec(const QString& spec) {
-    const QString error = checkDeviceSpec(spec);
-    if (error.isEmpty()) {
-        m_spec = spec;
+    QString error;
+    if (const std::optional<DeviceSpec> parsed = DeviceSpec::parse(spec, &error)) {
+        m_spec = spec.trimmed();
+        m_parsed = *parsed;
     }
     return error;
 }
@@ -117,6 +98,19 @@ std::unique_ptr<Controller> AppRigFactory::makeController(const QString& kind) c
     return softcpm::makeController(kind.toStdString());  // throws, listing the valid kinds
 }
 
+ModbusJointConfig AppRigFactory::modbusDeviceConfig() const {
+    ModbusJointConfig modbus = m_modbus;
+    modbus.host = m_parsed.host.toStdString();
+    modbus.port = m_parsed.port;
+    return modbus;
+}
+
+ComediDeviceConfig AppRigFactory::comediDeviceConfig() const {
+    ComediDeviceConfig config = loadConfigOrDefault(m_configPath);  // throws InputError
+    config.deviceFile = m_parsed.comediDevice.toStdString();
+    return config;
+}
+
 SessionRig AppRigFactory::makeRig(const SessionRequest& request) const {
     SessionRig rig;
     rig.controller = makeController(request.controllerKind);
@@ -128,37 +122,54 @@ SessionRig AppRigFactory::makeRig(const SessionRequest& request) const {
     }
 
     const CpmSessionConfig& c = request.session;
-    PlantParameters plant = referencePlantParameters();
-    if (isSimSpec(m_spec)) {
-        SimulatedJointConfig joint;
-        if (!applySimulatedPatient(request.simulatedPatient, joint.plant, joint.disturbance)) {
-            throw std::invalid_argument(
-                tr("Unknown simulated patient '%1'.").arg(request.simulatedPatient).toStdString());
+    PlantParameters plant =
+        request.simulatedPlant ? request.simulatedPlant->plant : referencePlantParameters();
+    switch (m_parsed.kind) {
+        case DeviceSpec::Kind::Simulation: {
+            SimulatedJointConfig joint;
+            if (request.simulatedPlant) {
+                joint.plant = request.simulatedPlant->plant;
+                joint.disturbance = request.simulatedPlant->disturbance;
+            } else if (!applySimulatedPatient(request.simulatedPatient, joint.plant,
+                                              joint.disturbance)) {
+                throw std::invalid_argument(tr("Unknown simulated patient '%1'.")
+                                                .arg(request.simulatedPatient)
+                                                .toStdString());
+            }
+            joint.seed = request.seed;
+            joint.samplePeriodS = kPeriodS;
+            joint.initialAngleDeg = c.restAngleDeg;
+            joint.nominalPressureBar = c.nominalPressureBar;
+            plant = joint.plant;
+            rig.device =
+                std::make_unique<DeviceHandle>(std::make_unique<SimulatedJointDevice>(joint));
+            break;
         }
-        joint.seed = request.seed;
-        joint.samplePeriodS = kPeriodS;
-        joint.initialAngleDeg = c.restAngleDeg;
-        joint.nominalPressureBar = c.nominalPressureBar;
-        plant = joint.plant;
-        rig.device = std::make_unique<DeviceHandle>(std::make_unique<SimulatedJointDevice>(joint));
-    } else if (const auto m = modbusPattern().match(m_spec); m.hasMatch()) {
-        ModbusJointConfig modbus;
-        modbus.host = m.captured(1).toStdString();
-        modbus.port = m.captured(2).toInt();
-        modbus.safePressureBar = c.nominalPressureBar;
-        rig.device = std::make_unique<DeviceHandle>(std::make_unique<ModbusJointDevice>(modbus));
-    } else if (const auto m = comediPattern().match(m_spec); m.hasMatch()) {
-        ComediDeviceConfig config = loadConfigOrDefault(m_configPath);  // throws InputError
-        config.deviceFile = m.captured(1).toStdString();
-        rig.calibration = calibrationJson(config);
-        rig.device = std::make_unique<DeviceHandle>(
-            std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>()));
-    } else {
-        throw std::invalid_argument(checkDeviceSpec(m_spec).toStdString());
+        case DeviceSpec::Kind::Modbus: {
+            ModbusJointConfig modbus = modbusDeviceConfig();
+            modbus.safePressureBar = c.nominalPressureBar;
+            rig.device =
+                std::make_unique<DeviceHandle>(std::make_unique<ModbusJointDevice>(modbus));
+            break;
+        }
+        case DeviceSpec::Kind::Comedi: {
+            const ComediDeviceConfig config = comediDeviceConfig();
+            if (!m_configPath.isEmpty()) {
+                rig.calibration = calibrationJson(config);
+            }
+            rig.device = std::make_unique<DeviceHandle>(
+                std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>()));
+            break;
+        }
     }
     rig.load = std::make_unique<MuscleLoadEstimator>(plant);
 
-    // As softcpm-cli session derives them from a scenario without a "supervisor" section.
+    if (request.supervisor) {
+        rig.limits = *request.supervisor;
+        return rig;
+    }
+    // As the session scenario reader derives them when the scenario has no "supervisor"
+    // section.
     SupervisorLimits& l = rig.limits;
     l.prescribedLowerDeg = c.prescribedLowerDeg;
     l.prescribedUpperDeg = c.prescribedUpperDeg;
@@ -169,22 +180,18 @@ SessionRig AppRigFactory::makeRig(const SessionRequest& request) const {
 }
 
 std::unique_ptr<DeviceHandle> AppRigFactory::makeCalibrationDevice() const {
-    if (isSimSpec(m_spec)) {
-        SimulatedJointConfig joint;
-        joint.samplePeriodS = kPeriodS;
-        return std::make_unique<DeviceHandle>(std::make_unique<SimulatedJointDevice>(joint));
-    }
-    if (const auto m = modbusPattern().match(m_spec); m.hasMatch()) {
-        ModbusJointConfig modbus;
-        modbus.host = m.captured(1).toStdString();
-        modbus.port = m.captured(2).toInt();
-        return std::make_unique<DeviceHandle>(std::make_unique<ModbusJointDevice>(modbus));
-    }
-    if (const auto m = comediPattern().match(m_spec); m.hasMatch()) {
-        ComediDeviceConfig config = loadConfigOrDefault(m_configPath);
-        config.deviceFile = m.captured(1).toStdString();
-        return std::make_unique<DeviceHandle>(
-            std::make_unique<ComediJointDevice>(config, std::make_unique<LibComediApi>()));
+    switch (m_parsed.kind) {
+        case DeviceSpec::Kind::Simulation: {
+            SimulatedJointConfig joint;
+            joint.samplePeriodS = kPeriodS;
+            return std::make_unique<DeviceHandle>(std::make_unique<SimulatedJointDevice>(joint));
+        }
+        case DeviceSpec::Kind::Modbus:
+            return std::make_unique<DeviceHandle>(
+                std::make_unique<ModbusJointDevice>(modbusDeviceConfig()));
+        case DeviceSpec::Kind::Comedi:
+            return std::make_unique<DeviceHandle>(std::make_unique<ComediJointDevice>(
+                comediDeviceConfig(), std::make_unique<LibComediApi>()));
     }
     throw std::invalid_argument(checkDeviceSpec(m_spec).toStdString());
 }
@@ -206,8 +213,8 @@ QString AppRigFactory::saveCalibration(const JointCalibration& calibration) {
         return tr("%1 cannot be read, so the calibration was not saved: %2")
             .arg(m_configPath, QString::fromStdString(e.what()));
     }
-    if (const auto m = comediPattern().match(m_spec); m.hasMatch()) {
-        config.deviceFile = m.captured(1).toStdString();
+    if (m_parsed.kind == DeviceSpec::Kind::Comedi) {
+        config.deviceFile = m_parsed.comediDevice.toStdString();
     }
     config.calibration = calibration;
     const QFileInfo info(m_configPath);

@@ -1,26 +1,35 @@
 #pragma once
 /// @file AppRigFactory.h
 /// The GUI's RigFactory: the only place of the GUI program that knows the concrete devices
-/// (simulated joint, Modbus TCP, Comedi), controllers and load estimator. Sessions are
-/// assembled as `softcpm-cli session` assembles them (app/SessionCommandLine.cpp).
+/// (simulated joint, Modbus TCP, Comedi), controllers and load estimator, for the GUI and for
+/// softcpm-cli session alike (both run their sessions through the SessionRunner).
 
 #include <QString>
 #include <QStringList>
 #include <memory>
 #include <optional>
 
-#include "ui/RigFactory.h"
+#include "devices/ComediJointDevice.h"
+#include "devices/ModbusJointDevice.h"
+#include "ui/session/DeviceSpec.h"
+#include "ui/session/RigFactory.h"
 
 namespace softcpm {
 
 class AppRigFactory final : public RigFactory {
 public:
-    /// @p deviceSpec "sim", "modbus://HOST:PORT" or "comedi:/dev/comediN"; throws
-    /// std::invalid_argument with a message for anything else. @p deviceConfigPath the device
-    /// config file (docs/comedi.md) holding the calibration; empty: defaultDeviceConfigPath().
-    /// GUI thread.
+    /// Where the Comedi device config comes from when no path is given.
+    enum class ConfigFile {
+        DefaultWhenEmpty,  ///< the GUI: defaultDeviceConfigPath()
+        AsGiven,           ///< softcpm-cli: --device-config or none (the defaults, no calibration)
+    };
+
+    /// @p deviceSpec as DeviceSpec parses it; throws std::invalid_argument with its message
+    /// for anything else. @p deviceConfigPath the device config file (docs/comedi.md) holding
+    /// the calibration. Owner thread.
     explicit AppRigFactory(const QString& deviceSpec = QStringLiteral("sim"),
-                           const QString& deviceConfigPath = QString());
+                           const QString& deviceConfigPath = QString(),
+                           ConfigFile configFile = ConfigFile::DefaultWhenEmpty);
 
     /// QStandardPaths::AppConfigLocation/device.json. Any thread after QCoreApplication.
     static QString defaultDeviceConfigPath();
@@ -31,6 +40,12 @@ public:
     bool isSimulation() const override;
     QString deviceSpec() const override { return m_spec; }
     QString setDeviceSpec(const QString& spec) override;
+    /// softcpm-cli: the Modbus settings of --device-config (host, port and safe pressure still
+    /// come from the spec and the session). Owner thread, before makeRig().
+    void setModbusConfig(const ModbusJointConfig& config) { m_modbus = config; }
+    /// True when sessions on this device run on the engine's real-time thread whatever the
+    /// shell asks ("sim-realtime" and every hardware device). Any thread.
+    bool needsRealTime() const;
 
     QStringList controllerKinds() const override;
     std::unique_ptr<Controller> makeController(const QString& kind) const override;
@@ -44,8 +59,15 @@ public:
     QString saveCalibration(const JointCalibration& calibration) override;
 
 private:
+    /// The device's settings with the spec's address or device file. Throws InputError for
+    /// a damaged device config file.
+    ModbusJointConfig modbusDeviceConfig() const;
+    ComediDeviceConfig comediDeviceConfig() const;
+
     QString m_spec;
+    DeviceSpec m_parsed;
     QString m_configPath;
+    ModbusJointConfig m_modbus;
 };
 
 }  // namespace softcpm

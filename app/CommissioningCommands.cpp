@@ -4,9 +4,9 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QRegularExpression>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "app/DeviceConfigFile.h"
 #include "app/GainsFile.h"
@@ -22,6 +22,7 @@
 #include "devices/SimulatedJointDevice.h"
 #include "ui/records/RecordTypes.h"
 #include "ui/records/SessionExport.h"
+#include "ui/session/DeviceSpec.h"
 
 namespace softcpm {
 
@@ -135,6 +136,11 @@ int identifyCommand(const QStringList& args) {
         outDir = o.value("--out");
         deviceConfigPath = o.value("--device-config");
         const QString spec = o.value("--device");
+        QString specError;
+        const std::optional<DeviceSpec> parsed = DeviceSpec::parse(spec, &specError);
+        if (!parsed) {
+            throw InputError(("--device: " + specError).toStdString());
+        }
         QJsonObject deviceFile;
         if (!deviceConfigPath.isEmpty()) {
             deviceFile = readJsonObjectFile(deviceConfigPath);
@@ -142,7 +148,7 @@ int identifyCommand(const QStringList& args) {
         }
         PlantParameters plant = referencePlantParameters();
         if (o.has("--plant")) {
-            if (spec != QLatin1String("sim")) {
+            if (!parsed->isSimulation()) {
                 throw InputError("--plant: only with --device sim (it sets the simulated machine)");
             }
             applyPlantFile(o.value("--plant"), plant);
@@ -167,40 +173,41 @@ int identifyCommand(const QStringList& args) {
         if (const std::string why = checkIdentificationRun(config); !why.empty()) {
             throw InputError("refused: " + why);
         }
-        static const QRegularExpression modbus(QStringLiteral("^modbus://([^:/]+):(\\d{1,5})$"));
-        static const QRegularExpression comedi(QStringLiteral("^comedi:(/dev/comedi\\d+)$"));
-        if (spec == QLatin1String("sim")) {
-            SimulatedJointConfig sc;
-            sc.plant = plant;
-            sc.nominalPressureBar = config.nominalPressureBar;
-            sc.initialAngleDeg = config.restAngleDeg;
-            device = std::make_unique<SimulatedJointDevice>(sc);
-        } else if (const auto m = modbus.match(spec); m.hasMatch()) {
-            ModbusJointConfig mc;
-            mc.host = m.captured(1).toStdString();
-            mc.port = m.captured(2).toInt();
-            mc.safePressureBar = config.nominalPressureBar;
-            device = std::make_unique<ModbusJointDevice>(mc);
-        } else if (const auto c = comedi.match(spec); c.hasMatch()) {
-            if (deviceConfigPath.isEmpty()) {
-                throw InputError(("refused: " + spec +
-                                  " is not calibrated: give its device file with --device-config "
-                                  "(calibrate it first, docs/comedi.md)")
-                                     .toStdString());
+        switch (parsed->kind) {
+            case DeviceSpec::Kind::Simulation: {
+                SimulatedJointConfig sc;
+                sc.plant = plant;
+                sc.nominalPressureBar = config.nominalPressureBar;
+                sc.initialAngleDeg = config.restAngleDeg;
+                device = std::make_unique<SimulatedJointDevice>(sc);
+                break;
             }
-            if (const QString missing = missingCalibration(deviceFile); !missing.isEmpty()) {
-                throw InputError(("refused: " + spec + " is not calibrated: " + deviceConfigPath +
-                                  " has no calibration for " + missing +
-                                  " (run the calibration wizard first, docs/comedi.md)")
-                                     .toStdString());
+            case DeviceSpec::Kind::Modbus: {
+                ModbusJointConfig mc;
+                mc.host = parsed->host.toStdString();
+                mc.port = parsed->port;
+                mc.safePressureBar = config.nominalPressureBar;
+                device = std::make_unique<ModbusJointDevice>(mc);
+                break;
             }
-            ComediDeviceConfig cc = deviceConfigFromJson(deviceFile, deviceConfigPath);
-            cc.deviceFile = c.captured(1).toStdString();
-            device = std::make_unique<ComediJointDevice>(cc, std::make_unique<LibComediApi>());
-        } else {
-            throw InputError(
-                ("--device " + spec + ": must be sim, modbus://HOST:PORT or comedi:/dev/comediN")
-                    .toStdString());
+            case DeviceSpec::Kind::Comedi: {
+                if (deviceConfigPath.isEmpty()) {
+                    throw InputError(("refused: " + spec +
+                                      " is not calibrated: give its device file with "
+                                      "--device-config (calibrate it first, docs/comedi.md)")
+                                         .toStdString());
+                }
+                if (const QString missing = missingCalibration(deviceFile); !missing.isEmpty()) {
+                    throw InputError(("refused: " + spec + " is not calibrated: " +
+                                      deviceConfigPath + " has no calibration for " + missing +
+                                      " (run the calibration wizard first, docs/comedi.md)")
+                                         .toStdString());
+                }
+                ComediDeviceConfig cc = deviceConfigFromJson(deviceFile, deviceConfigPath);
+                cc.deviceFile = parsed->comediDevice.toStdString();
+                device = std::make_unique<ComediJointDevice>(cc, std::make_unique<LibComediApi>());
+                break;
+            }
         }
         prepareOutputDir(outDir);
     } catch (const InputError& e) {

@@ -7,7 +7,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QRegularExpression>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,23 +15,21 @@
 #include <optional>
 #include <thread>
 
+#include "app/AppRigFactory.h"
 #include "app/DeviceConfigFile.h"
 #include "app/GainsFile.h"
 #include "app/JsonReader.h"
 #include "app/RecordsCommands.h"
 #include "app/RunOutputs.h"
 #include "app/Scenario.h"
-#include "core/ControllerFactory.h"
-#include "devices/ComediJointDevice.h"
 #include "devices/ControlEngine.h"
-#include "devices/ModbusJointDevice.h"
-#include "devices/MuscleLoadEstimator.h"
-#include "devices/SimulatedJointDevice.h"
 #include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionMetrics.h"
 #include "ui/records/SessionRecorder.h"
+#include "ui/session/DeviceSpec.h"
+#include "ui/session/SessionRunner.h"
 
 namespace softcpm {
 
@@ -304,67 +301,18 @@ ModbusJointConfig modbusConfig(const QString& deviceConfigPath, const Supervisor
     return c;
 }
 
-std::unique_ptr<JointDevice> makeModbusJointDevice(ModbusJointConfig c, const std::string& host,
-                                                   int port, double safePressureBar) {
-    c.host = host;
-    c.port = port;
-    c.safePressureBar = safePressureBar;
-    return std::make_unique<ModbusJointDevice>(c);
-}
-
-std::unique_ptr<JointDevice> makeComediJointDevice(const QString& devicePath,
-                                                   const QString& deviceConfigPath) {
-    ComediDeviceConfig c;
-    if (!deviceConfigPath.isEmpty()) {
-        c = loadDeviceConfig(deviceConfigPath);  // throws InputError naming file and key
+/// --device-config: checked here, before anything is written, so that a bad file is bad input
+/// (exit 2) naming the file and key. Throws InputError. Modbus: its settings go to @p factory.
+void applyDeviceConfig(const DeviceSpec& spec, const QString& deviceConfig,
+                       const SupervisorLimits& limits, AppRigFactory& factory) {
+    if (deviceConfig.isEmpty()) {
+        return;
     }
-    c.deviceFile = devicePath.toStdString();
-    return std::make_unique<ComediJointDevice>(c, std::make_unique<LibComediApi>());
-}
-
-struct DeviceBundle {
-    std::unique_ptr<JointDevice> device;
-    bool realTime = false;
-    QJsonObject calibration;  ///< the calibration in use ({} in simulation)
-};
-
-DeviceBundle createDevice(const QString& spec, const SessionScenario& s,
-                          const QString& deviceConfig) {
-    DeviceBundle b;
-    if (spec == QLatin1String("sim") || spec == QLatin1String("sim-realtime")) {
-        SimulatedJointConfig c;
-        c.plant = s.plant;
-        c.disturbance = s.disturbance;
-        c.seed = s.seed;
-        c.samplePeriodS = kPeriodS;
-        c.initialAngleDeg = s.session.restAngleDeg;
-        c.nominalPressureBar = s.session.nominalPressureBar;
-        b.device = std::make_unique<SimulatedJointDevice>(c);
-        b.realTime = spec == QLatin1String("sim-realtime");
-        return b;
+    if (spec.kind == DeviceSpec::Kind::Modbus) {
+        factory.setModbusConfig(modbusConfig(deviceConfig, limits));
+    } else if (spec.kind == DeviceSpec::Kind::Comedi) {
+        loadDeviceConfig(deviceConfig);  // the factory reads it again when it builds the rig
     }
-    static const QRegularExpression modbus(QStringLiteral("^modbus://([^:/]+):(\\d{1,5})$"));
-    if (const auto m = modbus.match(spec); m.hasMatch()) {
-        b.device = makeModbusJointDevice(modbusConfig(deviceConfig, s.supervisor),
-                                         m.captured(1).toStdString(), m.captured(2).toInt(),
-                                         s.session.nominalPressureBar);
-        b.realTime = true;
-        return b;
-    }
-    static const QRegularExpression comedi(QStringLiteral("^comedi:(/dev/comedi\\d+)$"));
-    if (const auto m = comedi.match(spec); m.hasMatch()) {
-        b.device = makeComediJointDevice(m.captured(1), deviceConfig);
-        if (!deviceConfig.isEmpty()) {
-            b.calibration = deviceConfigToJson(loadDeviceConfig(deviceConfig))
-                                .value(QStringLiteral("calibration"))
-                                .toObject();
-        }
-        b.realTime = true;
-        return b;
-    }
-    throw InputError(("--device " + spec +
-                      ": must be sim, sim-realtime, modbus://HOST:PORT or comedi:/dev/comediN")
-                         .toStdString());
 }
 
 /// Streams samples.csv as the samples are drained, so a long session needs no memory for its
@@ -485,7 +433,7 @@ int sessionCommand(const QStringList& args) {
     QString patientRecord;
     QString gainsPath;
     SessionScenario scenario;
-    DeviceBundle bundle;
+    std::optional<AppRigFactory> factory;
     std::optional<SessionRecords> records;
     const char* const usage =
         "usage: softcpm-cli session --device sim|sim-realtime|modbus://HOST:PORT|"
@@ -533,9 +481,15 @@ int sessionCommand(const QStringList& args) {
                 scenario.controllerParameters.push_back(std::move(p));
             }
         }
-        bundle = createDevice(deviceSpec, scenario, deviceConfig);
+        QString specError;
+        const std::optional<DeviceSpec> spec = DeviceSpec::parse(deviceSpec, &specError);
+        if (!spec) {
+            throw InputError(("--device: " + specError).toStdString());
+        }
+        factory.emplace(deviceSpec, deviceConfig, AppRigFactory::ConfigFile::AsGiven);
+        applyDeviceConfig(*spec, deviceConfig, scenario.supervisor, *factory);
         if (!dbText.isEmpty()) {
-            if (!bundle.device->isSimulation() && patientRecord.isEmpty()) {
+            if (!factory->isSimulation() && patientRecord.isEmpty()) {
                 throw InputError(("--patient RECORD_NUMBER: required for a session on a real "
                                   "device (" +
                                   deviceSpec + "); only a simulation may run without a patient")
@@ -574,7 +528,7 @@ int sessionCommand(const QStringList& args) {
     }
 
     const bool writeFiles = !outDir.isEmpty();
-    FaultInjectingDevice device(*bundle.device);
+    const bool realTime = factory->needsRealTime();
     std::vector<SessionEvent> events;
     std::vector<RecordedEvent> extraEvents;
     const QDir out(outDir);
@@ -593,8 +547,24 @@ int sessionCommand(const QStringList& args) {
                                     &writeError));
     };
 
-    std::string error;
-    if (!device.configure(&error) || !device.activate(&error)) {
+    // The one session runner (as the GUI's): rig, device, engine, record, recorder.
+    SessionRequest request;
+    request.session = scenario.session;
+    request.controllerKind = QString::fromStdString(scenario.controllerKind);
+    request.gains = scenario.controllerParameters;
+    request.seed = scenario.seed;
+    request.simulatedPlant = SimulatedPlant{scenario.plant, scenario.disturbance};
+    request.supervisor = scenario.supervisor;
+    SessionRunnerOptions options;
+    options.realTime = realTime;
+    options.cpu = cpu.isEmpty() ? -1 : cpu.toInt();
+    SessionRunner runner(*factory, options);
+    if (!runner.prepare(request)) {
+        if (runner.deviceError().empty()) {
+            std::fprintf(stderr, "softcpm-cli: %s\n", runner.error().toLocal8Bit().constData());
+            return 1;
+        }
+        const std::string& error = runner.deviceError();
         std::fprintf(stderr, "softcpm-cli: device %s: %s\n", deviceSpec.toLocal8Bit().constData(),
                      error.c_str());
         RecordedEvent failure;
@@ -608,60 +578,29 @@ int sessionCommand(const QStringList& args) {
         writeOutputs(QJsonObject{{QStringLiteral("error"), QString::fromStdString(error)}});
         return 1;
     }
-
-    Scenario controllerHolder;
-    controllerHolder.controllerKind = scenario.controllerKind;
-    controllerHolder.controllerParameters = scenario.controllerParameters;
-    auto controller = makeScenarioController(controllerHolder);
-    CpmSession session(scenario.session);
-    SafetySupervisor supervisor(scenario.supervisor);
-    MuscleLoadEstimator load(scenario.plant);
-    EngineConfig config;
-    config.periodS = kPeriodS;
-    config.cpu = cpu.isEmpty() ? -1 : cpu.toInt();
-    ControlEngine engine(device, *controller, session, supervisor, load, config);
-    engine.setFaultInjector(&device);
+    ControlEngine& engine = runner.engine();
+    const CpmSession& session = runner.session();
 
     // --db: the session is recorded exactly as the GUI records it. The recorder is the only
     // consumer of the logger and event rings; this loop then follows the GUI rings.
-    qint64 sessionId = 0;
-    std::unique_ptr<SessionRecorder> recorder;
+    std::optional<SessionRecordsTarget> target;
+    std::optional<RecordStore> store;
     if (records) {
-        SessionRecord record;
-        record.patientId = records->patient ? records->patient->id : 0;
-        record.userId = records->records.user.id;
-        record.device = QString::fromStdString(device.name());
-        record.simulation = device.isSimulation();
-        record.station = Database::stationName();
-        record.cpmSettings = cpmSettingsToJson(scenario.session);
-        record.controllerKind = QString::fromStdString(scenario.controllerKind);
-        record.gains = controllerGainsToJson(*controller);
-        record.calibration = bundle.calibration;
-        record.programVersion = QCoreApplication::applicationVersion();
-        try {
-            RecordStore store(*records->records.db);
-            sessionId = store.beginSession(records->records.user, record);
-        } catch (const RecordsError& e) {
-            device.deactivate();
-            return reportRecordsError(e);
-        }
-        recorder = std::make_unique<SessionRecorder>(records->records.db->location(), sessionId,
-                                                     engine.loggerRing(), engine.eventRing());
-        if (bundle.realTime) {
-            QString recorderError;
-            if (!recorder->start(&recorderError)) {
-                std::fprintf(stderr, "softcpm-cli: recording session %lld: %s\n",
-                             static_cast<long long>(sessionId),
-                             recorderError.toLocal8Bit().constData());
-                recorder.reset();
-                RecordStore(*records->records.db)
-                    .finishSession(sessionId, SessionStatus::Aborted, QJsonObject());
-                device.deactivate();
-                return 1;
-            }
-        }
+        store.emplace(*records->records.db);
+        target =
+            SessionRecordsTarget{&*store, records->records.db->location(), records->records.user,
+                                 records->patient ? records->patient->id : 0};
     }
-    const bool recording = recorder != nullptr;
+    if (!runner.start(target)) {
+        std::fprintf(stderr, "softcpm-cli: %s\n", runner.error().toLocal8Bit().constData());
+        return runner.startRefused() ? 2 : 1;
+    }
+    if (!runner.warning().isEmpty()) {
+        std::fprintf(stderr, "softcpm-cli: warning: %s\n",
+                     runner.warning().toLocal8Bit().constData());
+    }
+    const qint64 sessionId = runner.sessionId();
+    const bool recording = runner.recorder() != nullptr;
     if (recording) {
         std::printf("recording as session %lld in %s\n", static_cast<long long>(sessionId),
                     records->records.db->location().displayName().toLocal8Bit().constData());
@@ -678,8 +617,6 @@ int sessionCommand(const QStringList& args) {
     std::size_t nextCommand = 0;
     std::size_t nextFault = 0;
     SessionState lastState = SessionState::Idle;
-    bool recordingFailed = false;
-    QString recordingFailure;
     auto applyScript = [&](double t) {
         while (nextCommand < scenario.commands.size() &&
                scenario.commands[nextCommand].timeS <= t) {
@@ -710,22 +647,17 @@ int sessionCommand(const QStringList& args) {
             }
         }
     };
-    // A failed database write puts the session in its safe state; the cause is shown and,
-    // when the database still takes it, recorded as a note.
+    // A failed database write puts the session in its safe state (the runner posts the
+    // emergency stop and notes the cause in the record when the database still takes it).
     auto checkRecorder = [&] {
-        if (recording && !recordingFailed && recorder->failed()) {
-            recordingFailed = true;
-            recordingFailure = recorder->failure();
-            engine.post(SessionCommand::EmergencyStop);
+        if (runner.watchRecorder()) {
             std::fprintf(stderr, "softcpm-cli: recording failed: %s; emergency stop\n",
-                         recordingFailure.toLocal8Bit().constData());
+                         runner.recordingFailure().toLocal8Bit().constData());
         }
     };
     auto drainLogger = [&] {
         if (recording) {
-            if (!bundle.realTime) {
-                recorder->drainOnce();  // lock-step: one batch per 100 ticks = 100 ms
-            }
+            runner.drainRecorder();  // lock-step: one batch per 100 ticks = 100 ms
             checkRecorder();
             return;
         }
@@ -746,9 +678,7 @@ int sessionCommand(const QStringList& args) {
         return lastState == SessionState::Done || lastState == SessionState::SafeStop;
     };
 
-    engine.post(SessionCommand::Start);
-    std::string warning;
-    if (!bundle.realTime) {
+    if (!realTime) {
         const auto guiEvery = static_cast<std::uint64_t>(std::llround(kGuiDrainPeriodS / kPeriodS));
         for (std::uint64_t k = 0; engine.timeS() < maxDuration && !ended(); ++k) {
             applyScript(engine.timeS());
@@ -761,10 +691,6 @@ int sessionCommand(const QStringList& args) {
             }
         }
     } else {
-        engine.start(&warning);
-        if (!warning.empty()) {
-            std::fprintf(stderr, "softcpm-cli: warning: %s\n", warning.c_str());
-        }
         auto nextGui = std::chrono::steady_clock::now();
         while (engine.timeS() < maxDuration && !ended() && engine.isRunning()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -799,63 +725,50 @@ int sessionCommand(const QStringList& args) {
         cap.limit = maxDuration;
         cap.detail = capMessage;
         extraEvents.push_back(cap);
-        finishAtCap(engine, session, bundle.realTime, [&] {
+        finishAtCap(engine, session, realTime, [&] {
             drainGui();
             drainLogger();
         });
         drainGui();
         drainLogger();
     }
-    device.deactivate();
+    std::vector<SessionNote> notes;
+    if (!capMessage.isEmpty()) {
+        notes.push_back({extraEvents.back().timeS,
+                         QString::fromLatin1(eventKindName(EventKind::RunCapReached)), capMessage});
+    }
+    const SessionOutcome outcome = runner.finish(notes);
+    checkRecorder();  // a failure in the last batch
 
     const EngineStats st = engine.stats();
     int exitCode = lastState == SessionState::Done && capMessage.isEmpty() ? 0 : 1;
     QString recordSummary;
     if (recording) {
-        const RecorderStats rs = recorder->finish();
-        checkRecorder();
+        const RecorderStats& rs = outcome.recorderStats;
         logger.nextSequence = rs.samplesCommitted + rs.sequenceGaps;
         logger.gaps = rs.sequenceGaps;
         logger.highWater = rs.ringHighWater;
-        const SessionMetrics metrics = recorder->metrics();
-        const SessionStatus status =
-            recordingFailed ? SessionStatus::Aborted : sessionStatusFor(metrics, sc);
-        try {
-            RecordStore store(*records->records.db);
-            if (recordingFailed) {
-                try {
-                    store.addSessionNote(sessionId, engine.timeS(),
-                                         QStringLiteral("recording_failed"), recordingFailure);
-                } catch (const RecordsError&) {
-                    // The database that failed may refuse the note too; the cause is on stderr.
-                }
-            }
-            if (!capMessage.isEmpty()) {
-                store.addSessionNote(sessionId, extraEvents.back().timeS,
-                                     QString::fromLatin1(eventKindName(EventKind::RunCapReached)),
-                                     capMessage);
-            }
-            store.finishSession(sessionId, status, metrics.toJson());
-        } catch (const RecordsError& e) {
+        if (!outcome.closeError.isEmpty()) {
             std::fprintf(stderr, "softcpm-cli: closing session %lld: %s\n",
-                         static_cast<long long>(sessionId), e.what());
+                         static_cast<long long>(sessionId),
+                         outcome.closeError.toLocal8Bit().constData());
             exitCode = 1;
         }
-        if (recordingFailed) {
+        if (runner.recordingHasFailed()) {
             exitCode = 1;
         }
         recordSummary =
             QStringLiteral(
                 "recorded as session %1 (%2, %3 samples, %4 batches, ring high-water %5)")
                 .arg(sessionId)
-                .arg(sessionStatusName(status))
+                .arg(sessionStatusName(outcome.status))
                 .arg(rs.samplesCommitted)
                 .arg(rs.batches)
                 .arg(rs.ringHighWater);
     }
     const QJsonObject timing{
         {QStringLiteral("mode"),
-         bundle.realTime ? QStringLiteral("real_time") : QStringLiteral("lock_step")},
+         realTime ? QStringLiteral("real_time") : QStringLiteral("lock_step")},
         {QStringLiteral("ticks"), static_cast<double>(st.ticks)},
         {QStringLiteral("latency_p50_us"), st.latencyP50Us},
         {QStringLiteral("latency_p99_us"), st.latencyP99Us},
@@ -865,7 +778,7 @@ int sessionCommand(const QStringList& args) {
         {QStringLiteral("overruns"), static_cast<double>(st.overruns)},
         {QStringLiteral("missed_deadlines"), static_cast<double>(st.missedDeadlines)},
         {QStringLiteral("realtime_scheduling"), st.realtimeScheduling},
-        {QStringLiteral("ring_capacity"), static_cast<double>(config.ringCapacity)},
+        {QStringLiteral("ring_capacity"), static_cast<double>(runner.engineConfig().ringCapacity)},
         {QStringLiteral("samples_lost"),
          QJsonObject{
              {QStringLiteral("gui"), static_cast<double>(gui.gaps + st.ticks - gui.nextSequence)},
@@ -875,15 +788,13 @@ int sessionCommand(const QStringList& args) {
          QJsonObject{{QStringLiteral("gui"), static_cast<double>(gui.highWater)},
                      {QStringLiteral("logger"), static_cast<double>(logger.highWater)}}},
         {QStringLiteral("final_state"), QString::fromLatin1(sessionStateName(lastState))}};
-    if (recording) {
-        if (recordingFailed) {
-            RecordedEvent note;
-            note.timeS = engine.timeS();
-            note.kind = QStringLiteral("recording_failed");
-            note.value = note.limit = std::numeric_limits<double>::quiet_NaN();
-            note.detail = recordingFailure;
-            extraEvents.push_back(note);
-        }
+    if (runner.recordingHasFailed()) {
+        RecordedEvent note;
+        note.timeS = engine.timeS();
+        note.kind = QStringLiteral("recording_failed");
+        note.value = note.limit = std::numeric_limits<double>::quiet_NaN();
+        note.detail = runner.recordingFailure();
+        extraEvents.push_back(note);
     }
     if (!writeOutputs(timing)) {
         std::fprintf(stderr, "softcpm-cli: %s\n", writeError.toLocal8Bit().constData());

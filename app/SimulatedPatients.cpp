@@ -1,6 +1,6 @@
 #include "app/SimulatedPatients.h"
 
-#include "ui/RigFactory.h"
+#include "ui/session/RigFactory.h"
 
 namespace softcpm {
 

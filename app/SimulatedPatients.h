@@ -1,6 +1,6 @@
 #pragma once
 /// @file SimulatedPatients.h
-/// The simulated patients of training mode (ui/RigFactory.h kSimulatedPatients): each one
+/// The simulated patients of training mode (ui/session/RigFactory.h kSimulatedPatients): each one
 /// changes the reference plant and the disturbance so that a trainee meets the matching
 /// reaction of the machine (a heavy limb, a stiff joint, spastic bursts, steady resistance
 /// that reverse-on-load answers).

@@ -13,6 +13,16 @@ namespace {
 
 using namespace modbusmap;
 
+bool isIpv4(const std::string& host) {
+    in_addr address{};
+    return inet_pton(AF_INET, host.c_str(), &address) == 1;
+}
+
+bool isIpv6(const std::string& host) {
+    in6_addr address{};
+    return inet_pton(AF_INET6, host.c_str(), &address) == 1;
+}
+
 /// libmodbus takes timeouts as seconds + microseconds.
 void setTimeout(modbus_t* ctx, double seconds) {
     const auto us = static_cast<long long>(std::llround(seconds * 1e6));
@@ -50,17 +60,17 @@ ModbusJointDevice::~ModbusJointDevice() {
 std::string ModbusJointDevice::name() const { return "MODBUS " + endpoint(); }
 
 std::string ModbusJointDevice::endpoint() const {
-    return m_config.host + ":" + std::to_string(m_config.port);
+    const std::string port = std::to_string(m_config.port);
+    return isIpv6(m_config.host) ? "[" + m_config.host + "]:" + port : m_config.host + ":" + port;
 }
 
 bool ModbusJointDevice::configure(std::string* error) {
     const ModbusJointConfig& c = m_config;
     std::string problem;
-    in_addr address{};
     if (c.host.empty()) {
         problem = "host is empty (give the server's IPv4 address, e.g. 127.0.0.1)";
-    } else if (inet_pton(AF_INET, c.host.c_str(), &address) != 1) {
-        problem = "host '" + c.host + "' is not an IPv4 address (e.g. 192.168.0.10)";
+    } else if (!isIpv4(c.host) && !isIpv6(c.host)) {
+        problem = "host '" + c.host + "' is not an IPv4 or IPv6 address (e.g. 192.168.0.10, ::1)";
     } else if (c.port < 1 || c.port > 65535) {
         problem = "port " + std::to_string(c.port) + " is outside 1..65535";
     } else if (c.unitId < 0 || c.unitId > 255) {
@@ -99,7 +109,11 @@ bool ModbusJointDevice::configure(std::string* error) {
 }
 
 bool ModbusJointDevice::createContext(std::string* error) {
-    m_ctx = modbus_new_tcp(m_config.host.c_str(), m_config.port);
+    // libmodbus's IPv4 context for an IPv4 address (no name lookup); its protocol-independent
+    // one only for an IPv6 address, which getaddrinfo takes as a literal without a lookup.
+    m_ctx = isIpv6(m_config.host)
+                ? modbus_new_tcp_pi(m_config.host.c_str(), std::to_string(m_config.port).c_str())
+                : modbus_new_tcp(m_config.host.c_str(), m_config.port);
     if (m_ctx == nullptr) {
         recordSetupError(
             std::string("configure: cannot create a Modbus TCP context: ") + modbus_strerror(errno),

@@ -21,7 +21,7 @@ namespace softcpm {
 
 /// Where the server is and how strictly it is watched. Plain data.
 struct ModbusJointConfig {
-    std::string host = "127.0.0.1";  ///< IPv4 address of the server (no name lookup)
+    std::string host = "127.0.0.1";  ///< IPv4 or IPv6 address of the server (no name lookup)
     int port = 502;                  ///< 1..65535; 502 is the Modbus TCP standard port
     int unitId = 255;                ///< MBAP unit identifier (255: "not a gateway" in TCP)
     /// A reply slower than this is a timeout. At 1 kHz one transaction must fit in a period;
@@ -82,7 +82,7 @@ public:
     ModbusJointDevice(const ModbusJointDevice&) = delete;
     ModbusJointDevice& operator=(const ModbusJointDevice&) = delete;
 
-    /// "MODBUS host:port". Any thread.
+    /// "MODBUS host:port" ("MODBUS [::1]:1502" for IPv6). Any thread.
     std::string name() const override;
     /// True once activate() has found a server that flags itself as a simulator (softcpm-hil);
     /// a real module never sets that bit, so hardware is never shown as a simulation. Any thread.

@@ -119,6 +119,8 @@ if(SOFTCPM_WITH_QT)
   # SERIAL: paced lock-step against the wall clock and the writer thread's lag (< 100 ms to
   # hand over an audit).
   softcpm_add_test(test_recorder SERIAL SOURCES test_recorder.cpp LIBS softcpm_app)
+  # The one session runner of the GUI and the CLI, and the one device-spec parser (issue 10).
+  softcpm_add_test(test_session_runner SOURCES test_session_runner.cpp LIBS softcpm_app)
   softcpm_add_test(test_sample_schema SOURCES test_sample_schema.cpp LIBS softcpm_records)
   softcpm_add_test(test_sample_blocks SOURCES test_sample_blocks.cpp LIBS softcpm_records)
   softcpm_add_test(test_archive SOURCES test_archive.cpp LIBS softcpm_records)

@@ -93,11 +93,11 @@ private:
     QString m_name;
 };
 
-/// Inserts a therapist of its own (a PostgreSQL test database may hold others) and begins a
-/// simulated ASTFC session for it; returns the session id. Throws RecordsError.
-inline qint64 beginScratchSession(Database& db, const QString& programVersion) {
+/// Inserts a therapist of its own (a PostgreSQL test database may hold others) without the
+/// slow password hash and returns it. Throws RecordsError.
+inline User insertScratchTherapist(Database& db, const QString& name) {
     const QString login = QStringLiteral("%1-%2-%3")
-                              .arg(programVersion)
+                              .arg(name)
                               .arg(QDateTime::currentMSecsSinceEpoch())
                               .arg(QRandomGenerator::global()->generate());
     QSqlQuery q(db.sql());
@@ -105,7 +105,7 @@ inline qint64 beginScratchSession(Database& db, const QString& programVersion) {
         QStringLiteral("INSERT INTO users (login, full_name, role, password_hash, active, "
                        "created_at) VALUES (?, ?, ?, ?, 1, ?) RETURNING id"));
     q.addBindValue(login);
-    q.addBindValue(programVersion);
+    q.addBindValue(name);
     q.addBindValue(QStringLiteral("therapist"));
     q.addBindValue(QStringLiteral("pbkdf2-sha256$1$AA==$AA=="));
     q.addBindValue(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs));
@@ -115,9 +115,16 @@ inline qint64 beginScratchSession(Database& db, const QString& programVersion) {
     User actor;
     actor.id = q.value(0).toLongLong();
     actor.login = login;
-    actor.fullName = programVersion;
+    actor.fullName = name;
     actor.role = Role::Therapist;
-    q.finish();
+    actor.active = true;
+    return actor;
+}
+
+/// Begins a simulated ASTFC session for a therapist of its own; returns the session id.
+/// Throws RecordsError.
+inline qint64 beginScratchSession(Database& db, const QString& programVersion) {
+    const User actor = insertScratchTherapist(db, programVersion);
 
     SessionRecord r;
     r.device = QStringLiteral("SIMULATION");

@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "ui/RigFactory.h"
+#include "ui/session/RigFactory.h"
 
 namespace softcpm::test_support {
 

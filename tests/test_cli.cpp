@@ -2,6 +2,8 @@
 // file, the key and the allowed range, and writes nothing.
 #include <gtest/gtest.h>
 
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <array>
@@ -586,6 +588,36 @@ TEST_F(Cli, SessionOverModbusWithNothingListeningIsRefusedAndRecorded) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("refused"), std::string::npos) << r.output;
     EXPECT_NE(readFile(out / "events.csv").find("device_read_error"), std::string::npos);
+}
+
+TEST_F(Cli, SessionOverModbusTakesAnIpv6AddressAndTriesIt) {
+    // A socket bound on ::1 but not listening: the spec is accepted (not exit 2) and the
+    // connection to that address is refused, recorded as the device failure.
+    const int holder = ::socket(AF_INET6, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    ASSERT_GE(holder, 0);
+    sockaddr_in6 addr{};
+    addr.sin6_family = AF_INET6;
+    addr.sin6_addr = in6addr_loopback;
+    ASSERT_EQ(::bind(holder, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+    socklen_t length = sizeof addr;
+    ASSERT_EQ(::getsockname(holder, reinterpret_cast<sockaddr*>(&addr), &length), 0);
+    const std::string port = std::to_string(ntohs(addr.sin6_port));
+    const fs::path file = write("session.json", kSession);
+    const fs::path out = m_dir / "out";
+    const Result r = runCli("session --device modbus://[::1]:" + port + " --scenario " +
+                            file.string() + " --out " + out.string());
+    ::close(holder);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("[::1]:" + port), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("refused"), std::string::npos) << r.output;
+    EXPECT_NE(readFile(out / "events.csv").find("device_read_error"), std::string::npos);
+    // A bracketed address that is not IPv6 is bad input, refused before anything is written.
+    const fs::path bad = m_dir / "bad";
+    const Result refused = runCli("session --device modbus://[1.2.3.4]:502 --scenario " +
+                                  file.string() + " --out " + bad.string());
+    EXPECT_EQ(refused.exitCode, 2) << refused.output;
+    EXPECT_NE(refused.output.find("--device: Device"), std::string::npos) << refused.output;
+    EXPECT_FALSE(fs::exists(bad));
 }
 
 TEST_F(Cli, SessionOnAMissingComediCardFailsWithTheReasonRecorded) {

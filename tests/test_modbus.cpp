@@ -474,7 +474,7 @@ TEST(ModbusJointDevice, ConfigureRefusesBadSettingsNamingThem) {
         {[](ModbusJointConfig& c) { c.port = 0; }, "port 0 is outside 1..65535"},
         {[](ModbusJointConfig& c) { c.port = 70000; }, "port 70000 is outside 1..65535"},
         {[](ModbusJointConfig& c) { c.host.clear(); }, "host is empty"},
-        {[](ModbusJointConfig& c) { c.host = "localhost"; }, "not an IPv4 address"},
+        {[](ModbusJointConfig& c) { c.host = "localhost"; }, "not an IPv4 or IPv6 address"},
         {[](ModbusJointConfig& c) { c.responseTimeoutS = 0.0; }, "response timeout"},
         {[](ModbusJointConfig& c) { c.frozenTicks = -1; }, "frozen ticks"},
         {[](ModbusJointConfig& c) { c.watchdogTimeoutMs = 70000; }, "watchdog timeout"},
@@ -536,6 +536,33 @@ TEST(ModbusJointDevice, ConnectionRefusedNamesHostAndPort) {
     // Nothing to read from.
     JointReading reading;
     EXPECT_FALSE(device.read(reading));
+}
+
+TEST(ModbusJointDevice, AnIpv6AddressIsConnectedToAndNamedInBrackets) {
+    // As above on ::1: the device takes an IPv6 literal (DeviceSpec's modbus://[::1]:PORT)
+    // and really tries it; the refusal names the address the way the spec writes it.
+    const int holder = ::socket(AF_INET6, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    ASSERT_GE(holder, 0);
+    sockaddr_in6 addr{};
+    addr.sin6_family = AF_INET6;
+    addr.sin6_addr = in6addr_loopback;
+    addr.sin6_port = 0;
+    ASSERT_EQ(::bind(holder, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+    socklen_t length = sizeof addr;
+    ASSERT_EQ(::getsockname(holder, reinterpret_cast<sockaddr*>(&addr), &length), 0);
+    const int port = ntohs(addr.sin6_port);
+
+    ModbusJointConfig config;
+    config.host = "::1";
+    config.port = port;
+    ModbusJointDevice device(config);
+    EXPECT_EQ(device.name(), "MODBUS [::1]:" + std::to_string(port));
+    std::string error;
+    ASSERT_TRUE(device.configure(&error)) << error;
+    EXPECT_FALSE(device.activate(&error));
+    ::close(holder);
+    EXPECT_TRUE(contains(error, "[::1]:" + std::to_string(port))) << error;
+    EXPECT_TRUE(contains(error, "refused")) << error;
 }
 
 // --- against softcpm-hil --------------------------------------------------------------------

@@ -18,7 +18,7 @@
 #include "core/SafetySupervisor.h"
 #include "devices/ControlEngine.h"
 #include "devices/FaultInjectingDevice.h"
-#include "ui/RigFactory.h"
+#include "ui/session/RigFactory.h"
 
 using namespace softcpm;
 

@@ -575,17 +575,13 @@
         <source>ch.</source>
         <translation>Kan.</translation>
     </message>
+    <message>
+        <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
+        <translation>Gerät &quot;%1&quot;: verwenden Sie sim, sim-realtime, modbus://HOST:PORT (HOST ein Name, eine IPv4-Adresse oder eine IPv6-Adresse in Klammern wie [::1]; PORT 1 bis 65535) oder comedi:/dev/comediN.</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::AppRigFactory</name>
-    <message>
-        <source>Device &apos;%1&apos;: the port must be between 1 and 65535.</source>
-        <translation>Gerät &apos;%1&apos;: Der Port muss zwischen 1 und 65535 liegen.</translation>
-    </message>
-    <message>
-        <source>Device &apos;%1&apos;: must be sim, modbus://HOST:PORT or comedi:/dev/comediN.</source>
-        <translation>Gerät &apos;%1&apos;: muss sim, modbus://HOST:PORT oder comedi:/dev/comediN sein.</translation>
-    </message>
     <message>
         <source>Unknown simulated patient &apos;%1&apos;.</source>
         <translation>Unbekannter simulierter Patient &apos;%1&apos;.</translation>
@@ -964,6 +960,17 @@
     <message>
         <source>consequent C</source>
         <translation>Konklusion C</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::DeviceSpec</name>
+    <message>
+        <source>Device &quot;%1&quot;: [%2] is not an IPv6 address.</source>
+        <translation>Gerät &quot;%1&quot;: [%2] ist keine IPv6-Adresse.</translation>
+    </message>
+    <message>
+        <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
+        <translation>Gerät: Der Modbus-Port muss zwischen 1 und 65535 liegen (angegeben: %1).</translation>
     </message>
 </context>
 <context>
@@ -3088,22 +3095,6 @@
 <context>
     <name>softcpm::SessionHost</name>
     <message>
-        <source>Device configuration failed: %1</source>
-        <translation>Gerätekonfiguration fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>Device activation failed: %1</source>
-        <translation>Geräteaktivierung fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>The session cannot be recorded: %1</source>
-        <translation>Die Sitzung kann nicht aufgezeichnet werden: %1</translation>
-    </message>
-    <message>
-        <source>The control loop cannot start: %1</source>
-        <translation>Der Regelkreis kann nicht starten: %1</translation>
-    </message>
-    <message>
         <source>No session is running.</source>
         <translation>Es läuft keine Sitzung.</translation>
     </message>
@@ -3118,10 +3109,6 @@
     <message>
         <source>Recording failed: %1</source>
         <translation>Aufzeichnung fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>The session record could not be closed: %1</source>
-        <translation>Der Sitzungseintrag konnte nicht abgeschlossen werden: %1</translation>
     </message>
 </context>
 <context>
@@ -3253,6 +3240,33 @@
     <message>
         <source>not yet (%1)</source>
         <translation>noch nicht (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionRunner</name>
+    <message>
+        <source>Device configuration failed: %1</source>
+        <translation>Gerätekonfiguration fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Device activation failed: %1</source>
+        <translation>Geräteaktivierung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>No session is prepared.</source>
+        <translation>Es ist keine Sitzung vorbereitet.</translation>
+    </message>
+    <message>
+        <source>The session cannot be recorded: %1</source>
+        <translation>Die Sitzung kann nicht aufgezeichnet werden: %1</translation>
+    </message>
+    <message>
+        <source>The control loop cannot start: %1</source>
+        <translation>Der Regelkreis kann nicht starten: %1</translation>
+    </message>
+    <message>
+        <source>The session record could not be closed: %1</source>
+        <translation>Der Sitzungseintrag konnte nicht abgeschlossen werden: %1</translation>
     </message>
 </context>
 <context>
@@ -4177,14 +4191,6 @@
     <message>
         <source>The stored database location is invalid: %1</source>
         <translation>Der gespeicherte Datenbankort ist ungültig: %1</translation>
-    </message>
-    <message>
-        <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
-        <translation>Gerät: Der Modbus-Port muss zwischen 1 und 65535 liegen (angegeben: %1).</translation>
-    </message>
-    <message>
-        <source>Device: &quot;%1&quot; is not a device; use sim, modbus://HOST:PORT (port 1 to 65535) or comedi:/dev/comediN.</source>
-        <translation>Gerät: „%1“ ist kein Gerät; bitte sim, modbus://HOST:PORT (Port 1 bis 65535) oder comedi:/dev/comediN angeben.</translation>
     </message>
     <message>
         <source>Database file: give the path of the SQLite file.</source>

@@ -574,17 +574,13 @@
         <source>ch.</source>
         <translation>通道</translation>
     </message>
+    <message>
+        <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
+        <translation>裝置「%1」：請使用 sim、sim-realtime、modbus://HOST:PORT（HOST 為名稱、IPv4 位址或以方括號括住的 IPv6 位址，例如 [::1]；PORT 為 1 到 65535）或 comedi:/dev/comediN。</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::AppRigFactory</name>
-    <message>
-        <source>Device &apos;%1&apos;: the port must be between 1 and 65535.</source>
-        <translation>裝置「%1」：連接埠必須介於 1 到 65535 之間。</translation>
-    </message>
-    <message>
-        <source>Device &apos;%1&apos;: must be sim, modbus://HOST:PORT or comedi:/dev/comediN.</source>
-        <translation>裝置「%1」：必須為 sim、modbus://HOST:PORT 或 comedi:/dev/comediN。</translation>
-    </message>
     <message>
         <source>Unknown simulated patient &apos;%1&apos;.</source>
         <translation>未知的模擬病患「%1」。</translation>
@@ -963,6 +959,17 @@
     <message>
         <source>consequent C</source>
         <translation>後件 C</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::DeviceSpec</name>
+    <message>
+        <source>Device &quot;%1&quot;: [%2] is not an IPv6 address.</source>
+        <translation>裝置「%1」：[%2] 不是 IPv6 位址。</translation>
+    </message>
+    <message>
+        <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
+        <translation>裝置：Modbus 連接埠必須介於 1 至 65535（輸入為 %1）。</translation>
     </message>
 </context>
 <context>
@@ -3084,22 +3091,6 @@
 <context>
     <name>softcpm::SessionHost</name>
     <message>
-        <source>Device configuration failed: %1</source>
-        <translation>裝置設定失敗：%1</translation>
-    </message>
-    <message>
-        <source>Device activation failed: %1</source>
-        <translation>裝置啟動失敗：%1</translation>
-    </message>
-    <message>
-        <source>The session cannot be recorded: %1</source>
-        <translation>無法記錄此療程：%1</translation>
-    </message>
-    <message>
-        <source>The control loop cannot start: %1</source>
-        <translation>控制迴路無法啟動：%1</translation>
-    </message>
-    <message>
         <source>No session is running.</source>
         <translation>沒有執行中的療程。</translation>
     </message>
@@ -3114,10 +3105,6 @@
     <message>
         <source>Recording failed: %1</source>
         <translation>記錄失敗：%1</translation>
-    </message>
-    <message>
-        <source>The session record could not be closed: %1</source>
-        <translation>無法關閉療程紀錄：%1</translation>
     </message>
 </context>
 <context>
@@ -3249,6 +3236,33 @@
     <message>
         <source>not yet (%1)</source>
         <translation>尚未（%1）</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::SessionRunner</name>
+    <message>
+        <source>Device configuration failed: %1</source>
+        <translation>裝置設定失敗：%1</translation>
+    </message>
+    <message>
+        <source>Device activation failed: %1</source>
+        <translation>裝置啟動失敗：%1</translation>
+    </message>
+    <message>
+        <source>No session is prepared.</source>
+        <translation>沒有已準備好的療程。</translation>
+    </message>
+    <message>
+        <source>The session cannot be recorded: %1</source>
+        <translation>無法記錄此療程：%1</translation>
+    </message>
+    <message>
+        <source>The control loop cannot start: %1</source>
+        <translation>控制迴路無法啟動：%1</translation>
+    </message>
+    <message>
+        <source>The session record could not be closed: %1</source>
+        <translation>無法關閉療程紀錄：%1</translation>
     </message>
 </context>
 <context>
@@ -4168,14 +4182,6 @@
     <message>
         <source>The stored database location is invalid: %1</source>
         <translation>已儲存的資料庫位置無效：%1</translation>
-    </message>
-    <message>
-        <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
-        <translation>裝置：Modbus 連接埠必須介於 1 至 65535（輸入為 %1）。</translation>
-    </message>
-    <message>
-        <source>Device: &quot;%1&quot; is not a device; use sim, modbus://HOST:PORT (port 1 to 65535) or comedi:/dev/comediN.</source>
-        <translation>裝置：「%1」不是有效的裝置；請使用 sim、modbus://HOST:PORT（連接埠 1 至 65535）或 comedi:/dev/comediN。</translation>
     </message>
     <message>
         <source>Database file: give the path of the SQLite file.</source>

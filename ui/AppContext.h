@@ -14,7 +14,7 @@
 #include <memory>
 #include <optional>
 
-#include "ui/RigFactory.h"
+#include "ui/session/RigFactory.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/RecordTypes.h"

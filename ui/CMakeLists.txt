@@ -1,4 +1,5 @@
 add_subdirectory(records)
+add_subdirectory(session)
 
 # softcpm_ui: Qt Widgets and Qwt views. Knows interfaces (RigFactory, JointDevice, Controller),
 # not concrete devices.
@@ -9,7 +10,6 @@ add_library(softcpm_ui STATIC
   PlotPanel.h PlotPanel.cpp
   FaultText.h FaultText.cpp
   SessionReport.h SessionReport.cpp
-  RigFactory.h
   LanguageManager.h LanguageManager.cpp
   AppContext.h AppContext.cpp
   SessionHost.h SessionHost.cpp
@@ -32,5 +32,5 @@ add_library(softcpm_ui STATIC
   MainWindow.h MainWindow.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(softcpm_ui PUBLIC softcpm_records softcpm_devices softcpm_core Qt6::Widgets
+target_link_libraries(softcpm_ui PUBLIC softcpm_session softcpm_records softcpm_devices softcpm_core Qt6::Widgets
   Qt6::Svg Qwt::Qwt Threads::Threads)

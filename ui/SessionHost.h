@@ -1,11 +1,12 @@
 #pragma once
 /// @file SessionHost.h
-/// Runs the GUI's sessions on the ControlEngine: builds the rig through the RigFactory,
-/// configures and activates the device off the GUI thread, starts the engine's real-time
-/// thread (or lock-step virtual time for tests and screenshots), records the session through a
-/// SessionRecorder when a database is given, and feeds the GUI from the engine's GUI rings
-/// with a 30 Hz timer. Commands (pause, resume, stop, emergency stop, acknowledge), live gain
-/// changes and training faults are queued to the engine and applied at its next tick.
+/// The GUI's shell over the SessionRunner (ui/session/SessionRunner.h), which builds the rig,
+/// prepares the device off the GUI thread, records, starts and finishes the session exactly as
+/// for softcpm-cli session. The host adds what the GUI needs: it feeds the widgets from the
+/// engine's GUI rings with a 30 Hz timer (in lock-step virtual time for tests and screenshots
+/// it also steps the engine), sends the heartbeat, ends the session when the engine reaches
+/// Done or Idle again, and queues commands (pause, resume, stop, emergency stop, acknowledge),
+/// live gain changes and training faults to the engine, applied at its next tick.
 ///
 /// GUI thread only.
 
@@ -13,21 +14,18 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <string>
-#include <thread>
 #include <vector>
 
 #include "core/SafetyTypes.h"
 #include "devices/ControlEngine.h"
-#include "ui/RigFactory.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordTypes.h"
 #include "ui/records/SessionMetrics.h"
 #include "ui/records/SessionRecorder.h"
+#include "ui/session/RigFactory.h"
+#include "ui/session/SessionRunner.h"
 
 namespace softcpm {
 
@@ -112,20 +110,16 @@ signals:
     void frame();
 
 private:
-    struct Prepared;  // what the worker thread built
-    struct Active;    // one running session, in destruction order
-
-    void prepare(SessionRequest request);  // worker thread
-    void onPrepared();
+    void onPrepared(const QString& error);
     void failStart(const QString& reason);
     void refresh();
     void runLockStep(std::uint64_t ticks);
     void drainGui();
     void processFrame();
-    /// Stops the engine, closes the record (status from the metrics), deactivates the device.
+    /// Finishes the runner (engine stopped, record closed), takes the last samples and events.
     void endSession();
     bool post(SessionCommand command);
-    void joinWorker();
+    bool running() const { return m_runner && m_runner->isRunning(); }
 
     RigFactory& m_factory;
     SessionHostOptions m_options;
@@ -134,15 +128,12 @@ private:
     QTimer m_timer;
     QElapsedTimer m_wall;  // lock-step: wall time since the last frame
 
-    std::thread m_worker;
-    std::mutex m_preparedMutex;
-    std::unique_ptr<Prepared> m_prepared;  // guarded by m_preparedMutex
-
-    std::unique_ptr<Active> m_active;
+    /// This session's runner; kept after a failed start (it has closed everything) until the
+    /// next start, since it may be the sender of the signal being handled.
+    std::unique_ptr<SessionRunner> m_runner;
     HostPhase m_phase = HostPhase::Idle;
     SessionState m_state = SessionState::Idle;
     bool m_leftIdle = false;  // the session has been beyond Idle (so Idle again means ended)
-    bool m_recordingFailed = false;
     SessionRequest m_request;
     User m_user;
     qint64 m_patientId = 0;

@@ -11,7 +11,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "ui/RigFactory.h"
+#include "ui/session/RigFactory.h"
 #include "ui/records/RecordTypes.h"
 
 class QCheckBox;

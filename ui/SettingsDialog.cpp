@@ -12,7 +12,6 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QUrl>
@@ -23,6 +22,7 @@
 #include "ui/SessionHost.h"
 #include "ui/records/Database.h"
 #include "ui/records/PrivateFiles.h"
+#include "ui/session/DeviceSpec.h"
 
 namespace softcpm {
 
@@ -302,21 +302,9 @@ void SettingsDialog::showError(const QString& message) {
 }
 
 QString SettingsDialog::checkDeviceSpec(const QString& spec) {
-    const QString text = spec.trimmed();
-    if (text == QLatin1String("sim")) return {};
-    static const QRegularExpression comedi(QStringLiteral("^comedi:/dev/comedi\\d+$"));
-    if (comedi.match(text).hasMatch()) return {};
-    static const QRegularExpression modbus(
-        QStringLiteral("^modbus://([A-Za-z0-9][A-Za-z0-9.-]*|\\[[0-9A-Fa-f:.]+\\]):(\\d{1,5})$"));
-    const QRegularExpressionMatch match = modbus.match(text);
-    if (match.hasMatch()) {
-        const int port = match.captured(2).toInt();
-        if (port >= 1 && port <= 65535) return {};
-        return tr("Device: the Modbus port must be between 1 and 65535 (got %1).").arg(port);
-    }
-    return tr("Device: \"%1\" is not a device; use sim, modbus://HOST:PORT (port 1 to 65535) "
-              "or comedi:/dev/comediN.")
-        .arg(text);
+    QString error;
+    DeviceSpec::parse(spec, &error);  // the one parser, as softcpm-cli's and the factory's
+    return error;
 }
 
 QString SettingsDialog::locationText(QString* error) const {

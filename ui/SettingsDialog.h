@@ -46,9 +46,9 @@ public:
 
     SettingsDialog(AppContext& context, LanguageManager& languages, QWidget* parent = nullptr);
 
-    /// Empty when @p spec is "sim", "modbus://HOST:PORT" (port 1..65535) or
-    /// "comedi:/dev/comediN", else the reason (naming the field and the allowed forms).
-    /// Any thread.
+    /// Empty when @p spec is a device DeviceSpec parses ("sim", "modbus://HOST:PORT" with an
+    /// IPv6 host in brackets allowed, port 1..65535, "comedi:/dev/comediN"), else the reason
+    /// (naming the field and the allowed forms). Any thread.
     static QString checkDeviceSpec(const QString& spec);
 
     /// Validates and stores every field; false (the reason shown) when a field is invalid or

@@ -14,7 +14,7 @@
 #include <cmath>
 
 #include "ui/AppContext.h"
-#include "ui/RigFactory.h"
+#include "ui/session/RigFactory.h"
 #include "ui/SessionHost.h"
 
 namespace softcpm {

@@ -1,13 +1,15 @@
 #pragma once
 /// @file RigFactory.h
-/// What the GUI asks the app for: the concrete device, controller and load estimator of a
-/// session. The app (app/AppRigFactory) is the only place that knows the concrete types; the
+/// What the session runner (ui/session/SessionRunner.h), and through it the GUI and
+/// softcpm-cli session, asks the app for: the concrete device, controller and load estimator of
+/// a session. The app (app/AppRigFactory) is the only place that knows the concrete types; the
 /// ui sees this interface.
 
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +20,8 @@
 #include "devices/Calibration.h"
 #include "devices/DeviceHandle.h"
 #include "devices/LoadEstimator.h"
+#include "sim/Disturbance.h"
+#include "sim/PlantParameters.h"
 
 namespace softcpm {
 
@@ -31,8 +35,14 @@ namespace softcpm {
 inline const QStringList kSimulatedPatients = {"typical", "light",   "heavy",
                                                "stiff",   "spastic", "resisting"};
 
-/// One session as the GUI asks for it. Values validated by the setup page already (the engine
-/// validates again).
+/// A simulated joint given in full (a session scenario's plant and disturbance).
+struct SimulatedPlant {
+    PlantParameters plant = referencePlantParameters();
+    DisturbanceConfig disturbance;
+};
+
+/// One session as the GUI or softcpm-cli asks for it. Values validated by the setup page or
+/// the scenario reader already (the runner and the engine validate again).
 struct SessionRequest {
     CpmSessionConfig session;
     QString controllerKind = QStringLiteral("ASTFC");
@@ -42,6 +52,12 @@ struct SessionRequest {
     QString jointSide;    ///< "left" or "right" (recorded with the settings); empty: not given
     QString simulatedPatient = QStringLiteral("typical");  ///< one of kSimulatedPatients
     std::uint64_t seed = 1;
+    /// softcpm-cli: the scenario's plant and disturbance instead of simulatedPatient (and the
+    /// load estimator's model on any device). Unset: the simulated patient's.
+    std::optional<SimulatedPlant> simulatedPlant;
+    /// softcpm-cli: the scenario's supervisor section. Unset: the factory derives the limits
+    /// from the session and the machine.
+    std::optional<SupervisorLimits> supervisor;
 };
 
 /// The concrete parts of one session. The host owns them for the session's lifetime.
@@ -55,7 +71,8 @@ struct SessionRig {
     QJsonObject calibration;  ///< the calibration in use ({} in simulation)
 };
 
-/// Thread: the GUI thread, except makeRig(), which SessionHost may call on a worker thread.
+/// Thread: the owner's thread (the GUI thread), except makeRig(), which the SessionRunner calls
+/// on its worker thread.
 class RigFactory {
 public:
     virtual ~RigFactory() = default;
@@ -63,8 +80,8 @@ public:
     /// "SIMULATION" or the DAQ's name, e.g. "Comedi /dev/comedi0", "Modbus 10.0.0.5:502".
     virtual QString deviceName() const = 0;
     virtual bool isSimulation() const = 0;
-    /// The device as given on the command line or in the settings ("sim",
-    /// "modbus://HOST:PORT", "comedi:/dev/comediN").
+    /// The device as given on the command line or in the settings, in the forms DeviceSpec
+    /// parses ("sim", "modbus://HOST:PORT", "comedi:/dev/comediN").
     virtual QString deviceSpec() const = 0;
     /// Switches device (no session may be running). Empty when done, else why not.
     virtual QString setDeviceSpec(const QString& spec) = 0;
