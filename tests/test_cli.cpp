@@ -498,12 +498,25 @@ TEST_P(CliModbusFault, EndsInTheSafeStateWithTheCauseRecorded) {
     const ModbusFault mf = GetParam();
     HilProcess hil(mf.serverArgs);
     ASSERT_GT(hil.port(), 0);
-    const fs::path file = write("session.json", kSession);
+    // Only the late-reply case tests a timeout; the others test that their injected failure is
+    // named, so they run with a loaded PC's timeouts (docs/modbus-hil.md): with 5 ms replies a
+    // stall of this VM ended a run in device_reply_timeout before the injected exception.
+    std::string scenario = kSession;
+    std::string deviceConfig;
+    if (std::string(mf.name) != "replies_delayed") {
+        const std::string strict = "\"device_timeout_s\": 0.05";
+        scenario.replace(scenario.find(strict), strict.size(), "\"device_timeout_s\": 0.5");
+        const fs::path config = write("modbus.json", R"({"type": "modbus",
+            "response_timeout_ms": 200, "reconnect_attempts": 2, "reconnect_timeout_ms": 50})");
+        deviceConfig = " --device-config " + config.string();
+    }
+    const fs::path file = write("session.json", scenario);
     const fs::path out = m_dir / "out";
     const std::string command =
         std::string(SOFTCPM_CLI_PATH) +
         " session --device modbus://127.0.0.1:" + std::to_string(hil.port()) + " --scenario " +
-        file.string() + " --out " + out.string() + " > " + (m_dir / "log.txt").string() + " 2>&1";
+        file.string() + deviceConfig + " --out " + out.string() + " > " +
+        (m_dir / "log.txt").string() + " 2>&1";
     pid_t cli = fork();
     if (cli == 0) {
         execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
