@@ -18,6 +18,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/Hardening.cmake)
 
 # The fuzz build (its own build folder, scripts/fuzz.sh): everything instrumented for
 # libFuzzer's coverage, AddressSanitizer and UBSan (which stops at the first report).

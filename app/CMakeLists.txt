@@ -44,4 +44,5 @@ install(TARGETS softcpm-hil RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Desktop integration (cmake/Packaging.cmake has the rest of the packaging).
 install(FILES softcpm.desktop DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/applications)
+install(FILES org.softcpm.softcpm.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/metainfo)
 install(FILES softcpm.svg DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/icons/hicolor/scalable/apps)

@@ -15,16 +15,19 @@ endif()
 set(missing "")
 foreach(path IN ITEMS
     bin/softcpm bin/softcpm-cli bin/softcpm-hil
-    share/applications/softcpm.desktop
+    share/applications/softcpm.desktop share/metainfo/org.softcpm.softcpm.metainfo.xml
     share/icons/hicolor/scalable/apps/softcpm.svg
-    share/doc/softcpm/README.md share/doc/softcpm/LICENSE share/doc/softcpm/packaging.md)
+    share/doc/softcpm/README.md share/doc/softcpm/LICENSE share/doc/softcpm/copyright
+    share/doc/softcpm/changelog.gz share/doc/softcpm/docs/packaging.md
+    share/doc/softcpm/docs/screenshots/session-running.png
+    share/man/man1/softcpm.1.gz share/man/man1/softcpm-cli.1.gz share/man/man1/softcpm-hil.1.gz)
   if(NOT EXISTS "${PREFIX}/${path}")
     list(APPEND missing "${path}")
   endif()
 endforeach()
-file(GLOB qwt "${PREFIX}/lib/softcpm/libqwt*.so.*")
+file(GLOB qwt "${PREFIX}/lib/*/softcpm/libqwt*.so.*" "${PREFIX}/lib/softcpm/libqwt*.so.*")
 if(NOT qwt)
-  list(APPEND missing "lib/softcpm/libqwt*.so.*")
+  list(APPEND missing "lib/<triplet>/softcpm/libqwt*.so.*")
 endif()
 if(missing)
   message(FATAL_ERROR "missing from the installed tree: ${missing}")
@@ -52,7 +55,7 @@ if(at EQUAL -1)
 endif()
 execute_process(COMMAND ldd "${PREFIX}/bin/softcpm-cli" OUTPUT_VARIABLE ldd_out)
 string(REGEX MATCH "libqwt[^\n]*=> ([^ \n]*)" qwt_line "${ldd_out}")
-if(NOT CMAKE_MATCH_1 MATCHES "^${PREFIX}/bin/../lib/softcpm/|^${PREFIX}/lib/softcpm/")
+if(NOT CMAKE_MATCH_1 MATCHES "^${PREFIX}/bin/../lib/([^/]+/)?softcpm/|^${PREFIX}/lib/([^/]+/)?softcpm/")
   message(FATAL_ERROR "installed softcpm-cli does not load the bundled Qwt:\n${ldd_out}")
 endif()
 message(STATUS "installed tree in ${PREFIX} is complete; softcpm-cli runs with ${CMAKE_MATCH_1}")

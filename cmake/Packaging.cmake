@@ -1,17 +1,28 @@
 # Packaging: what `cmake --install` puts where, and the Debian package CPack builds from it.
 #
-#   bin/softcpm, bin/softcpm-cli, bin/softcpm-hil      RUNPATH $ORIGIN/../lib/softcpm
-#   lib/softcpm/libqwt.so.6.3*                         Qwt, bundled: Debian 12 has no Qwt for Qt 6
+#   bin/softcpm, bin/softcpm-cli, bin/softcpm-hil      RUNPATH $ORIGIN/../lib/<triplet>/softcpm
+#   lib/<triplet>/softcpm/libqwt.so.6.3*               Qwt, bundled: Debian 12 has no Qwt for Qt 6
 #   share/applications/softcpm.desktop
+#   share/metainfo/org.softcpm.softcpm.metainfo.xml    AppStream: what software centres show
 #   share/icons/hicolor/scalable/apps/softcpm.svg
-#   share/doc/softcpm/                                 README, licence, docs/*.md
+#   share/man/man1/softcpm*.1.gz                       generated from --help by help2man
+#   share/doc/softcpm/                                 README, licence, copyright, changelog.gz
+#   share/doc/softcpm/docs/                            docs/*.md with their screenshots and plots
 #
 # `cpack -G DEB` in the build directory writes softcpm_<version>_<arch>.deb; its Depends line
 # is computed by dpkg-shlibdeps from the installed binaries, with the bundled Qwt found as a
-# private library. docs/packaging.md has the steps.
+# private library. scripts/check-package.sh builds it and runs lintian, desktop-file-validate
+# and appstreamcli on it. docs/packaging.md has the steps.
 
-# Private to SoftCPM, so not the multiarch lib/<triplet> of GNUInstallDirs.
-set(SOFTCPM_PRIVATE_LIBDIR "lib/softcpm")
+# Private to SoftCPM: a folder of its own under the multiarch library folder (Debian's place
+# for private libraries; no ldconfig, which only looks at lib/ and lib/<triplet>/ themselves).
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set(SOFTCPM_PRIVATE_LIBDIR "lib/${CMAKE_LIBRARY_ARCHITECTURE}/softcpm")
+else()
+  set(SOFTCPM_PRIVATE_LIBDIR "lib/softcpm")
+endif()
+set(SOFTCPM_PACKAGE_MAINTAINER "SoftCPM maintainers <maintainers@softcpm.example.org>"
+    CACHE STRING "Maintainer of the Debian package: a name and an e-mail address")
 
 # --- the executables find the bundled Qwt next to them, wherever the tree is installed -------
 foreach(_softcpm_exe IN ITEMS softcpm softcpm-cli softcpm-hil)
@@ -30,16 +41,60 @@ if(Qwt_LIBRARY AND NOT Qwt_LIBRARY MATCHES "^/usr/")
   set(SOFTCPM_BUNDLED_QWT_DIR "${_softcpm_qwt_dir}")
 endif()
 
-# --- documentation ----------------------------------------------------------------------------
+# --- documentation: the docs with their images, copyright, changelog --------------------------
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/LICENSE"
+        "${PROJECT_SOURCE_DIR}/cmake/debian/copyright"
         DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/softcpm")
-file(GLOB _softcpm_docs "${PROJECT_SOURCE_DIR}/docs/*.md")
-install(FILES ${_softcpm_docs} DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/softcpm")
+# The documents with the screenshots and plots they show, laid out as in the repository, so
+# that every link of README.md and docs/*.md resolves.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/" DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/softcpm/docs"
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+# Debian's changelog of a native package: changelog.gz, compressed without a time stamp.
+set(_softcpm_changelog "${CMAKE_BINARY_DIR}/package/changelog")
+configure_file("${PROJECT_SOURCE_DIR}/cmake/debian/changelog" "${_softcpm_changelog}" COPYONLY)
+add_custom_command(OUTPUT "${_softcpm_changelog}.gz"
+  COMMAND gzip -9nf "${_softcpm_changelog}" -c > "${_softcpm_changelog}.gz"
+  DEPENDS "${_softcpm_changelog}" VERBATIM)
+add_custom_target(softcpm_changelog ALL DEPENDS "${_softcpm_changelog}.gz")
+install(FILES "${_softcpm_changelog}.gz" DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/softcpm")
+
+# --- man pages from --help (help2man, Debian package help2man) -------------------------------
+find_program(SOFTCPM_HELP2MAN help2man)
+if(SOFTCPM_HELP2MAN AND SOFTCPM_WITH_QT)
+  # The GUI's --help needs a QApplication and names the default database under HOME: a home of
+  # the build, written as ~ in the page.
+  set(_softcpm_man_home "${CMAKE_BINARY_DIR}/package/man-home")
+  set(_softcpm_man_pages "")
+  foreach(_softcpm_prog_name IN ITEMS
+      "softcpm|CPM rehabilitation control station (GUI)"
+      "softcpm-cli|run, record and export CPM sessions from the command line"
+      "softcpm-hil|the simulated PAM joint as a Modbus TCP device")
+    string(REPLACE "|" ";" _softcpm_pair "${_softcpm_prog_name}")
+    list(GET _softcpm_pair 0 _softcpm_prog)
+    list(GET _softcpm_pair 1 _softcpm_name)
+    set(_softcpm_page "${CMAKE_BINARY_DIR}/package/man/${_softcpm_prog}.1")
+    add_custom_command(OUTPUT "${_softcpm_page}.gz"
+      COMMAND "${CMAKE_COMMAND}" -E make_directory "${_softcpm_man_home}" "${CMAKE_BINARY_DIR}/package/man"
+      COMMAND "${CMAKE_COMMAND}" -E env QT_QPA_PLATFORM=offscreen "HOME=${_softcpm_man_home}"
+              "XDG_CONFIG_HOME=${_softcpm_man_home}/.config" "XDG_DATA_HOME=${_softcpm_man_home}/.local/share"
+              "${SOFTCPM_HELP2MAN}" --no-info --no-discard-stderr
+              "--version-string=${PROJECT_VERSION}" "--name=${_softcpm_name}"
+              "--output=${_softcpm_page}" "$<TARGET_FILE:${_softcpm_prog}>"
+      COMMAND sed -i "s|${_softcpm_man_home}|~|g" "${_softcpm_page}"
+      COMMAND gzip -9nf "${_softcpm_page}"
+      DEPENDS ${_softcpm_prog} VERBATIM)
+    list(APPEND _softcpm_man_pages "${_softcpm_page}.gz")
+  endforeach()
+  add_custom_target(softcpm_man_pages ALL DEPENDS ${_softcpm_man_pages})
+  install(FILES ${_softcpm_man_pages} DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
+else()
+  message(STATUS "help2man not found: no man pages (Debian: apt-get install help2man)")
+endif()
 
 # --- CPack: Debian package --------------------------------------------------------------------
 set(CPACK_PACKAGE_NAME "softcpm")
 set(CPACK_PACKAGE_VENDOR "SoftCPM team")
-set(CPACK_PACKAGE_CONTACT "SoftCPM team")
+set(CPACK_PACKAGE_CONTACT "${SOFTCPM_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 string(CONCAT CPACK_PACKAGE_DESCRIPTION
@@ -53,7 +108,7 @@ set(CPACK_GENERATOR "DEB")
 set(CPACK_STRIP_FILES ON)  # RelWithDebInfo binaries: the debug info stays in the build tree
 set(CPACK_DEBIAN_PACKAGE_NAME "softcpm")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_MAINTAINER "SoftCPM team")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${SOFTCPM_PACKAGE_MAINTAINER}")
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_PRIORITY "optional")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

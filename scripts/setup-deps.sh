@@ -31,6 +31,7 @@ packages=(
   clang libclang-rt-14-dev
   xvfb xauth
   poppler-utils
+  help2man lintian desktop-file-utils appstream
 )
 
 missing=()
