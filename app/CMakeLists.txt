@@ -40,6 +40,7 @@ install(TARGETS softcpm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(softcpm-hil hil_main.cpp HilServer.h HilServer.cpp)
 target_link_libraries(softcpm-hil PRIVATE softcpm_app)
+target_compile_definitions(softcpm-hil PRIVATE SOFTCPM_VERSION="${PROJECT_VERSION}")
 install(TARGETS softcpm-hil RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Desktop integration (cmake/Packaging.cmake has the rest of the packaging).

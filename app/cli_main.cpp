@@ -70,6 +70,7 @@ const char* const kUsage =
     "  restore --db DB --as ADMIN --file ARCHIVE          put an archived session's samples back\n"
     "  loadtest --db DB --stations N --minutes M          N stations recording at 1 kHz into one\n"
     "                                                     (scratch) database: lag, loss, load\n"
+    "  --help, --version                                  this text; the version\n"
     "exit codes: 0 ok, 1 run failed or ended by a fault, 2 bad input (nothing written)\n";
 
 /// The command's own exit code. May throw: main() turns that into exit 1 with the message.
@@ -150,6 +151,10 @@ int main(int argc, char* argv[]) {
     QCoreApplication::setOrganizationName(QStringLiteral("SoftCPM"));
     QCoreApplication::setApplicationName(QStringLiteral("SoftCPM"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
+    if (!args.isEmpty() && args.front() == QLatin1String("--version")) {
+        std::printf("softcpm-cli %s\n", SOFTCPM_VERSION);
+        return 0;
+    }
     if (args.isEmpty() || args.front() == QLatin1String("--help") ||
         args.front() == QLatin1String("-h")) {
         std::fputs(kUsage, args.isEmpty() ? stderr : stdout);

@@ -37,8 +37,8 @@
 #include "ui/SessionHost.h"
 #include "ui/SessionSetupPage.h"
 #include "ui/records/Database.h"
-#include "ui/records/PrivateFiles.h"
 #include "ui/records/MigrationProgress.h"
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 
 namespace {
@@ -221,14 +221,6 @@ int main(int argc, char* argv[]) {
     QApplication::setOrganizationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationName(QStringLiteral("SoftCPM"));
     QApplication::setApplicationVersion(QStringLiteral(SOFTCPM_VERSION));
-    {
-        const QSettings settings;
-        softcpm::makeSettingsFileOwnerOnly(settings);  // one of an older version was 0644
-    }
-    softcpm::installApplicationLog();
-    qInfo().noquote() << "SoftCPM" << QStringLiteral(SOFTCPM_VERSION) << "started, pid"
-                      << QCoreApplication::applicationPid();
-
     QCommandLineParser parser;
     parser.setApplicationDescription(
         QCoreApplication::translate("main", "SoftCPM control station."));
@@ -289,7 +281,16 @@ int main(int argc, char* argv[]) {
           &userOption, &screenshotOption, &afterOption, &screenshotsOption}) {
         parser.addOption(*o);
     }
-    parser.process(app);
+    parser.process(app);  // --help and --version print and exit here
+    // After the command line: --help and --version (help2man runs them at build time) write
+    // no settings file and start no log.
+    {
+        const QSettings settings;
+        softcpm::makeSettingsFileOwnerOnly(settings);  // one of an older version was 0644
+    }
+    softcpm::installApplicationLog();
+    qInfo().noquote() << "SoftCPM" << QStringLiteral(SOFTCPM_VERSION) << "started, pid"
+                      << QCoreApplication::applicationPid();
 
     const bool screenshots = parser.isSet(screenshotsOption);
     const bool interactive = !screenshots && !parser.isSet(screenshotOption);

@@ -18,6 +18,10 @@
 #include "app/JsonReader.h"
 #include "app/Scenario.h"
 
+#ifndef SOFTCPM_VERSION
+#define SOFTCPM_VERSION "unknown"
+#endif
+
 namespace {
 
 const char* const kUsage =
@@ -41,6 +45,7 @@ const char* const kUsage =
     "  --realtime-priority P    run the plant and the server at SCHED_FIFO priority P, 1..99,\n"
     "                           where permitted, else at normal priority (stderr says which)\n"
     "  --help                   this text\n"
+    "  --version                the version\n"
     "exit codes: 0 stopped by a signal, 1 could not serve (e.g. port in use), 2 bad arguments\n";
 
 std::atomic<softcpm::HilServer*> g_server{nullptr};
@@ -187,6 +192,10 @@ int main(int argc, char* argv[]) {
     // The machine starts at rest, horizontal, with the paper's p0.
     config.joint.initialAngleDeg = 0.0;
     config.joint.nominalPressureBar = 2.94;
+    if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
+        std::printf("softcpm-hil %s\n", SOFTCPM_VERSION);
+        return 0;
+    }
     try {
         if (!parseArguments(argc, argv, config)) {
             std::fputs(kUsage, stdout);

@@ -17,7 +17,7 @@ foreach(path IN ITEMS
     bin/softcpm bin/softcpm-cli bin/softcpm-hil
     share/applications/softcpm.desktop share/metainfo/org.softcpm.softcpm.metainfo.xml
     share/icons/hicolor/scalable/apps/softcpm.svg
-    share/doc/softcpm/README.md share/doc/softcpm/LICENSE share/doc/softcpm/copyright
+    share/doc/softcpm/README.md share/doc/softcpm/copyright
     share/doc/softcpm/changelog.gz share/doc/softcpm/docs/packaging.md
     share/doc/softcpm/docs/screenshots/session-running.png
     share/man/man1/softcpm.1.gz share/man/man1/softcpm-cli.1.gz share/man/man1/softcpm-hil.1.gz)

@@ -6,7 +6,7 @@
 #   share/metainfo/org.softcpm.softcpm.metainfo.xml    AppStream: what software centres show
 #   share/icons/hicolor/scalable/apps/softcpm.svg
 #   share/man/man1/softcpm*.1.gz                       generated from --help by help2man
-#   share/doc/softcpm/                                 README, licence, copyright, changelog.gz
+#   share/doc/softcpm/                                 README, copyright (DEP-5), changelog.gz
 #   share/doc/softcpm/docs/                            docs/*.md with their screenshots and plots
 #
 # `cpack -G DEB` in the build directory writes softcpm_<version>_<arch>.deb; its Depends line
@@ -41,9 +41,27 @@ if(Qwt_LIBRARY AND NOT Qwt_LIBRARY MATCHES "^/usr/")
   set(SOFTCPM_BUNDLED_QWT_DIR "${_softcpm_qwt_dir}")
 endif()
 
+# --- stripped like Debian's dh_strip: also without the compiler's .comment section -----------
+# Runs after the executables and Qwt are installed (CMP0082: in the order of the CMake files),
+# and only when stripping (cpack, `cmake --install --strip`).
+string(CONFIGURE [[
+  if(CMAKE_INSTALL_DO_STRIP)
+    file(GLOB _softcpm_elf_files
+      "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/bin/softcpm*"
+      "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/@SOFTCPM_PRIVATE_LIBDIR@/libqwt*.so.*.*")
+    foreach(_softcpm_elf IN LISTS _softcpm_elf_files)
+      if(NOT IS_SYMLINK "${_softcpm_elf}")
+        execute_process(COMMAND "@CMAKE_OBJCOPY@" --remove-section=.comment "${_softcpm_elf}"
+                        COMMAND_ERROR_IS_FATAL ANY)
+      endif()
+    endforeach()
+  endif()
+]] _softcpm_remove_comment @ONLY)
+install(CODE "${_softcpm_remove_comment}")
+
 # --- documentation: the docs with their images, copyright, changelog --------------------------
-install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/LICENSE"
-        "${PROJECT_SOURCE_DIR}/cmake/debian/copyright"
+# No separate LICENSE: Debian wants the licences in copyright only (lintian extra-license-file).
+install(FILES "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/cmake/debian/copyright"
         DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/softcpm")
 # The documents with the screenshots and plots they show, laid out as in the repository, so
 # that every link of README.md and docs/*.md resolves.
@@ -58,12 +76,14 @@ add_custom_command(OUTPUT "${_softcpm_changelog}.gz"
 add_custom_target(softcpm_changelog ALL DEPENDS "${_softcpm_changelog}.gz")
 install(FILES "${_softcpm_changelog}.gz" DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/doc/softcpm")
 
-# --- man pages from --help (help2man, Debian package help2man) -------------------------------
+# --- man pages from --help and --version (help2man, Debian package help2man) ------------------
 find_program(SOFTCPM_HELP2MAN help2man)
 if(SOFTCPM_HELP2MAN AND SOFTCPM_WITH_QT)
-  # The GUI's --help needs a QApplication and names the default database under HOME: a home of
-  # the build, written as ~ in the page.
-  set(_softcpm_man_home "${CMAKE_BINARY_DIR}/package/man-home")
+  # help2man reads stdout only (the GUI warns on stderr about XDG_RUNTIME_DIR). The GUI's
+  # --help needs a QApplication (offscreen) and names its default files under the home folder:
+  # HOME=~ makes the page say ~/.local/share/... instead of the builder's home.
+  set(_softcpm_man_dir "${CMAKE_BINARY_DIR}/package/man")
+  file(MAKE_DIRECTORY "${_softcpm_man_dir}")
   set(_softcpm_man_pages "")
   foreach(_softcpm_prog_name IN ITEMS
       "softcpm|CPM rehabilitation control station (GUI)"
@@ -72,17 +92,25 @@ if(SOFTCPM_HELP2MAN AND SOFTCPM_WITH_QT)
     string(REPLACE "|" ";" _softcpm_pair "${_softcpm_prog_name}")
     list(GET _softcpm_pair 0 _softcpm_prog)
     list(GET _softcpm_pair 1 _softcpm_name)
-    set(_softcpm_page "${CMAKE_BINARY_DIR}/package/man/${_softcpm_prog}.1")
+    set(_softcpm_page "${_softcpm_man_dir}/${_softcpm_prog}.1")
+    set(_softcpm_include_step "")
+    set(_softcpm_include_option "")
+    if(_softcpm_prog STREQUAL "softcpm-cli")
+      # Its usage is laid out in columns: kept as printed (cmake/HelpAsManSection.cmake).
+      set(_softcpm_include "${_softcpm_man_dir}/${_softcpm_prog}.h2m")
+      set(_softcpm_include_step COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:${_softcpm_prog}>"
+          "-DOUTPUT=${_softcpm_include}" -P "${PROJECT_SOURCE_DIR}/cmake/HelpAsManSection.cmake")
+      set(_softcpm_include_option "--include=${_softcpm_include}")
+    endif()
     add_custom_command(OUTPUT "${_softcpm_page}.gz"
-      COMMAND "${CMAKE_COMMAND}" -E make_directory "${_softcpm_man_home}" "${CMAKE_BINARY_DIR}/package/man"
-      COMMAND "${CMAKE_COMMAND}" -E env QT_QPA_PLATFORM=offscreen "HOME=${_softcpm_man_home}"
-              "XDG_CONFIG_HOME=${_softcpm_man_home}/.config" "XDG_DATA_HOME=${_softcpm_man_home}/.local/share"
-              "${SOFTCPM_HELP2MAN}" --no-info --no-discard-stderr
-              "--version-string=${PROJECT_VERSION}" "--name=${_softcpm_name}"
-              "--output=${_softcpm_page}" "$<TARGET_FILE:${_softcpm_prog}>"
-      COMMAND sed -i "s|${_softcpm_man_home}|~|g" "${_softcpm_page}"
+      ${_softcpm_include_step}
+      COMMAND "${CMAKE_COMMAND}" -E env QT_QPA_PLATFORM=offscreen HOME=~ --unset=XDG_DATA_HOME
+              --unset=XDG_CONFIG_HOME
+              "${SOFTCPM_HELP2MAN}" --no-info ${_softcpm_include_option}
+              "--name=${_softcpm_name}" "--output=${_softcpm_page}" "$<TARGET_FILE:${_softcpm_prog}>"
       COMMAND gzip -9nf "${_softcpm_page}"
-      DEPENDS ${_softcpm_prog} VERBATIM)
+      DEPENDS ${_softcpm_prog} "${PROJECT_SOURCE_DIR}/cmake/HelpAsManSection.cmake"
+      WORKING_DIRECTORY "${_softcpm_man_dir}" VERBATIM)
     list(APPEND _softcpm_man_pages "${_softcpm_page}.gz")
   endforeach()
   add_custom_target(softcpm_man_pages ALL DEPENDS ${_softcpm_man_pages})
@@ -97,11 +125,19 @@ set(CPACK_PACKAGE_VENDOR "SoftCPM team")
 set(CPACK_PACKAGE_CONTACT "${SOFTCPM_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# Lines of at most 80 columns (CPack indents each by one space); "." is an empty line.
 string(CONCAT CPACK_PACKAGE_DESCRIPTION
-  "SoftCPM runs continuous passive motion therapy on a one-joint rehabilitation machine driven "
-  "by two antagonistic pneumatic artificial muscles: the adaptive self-tuning fuzzy controller "
-  "at 1 kHz against a DAQ card, a Modbus TCP device or a simulated joint, live plots, patient "
-  "records and session logs.")
+  "SoftCPM runs continuous passive motion (CPM) therapy on a one-joint\n"
+  "rehabilitation machine driven by two antagonistic pneumatic artificial\n"
+  "muscles. An adaptive self-tuning fuzzy controller runs at 1 kHz against a\n"
+  "Comedi DAQ card, a Modbus TCP device or a simulated joint, under a safety\n"
+  "supervisor that ends every fault in a safe state.\n"
+  ".\n"
+  "The station plots angle, tracking error and muscle pressures live, keeps\n"
+  "patients, prescriptions, sessions and their 1 kHz logs in SQLite or\n"
+  "PostgreSQL with users, roles and an audit trail, and exports CSV, JSON and\n"
+  "PDF reports. It includes softcpm-cli for scripted sessions, evaluation and\n"
+  "commissioning, and softcpm-hil, the simulated joint as a Modbus TCP device.")
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_GENERATOR "DEB")

@@ -102,7 +102,10 @@ sed -i -E 's|^(\s*QWT_CONFIG\s*\+=\s*QwtDesigner)|#\1|;
            s|^(\s*QWT_CONFIG\s*\+=\s*QwtTests)|#\1|;
            s|^(\s*QWT_CONFIG\s*\+=\s*QwtOpenGL)|#\1|' "$conf"
 log "building Qwt (about 2 minutes on 2 cores)"
-qmake6 qwt.pro >/dev/null
+# Debian's hardening, as for SoftCPM's own code (cmake/Hardening.cmake): the package ships this
+# library, and lintian checks it.
+qmake6 qwt.pro "QMAKE_LFLAGS += -Wl,-z,relro -Wl,-z,now" \
+  "QMAKE_CXXFLAGS += -D_FORTIFY_SOURCE=2 -fstack-protector-strong" >/dev/null
 make -s -j"$(nproc)" >/dev/null
 $SUDO make -s install >/dev/null
 qwt_found || die "Qwt was built but not found in $QWT_PREFIX"

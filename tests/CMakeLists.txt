@@ -45,7 +45,8 @@ if(SOFTCPM_WITH_QT)
 
   # --- softcpm-cli end to end ------------------------------------------------------------
   softcpm_add_test(test_cli SERIAL SOURCES test_cli.cpp LIBS)
-  target_compile_definitions(test_cli PRIVATE SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
+  target_compile_definitions(test_cli PRIVATE SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>"
+    SOFTCPM_EXPECTED_VERSION="${PROJECT_VERSION}")
   add_dependencies(test_cli softcpm-cli)
 endif()
 

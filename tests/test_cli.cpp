@@ -26,8 +26,8 @@ struct Result {
     std::string output;  // stdout and stderr
 };
 
-Result runCli(const std::string& args) {
-    const std::string command = std::string(SOFTCPM_CLI_PATH) + " " + args + " 2>&1";
+Result runProgram(const std::string& program, const std::string& args) {
+    const std::string command = program + " " + args + " 2>&1";
     Result result{-1, {}};
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) {
@@ -41,6 +41,8 @@ Result runCli(const std::string& args) {
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
 }
+
+Result runCli(const std::string& args) { return runProgram(SOFTCPM_CLI_PATH, args); }
 
 std::string readFile(const fs::path& path) {
     std::ifstream in(path);
@@ -92,6 +94,20 @@ const char* const kValid = R"({
 })";
 
 }  // namespace
+
+// help2man builds the man pages from --help and --version (cmake/Packaging.cmake).
+TEST(CliPrograms, HelpAndVersionOfBothProgramsExit0WithTheProjectVersion) {
+    for (const std::string program : {SOFTCPM_CLI_PATH, SOFTCPM_HIL_PATH}) {
+        const std::string name = fs::path(program).filename().string();
+        const Result version = runProgram(program, "--version");
+        EXPECT_EQ(version.exitCode, 0) << version.output;
+        EXPECT_EQ(version.output, name + " " + SOFTCPM_EXPECTED_VERSION + "\n");
+        const Result help = runProgram(program, "--help");
+        EXPECT_EQ(help.exitCode, 0) << help.output;
+        EXPECT_NE(help.output.find("usage: " + name), std::string::npos) << help.output;
+        EXPECT_NE(help.output.find("--version"), std::string::npos) << help.output;
+    }
+}
 
 TEST_F(Cli, RunWritesSamplesAndMetrics) {
     const fs::path file = write("scenario.json", kValid);
