@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -681,7 +682,20 @@ TEST_F(Export, RepeatedFailedSignInsWaitAndAnAdministratorClearsThem) {
     const CliRun listed = cli({"user", "lockouts", "--db", db, "--as", "admin"}, adminPassword);
     EXPECT_EQ(listed.exitCode, 0) << listed.all().toStdString();
     EXPECT_TRUE(listed.out.contains(QStringLiteral("\nthea\t5\t"))) << listed.all().toStdString();
-    // A sixth attempt from a new process still waits for its turn.
+    // The fifth failure set a 1 s wait, which the listing above (a sign-in of its own, slow on a
+    // loaded machine) may outlast: a 5-run proof under load saw the sixth attempt find its wait
+    // over. The wait is moved 8 s ahead, as if the fifth failure had just happened, so that
+    // the sixth attempt (a new process) must wait for its turn.
+    {
+        auto records = Database::open(DatabaseLocation::parse(db));
+        QSqlQuery later(records->sql());
+        ASSERT_TRUE(later.prepare(
+            QStringLiteral("UPDATE login_failures SET next_attempt_ms = ? WHERE login = ?")));
+        later.addBindValue(QDateTime::currentMSecsSinceEpoch() + 8000);
+        later.addBindValue(QStringLiteral("thea"));
+        ASSERT_TRUE(later.exec());
+        ASSERT_EQ(later.numRowsAffected(), 1);
+    }
     const CliRun sixth = cli(asThea, QStringLiteral("wrong-password"));
     EXPECT_EQ(sixth.exitCode, 2);
     EXPECT_TRUE(sixth.err.contains(QStringLiteral("5 failed sign-in(s) in a row for \"thea\"")) &&

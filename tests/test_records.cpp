@@ -833,17 +833,22 @@ TEST_P(StoreTest, FailedLoginsAreAuditedCountedAndDelayed) {
     EXPECT_LE(std::abs(failures[0].lastFailure.secsTo(QDateTime::currentDateTimeUtc())), 60);
     ASSERT_TRUE(failures[0].nextAttempt.isValid());
     const qint64 waitMs = QDateTime::currentDateTimeUtc().msecsTo(failures[0].nextAttempt);
-    EXPECT_GT(waitMs, 0);
-    EXPECT_LE(waitMs, 1000);
+    EXPECT_LE(waitMs, 1000);  // at most the fifth failure's 1 s; less as time goes by
 
     // The next attempt comes too early: refused without looking at the password, the right one
-    // included, and audited; the count does not grow.
+    // included, and audited; the count does not grow. The wait is first moved 20 s ahead: on a
+    // loaded machine the 1 s may be over before this attempt (the longest wait, 30 s, is the
+    // bound beyond which a stored time counts as another station's clock).
+    QSqlQuery later(m_db->sql());
+    ASSERT_TRUE(later.exec(QStringLiteral("UPDATE login_failures SET next_attempt_ms = %1")
+                               .arg(QDateTime::currentMSecsSinceEpoch() + 20000)));
+    later.finish();
     try {
         m_store->authenticate("lena", "lena-password");
         ADD_FAILURE() << "a throttled login was let through";
     } catch (const LoginThrottled& e) {
-        EXPECT_GT(e.retryAfterMs(), 0);
-        EXPECT_LE(e.retryAfterMs(), 1000);
+        EXPECT_GT(e.retryAfterMs(), 10000);
+        EXPECT_LE(e.retryAfterMs(), 20000);
         EXPECT_TRUE(e.message().contains("lena")) << e.message().toStdString();
     }
     audit = loginAudit(m_db->sql());
@@ -855,13 +860,14 @@ TEST_P(StoreTest, FailedLoginsAreAuditedCountedAndDelayed) {
     QSqlQuery over(m_db->sql());
     ASSERT_TRUE(over.exec("UPDATE login_failures SET next_attempt_ms = 1"));
     over.finish();
+    const QDateTime beforeSixth = QDateTime::currentDateTimeUtc();
     EXPECT_FALSE(m_store->authenticate("lena", "wrong-password").has_value());
     failures = m_store->loginFailures(m_admin);
     EXPECT_EQ(failures[0].failures, 6);
-    const qint64 secondWait = QDateTime::currentDateTimeUtc().msecsTo(failures[0].nextAttempt);
-    EXPECT_GT(secondWait, 1000);
-    EXPECT_LE(secondWait, 2000);
-    EXPECT_THROW(m_store->authenticate("lena", "lena-password"), LoginThrottled);
+    // Scheduled 2 s after the failure (not 1 s, not 4 s), whatever time the call itself took.
+    const qint64 secondWait = beforeSixth.msecsTo(failures[0].nextAttempt);
+    EXPECT_GE(secondWait, 2000);
+    EXPECT_LT(secondWait, 4000);
 
     // Other logins are not affected; an unknown login is counted under its name.
     EXPECT_TRUE(m_store->authenticate("admin", kPassword).has_value());
