@@ -20,6 +20,7 @@
 #include "ui/records/SessionArchive.h"
 #include "ui/records/SessionExport.h"
 #include "ui/records/SessionHdf5Export.h"
+#include "ui/records/TherapyPlan.h"
 
 namespace softcpm {
 
@@ -447,6 +448,194 @@ int patientCommand(const QStringList& args) {
             prescription.maxSpeedDegPerS, prescription.sessionMinutes,
             prescription.validFrom.toString(Qt::ISODate).toUtf8().constData());
         return 0;
+    });
+}
+
+namespace {
+
+const QString kPatientOption = QStringLiteral("--patient");
+const QString kPrescriptionOption = QStringLiteral("--prescription");
+
+/// --patient R [--prescription ID]: the patient and the prescription meant (the current one
+/// unless --prescription names one of the patient's).
+std::pair<Patient, Prescription> planPrescription(RecordStore& store, const Options& o) {
+    const Patient patient = requirePatient(
+        store, o.required(kPatientOption, QStringLiteral("the patient's record number")),
+        kPatientOption);
+    if (o.has(kPrescriptionOption)) {
+        bool ok = false;
+        const qint64 id = o.value(kPrescriptionOption).toLongLong(&ok);
+        const std::optional<Prescription> rx =
+            ok && id > 0 ? store.prescription(id) : std::optional<Prescription>();
+        if (!rx || rx->patientId != patient.id) {
+            throw InputError(text(QStringLiteral("--prescription %1: not a prescription of "
+                                                 "patient %2 (see softcpm-cli plan show)")
+                                      .arg(o.value(kPrescriptionOption), patient.recordNumber)));
+        }
+        return {patient, *rx};
+    }
+    const std::optional<Prescription> rx = store.currentPrescription(patient.id);
+    if (!rx) {
+        throw InputError(text(QStringLiteral("--patient %1: has no prescription valid today")
+                                  .arg(patient.recordNumber)));
+    }
+    return {patient, *rx};
+}
+
+QByteArray settingsText(const PlanSettings& s) {
+    return QStringLiteral("%1 .. %2 deg, %3 deg/s")
+        .arg(s.lowerDeg, 0, 'f', 1)
+        .arg(s.upperDeg, 0, 'f', 1)
+        .arg(s.speedDegPerS, 0, 'f', 1)
+        .toUtf8();
+}
+
+void printProposal(const PlanProposal& p) {
+    std::printf(
+        "plan %lld step %d of %d (%s%s%s): %s\n", static_cast<long long>(p.planId), p.step, p.steps,
+        p.basis.toUtf8().constData(),
+        p.basedOnSessionId != 0
+            ? QStringLiteral(", from session %1").arg(p.basedOnSessionId).toUtf8().constData()
+            : "",
+        p.holdReasons.isEmpty()
+            ? ""
+            : (QStringLiteral(": ") + p.holdReasons.join(QLatin1String(", "))).toUtf8().constData(),
+        settingsText(p.settings).constData());
+}
+
+int planSet(const QStringList& args, const QString& usage) {
+    const QStringList numbers{QStringLiteral("--start-lower"), QStringLiteral("--start-upper"),
+                              QStringLiteral("--start-speed"), QStringLiteral("--goal-lower"),
+                              QStringLiteral("--goal-upper"),  QStringLiteral("--goal-speed"),
+                              QStringLiteral("--range-step"),  QStringLiteral("--speed-step")};
+    QStringList values{kDb, kAs, kUser, kPatientOption, kPrescriptionOption};
+    values << numbers;
+    const Options o(
+        args, values,
+        {QStringLiteral("--no-hold-on-reverse"), QStringLiteral("--no-hold-on-patient-stop"),
+         QStringLiteral("--no-hold-on-incomplete")},
+        usage);
+    // Every value is checked before the database is opened.
+    TherapyPlan plan;
+    plan.startLowerDeg = o.number(QStringLiteral("--start-lower"), -40, 40, QStringLiteral("deg"));
+    plan.startUpperDeg = o.number(QStringLiteral("--start-upper"), -40, 40, QStringLiteral("deg"));
+    plan.startSpeedDegPerS =
+        o.number(QStringLiteral("--start-speed"), 0.5, 60, QStringLiteral("deg/s"));
+    plan.goalLowerDeg = o.number(QStringLiteral("--goal-lower"), -40, 40, QStringLiteral("deg"));
+    plan.goalUpperDeg = o.number(QStringLiteral("--goal-upper"), -40, 40, QStringLiteral("deg"));
+    plan.goalSpeedDegPerS =
+        o.number(QStringLiteral("--goal-speed"), 0.5, 60, QStringLiteral("deg/s"));
+    plan.rangeStepDeg = o.number(QStringLiteral("--range-step"), 0, 20, QStringLiteral("deg"));
+    plan.speedStepDegPerS =
+        o.number(QStringLiteral("--speed-step"), 0, 20, QStringLiteral("deg/s"));
+    plan.holdOnReverseOnLoad = !o.flag(QStringLiteral("--no-hold-on-reverse"));
+    plan.holdOnPatientStop = !o.flag(QStringLiteral("--no-hold-on-patient-stop"));
+    plan.holdOnIncomplete = !o.flag(QStringLiteral("--no-hold-on-incomplete"));
+    CliRecords records =
+        openRecordsAs(o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")),
+                      o.login(), o.loginOption());
+    RecordStore store(*records.db);
+    const auto [patient, rx] = planPrescription(store, o);
+    plan.prescriptionId = rx.id;
+    const qint64 id = store.setTherapyPlan(records.user, plan);  // InvalidRecord: exit 2
+    std::printf(
+        "plan %lld of prescription %lld (patient %s): start %s, goal %s, %g deg and %g deg/s a "
+        "session\n",
+        static_cast<long long>(id), static_cast<long long>(rx.id),
+        patient.recordNumber.toUtf8().constData(),
+        settingsText({plan.startLowerDeg, plan.startUpperDeg, plan.startSpeedDegPerS}).constData(),
+        settingsText({plan.goalLowerDeg, plan.goalUpperDeg, plan.goalSpeedDegPerS}).constData(),
+        plan.rangeStepDeg, plan.speedStepDegPerS);
+    return 0;
+}
+
+int planShow(const QStringList& args, const QString& usage) {
+    const Options o(args, {kDb, kAs, kUser, kPatientOption, kPrescriptionOption}, {}, usage);
+    CliRecords records =
+        openRecordsAs(o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")),
+                      o.login(), o.loginOption());
+    RecordStore store(*records.db);
+    const auto [patient, rx] = planPrescription(store, o);
+    const std::optional<TherapyPlan> plan = store.therapyPlan(rx.id);
+    if (!plan) {
+        std::printf("prescription %lld (patient %s) has no plan\n", static_cast<long long>(rx.id),
+                    patient.recordNumber.toUtf8().constData());
+        return 0;
+    }
+    QStringList holds;
+    if (plan->holdOnReverseOnLoad) holds << QStringLiteral("reverse-on-load");
+    if (plan->holdOnPatientStop) holds << QStringLiteral("patient stop");
+    if (plan->holdOnIncomplete) holds << QStringLiteral("not completed");
+    std::printf("plan %lld of prescription %lld (patient %s; prescription %s)\n",
+                static_cast<long long>(plan->id), static_cast<long long>(rx.id),
+                patient.recordNumber.toUtf8().constData(),
+                settingsText({rx.lowerDeg, rx.upperDeg, rx.maxSpeedDegPerS}).constData());
+    std::printf(
+        "start: %s\ngoal: %s\nsteps: %g deg a session at each end, %g deg/s a session\n"
+        "hold after: %s\n",
+        settingsText({plan->startLowerDeg, plan->startUpperDeg, plan->startSpeedDegPerS})
+            .constData(),
+        settingsText({plan->goalLowerDeg, plan->goalUpperDeg, plan->goalSpeedDegPerS}).constData(),
+        plan->rangeStepDeg, plan->speedStepDegPerS,
+        holds.isEmpty() ? "nothing" : holds.join(QLatin1String(", ")).toUtf8().constData());
+    std::printf(
+        "session\tstep\tsteps\tbasis\tplanned_lower_deg\tplanned_upper_deg\t"
+        "planned_speed_deg_per_s\taccepted_lower_deg\taccepted_upper_deg\t"
+        "accepted_speed_deg_per_s\treached_min_deg\treached_max_deg\treverse_on_load\t"
+        "patient_stops\tstatus\n");
+    for (const SessionRecord& s : store.sessions(patient.id)) {
+        if (!s.planStep || s.planStep->proposal.planId != plan->id) continue;
+        const SessionPlanStep& step = *s.planStep;
+        std::printf(
+            "%lld\t%d\t%d\t%s\t%.1f\t%.1f\t%.1f\t%.1f\t%.1f\t%.1f\t%s\t%s\t%d\t%d\t%s\n",
+            static_cast<long long>(s.id), step.proposal.step, step.proposal.steps,
+            step.proposal.basis.toUtf8().constData(), step.proposal.settings.lowerDeg,
+            step.proposal.settings.upperDeg, step.proposal.settings.speedDegPerS,
+            step.accepted.lowerDeg, step.accepted.upperDeg, step.accepted.speedDegPerS,
+            formatNumber(s.metrics, QStringLiteral("min_angle_deg"), 1).toUtf8().constData(),
+            formatNumber(s.metrics, QStringLiteral("max_angle_deg"), 1).toUtf8().constData(),
+            s.metrics.value(QStringLiteral("reverse_on_load_count")).toInt(),
+            s.metrics.value(QStringLiteral("patient_stops")).toInt(),
+            sessionStatusName(s.status).toUtf8().constData());
+    }
+    return 0;
+}
+
+int planPropose(const QStringList& args, const QString& usage) {
+    const Options o(args, {kDb, kAs, kUser, kPatientOption}, {}, usage);
+    CliRecords records =
+        openRecordsAs(o.required(kDb, QStringLiteral("an SQLite file or postgresql://...")),
+                      o.login(), o.loginOption());
+    RecordStore store(*records.db);
+    const auto [patient, rx] = planPrescription(store, o);
+    const std::optional<PlanProposal> proposal = store.nextPlanProposal(patient.id);
+    if (!proposal) {
+        throw InputError(text(QStringLiteral("--patient %1: the current prescription (%2) has no "
+                                             "plan (softcpm-cli plan set)")
+                                  .arg(patient.recordNumber)
+                                  .arg(rx.id)));
+    }
+    printProposal(*proposal);
+    return 0;
+}
+
+}  // namespace
+
+int planCommand(const QStringList& args) {
+    return guarded([&] {
+        const QString usage = QStringLiteral(
+            "softcpm-cli plan set --db DB --as LOGIN --patient R [--prescription ID] "
+            "--start-lower DEG --start-upper DEG --start-speed DEG/S --goal-lower DEG "
+            "--goal-upper DEG --goal-speed DEG/S --range-step DEG --speed-step DEG/S "
+            "[--no-hold-on-reverse] [--no-hold-on-patient-stop] [--no-hold-on-incomplete] | "
+            "softcpm-cli plan show --db DB --as LOGIN --patient R [--prescription ID] | "
+            "softcpm-cli plan propose --db DB --as LOGIN --patient R");
+        const QString verb = args.isEmpty() ? QString() : args.front();
+        if (verb == QLatin1String("set")) return planSet(args.mid(1), usage);
+        if (verb == QLatin1String("show")) return planShow(args.mid(1), usage);
+        if (verb == QLatin1String("propose")) return planPropose(args.mid(1), usage);
+        throw InputError(text(
+            QStringLiteral("plan: expected 'set', 'show' or 'propose' (usage: %1)").arg(usage)));
     });
 }
 

@@ -35,6 +35,11 @@ int userCommand(const QStringList& args);
 ///     [--notes TEXT];  softcpm-cli patient prescribe --db DB --as LOGIN --record-number R
 ///     --lower ... --upper ... --max-speed ... --minutes ... [--valid-from YYYY-MM-DD]
 int patientCommand(const QStringList& args);
+/// softcpm-cli plan set|show|propose --db DB --as LOGIN --patient R [--prescription ID] ...:
+/// a prescription's therapy plan (ui/records/TherapyPlan.h), its sessions planned vs achieved,
+/// and the next session's proposal. A plan that would leave the prescription: exit 2, the
+/// message names the field and the limit, nothing written.
+int planCommand(const QStringList& args);
 /// softcpm-cli sessions --db DB --as LOGIN [--patient R]
 int sessionsCommand(const QStringList& args);
 /// softcpm-cli export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf]

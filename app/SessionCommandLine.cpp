@@ -365,6 +365,8 @@ struct SessionRecords {
     CliRecords records;
     std::optional<Patient> patient;
     std::optional<Prescription> prescription;
+    /// The plan's proposal for this session (the current prescription has a plan).
+    std::optional<PlanProposal> planProposal;
 };
 
 /// --patient: the patient's current prescription replaces the scenario's; the session must
@@ -432,14 +434,15 @@ int sessionCommand(const QStringList& args) {
     QString login;
     QString patientRecord;
     QString gainsPath;
+    QString planChoice;
     SessionScenario scenario;
     std::optional<AppRigFactory> factory;
     std::optional<SessionRecords> records;
     const char* const usage =
         "usage: softcpm-cli session --device sim|sim-realtime|modbus://HOST:PORT|"
         "comedi:/dev/comediN --scenario S.json [--out DIR] [--db DB --user LOGIN "
-        "[--patient RECORD_NUMBER]] [--device-config FILE] [--gains GAINS.json] [--cpu N] (--out, "
-        "--db or both)";
+        "[--patient RECORD_NUMBER [--plan accept|scenario]]] [--device-config FILE] "
+        "[--gains GAINS.json] [--cpu N] (--out, --db or both)";
     try {
         for (int i = 0; i < args.size(); ++i) {
             const QString& a = args[i];
@@ -453,6 +456,7 @@ int sessionCommand(const QStringList& args) {
                               : a == QLatin1String("--as")            ? &login
                               : a == QLatin1String("--patient")       ? &patientRecord
                               : a == QLatin1String("--gains")         ? &gainsPath
+                              : a == QLatin1String("--plan")          ? &planChoice
                                                                       : nullptr;
             if (target == nullptr || i + 1 >= args.size()) {
                 throw InputError(("unexpected argument '" + a + "' (" + usage + ")").toStdString());
@@ -466,6 +470,16 @@ int sessionCommand(const QStringList& args) {
         if (dbText.isEmpty() && (!login.isEmpty() || !patientRecord.isEmpty())) {
             throw InputError(
                 "--user and --patient: only with --db (the session is recorded there)");
+        }
+        if (!planChoice.isEmpty() && patientRecord.isEmpty()) {
+            throw InputError("--plan: only with --db and --patient (the patient's plan)");
+        }
+        if (!planChoice.isEmpty() && planChoice != QLatin1String("accept") &&
+            planChoice != QLatin1String("scenario")) {
+            throw InputError(("--plan: '" + planChoice +
+                              "' must be accept (the plan's proposal) or scenario (the "
+                              "scenario's range and speed, recorded as a change)")
+                                 .toStdString());
         }
         if (!cpu.isEmpty()) {
             bool ok = false;
@@ -510,6 +524,28 @@ int sessionCommand(const QStringList& args) {
                     throw InputError(
                         ("--patient " + patientRecord + ": has no prescription valid today")
                             .toStdString());
+                }
+                records->planProposal = store.nextPlanProposal(records->patient->id);
+                if (records->planProposal) {
+                    const PlanProposal& p = *records->planProposal;
+                    if (planChoice != QLatin1String("scenario")) {
+                        scenario.session.lowerDeg = p.settings.lowerDeg;
+                        scenario.session.upperDeg = p.settings.upperDeg;
+                        scenario.session.speedDegPerS = p.settings.speedDegPerS;
+                    }
+                    std::printf(
+                        "plan step %d of %d (%s): proposed %.1f .. %.1f deg, %.1f deg/s; "
+                        "%s\n",
+                        p.step, p.steps, p.basis.toUtf8().constData(), p.settings.lowerDeg,
+                        p.settings.upperDeg, p.settings.speedDegPerS,
+                        planChoice == QLatin1String("scenario")
+                            ? "the scenario's range and speed are used"
+                            : "accepted");
+                    std::fflush(stdout);
+                } else if (!planChoice.isEmpty()) {
+                    throw InputError(("--plan: patient " + patientRecord +
+                                      " has no plan for the current prescription")
+                                         .toStdString());
                 }
                 applyPrescription(*records->prescription, patientRecord, scenario);
             }
@@ -587,9 +623,9 @@ int sessionCommand(const QStringList& args) {
     std::optional<RecordStore> store;
     if (records) {
         store.emplace(*records->records.db);
-        target =
-            SessionRecordsTarget{&*store, records->records.db->location(), records->records.user,
-                                 records->patient ? records->patient->id : 0};
+        target = SessionRecordsTarget{
+            &*store, records->records.db->location(), records->records.user,
+            records->patient ? records->patient->id : 0, records->planProposal};
     }
     if (!runner.start(target)) {
         std::fprintf(stderr, "softcpm-cli: %s\n", runner.error().toLocal8Bit().constData());

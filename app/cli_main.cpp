@@ -29,8 +29,9 @@ const char* const kUsage =
     "                                                     every plant x scenario x controller;\n"
     "                                                     writes evaluation.md and .json\n"
     "  session --device sim|sim-realtime|modbus://HOST:PORT|comedi:/dev/comediN\n"
-    "          --scenario SESSION.json [--out DIR] [--db DB --user LOGIN [--patient R]]\n"
-    "          [--device-config DEVICE.json] [--gains GAINS.json] [--cpu N]\n"
+    "          --scenario SESSION.json [--out DIR] [--db DB --user LOGIN [--patient R\n"
+    "          [--plan accept|scenario]]] [--device-config DEVICE.json] [--gains GAINS.json]\n"
+    "          [--cpu N]\n"
     "                                                     a whole CPM session through the engine;\n"
     "                                                     --out writes samples.csv, events.csv,\n"
     "                                                     timing.json; --db records it\n"
@@ -61,6 +62,14 @@ const char* const kUsage =
     "  patient prescribe --db DB --as LOGIN --record-number R --lower DEG --upper DEG\n"
     "           --max-speed DEG/S --minutes MIN [--valid-from YYYY-MM-DD]   a new prescription\n"
     "  sessions --db DB --as LOGIN [--patient R]          list the recorded sessions\n"
+    "  plan set --db DB --as LOGIN --patient R [--prescription ID] --start-lower DEG\n"
+    "           --start-upper DEG --start-speed DEG/S --goal-lower DEG --goal-upper DEG\n"
+    "           --goal-speed DEG/S --range-step DEG --speed-step DEG/S [--no-hold-on-reverse]\n"
+    "           [--no-hold-on-patient-stop] [--no-hold-on-incomplete]\n"
+    "                                                     a therapy plan for a prescription\n"
+    "  plan show --db DB --as LOGIN --patient R [--prescription ID]\n"
+    "                                                     the plan, planned vs achieved\n"
+    "  plan propose --db DB --as LOGIN --patient R        the next session's proposal"
     "  export --db DB --user LOGIN --session ID --out DIR [--pdf-only|--no-pdf|--format hdf5]\n"
     "                                                     samples.csv, events.csv, session.json,\n"
     "                                                     report.pdf\n"
@@ -104,6 +113,9 @@ int runCommand(const QString& command, const QStringList& args) {
     }
     if (command == QLatin1String("patient")) {
         return softcpm::patientCommand(args);
+    }
+    if (command == QLatin1String("plan")) {
+        return softcpm::planCommand(args);
     }
     if (command == QLatin1String("sessions")) {
         return softcpm::sessionsCommand(args);

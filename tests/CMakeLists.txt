@@ -122,6 +122,10 @@ if(SOFTCPM_WITH_QT)
   softcpm_add_test(test_recorder SERIAL SOURCES test_recorder.cpp LIBS softcpm_app)
   # The one session runner of the GUI and the CLI, and the one device-spec parser (issue 10).
   softcpm_add_test(test_session_runner SOURCES test_session_runner.cpp LIBS softcpm_app)
+  # Therapy plans (issue 11, item 5): the proposal rule and softcpm-cli plan.
+  softcpm_add_test(test_plans SOURCES test_plans.cpp LIBS softcpm_records)
+  target_compile_definitions(test_plans PRIVATE SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
+  add_dependencies(test_plans softcpm-cli)
   softcpm_add_test(test_sample_schema SOURCES test_sample_schema.cpp LIBS softcpm_records)
   softcpm_add_test(test_sample_blocks SOURCES test_sample_blocks.cpp LIBS softcpm_records)
   softcpm_add_test(test_archive SOURCES test_archive.cpp LIBS softcpm_records)

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <memory>
 
+#include "CliTestSupport.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/SessionExport.h"
@@ -34,40 +35,12 @@ QCoreApplication& app() {
     return instance;
 }
 
-struct CliRun {
-    int exitCode = -1;
-    QString out;
-    QString err;
-    QString all() const { return out + err; }
-};
+using test_support::CliRun;
 
 /// Runs softcpm-cli with @p args; @p password / @p newPassword go into the environment.
 CliRun cli(const QStringList& args, const QString& password = QString(),
            const QString& newPassword = QString()) {
-    QProcess process;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(QStringLiteral("SOFTCPM_PASSWORD"));
-    env.remove(QStringLiteral("SOFTCPM_NEW_PASSWORD"));
-    if (!password.isEmpty()) {
-        env.insert(QStringLiteral("SOFTCPM_PASSWORD"), password);
-    }
-    if (!newPassword.isEmpty()) {
-        env.insert(QStringLiteral("SOFTCPM_NEW_PASSWORD"), newPassword);
-    }
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    process.setProcessEnvironment(env);
-    process.start(QStringLiteral(SOFTCPM_CLI_PATH), args);
-    CliRun run;
-    if (!process.waitForFinished(120000)) {
-        process.kill();
-        process.waitForFinished();
-        run.err = QStringLiteral("timed out");
-        return run;
-    }
-    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = QString::fromLocal8Bit(process.readAllStandardOutput());
-    run.err = QString::fromLocal8Bit(process.readAllStandardError());
-    return run;
+    return test_support::runCli(args, password, newPassword, 120000);
 }
 
 QByteArray readAll(const QString& path) {
@@ -83,19 +56,7 @@ void writeAll(const QString& path, const QByteArray& bytes) {
 
 qint64 countLines(const QByteArray& bytes) { return bytes.count('\n'); }
 
-// 3 cycles of 10 deg at 10 deg/s, short pauses: about 10 s of simulated time.
-// --device sim runs in lock-step, but the supervisor still times each read with the wall
-// clock: under a parallel build a preempted read took 20 ms against the default 10 ms
-// (device_timeout at 0.72 s, measured here); 1 s leaves a margin of 50x.
-const char* const kScenario = R"({
-  "controller": { "type": "ASTFC" },
-  "session": { "lower_deg": 0, "upper_deg": 10, "speed_deg_per_s": 10,
-               "acceleration_deg_per_s2": 40, "pause_lower_s": 0.2, "pause_upper_s": 0.2,
-               "cycles": 3, "rest_angle_deg": 0 },
-  "prescription": { "lower_deg": -40, "upper_deg": 40, "max_speed_deg_per_s": 30 },
-  "supervisor": { "device_timeout_s": 1 },
-  "seed": 3
-})";
+const char* const kScenario = test_support::kLockStepSessionScenario;
 
 const QString kAdminPassword = QStringLiteral("admin-secret-1");
 const QString kTherapistPassword = QStringLiteral("therapist-secret-2");

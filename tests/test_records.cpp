@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QJsonDocument>
 #include <QRandomGenerator>
 #include <QSqlError>
 #include <QSqlQuery>
@@ -27,6 +28,7 @@
 #include "ui/records/RecordTypes.h"
 #include "ui/records/Schema.h"
 #include "ui/records/SessionExport.h"
+#include "ui/records/TherapyPlan.h"
 
 using namespace softcpm;
 
@@ -617,19 +619,22 @@ TEST_P(BackendTest, CreatesThenReopensAndRefusesNewerSchemaUntouched) {
         EXPECT_TRUE(db->integrityOk());
     }
     { EXPECT_EQ(Database::open(m_location)->schemaVersion(), Database::kSchemaVersion); }
-    withRaw([](QSqlDatabase& db) {
-        ASSERT_TRUE(rawExec(db, "UPDATE schema_info SET value = '7' WHERE key = 'schema_version'"));
+    const QString newer = QString::number(Database::kSchemaVersion + 1);
+    withRaw([&](QSqlDatabase& db) {
+        ASSERT_TRUE(rawExec(
+            db, "UPDATE schema_info SET value = '" + newer + "' WHERE key = 'schema_version'"));
     });
     const QString message = openError();
     EXPECT_TRUE(message.contains(
-        QStringLiteral("was written by a newer SoftCPM (schema 7); this program knows schema %1")
+        QStringLiteral("was written by a newer SoftCPM (schema %1); this program knows schema %2")
+            .arg(newer)
             .arg(Database::kSchemaVersion)))
         << message.toStdString();
-    withRaw([](QSqlDatabase& db) {
+    withRaw([&](QSqlDatabase& db) {
         QSqlQuery q(db);
         ASSERT_TRUE(q.exec("SELECT value FROM schema_info WHERE key = 'schema_version'"));
         ASSERT_TRUE(q.next());
-        EXPECT_EQ(q.value(0).toString(), QStringLiteral("7"));
+        EXPECT_EQ(q.value(0).toString(), newer);
         // Still version 2's tables only: nothing was migrated or dropped.
         EXPECT_TRUE(q.exec("SELECT count(*) FROM cpm_presets"));
     });
@@ -944,15 +949,299 @@ TEST_P(BackendTest, MigrationFromSchema4AddsTheFailedSignInsTable) {
     }
     withRaw([](QSqlDatabase& db) {
         ASSERT_TRUE(rawExec(db, "DROP TABLE login_failures"));
+        // Schema 6's additions too (a schema-4 database has none of them).
+        ASSERT_TRUE(rawExec(db, "DROP TABLE therapy_plans"));
+        ASSERT_TRUE(rawExec(db, "ALTER TABLE sessions DROP COLUMN plan_json"));
         ASSERT_TRUE(rawExec(db, "UPDATE schema_info SET value = '4' WHERE key = 'schema_version'"));
     });
     m_db = Database::open(m_location);
-    EXPECT_EQ(m_db->schemaVersion(), 5);
+    EXPECT_EQ(m_db->schemaVersion(), Database::kSchemaVersion);
     RecordStore store(*m_db);
     EXPECT_FALSE(store.authenticate("admin", "wrong-password").has_value());
     const auto admin = store.authenticate("admin", kPassword);
     ASSERT_TRUE(admin.has_value());
     EXPECT_TRUE(store.loginFailures(*admin).empty());
+}
+
+// Schema 5 -> 6 (therapy plans): a database of the schema before, with a patient, a
+// prescription, a finished session with metrics and events, a preset and audit rows, keeps
+// every row and value; the old session has no plan step and the old prescription takes a plan.
+TEST_P(BackendTest, MigrationToTherapyPlansKeepsAnOldDatabaseWhole) {
+    const bool pg = postgres();
+    withRaw([pg](QSqlDatabase& db) {
+        migrateSchema(db, pg, 0, 5);
+        EXPECT_EQ(readSchemaVersion(db, pg), 5);
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO users (login, full_name, role, password_hash, created_at)"
+                            " VALUES ('old', 'Old Therapist', 'therapist', 'x', "
+                            "'2025-01-01T00:00:00.000Z')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO patients (record_number, name, date_of_birth, joint,"
+                            " side, created_by, created_at) VALUES ('P-5', 'Ola Nordmann',"
+                            " '1960-05-04', 'knee', 'right', 1, '2025-01-01T00:00:00.000Z')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO prescriptions (patient_id, lower_deg, upper_deg,"
+                            " max_speed_deg_per_s, session_minutes, valid_from, created_by,"
+                            " created_at) VALUES (1, -25.5, 35.25, 12.5, 20, '2025-01-01', 1,"
+                            " '2025-01-01T00:00:00.000Z')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO sessions (patient_id, user_id, device, simulation,"
+                            " station, cpm_settings_json, controller_kind, gains_json,"
+                            " program_version, started_at, ended_at, status, metrics_json,"
+                            " sample_count, last_sample_time_s) VALUES (1, 1, 'SIMULATION', 1,"
+                            " 'st', '{\"lower_deg\":-20,\"upper_deg\":30}', 'ASTFC',"
+                            " '{\"sigma\":60}', '0.5', '2025-01-02T00:00:00.000Z',"
+                            " '2025-01-02T00:30:00.000Z', 'completed',"
+                            " '{\"max_angle_deg\":29.5,\"min_angle_deg\":-19.75}', 1800000,"
+                            " 1800.0)"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO events (session_id, time_s, kind, cause, detail) VALUES"
+                            " (1, 12.5, 'reverse_on_load', 'load', 'resisted')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO cpm_presets (patient_id, name, settings_json) VALUES"
+                            " (1, 'gentle', '{\"upper_deg\":20}')"));
+        ASSERT_TRUE(rawExec(db,
+                            "INSERT INTO audit_log (at, user_id, login, entity, entity_id, field,"
+                            " old_value, new_value) VALUES ('2025-01-01T00:00:00.000Z', 1, 'old',"
+                            " 'patient', 1, 'name', '', 'Ola Nordmann')"));
+        QString error;
+        EXPECT_FALSE(rawExec(db, "SELECT count(*) FROM therapy_plans", &error));
+    });
+    m_db = Database::open(m_location);
+    EXPECT_EQ(m_db->schemaVersion(), Database::kSchemaVersion);
+    RecordStore store(*m_db);
+    const std::optional<Patient> patient = store.patientByRecordNumber("P-5");
+    ASSERT_TRUE(patient);
+    EXPECT_EQ(patient->name, QStringLiteral("Ola Nordmann"));
+    const std::vector<Prescription> rxs = store.prescriptions(patient->id);
+    ASSERT_EQ(rxs.size(), 1u);
+    EXPECT_DOUBLE_EQ(rxs[0].lowerDeg, -25.5);
+    EXPECT_DOUBLE_EQ(rxs[0].upperDeg, 35.25);
+    EXPECT_DOUBLE_EQ(rxs[0].maxSpeedDegPerS, 12.5);
+    const std::vector<SessionRecord> sessions = store.sessions(patient->id);
+    ASSERT_EQ(sessions.size(), 1u);
+    EXPECT_EQ(sessions[0].status, SessionStatus::Completed);
+    EXPECT_EQ(sessions[0].sampleCount, 1800000);
+    EXPECT_DOUBLE_EQ(sessions[0].metrics.value("min_angle_deg").toDouble(), -19.75);
+    EXPECT_EQ(sessions[0].cpmSettings.value("upper_deg").toInt(), 30);
+    EXPECT_EQ(sessions[0].gains.value("sigma").toInt(), 60);
+    EXPECT_FALSE(sessions[0].planStep.has_value()) << "an old session had no plan";
+    EXPECT_EQ(countRows("SELECT count(*) FROM sessions WHERE plan_json = '{}'"), 1);
+    EXPECT_EQ(countRows("SELECT count(*) FROM events WHERE kind = 'reverse_on_load'"), 1);
+    EXPECT_EQ(store.presets(patient->id).size(), 1u);
+    EXPECT_EQ(countRows("SELECT count(*) FROM audit_log"), 1);
+    // The migrated prescription takes a plan; the old session is not a session of it.
+    User old;
+    old.id = 1;
+    old.login = "old";
+    old.role = Role::Therapist;
+    TherapyPlan plan;
+    plan.prescriptionId = rxs[0].id;
+    plan.startLowerDeg = -10;
+    plan.startUpperDeg = 10;
+    plan.goalLowerDeg = -25;
+    plan.goalUpperDeg = 35;
+    plan.startSpeedDegPerS = 5;
+    plan.goalSpeedDegPerS = 12;
+    plan.rangeStepDeg = 5;
+    plan.speedStepDegPerS = 2;
+    const qint64 planId = store.setTherapyPlan(old, plan);
+    const std::optional<PlanProposal> first = store.nextPlanProposal(patient->id);
+    ASSERT_TRUE(first);
+    EXPECT_EQ(first->planId, planId);
+    EXPECT_EQ(first->basis, QStringLiteral("first"));
+    EXPECT_EQ(first->step, 1);
+    EXPECT_DOUBLE_EQ(first->settings.lowerDeg, -10.0);
+}
+
+TEST_P(StoreTest, ATherapyPlanOutsideThePrescriptionIsRefusedNamingFieldAndLimit) {
+    const qint64 patientId = m_store->addPatient(m_therapist, samplePatient());
+    Prescription rx;
+    rx.patientId = patientId;
+    rx.lowerDeg = -30;
+    rx.upperDeg = 35;
+    rx.maxSpeedDegPerS = 12;
+    rx.validFrom = QDate::currentDate();
+    const qint64 rxId = m_store->addPrescription(m_therapist, rx);
+    TherapyPlan plan;
+    plan.prescriptionId = rxId;
+    plan.startLowerDeg = -10;
+    plan.startUpperDeg = 10;
+    plan.startSpeedDegPerS = 5;
+    plan.goalLowerDeg = -30;
+    plan.goalUpperDeg = 35;
+    plan.goalSpeedDegPerS = 12;
+    plan.rangeStepDeg = 5;
+    plan.speedStepDegPerS = 1;
+    const qint64 before = auditCount();
+    auto refused = [&](auto change) {
+        TherapyPlan bad = plan;
+        change(bad);
+        return thrownMessage<InvalidRecord>([&] { m_store->setTherapyPlan(m_therapist, bad); });
+    };
+    EXPECT_EQ(refused([](TherapyPlan& p) { p.goalLowerDeg = -35; }),
+              QStringLiteral("Goal lower angle must be at least -30 °, the prescription's lower "
+                             "limit (got -35 °)."));
+    EXPECT_EQ(refused([](TherapyPlan& p) { p.goalUpperDeg = 38; }),
+              QStringLiteral("Goal upper angle must be at most 35 °, the prescription's upper "
+                             "limit (got 38 °)."));
+    EXPECT_EQ(refused([](TherapyPlan& p) { p.goalSpeedDegPerS = 15; }),
+              QStringLiteral("Goal speed must be at most 12 °/s, the prescription's maximum "
+                             "speed (got 15 °/s)."));
+    EXPECT_EQ(refused([](TherapyPlan& p) { p.startLowerDeg = -32; }),
+              QStringLiteral("Start lower angle must be at least -30 °, the goal lower angle "
+                             "(got -32 °)."));
+    EXPECT_EQ(refused([](TherapyPlan& p) { p.startSpeedDegPerS = 13; }),
+              QStringLiteral("Start speed must be at most 12 °/s, the goal speed (got 13 °/s)."));
+    EXPECT_EQ(refused([](TherapyPlan& p) { p.rangeStepDeg = 25; }),
+              QStringLiteral("Range step must be between 0 and 20 ° (got 25)."));
+    EXPECT_TRUE(refused([](TherapyPlan& p) { p.rangeStepDeg = 0; })
+                    .startsWith("Range step must "
+                                "be more than 0"));
+    EXPECT_TRUE(refused([](TherapyPlan& p) { p.startUpperDeg = -9; }).contains("at least 2 °"));
+    TherapyPlan foreign = plan;
+    foreign.prescriptionId = 98765;
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->setTherapyPlan(m_therapist, foreign);
+                }).contains("no prescription with id 98765"));
+    EXPECT_EQ(auditCount(), before) << "nothing refused was written";
+    EXPECT_EQ(countRows("SELECT count(*) FROM therapy_plans"), 0);
+
+    // Accepted: every field audited; set again, only the changed ones, with old and new.
+    const qint64 planId = m_store->setTherapyPlan(m_therapist, plan);
+    EXPECT_EQ(auditCount(), before + 12);  // prescription_id and 11 values
+    TherapyPlan wider = plan;
+    wider.rangeStepDeg = 3;
+    wider.holdOnPatientStop = false;
+    EXPECT_EQ(m_store->setTherapyPlan(m_therapist, wider), planId);
+    EXPECT_EQ(auditCount(), before + 14);
+    const auto audit = m_store->auditLog(m_therapist, 2);  // a therapist reads plan entries
+    ASSERT_EQ(audit.size(), 2u);
+    QStringList rows;
+    for (const AuditEntry& e : audit) {
+        EXPECT_EQ(e.entity, QStringLiteral("plan"));
+        EXPECT_EQ(e.entityId, planId);
+        rows << e.field + "|" + e.oldValue + "|" + e.newValue;
+    }
+    rows.sort();
+    EXPECT_EQ(rows.join(","), QStringLiteral("hold_on_patient_stop|true|false,range_step_deg|5|3"));
+    const std::optional<TherapyPlan> stored = m_store->therapyPlan(rxId);
+    ASSERT_TRUE(stored);
+    EXPECT_DOUBLE_EQ(stored->rangeStepDeg, 3.0);
+    EXPECT_FALSE(stored->holdOnPatientStop);
+    EXPECT_TRUE(stored->holdOnReverseOnLoad);
+    EXPECT_EQ(stored->createdBy, m_therapist.id);
+}
+
+// The plan across three recorded sessions: each proposal comes from the last session's
+// recorded results, each acceptance and change is audited with the proposal and the accepted
+// values, and a session cannot claim another patient's plan.
+TEST_P(StoreTest, PlanStepsAreRecordedAuditedAndFollowTheRecordedResults) {
+    const qint64 patientId = m_store->addPatient(m_therapist, samplePatient());
+    Prescription rx;
+    rx.patientId = patientId;
+    rx.lowerDeg = -30;
+    rx.upperDeg = 30;
+    rx.maxSpeedDegPerS = 10;
+    rx.validFrom = QDate::currentDate();
+    const qint64 rxId = m_store->addPrescription(m_therapist, rx);
+    EXPECT_FALSE(m_store->nextPlanProposal(patientId)) << "no plan yet";
+    TherapyPlan plan;
+    plan.prescriptionId = rxId;
+    plan.startLowerDeg = -10;
+    plan.startUpperDeg = 10;
+    plan.startSpeedDegPerS = 5;
+    plan.goalLowerDeg = -25;
+    plan.goalUpperDeg = 30;
+    plan.goalSpeedDegPerS = 8;
+    plan.rangeStepDeg = 5;
+    plan.speedStepDegPerS = 1;
+    const qint64 planId = m_store->setTherapyPlan(m_therapist, plan);
+
+    auto run = [&](const PlanProposal& proposal, const PlanSettings& accepted, SessionStatus status,
+                   const QJsonObject& metrics) {
+        SessionRecord s;
+        s.patientId = patientId;
+        s.device = "SIMULATION";
+        s.simulation = true;
+        s.controllerKind = "ASTFC";
+        s.planStep = SessionPlanStep{proposal, accepted};
+        const qint64 id = m_store->beginSession(m_therapist, s);
+        m_store->finishSession(id, status, metrics);
+        return id;
+    };
+    const std::optional<PlanProposal> p1 = m_store->nextPlanProposal(patientId);
+    ASSERT_TRUE(p1);
+    EXPECT_EQ(p1->basis, QStringLiteral("first"));
+    EXPECT_EQ(p1->step, 1);
+    EXPECT_EQ(p1->steps, 5);  // 4 more steps of 5 deg to reach 30 from 10
+    const qint64 s1 = run(*p1, p1->settings, SessionStatus::Completed,
+                          QJsonObject{{"min_angle_deg", -9.8},
+                                      {"max_angle_deg", 9.6},
+                                      {"reverse_on_load_count", 0},
+                                      {"patient_stops", 0}});
+    const auto stored1 = m_store->session(s1);
+    ASSERT_TRUE(stored1 && stored1->planStep);
+    EXPECT_EQ(stored1->planStep->proposal.planId, planId);
+    EXPECT_EQ(stored1->planStep->proposal.step, 1);
+    EXPECT_FALSE(stored1->planStep->changed());
+
+    // From the range reached (-9.8 .. 9.6), 5 deg wider at each end; speed +1.
+    const std::optional<PlanProposal> p2 = m_store->nextPlanProposal(patientId);
+    ASSERT_TRUE(p2);
+    EXPECT_EQ(p2->basis, QStringLiteral("advance"));
+    EXPECT_EQ(p2->step, 2);
+    EXPECT_EQ(p2->basedOnSessionId, s1);
+    EXPECT_DOUBLE_EQ(p2->settings.lowerDeg, -14.8);
+    EXPECT_DOUBLE_EQ(p2->settings.upperDeg, 14.6);
+    EXPECT_DOUBLE_EQ(p2->settings.speedDegPerS, 6.0);
+    // The therapist narrows it; the patient stops once.
+    const PlanSettings changed{-12.0, 14.6, 6.0};
+    const qint64 s2 = run(*p2, changed, SessionStatus::Stopped,
+                          QJsonObject{{"min_angle_deg", -11.9},
+                                      {"max_angle_deg", 14.5},
+                                      {"reverse_on_load_count", 0},
+                                      {"patient_stops", 1}});
+    const std::optional<PlanProposal> p3 = m_store->nextPlanProposal(patientId);
+    ASSERT_TRUE(p3);
+    EXPECT_EQ(p3->basis, QStringLiteral("hold"));
+    EXPECT_EQ(p3->step, 2);
+    EXPECT_EQ(p3->holdReasons, QStringList({"patient_stop", "not_completed"}));
+    EXPECT_DOUBLE_EQ(p3->settings.lowerDeg, -12.0) << "the accepted settings, not the proposal";
+
+    // The audit: one row per session, the proposal as old value, the accepted as new.
+    QSqlQuery q(m_db->sql());
+    ASSERT_TRUE(
+        q.exec("SELECT entity_id, field, old_value, new_value, user_id FROM audit_log"
+               " WHERE entity = 'plan_step' ORDER BY id"));
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toLongLong(), s1);
+    EXPECT_EQ(q.value(1).toString(), QStringLiteral("accepted"));
+    EXPECT_EQ(q.value(4).toLongLong(), m_therapist.id);
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.value(0).toLongLong(), s2);
+    EXPECT_EQ(q.value(1).toString(), QStringLiteral("changed"));
+    const QJsonObject proposed = QJsonDocument::fromJson(q.value(2).toByteArray()).object();
+    const QJsonObject accepted = QJsonDocument::fromJson(q.value(3).toByteArray()).object();
+    EXPECT_EQ(proposed.value("step").toInt(), 2);
+    EXPECT_DOUBLE_EQ(proposed.value("lower_deg").toDouble(), -14.8);
+    EXPECT_DOUBLE_EQ(accepted.value("lower_deg").toDouble(), -12.0);
+    EXPECT_FALSE(q.next());
+    q.finish();
+
+    // Another patient's session cannot claim this plan: refused, nothing written.
+    const qint64 other = m_store->addPatient(m_therapist, samplePatient("P-200"));
+    SessionRecord foreign;
+    foreign.patientId = other;
+    foreign.device = "SIMULATION";
+    foreign.simulation = true;
+    foreign.controllerKind = "ASTFC";
+    foreign.planStep = SessionPlanStep{*p3, p3->settings};
+    const qint64 sessionsBefore = countRows("SELECT count(*) FROM sessions");
+    EXPECT_TRUE(thrownMessage<InvalidRecord>([&] {
+                    m_store->beginSession(m_therapist, foreign);
+                }).contains("not a plan of this session's patient"));
+    EXPECT_EQ(countRows("SELECT count(*) FROM sessions"), sessionsBefore);
 }
 
 TEST_P(StoreTest, RolesAreEnforcedInEveryMutatingMethod) {

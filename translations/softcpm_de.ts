@@ -579,6 +579,58 @@
         <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
         <translation>Gerät &quot;%1&quot;: verwenden Sie sim, sim-realtime, modbus://HOST:PORT (HOST ein Name, eine IPv4-Adresse oder eine IPv6-Adresse in Klammern wie [::1]; PORT 1 bis 65535) oder comedi:/dev/comediN.</translation>
     </message>
+    <message>
+        <source>This session had no therapy plan.</source>
+        <translation>Diese Sitzung hatte keinen Therapieplan.</translation>
+    </message>
+    <message>
+        <source>range %1 to %2, %3</source>
+        <translation>Bereich %1 bis %2, %3</translation>
+    </message>
+    <message>
+        <source>Plan step %1 of %2: %3.</source>
+        <translation>Planschritt %1 von %2: %3.</translation>
+    </message>
+    <message>
+        <source>The first session of the plan (its start settings).</source>
+        <translation>Die erste Sitzung des Plans (seine Starteinstellungen).</translation>
+    </message>
+    <message>
+        <source>Widened from the range session %1 reached.</source>
+        <translation>Erweitert ab dem Bereich, den Sitzung %1 erreicht hat.</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s goal, reached before.</source>
+        <translation>Das Ziel des Plans, schon zuvor erreicht.</translation>
+    </message>
+    <message>
+        <source>reverse on load</source>
+        <translation>Umkehr bei Last</translation>
+    </message>
+    <message>
+        <source>a patient stop</source>
+        <translation>ein Patientenstopp</translation>
+    </message>
+    <message>
+        <source>it did not complete</source>
+        <translation>sie wurde nicht abgeschlossen</translation>
+    </message>
+    <message>
+        <source>Held at the settings of session %1 (%2).</source>
+        <translation>Auf den Einstellungen von Sitzung %1 gehalten (%2).</translation>
+    </message>
+    <message>
+        <source>The therapist changed the proposal: the session ran %1.</source>
+        <translation>Die Therapeutin/der Therapeut hat den Vorschlag geändert: die Sitzung lief mit %1.</translation>
+    </message>
+    <message>
+        <source>The therapist accepted the proposal.</source>
+        <translation>Die Therapeutin/der Therapeut hat den Vorschlag übernommen.</translation>
+    </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>Therapieplan</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::AppRigFactory</name>
@@ -1885,6 +1937,26 @@
         <source>Not&amp;es:</source>
         <translation>No&amp;tizen:</translation>
     </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>Therapieplan</translation>
+    </message>
+    <message>
+        <source>T&amp;herapy plan…</source>
+        <translation>T&amp;herapieplan…</translation>
+    </message>
+    <message>
+        <source>Therapy plan of the chosen prescription</source>
+        <translation>Therapieplan der gewählten Verordnung</translation>
+    </message>
+    <message>
+        <source>How range and speed progress from session to session towards a goal, inside the chosen prescription (the newest when none is chosen).</source>
+        <translation>Wie Bereich und Geschwindigkeit von Sitzung zu Sitzung zu einem Ziel fortschreiten, innerhalb der gewählten Verordnung (der neuesten, wenn keine gewählt ist).</translation>
+    </message>
+    <message>
+        <source>%1 to %2 ° → %3 to %4 °, %5 → %6 °/s</source>
+        <translation>%1 bis %2 ° → %3 bis %4 °, %5 → %6 °/s</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::PlotPanel</name>
@@ -2278,6 +2350,46 @@
     <message>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Planned range (therapy plan)</source>
+        <translation>Geplanter Bereich (Therapieplan)</translation>
+    </message>
+    <message>
+        <source>Plan step</source>
+        <translation>Planschritt</translation>
+    </message>
+    <message>
+        <source>Planned</source>
+        <translation>Geplant</translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation>Übernommen</translation>
+    </message>
+    <message>
+        <source>%1 to %2, %3 deg/s</source>
+        <translation>%1 bis %2, %3 °/s</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 von %2</translation>
+    </message>
+    <message>
+        <source>as planned</source>
+        <translation>wie geplant</translation>
+    </message>
+    <message>
+        <source>Planned speed</source>
+        <translation>Geplante Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Speed run</source>
+        <translation>Gefahrene Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Speed (deg/s)</source>
+        <translation>Geschwindigkeit (°/s)</translation>
     </message>
 </context>
 <context>
@@ -3021,6 +3133,106 @@
         <source>adding the failed sign-ins table</source>
         <translation>Hinzufügen der Tabelle der fehlgeschlagenen Anmeldungen</translation>
     </message>
+    <message>
+        <source>Setting therapy plans</source>
+        <translation>Das Festlegen von Therapieplänen</translation>
+    </message>
+    <message>
+        <source>setting the therapy plan</source>
+        <translation>Festlegen des Therapieplans</translation>
+    </message>
+    <message>
+        <source>There is no prescription with id %1.</source>
+        <translation>Es gibt keine Verordnung mit der ID %1.</translation>
+    </message>
+    <message>
+        <source>reading therapy plans</source>
+        <translation>Lesen der Therapiepläne</translation>
+    </message>
+    <message>
+        <source>Therapy plan %1 is not a plan of this session&apos;s patient.</source>
+        <translation>Therapieplan %1 ist kein Plan der Patientin/des Patienten dieser Sitzung.</translation>
+    </message>
+    <message>
+        <source>adding therapy plans</source>
+        <translation>Hinzufügen der Therapiepläne</translation>
+    </message>
+    <message>
+        <source>%1 must be at least %2 %3, %4 (got %5 %3).</source>
+        <translation>%1 muss mindestens %2 %3 betragen, %4 (erhalten: %5 %3).</translation>
+    </message>
+    <message>
+        <source>%1 must be at most %2 %3, %4 (got %5 %3).</source>
+        <translation>%1 darf höchstens %2 %3 betragen, %4 (erhalten: %5 %3).</translation>
+    </message>
+    <message>
+        <source>Start lower angle</source>
+        <translation>Unterer Startwinkel</translation>
+    </message>
+    <message>
+        <source>Start upper angle</source>
+        <translation>Oberer Startwinkel</translation>
+    </message>
+    <message>
+        <source>Start speed</source>
+        <translation>Startgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Goal lower angle</source>
+        <translation>Unterer Zielwinkel</translation>
+    </message>
+    <message>
+        <source>Goal upper angle</source>
+        <translation>Oberer Zielwinkel</translation>
+    </message>
+    <message>
+        <source>Goal speed</source>
+        <translation>Zielgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Range step</source>
+        <translation>Bereichsschritt</translation>
+    </message>
+    <message>
+        <source>Speed step</source>
+        <translation>Geschwindigkeitsschritt</translation>
+    </message>
+    <message>
+        <source>the prescription&apos;s lower limit</source>
+        <translation>die untere Grenze der Verordnung</translation>
+    </message>
+    <message>
+        <source>the prescription&apos;s upper limit</source>
+        <translation>die obere Grenze der Verordnung</translation>
+    </message>
+    <message>
+        <source>the prescription&apos;s maximum speed</source>
+        <translation>die Höchstgeschwindigkeit der Verordnung</translation>
+    </message>
+    <message>
+        <source>the goal lower angle</source>
+        <translation>der untere Zielwinkel</translation>
+    </message>
+    <message>
+        <source>the goal upper angle</source>
+        <translation>der obere Zielwinkel</translation>
+    </message>
+    <message>
+        <source>the goal speed</source>
+        <translation>die Zielgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Start upper angle must be at least %1 ° above the start lower angle (lower %2 °, upper %3 °).</source>
+        <translation>Der obere Startwinkel muss mindestens %1 ° über dem unteren Startwinkel liegen (unten %2 °, oben %3 °).</translation>
+    </message>
+    <message>
+        <source>Range step must be more than 0 ° when the goal range is wider than the start range.</source>
+        <translation>Der Bereichsschritt muss größer als 0 ° sein, wenn der Zielbereich weiter als der Startbereich ist.</translation>
+    </message>
+    <message>
+        <source>Speed step must be more than 0 °/s when the goal speed is above the start speed.</source>
+        <translation>Der Geschwindigkeitsschritt muss größer als 0 °/s sein, wenn die Zielgeschwindigkeit über der Startgeschwindigkeit liegt.</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3713,6 +3925,66 @@
         <source>Preset “%1” deleted.</source>
         <translation>Vorlage „%1“ gelöscht.</translation>
     </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>Therapieplan</translation>
+    </message>
+    <message>
+        <source>Use the plan&apos;s &amp;proposal</source>
+        <translation>&amp;Vorschlag des Plans übernehmen</translation>
+    </message>
+    <message>
+        <source>Put the plan&apos;s proposed range and speed into the fields</source>
+        <translation>Den vom Plan vorgeschlagenen Bereich und die Geschwindigkeit in die Felder übernehmen</translation>
+    </message>
+    <message>
+        <source>The range and speed the plan proposes for this session, from the last session&apos;s recorded results. Start records the proposal and what you accepted.</source>
+        <translation>Bereich und Geschwindigkeit, die der Plan für diese Sitzung vorschlägt, aus den aufgezeichneten Ergebnissen der letzten Sitzung. Start speichert den Vorschlag und das, was Sie übernommen haben.</translation>
+    </message>
+    <message>
+        <source>The therapy plan could not be read: %1</source>
+        <translation>Der Therapieplan konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>the first session of the plan: its start settings</source>
+        <translation>die erste Sitzung des Plans: seine Starteinstellungen</translation>
+    </message>
+    <message>
+        <source>widened from the range session %1 reached</source>
+        <translation>erweitert ab dem Bereich, den Sitzung %1 erreicht hat</translation>
+    </message>
+    <message>
+        <source>the goal is reached: its settings again</source>
+        <translation>das Ziel ist erreicht: seine Einstellungen erneut</translation>
+    </message>
+    <message>
+        <source>reverse on load</source>
+        <translation>Umkehr bei Last</translation>
+    </message>
+    <message>
+        <source>a patient stop</source>
+        <translation>ein Patientenstopp</translation>
+    </message>
+    <message>
+        <source>it did not complete</source>
+        <translation>sie wurde nicht abgeschlossen</translation>
+    </message>
+    <message>
+        <source>held at the settings of session %1 (%2)</source>
+        <translation>auf den Einstellungen von Sitzung %1 gehalten (%2)</translation>
+    </message>
+    <message>
+        <source>Plan step %1 of %2: range %3 to %4, %5 deg/s; %6.</source>
+        <translation>Planschritt %1 von %2: Bereich %3 bis %4, %5 °/s; %6.</translation>
+    </message>
+    <message>
+        <source>The fields hold the proposal: Start accepts it.</source>
+        <translation>Die Felder enthalten den Vorschlag: Start übernimmt ihn.</translation>
+    </message>
+    <message>
+        <source>Changed from the proposal: Start records the change with the proposal in the audit log.</source>
+        <translation>Vom Vorschlag abgewichen: Start speichert die Änderung mit dem Vorschlag im Prüfprotokoll.</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::SessionsPage</name>
@@ -4243,6 +4515,69 @@
     <message>
         <source>The password is not stored here: PostgreSQL takes it from the environment variable PGPASSWORD or from the file ~/.pgpass (readable only by you, chmod 600; one line HOST:PORT:DATABASE:USER:PASSWORD).</source>
         <translation>Das Passwort wird hier nicht gespeichert: PostgreSQL nimmt es aus der Umgebungsvariablen PGPASSWORD oder aus der Datei ~/.pgpass (nur für Sie lesbar, chmod 600; eine Zeile HOST:PORT:DATENBANK:BENUTZER:PASSWORT).</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::TherapyPlanDialog</name>
+    <message>
+        <source>Therapy plan</source>
+        <translation>Therapieplan</translation>
+    </message>
+    <message>
+        <source>Prescription from %1: %2 to %3 °, at most %4 °/s. The plan proposes each session&apos;s range and speed from the last session&apos;s results, inside it.</source>
+        <translation>Verordnung vom %1: %2 bis %3 °, höchstens %4 °/s. Der Plan schlägt Bereich und Geschwindigkeit jeder Sitzung aus den Ergebnissen der letzten Sitzung vor, innerhalb der Verordnung.</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Start &amp;lower angle:</source>
+        <translation>Unterer Start&amp;winkel:</translation>
+    </message>
+    <message>
+        <source>Start &amp;upper angle:</source>
+        <translation>Oberer St&amp;artwinkel:</translation>
+    </message>
+    <message>
+        <source>Start &amp;speed:</source>
+        <translation>&amp;Startgeschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>&amp;Goal lower angle:</source>
+        <translation>Unterer &amp;Zielwinkel:</translation>
+    </message>
+    <message>
+        <source>Goal upp&amp;er angle:</source>
+        <translation>Oberer Zielw&amp;inkel:</translation>
+    </message>
+    <message>
+        <source>Goal spee&amp;d:</source>
+        <translation>Zielgeschwin&amp;digkeit:</translation>
+    </message>
+    <message>
+        <source>&amp;Range step (each end, per session):</source>
+        <translation>&amp;Bereichsschritt (je Ende, pro Sitzung):</translation>
+    </message>
+    <message>
+        <source>Speed ste&amp;p (per session):</source>
+        <translation>Geschwindigkeitss&amp;chritt (pro Sitzung):</translation>
+    </message>
+    <message>
+        <source>Hold after a re&amp;verse on load</source>
+        <translation>Nach einer &amp;Umkehr bei Last halten</translation>
+    </message>
+    <message>
+        <source>Hold after a patient s&amp;top</source>
+        <translation>Nach einem Patientens&amp;topp halten</translation>
+    </message>
+    <message>
+        <source>Hold after a session that did &amp;not complete</source>
+        <translation>Nach einer &amp;nicht abgeschlossenen Sitzung halten</translation>
     </message>
 </context>
 <context>

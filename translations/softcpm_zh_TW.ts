@@ -578,6 +578,58 @@
         <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
         <translation>裝置「%1」：請使用 sim、sim-realtime、modbus://HOST:PORT（HOST 為名稱、IPv4 位址或以方括號括住的 IPv6 位址，例如 [::1]；PORT 為 1 到 65535）或 comedi:/dev/comediN。</translation>
     </message>
+    <message>
+        <source>This session had no therapy plan.</source>
+        <translation>此療程沒有治療計畫。</translation>
+    </message>
+    <message>
+        <source>range %1 to %2, %3</source>
+        <translation>範圍 %1 至 %2，%3</translation>
+    </message>
+    <message>
+        <source>Plan step %1 of %2: %3.</source>
+        <translation>計畫步驟 %1／%2：%3。</translation>
+    </message>
+    <message>
+        <source>The first session of the plan (its start settings).</source>
+        <translation>計畫的第一次療程（其起始設定）。</translation>
+    </message>
+    <message>
+        <source>Widened from the range session %1 reached.</source>
+        <translation>由療程 %1 實際達到的範圍擴大。</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s goal, reached before.</source>
+        <translation>計畫的目標，先前已達到。</translation>
+    </message>
+    <message>
+        <source>reverse on load</source>
+        <translation>受阻反轉</translation>
+    </message>
+    <message>
+        <source>a patient stop</source>
+        <translation>病患停止</translation>
+    </message>
+    <message>
+        <source>it did not complete</source>
+        <translation>未完成</translation>
+    </message>
+    <message>
+        <source>Held at the settings of session %1 (%2).</source>
+        <translation>維持療程 %1 的設定（%2）。</translation>
+    </message>
+    <message>
+        <source>The therapist changed the proposal: the session ran %1.</source>
+        <translation>治療師變更了建議：療程以 %1 執行。</translation>
+    </message>
+    <message>
+        <source>The therapist accepted the proposal.</source>
+        <translation>治療師接受了建議。</translation>
+    </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>治療計畫</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::AppRigFactory</name>
@@ -1882,6 +1934,26 @@
         <source>Not&amp;es:</source>
         <translation>備註(&amp;E)：</translation>
     </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>治療計畫</translation>
+    </message>
+    <message>
+        <source>T&amp;herapy plan…</source>
+        <translation>治療計畫(&amp;H)…</translation>
+    </message>
+    <message>
+        <source>Therapy plan of the chosen prescription</source>
+        <translation>所選處方的治療計畫</translation>
+    </message>
+    <message>
+        <source>How range and speed progress from session to session towards a goal, inside the chosen prescription (the newest when none is chosen).</source>
+        <translation>範圍與速度如何在所選處方內逐次療程朝目標推進（未選擇時為最新處方）。</translation>
+    </message>
+    <message>
+        <source>%1 to %2 ° → %3 to %4 °, %5 → %6 °/s</source>
+        <translation>%1 至 %2 ° → %3 至 %4 °，%5 → %6 °/s</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::PlotPanel</name>
@@ -2275,6 +2347,46 @@
     <message>
         <source>%1 / %2</source>
         <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Planned range (therapy plan)</source>
+        <translation>計畫範圍（治療計畫）</translation>
+    </message>
+    <message>
+        <source>Plan step</source>
+        <translation>計畫步驟</translation>
+    </message>
+    <message>
+        <source>Planned</source>
+        <translation>計畫</translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation>採用</translation>
+    </message>
+    <message>
+        <source>%1 to %2, %3 deg/s</source>
+        <translation>%1 至 %2，%3 °/s</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1／%2</translation>
+    </message>
+    <message>
+        <source>as planned</source>
+        <translation>依計畫</translation>
+    </message>
+    <message>
+        <source>Planned speed</source>
+        <translation>計畫速度</translation>
+    </message>
+    <message>
+        <source>Speed run</source>
+        <translation>實際執行速度</translation>
+    </message>
+    <message>
+        <source>Speed (deg/s)</source>
+        <translation>速度 (°/s)</translation>
     </message>
 </context>
 <context>
@@ -3017,6 +3129,106 @@
         <source>adding the failed sign-ins table</source>
         <translation>新增登入失敗紀錄資料表</translation>
     </message>
+    <message>
+        <source>Setting therapy plans</source>
+        <translation>設定治療計畫</translation>
+    </message>
+    <message>
+        <source>setting the therapy plan</source>
+        <translation>設定治療計畫</translation>
+    </message>
+    <message>
+        <source>There is no prescription with id %1.</source>
+        <translation>沒有 ID 為 %1 的處方。</translation>
+    </message>
+    <message>
+        <source>reading therapy plans</source>
+        <translation>讀取治療計畫</translation>
+    </message>
+    <message>
+        <source>Therapy plan %1 is not a plan of this session&apos;s patient.</source>
+        <translation>治療計畫 %1 不屬於此療程的病患。</translation>
+    </message>
+    <message>
+        <source>adding therapy plans</source>
+        <translation>新增治療計畫</translation>
+    </message>
+    <message>
+        <source>%1 must be at least %2 %3, %4 (got %5 %3).</source>
+        <translation>%1 必須至少為 %2 %3，即%4（收到 %5 %3）。</translation>
+    </message>
+    <message>
+        <source>%1 must be at most %2 %3, %4 (got %5 %3).</source>
+        <translation>%1 最多只能為 %2 %3，即%4（收到 %5 %3）。</translation>
+    </message>
+    <message>
+        <source>Start lower angle</source>
+        <translation>起始下限角度</translation>
+    </message>
+    <message>
+        <source>Start upper angle</source>
+        <translation>起始上限角度</translation>
+    </message>
+    <message>
+        <source>Start speed</source>
+        <translation>起始速度</translation>
+    </message>
+    <message>
+        <source>Goal lower angle</source>
+        <translation>目標下限角度</translation>
+    </message>
+    <message>
+        <source>Goal upper angle</source>
+        <translation>目標上限角度</translation>
+    </message>
+    <message>
+        <source>Goal speed</source>
+        <translation>目標速度</translation>
+    </message>
+    <message>
+        <source>Range step</source>
+        <translation>範圍步幅</translation>
+    </message>
+    <message>
+        <source>Speed step</source>
+        <translation>速度步幅</translation>
+    </message>
+    <message>
+        <source>the prescription&apos;s lower limit</source>
+        <translation>處方的下限</translation>
+    </message>
+    <message>
+        <source>the prescription&apos;s upper limit</source>
+        <translation>處方的上限</translation>
+    </message>
+    <message>
+        <source>the prescription&apos;s maximum speed</source>
+        <translation>處方的最高速度</translation>
+    </message>
+    <message>
+        <source>the goal lower angle</source>
+        <translation>目標下限角度</translation>
+    </message>
+    <message>
+        <source>the goal upper angle</source>
+        <translation>目標上限角度</translation>
+    </message>
+    <message>
+        <source>the goal speed</source>
+        <translation>目標速度</translation>
+    </message>
+    <message>
+        <source>Start upper angle must be at least %1 ° above the start lower angle (lower %2 °, upper %3 °).</source>
+        <translation>起始上限角度必須比起始下限角度至少高 %1 °（下限 %2 °，上限 %3 °）。</translation>
+    </message>
+    <message>
+        <source>Range step must be more than 0 ° when the goal range is wider than the start range.</source>
+        <translation>目標範圍比起始範圍寬時，範圍步幅必須大於 0 °。</translation>
+    </message>
+    <message>
+        <source>Speed step must be more than 0 °/s when the goal speed is above the start speed.</source>
+        <translation>目標速度高於起始速度時，速度步幅必須大於 0 °/s。</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3707,6 +3919,66 @@
         <source>Preset “%1” deleted.</source>
         <translation>已刪除預設組「%1」。</translation>
     </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>治療計畫</translation>
+    </message>
+    <message>
+        <source>Use the plan&apos;s &amp;proposal</source>
+        <translation>使用計畫的建議(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Put the plan&apos;s proposed range and speed into the fields</source>
+        <translation>將計畫建議的範圍與速度填入欄位</translation>
+    </message>
+    <message>
+        <source>The range and speed the plan proposes for this session, from the last session&apos;s recorded results. Start records the proposal and what you accepted.</source>
+        <translation>計畫依上次療程記錄的結果為本次療程建議的範圍與速度。開始時會記錄建議與您採用的設定。</translation>
+    </message>
+    <message>
+        <source>The therapy plan could not be read: %1</source>
+        <translation>無法讀取治療計畫：%1</translation>
+    </message>
+    <message>
+        <source>the first session of the plan: its start settings</source>
+        <translation>計畫的第一次療程：其起始設定</translation>
+    </message>
+    <message>
+        <source>widened from the range session %1 reached</source>
+        <translation>由療程 %1 實際達到的範圍擴大</translation>
+    </message>
+    <message>
+        <source>the goal is reached: its settings again</source>
+        <translation>已達目標：再次使用其設定</translation>
+    </message>
+    <message>
+        <source>reverse on load</source>
+        <translation>受阻反轉</translation>
+    </message>
+    <message>
+        <source>a patient stop</source>
+        <translation>病患停止</translation>
+    </message>
+    <message>
+        <source>it did not complete</source>
+        <translation>未完成</translation>
+    </message>
+    <message>
+        <source>held at the settings of session %1 (%2)</source>
+        <translation>維持療程 %1 的設定（%2）</translation>
+    </message>
+    <message>
+        <source>Plan step %1 of %2: range %3 to %4, %5 deg/s; %6.</source>
+        <translation>計畫步驟 %1／%2：範圍 %3 至 %4，%5 °/s；%6。</translation>
+    </message>
+    <message>
+        <source>The fields hold the proposal: Start accepts it.</source>
+        <translation>欄位為建議值：開始即採用。</translation>
+    </message>
+    <message>
+        <source>Changed from the proposal: Start records the change with the proposal in the audit log.</source>
+        <translation>已偏離建議：開始時會將變更連同建議記入稽核紀錄。</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::SessionsPage</name>
@@ -4234,6 +4506,69 @@
     <message>
         <source>The password is not stored here: PostgreSQL takes it from the environment variable PGPASSWORD or from the file ~/.pgpass (readable only by you, chmod 600; one line HOST:PORT:DATABASE:USER:PASSWORD).</source>
         <translation>密碼不會儲存在此：PostgreSQL 從環境變數 PGPASSWORD 或檔案 ~/.pgpass 取得（僅您可讀，chmod 600；每行 HOST:PORT:DATABASE:USER:PASSWORD）。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::TherapyPlanDialog</name>
+    <message>
+        <source>Therapy plan</source>
+        <translation>治療計畫</translation>
+    </message>
+    <message>
+        <source>Prescription from %1: %2 to %3 °, at most %4 °/s. The plan proposes each session&apos;s range and speed from the last session&apos;s results, inside it.</source>
+        <translation>處方自 %1：%2 至 %3 °，最高 %4 °/s。計畫依上次療程結果在處方內建議每次療程的範圍與速度。</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Start &amp;lower angle:</source>
+        <translation>起始下限角度(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>Start &amp;upper angle:</source>
+        <translation>起始上限角度(&amp;U)：</translation>
+    </message>
+    <message>
+        <source>Start &amp;speed:</source>
+        <translation>起始速度(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>&amp;Goal lower angle:</source>
+        <translation>目標下限角度(&amp;G)：</translation>
+    </message>
+    <message>
+        <source>Goal upp&amp;er angle:</source>
+        <translation>目標上限角度(&amp;E)：</translation>
+    </message>
+    <message>
+        <source>Goal spee&amp;d:</source>
+        <translation>目標速度(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>&amp;Range step (each end, per session):</source>
+        <translation>範圍步幅（每端，每次療程）(&amp;R)：</translation>
+    </message>
+    <message>
+        <source>Speed ste&amp;p (per session):</source>
+        <translation>速度步幅（每次療程）(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Hold after a re&amp;verse on load</source>
+        <translation>受阻反轉後維持(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Hold after a patient s&amp;top</source>
+        <translation>病患停止後維持(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Hold after a session that did &amp;not complete</source>
+        <translation>療程未完成後維持(&amp;N)</translation>
     </message>
 </context>
 <context>

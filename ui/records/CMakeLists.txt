@@ -8,6 +8,7 @@ add_library(softcpm_records STATIC
   PrivateFiles.h PrivateFiles.cpp
   Database.h Database.cpp
   RecordStore.h RecordStore.cpp
+  TherapyPlan.h TherapyPlan.cpp
   SessionMetrics.h SessionMetrics.cpp
   SessionRecorder.h SessionRecorder.cpp
   SampleSchema.h SampleSchema.cpp

@@ -12,6 +12,7 @@
 
 #include "ui/records/PasswordHasher.h"
 #include "ui/records/Schema.h"
+#include "ui/records/TherapyPlan.h"
 
 namespace softcpm {
 
@@ -220,7 +221,7 @@ Prescription prescriptionFromRow(const QSqlQuery& q) {
 const char* const kSessionColumns =
     "id, patient_id, user_id, device, simulation, station, cpm_settings_json, controller_kind,"
     " gains_json, gain_set_name, calibration_json, program_version, started_at, ended_at, status,"
-    " metrics_json, sample_count";
+    " metrics_json, sample_count, plan_json";
 
 SessionRecord sessionFromRow(const QSqlQuery& q) {
     SessionRecord s;
@@ -241,7 +242,63 @@ SessionRecord sessionFromRow(const QSqlQuery& q) {
     s.status = sessionStatusFromName(q.value(14).toString()).value_or(SessionStatus::Running);
     s.metrics = jsonObject(q.value(15).toString());
     s.sampleCount = q.value(16).toLongLong();
+    s.planStep = SessionPlanStep::fromJson(jsonObject(q.value(17).toString()));
     return s;
+}
+
+const char* const kPlanColumns =
+    "id, prescription_id, start_lower_deg, start_upper_deg, start_speed_deg_per_s,"
+    " goal_lower_deg, goal_upper_deg, goal_speed_deg_per_s, range_step_deg,"
+    " speed_step_deg_per_s, hold_on_reverse_on_load, hold_on_patient_stop, hold_on_incomplete,"
+    " created_by, created_at";
+
+TherapyPlan planFromRow(const QSqlQuery& q) {
+    TherapyPlan p;
+    p.id = q.value(0).toLongLong();
+    p.prescriptionId = q.value(1).toLongLong();
+    p.startLowerDeg = q.value(2).toDouble();
+    p.startUpperDeg = q.value(3).toDouble();
+    p.startSpeedDegPerS = q.value(4).toDouble();
+    p.goalLowerDeg = q.value(5).toDouble();
+    p.goalUpperDeg = q.value(6).toDouble();
+    p.goalSpeedDegPerS = q.value(7).toDouble();
+    p.rangeStepDeg = q.value(8).toDouble();
+    p.speedStepDegPerS = q.value(9).toDouble();
+    p.holdOnReverseOnLoad = q.value(10).toInt() != 0;
+    p.holdOnPatientStop = q.value(11).toInt() != 0;
+    p.holdOnIncomplete = q.value(12).toInt() != 0;
+    p.createdBy = q.value(13).toLongLong();
+    p.createdAt = fromDbTimestamp(q.value(14).toString());
+    return p;
+}
+
+/// The plan's values by column name, for binding and for the audit rows.
+std::vector<std::pair<QString, QString>> planFields(const TherapyPlan& p) {
+    auto flag = [](bool b) { return b ? QStringLiteral("true") : QStringLiteral("false"); };
+    return {
+        {QStringLiteral("start_lower_deg"), numberText(p.startLowerDeg)},
+        {QStringLiteral("start_upper_deg"), numberText(p.startUpperDeg)},
+        {QStringLiteral("start_speed_deg_per_s"), numberText(p.startSpeedDegPerS)},
+        {QStringLiteral("goal_lower_deg"), numberText(p.goalLowerDeg)},
+        {QStringLiteral("goal_upper_deg"), numberText(p.goalUpperDeg)},
+        {QStringLiteral("goal_speed_deg_per_s"), numberText(p.goalSpeedDegPerS)},
+        {QStringLiteral("range_step_deg"), numberText(p.rangeStepDeg)},
+        {QStringLiteral("speed_step_deg_per_s"), numberText(p.speedStepDegPerS)},
+        {QStringLiteral("hold_on_reverse_on_load"), flag(p.holdOnReverseOnLoad)},
+        {QStringLiteral("hold_on_patient_stop"), flag(p.holdOnPatientStop)},
+        {QStringLiteral("hold_on_incomplete"), flag(p.holdOnIncomplete)},
+    };
+}
+
+/// Binds the columns of planFields(), in its order.
+void bindPlanValues(QSqlQuery& query, const TherapyPlan& p) {
+    for (double value : {p.startLowerDeg, p.startUpperDeg, p.startSpeedDegPerS, p.goalLowerDeg,
+                         p.goalUpperDeg, p.goalSpeedDegPerS, p.rangeStepDeg, p.speedStepDegPerS}) {
+        query.addBindValue(value);
+    }
+    for (bool flag : {p.holdOnReverseOnLoad, p.holdOnPatientStop, p.holdOnIncomplete}) {
+        query.addBindValue(flag ? 1 : 0);
+    }
 }
 
 /// Runs a prepared SELECT with @p binds and maps each row.
@@ -957,6 +1014,106 @@ std::vector<Prescription> RecordStore::prescriptions(qint64 patientId) {
         QCoreApplication::translate("softcpm::Records", "reading prescriptions"));
 }
 
+std::optional<Prescription> RecordStore::prescription(qint64 id) {
+    return selectOne<Prescription>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM prescriptions WHERE id = ?")
+            .arg(QLatin1String(kPrescriptionColumns)),
+        {id}, prescriptionFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading prescriptions"));
+}
+
+// --- therapy plans ------------------------------------------------------------------------------
+
+qint64 RecordStore::setTherapyPlan(const User& actor, const TherapyPlan& plan) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Therapist,
+                      QCoreApplication::translate("softcpm::Records", "Setting therapy plans"));
+    const QString what =
+        QCoreApplication::translate("softcpm::Records", "setting the therapy plan");
+    SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
+    const std::optional<Prescription> rx = prescription(plan.prescriptionId);
+    if (!rx) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records", "There is no prescription with id %1.")
+                .arg(plan.prescriptionId));
+    }
+    validateTherapyPlan(plan, *rx);  // nothing is written when it leaves the prescription
+    const std::optional<TherapyPlan> existing = therapyPlan(plan.prescriptionId);
+    const auto fields = planFields(plan);
+    qint64 id = 0;
+    if (existing) {
+        id = existing->id;
+        QStringList assignments;
+        for (const auto& field : fields) assignments << field.first + QStringLiteral(" = ?");
+        QSqlQuery query = prepareSql(m_db.sql(),
+                                     QStringLiteral("UPDATE therapy_plans SET %1 WHERE id = ?")
+                                         .arg(assignments.join(QLatin1String(", "))),
+                                     what);
+        bindPlanValues(query, plan);
+        query.addBindValue(id);
+        execPrepared(query, what);
+        query.finish();
+        const auto before = planFields(*existing);
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            if (before[i].second != fields[i].second) {
+                audit(m_db, verified, QStringLiteral("plan"), id, fields[i].first, before[i].second,
+                      fields[i].second);
+            }
+        }
+    } else {
+        QStringList columns{QStringLiteral("prescription_id")};
+        for (const auto& field : fields) columns << field.first;
+        columns << QStringLiteral("created_by") << QStringLiteral("created_at");
+        QStringList marks;
+        for (int i = 0; i < columns.size(); ++i) marks << QStringLiteral("?");
+        QSqlQuery query = prepareSql(
+            m_db.sql(),
+            QStringLiteral("INSERT INTO therapy_plans (%1) VALUES (%2)")
+                    .arg(columns.join(QLatin1String(", ")), marks.join(QLatin1String(", "))) +
+                returningId(m_db.isPostgres()),
+            what);
+        query.addBindValue(plan.prescriptionId);
+        bindPlanValues(query, plan);
+        query.addBindValue(verified.id);
+        query.addBindValue(nowText());
+        id = execInsert(query, m_db.isPostgres(), what);
+        audit(m_db, verified, QStringLiteral("plan"), id, QStringLiteral("prescription_id"), {},
+              QString::number(plan.prescriptionId));
+        for (const auto& field : fields) {
+            audit(m_db, verified, QStringLiteral("plan"), id, field.first, {}, field.second);
+        }
+    }
+    transaction.commit();
+    return id;
+}
+
+std::optional<TherapyPlan> RecordStore::therapyPlan(qint64 prescriptionId) {
+    return selectOne<TherapyPlan>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM therapy_plans WHERE prescription_id = ?")
+            .arg(QLatin1String(kPlanColumns)),
+        {prescriptionId}, planFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading therapy plans"));
+}
+
+std::optional<TherapyPlan> RecordStore::therapyPlanById(qint64 planId) {
+    return selectOne<TherapyPlan>(
+        m_db,
+        QStringLiteral("SELECT %1 FROM therapy_plans WHERE id = ?")
+            .arg(QLatin1String(kPlanColumns)),
+        {planId}, planFromRow,
+        QCoreApplication::translate("softcpm::Records", "reading therapy plans"));
+}
+
+std::optional<PlanProposal> RecordStore::nextPlanProposal(qint64 patientId) {
+    const std::optional<Prescription> rx = currentPrescription(patientId);
+    if (!rx) return std::nullopt;
+    const std::optional<TherapyPlan> plan = therapyPlan(rx->id);
+    if (!plan) return std::nullopt;
+    return proposeNextSession(*plan, *rx, lastPlanSession(sessions(patientId), plan->id));
+}
+
 // --- presets ------------------------------------------------------------------------------------
 
 qint64 RecordStore::savePreset(const User& actor, const CpmPreset& input) {
@@ -1234,6 +1391,8 @@ qint64 RecordStore::beginSession(const User& actor, const SessionRecord& session
     const QString what = QCoreApplication::translate("softcpm::Records", "starting the session");
     SqlTransaction transaction(m_db.sql(), m_db.isPostgres(), what);
     if (session.patientId != 0) requirePatient(m_db, session.patientId);
+    if (session.planStep)
+        requirePlanOfPatient(session.planStep->proposal.planId, session.patientId);
     QString version = session.programVersion;
     if (version.isEmpty()) version = QCoreApplication::applicationVersion();
     if (version.isEmpty()) version = QStringLiteral("unknown");
@@ -1243,8 +1402,8 @@ qint64 RecordStore::beginSession(const User& actor, const SessionRecord& session
             "INSERT INTO sessions (patient_id, user_id, device, simulation, station,"
             " cpm_settings_json, controller_kind, gains_json, gain_set_name,"
             " calibration_json, program_version, started_at, ended_at, status,"
-            " metrics_json, sample_count, last_sample_time_s)"
-            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, NULL, 'running', '{}', 0, 0)") +
+            " metrics_json, sample_count, last_sample_time_s, plan_json)"
+            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, NULL, 'running', '{}', 0, 0, ?)") +
             returningId(m_db.isPostgres()),
         what);
     query.addBindValue(session.patientId != 0 ? QVariant(session.patientId) : sqlNull());
@@ -1259,9 +1418,45 @@ qint64 RecordStore::beginSession(const User& actor, const SessionRecord& session
     query.addBindValue(jsonText(session.calibration));
     query.addBindValue(version);
     query.addBindValue(nowText());
+    query.addBindValue(session.planStep ? jsonText(session.planStep->toJson())
+                                        : QStringLiteral("{}"));
     const qint64 id = execInsert(query, m_db.isPostgres(), what);
+    if (session.planStep) {
+        // Every acceptance of a plan's proposal, and every change from it, with both.
+        const SessionPlanStep& step = *session.planStep;
+        const PlanProposal& p = step.proposal;
+        const QJsonObject proposed{
+            {QStringLiteral("plan_id"), static_cast<double>(p.planId)},
+            {QStringLiteral("step"), p.step},
+            {QStringLiteral("steps"), p.steps},
+            {QStringLiteral("basis"), p.basis},
+            {QStringLiteral("lower_deg"), p.settings.lowerDeg},
+            {QStringLiteral("upper_deg"), p.settings.upperDeg},
+            {QStringLiteral("speed_deg_per_s"), p.settings.speedDegPerS},
+        };
+        const QJsonObject accepted{
+            {QStringLiteral("lower_deg"), step.accepted.lowerDeg},
+            {QStringLiteral("upper_deg"), step.accepted.upperDeg},
+            {QStringLiteral("speed_deg_per_s"), step.accepted.speedDegPerS},
+        };
+        audit(m_db, verified, QStringLiteral("plan_step"), id,
+              step.changed() ? QStringLiteral("changed") : QStringLiteral("accepted"),
+              jsonText(proposed), jsonText(accepted));
+    }
     transaction.commit();
     return id;
+}
+
+void RecordStore::requirePlanOfPatient(qint64 planId, qint64 patientId) {
+    const std::optional<TherapyPlan> plan = therapyPlanById(planId);
+    const std::optional<Prescription> rx =
+        plan ? prescription(plan->prescriptionId) : std::optional<Prescription>();
+    if (!rx || patientId == 0 || rx->patientId != patientId) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Therapy plan %1 is not a plan of this session's patient.")
+                .arg(planId));
+    }
 }
 
 void RecordStore::finishSession(qint64 sessionId, SessionStatus status,
@@ -1365,7 +1560,8 @@ std::vector<AuditEntry> RecordStore::auditLog(const User& actor, int limit) {
         "SELECT id, at, user_id, login, entity, entity_id, field, old_value, new_value"
         " FROM audit_log");
     if (verified.role == Role::Therapist) {
-        sql += QStringLiteral(" WHERE entity IN ('patient', 'prescription', 'preset')");
+        sql += QStringLiteral(
+            " WHERE entity IN ('patient', 'prescription', 'plan', 'plan_step', 'preset')");
     }
     sql += QStringLiteral(" ORDER BY id DESC LIMIT ?");
     return selectAll<AuditEntry>(

@@ -79,6 +79,22 @@ public:
     /// Newest first.
     std::vector<Prescription> prescriptions(qint64 patientId);
 
+    /// The prescription with this id, or nullopt.
+    std::optional<Prescription> prescription(qint64 id);
+
+    /// Sets the therapy plan of a prescription, replacing the one it has (audited per field:
+    /// old and new). Therapist and up. Throws InvalidRecord naming the field and the limit
+    /// when the plan would leave the prescription (validateTherapyPlan()); nothing is written
+    /// then. Returns the plan's id.
+    qint64 setTherapyPlan(const User& actor, const TherapyPlan& plan);
+    /// The plan of a prescription, or nullopt.
+    std::optional<TherapyPlan> therapyPlan(qint64 prescriptionId);
+    std::optional<TherapyPlan> therapyPlanById(qint64 planId);
+    /// What the plan of the patient's current prescription proposes for the next session, from
+    /// the recorded results of the plan's last finished session; nullopt when the current
+    /// prescription has no plan (or there is none).
+    std::optional<PlanProposal> nextPlanProposal(qint64 patientId);
+
     /// Saves (or replaces by name) a CPM preset of a patient. Audited.
     qint64 savePreset(const User& actor, const CpmPreset& preset);
     void deletePreset(const User& actor, qint64 presetId);
@@ -99,7 +115,11 @@ public:
                                  const QJsonObject& oldValue, const QJsonObject& newValue);
 
     // --- sessions -------------------------------------------------------------------------
-    /// Inserts a session with status Running and startedAt now; returns its id. Therapist and
+    /// Inserts a session with status Running and startedAt now; returns its id. With a plan
+    /// step (SessionRecord::planStep, whose plan must be one of the patient's), the proposal
+    /// and the accepted settings are stored with the session and audited in the same
+    /// transaction (entity "plan_step", field "accepted" or "changed", old value the proposal,
+    /// new value what was accepted). Therapist and
     /// up; a simulation with patientId 0 (training) is allowed for any role... except that
     /// a session on a real device needs a patient. Throws InvalidRecord, PermissionDenied.
     qint64 beginSession(const User& actor, const SessionRecord& session);
@@ -127,6 +147,9 @@ public:
     User verifiedUser(const User& actor, Role needed, const QString& what);
 
 private:
+    /// Throws InvalidRecord unless @p planId is a plan of a prescription of @p patientId.
+    void requirePlanOfPatient(qint64 planId, qint64 patientId);
+
     Database& m_db;
 };
 

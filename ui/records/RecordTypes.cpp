@@ -1,6 +1,9 @@
 #include "ui/records/RecordTypes.h"
 
+#include <QJsonArray>
+#include <QJsonValue>
 #include <array>
+#include <cmath>
 #include <utility>
 
 namespace softcpm {
@@ -68,5 +71,69 @@ QString toDbDate(const QDate& date) {
 }
 
 QDate fromDbDate(const QString& text) { return QDate::fromString(text, Qt::ISODate); }
+
+bool PlanSettings::sameAs(const PlanSettings& other) const {
+    return std::abs(lowerDeg - other.lowerDeg) < 0.05 &&
+           std::abs(upperDeg - other.upperDeg) < 0.05 &&
+           std::abs(speedDegPerS - other.speedDegPerS) < 0.05;
+}
+
+namespace {
+
+QJsonObject planSettingsJson(const PlanSettings& s) {
+    return QJsonObject{{QStringLiteral("lower_deg"), s.lowerDeg},
+                       {QStringLiteral("upper_deg"), s.upperDeg},
+                       {QStringLiteral("speed_deg_per_s"), s.speedDegPerS}};
+}
+
+std::optional<PlanSettings> planSettingsFromJson(const QJsonValue& value) {
+    const QJsonObject o = value.toObject();
+    const QJsonValue lower = o.value(QStringLiteral("lower_deg"));
+    const QJsonValue upper = o.value(QStringLiteral("upper_deg"));
+    const QJsonValue speed = o.value(QStringLiteral("speed_deg_per_s"));
+    if (!lower.isDouble() || !upper.isDouble() || !speed.isDouble()) return std::nullopt;
+    return PlanSettings{lower.toDouble(), upper.toDouble(), speed.toDouble()};
+}
+
+}  // namespace
+
+QJsonObject SessionPlanStep::toJson() const {
+    return QJsonObject{
+        {QStringLiteral("plan_id"), static_cast<double>(proposal.planId)},
+        {QStringLiteral("step"), proposal.step},
+        {QStringLiteral("steps"), proposal.steps},
+        {QStringLiteral("basis"), proposal.basis},
+        {QStringLiteral("hold_reasons"), QJsonArray::fromStringList(proposal.holdReasons)},
+        {QStringLiteral("based_on_session"), static_cast<double>(proposal.basedOnSessionId)},
+        {QStringLiteral("proposed"), planSettingsJson(proposal.settings)},
+        {QStringLiteral("accepted"), planSettingsJson(accepted)},
+        {QStringLiteral("changed"), changed()},
+    };
+}
+
+std::optional<SessionPlanStep> SessionPlanStep::fromJson(const QJsonObject& json) {
+    const QJsonValue planId = json.value(QStringLiteral("plan_id"));
+    const QJsonValue step = json.value(QStringLiteral("step"));
+    const QJsonValue steps = json.value(QStringLiteral("steps"));
+    const std::optional<PlanSettings> proposed = planSettingsFromJson(json.value("proposed"));
+    const std::optional<PlanSettings> accepted = planSettingsFromJson(json.value("accepted"));
+    if (!planId.isDouble() || planId.toDouble() < 1 || !step.isDouble() || !steps.isDouble() ||
+        !proposed || !accepted) {
+        return std::nullopt;
+    }
+    SessionPlanStep result;
+    result.proposal.planId = static_cast<qint64>(planId.toDouble());
+    result.proposal.step = step.toInt();
+    result.proposal.steps = steps.toInt();
+    result.proposal.basis = json.value(QStringLiteral("basis")).toString();
+    for (const QJsonValue& reason : json.value(QStringLiteral("hold_reasons")).toArray()) {
+        result.proposal.holdReasons << reason.toString();
+    }
+    result.proposal.basedOnSessionId =
+        static_cast<qint64>(json.value(QStringLiteral("based_on_session")).toDouble());
+    result.proposal.settings = *proposed;
+    result.accepted = *accepted;
+    return result;
+}
 
 }  // namespace softcpm

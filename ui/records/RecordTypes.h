@@ -7,6 +7,7 @@
 #include <QDateTime>
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -105,6 +106,67 @@ struct Prescription {
     QDateTime createdAt;   ///< UTC (set by the store)
 };
 
+/// A prescription's therapy plan: the course starts at a range and speed and progresses,
+/// session by session, towards a goal range and speed, all inside the prescription
+/// (TherapyPlan.h has the rule that proposes each session). At most one plan per prescription;
+/// setting it again replaces it (audited).
+struct TherapyPlan {
+    qint64 id = 0;
+    qint64 prescriptionId = 0;
+    double startLowerDeg = -10.0;     ///< the first session's range, inside the goal range
+    double startUpperDeg = 10.0;      ///< at least CpmSession::kMinSpanDeg above startLowerDeg
+    double startSpeedDegPerS = 5.0;   ///< the first session's speed, 0.5..goalSpeedDegPerS
+    double goalLowerDeg = -30.0;      ///< >= the prescription's lower limit
+    double goalUpperDeg = 30.0;       ///< <= the prescription's upper limit
+    double goalSpeedDegPerS = 10.0;   ///< <= the prescription's maximum speed
+    double rangeStepDeg = 5.0;        ///< each end widens this much a session, 0..20
+    double speedStepDegPerS = 1.0;    ///< the speed rises this much a session, 0..20
+    bool holdOnReverseOnLoad = true;  ///< repeat the last settings after a reverse-on-load
+    bool holdOnPatientStop = true;    ///< ... after a patient stop
+    bool holdOnIncomplete = true;     ///< ... after a session that did not complete
+    qint64 createdBy = 0;             ///< user id (set by the store)
+    QDateTime createdAt;              ///< UTC (set by the store)
+};
+
+/// The range and speed of one session under a plan (deg, deg/s).
+struct PlanSettings {
+    double lowerDeg = 0.0;
+    double upperDeg = 0.0;
+    double speedDegPerS = 0.0;
+    /// Equal to 0.05 deg and 0.05 deg/s (the proposal is rounded to 0.1).
+    bool sameAs(const PlanSettings& other) const;
+};
+
+/// What a plan proposes for the next session (proposeNextSession()). Any thread (values).
+struct PlanProposal {
+    qint64 planId = 0;
+    int step = 1;   ///< 1 for the first session; +1 for each session that progressed
+    int steps = 1;  ///< step + the sessions still needed to reach the goal from this one
+    PlanSettings settings;
+    /// "first" (no session of this plan yet), "advance" (progressed from the last session),
+    /// "hold" (the last session's settings again, holdReasons say why), "goal" (the goal was
+    /// reached: repeated).
+    QString basis;
+    /// Why it holds: "reverse_on_load", "patient_stop", "not_completed" (the status was not
+    /// completed).
+    QStringList holdReasons;
+    qint64 basedOnSessionId = 0;  ///< the session whose recorded results it used (0: first)
+};
+
+/// A session's place in its plan as recorded with the session (sessions.plan_json): the
+/// proposal and what the therapist accepted.
+struct SessionPlanStep {
+    PlanProposal proposal;
+    PlanSettings accepted;
+    bool changed() const { return !accepted.sameAs(proposal.settings); }
+    /// {"plan_id", "step", "steps", "basis", "hold_reasons", "based_on_session",
+    ///  "proposed": {"lower_deg", "upper_deg", "speed_deg_per_s"}, "accepted": {...},
+    ///  "changed"}
+    QJsonObject toJson() const;
+    /// nullopt for {} (a session without a plan) or a malformed object.
+    static std::optional<SessionPlanStep> fromJson(const QJsonObject& json);
+};
+
 /// Named CPM settings of one patient (lower/upper angle, speed, pauses, cycles or duration,
 /// warm-up...), as a JSON object the session setup page writes and reads.
 struct CpmPreset {
@@ -148,6 +210,8 @@ struct SessionRecord {
     SessionStatus status = SessionStatus::Running;
     QJsonObject metrics;     ///< see SessionMetrics::toJson()
     qint64 sampleCount = 0;  ///< samples committed
+    /// The plan step this session was (proposal and accepted settings); nullopt: no plan.
+    std::optional<SessionPlanStep> planStep;
 };
 
 struct AuditEntry {
@@ -155,9 +219,11 @@ struct AuditEntry {
     QDateTime at;  ///< UTC
     qint64 userId = 0;
     QString login;
-    /// "patient", "prescription", "preset", "gain_set" (a named set, entityId = its id),
-    /// "gains" (a single change, entityId = session or 0), "calibration", "user", "login" (a
-    /// failed or throttled sign-in, an unlock, a hash upgrade; entityId = the user or 0)
+    /// "patient", "prescription", "plan" (a therapy plan set or replaced, entityId = the plan),
+    /// "plan_step" (a proposal accepted or changed, entityId = the session), "preset", "gain_set"
+    /// (a named set, entityId = its id), "gains" (a single change, entityId = session or 0),
+    /// "calibration", "user", "login" (a failed or throttled sign-in, an unlock, a hash upgrade;
+    /// entityId = the user or 0)
     QString entity;
     qint64 entityId = 0;
     QString field;     ///< which field, e.g. "name", "sigma"

@@ -168,6 +168,25 @@ void migrationLoginFailures(QSqlDatabase& db, bool postgres) {
            QCoreApplication::translate("softcpm::Records", "adding the failed sign-ins table"));
 }
 
+/// Version 6: therapy plans (one per prescription, TherapyPlan.h) and the plan step each
+/// session was (sessions.plan_json: the proposal and what was accepted; '{}' without a plan).
+void migrationTherapyPlans(QSqlDatabase& db, bool postgres) {
+    runAll(db, postgres,
+           {
+               "CREATE TABLE therapy_plans (id {ID},"
+               " prescription_id BIGINT UNIQUE NOT NULL REFERENCES prescriptions(id),"
+               " start_lower_deg {REAL} NOT NULL, start_upper_deg {REAL} NOT NULL,"
+               " start_speed_deg_per_s {REAL} NOT NULL, goal_lower_deg {REAL} NOT NULL,"
+               " goal_upper_deg {REAL} NOT NULL, goal_speed_deg_per_s {REAL} NOT NULL,"
+               " range_step_deg {REAL} NOT NULL, speed_step_deg_per_s {REAL} NOT NULL,"
+               " hold_on_reverse_on_load INTEGER NOT NULL, hold_on_patient_stop INTEGER NOT NULL,"
+               " hold_on_incomplete INTEGER NOT NULL, created_by BIGINT REFERENCES users(id),"
+               " created_at TEXT NOT NULL)",
+               "ALTER TABLE sessions ADD COLUMN plan_json TEXT NOT NULL DEFAULT '{}'",
+           },
+           QCoreApplication::translate("softcpm::Records", "adding therapy plans"));
+}
+
 bool tableExists(QSqlDatabase& db, bool postgres, const QString& table) {
     QSqlQuery query = prepareSql(
         db,
@@ -205,6 +224,7 @@ const std::vector<Migration>& schemaMigrations() {
         {2, QStringLiteral("samples as compressed blocks"), migrationSampleBlocks},
         {3, QStringLiteral("session archives"), migrationSessionArchives},
         {4, QStringLiteral("failed sign-ins per login"), migrationLoginFailures},
+        {5, QStringLiteral("therapy plans, sessions.plan_json"), migrationTherapyPlans},
     };
     return migrations;
 }

@@ -145,6 +145,13 @@ bool SessionRunner::start(std::optional<SessionRecordsTarget> records) {
         record.gainSetName = m_request.gainSetName;
         record.calibration = m_rig.calibration;
         record.programVersion = QCoreApplication::applicationVersion();
+        if (m_records->planProposal) {
+            SessionPlanStep step;
+            step.proposal = *m_records->planProposal;
+            step.accepted = PlanSettings{m_request.session.lowerDeg, m_request.session.upperDeg,
+                                         m_request.session.speedDegPerS};
+            record.planStep = step;
+        }
         try {
             m_sessionId = m_records->store->beginSession(m_records->user, record);
         } catch (const std::exception& e) {

@@ -54,6 +54,9 @@ struct SessionRecordsTarget {
     DatabaseLocation location;     ///< the recorder opens its own connection here
     User user;
     qint64 patientId = 0;  ///< 0: no patient (simulation only)
+    /// The therapy plan's proposal this session answers (RecordStore::nextPlanProposal); the
+    /// runner records it with the session's own range and speed as what was accepted.
+    std::optional<PlanProposal> planProposal;
 };
 
 /// A note the shell adds to the record when it closes (e.g. the CLI's run cap).
