@@ -165,6 +165,9 @@ if(SOFTCPM_WITH_QT)
   softcpm_add_qt_test(test_gui_records SOURCES test_gui_records.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_plots SOURCES test_plots.cpp LIBS softcpm_ui)
   softcpm_add_qt_test(test_report SOURCES test_report.cpp LIBS softcpm_ui)
+  # Therapy plans in the GUI (issue 11, item 5): the setup page's proposal, a lock-step
+  # session recording its step, the progress view and the PDF report.
+  softcpm_add_qt_test(test_gui_plans SOURCES test_gui_plans.cpp LIBS softcpm_app)
 endif()
 
 if(SOFTCPM_BUILD_BENCHMARKS AND SOFTCPM_WITH_QT)

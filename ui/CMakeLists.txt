@@ -23,6 +23,7 @@ add_library(softcpm_ui STATIC
   CalibrationWizard.h CalibrationWizard.cpp
   TrainingPanel.h TrainingPanel.cpp
   PatientsPage.h PatientsPage.cpp
+  TherapyPlanDialog.h TherapyPlanDialog.cpp
   SessionsPage.h SessionsPage.cpp
   ReplayPlotWindow.h ReplayPlotWindow.cpp
   ProgressView.h ProgressView.cpp

@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 
 #include "ui/AppContext.h"
+#include "ui/TherapyPlanDialog.h"
 #include "ui/records/RecordStore.h"
 
 namespace softcpm {
@@ -32,6 +33,7 @@ enum PrescriptionColumn {
     kUpperColumn,
     kSpeedColumn,
     kMinutesColumn,
+    kPlanColumn,
     kNotesColumn,
     kPrescriptionColumns
 };
@@ -209,8 +211,14 @@ void PatientsPage::buildUi() {
         label->setBuddy(field);
         prescriptionForm->addRow(label, field);
     }
+    m_planButton = new QPushButton(m_prescriptionBox);
+    m_planButton->setObjectName(QStringLiteral("editPlan"));
     prescriptionForm->addRow(m_prescriptionError);
-    prescriptionForm->addRow(QString(), m_addPrescriptionButton);
+    auto* prescriptionButtons = new QHBoxLayout;
+    prescriptionButtons->addWidget(m_addPrescriptionButton);
+    prescriptionButtons->addWidget(m_planButton);
+    prescriptionButtons->addStretch(1);
+    prescriptionForm->addRow(QString(), prescriptionButtons);
     prescriptionLayout->addLayout(prescriptionForm);
     rightLayout->addWidget(m_prescriptionBox, 1);
 
@@ -234,12 +242,14 @@ void PatientsPage::buildUi() {
     setTabOrder(m_minutes, m_validFrom);
     setTabOrder(m_validFrom, m_prescriptionNotes);
     setTabOrder(m_prescriptionNotes, m_addPrescriptionButton);
+    setTabOrder(m_addPrescriptionButton, m_planButton);
 
     connect(m_search, &QLineEdit::textChanged, this, &PatientsPage::reload);
     connect(m_list, &QTableWidget::itemSelectionChanged, this, &PatientsPage::onSelectionChanged);
     connect(m_newButton, &QPushButton::clicked, this, &PatientsPage::newPatient);
     connect(m_saveButton, &QPushButton::clicked, this, &PatientsPage::savePatient);
     connect(m_addPrescriptionButton, &QPushButton::clicked, this, &PatientsPage::addPrescription);
+    connect(m_planButton, &QPushButton::clicked, this, &PatientsPage::editPlan);
 }
 
 void PatientsPage::retranslateUi() {
@@ -278,7 +288,8 @@ void PatientsPage::retranslateUi() {
 
     m_prescriptionBox->setTitle(tr("Prescriptions (newest first)"));
     m_prescriptions->setHorizontalHeaderLabels({tr("Valid from"), tr("Lower (°)"), tr("Upper (°)"),
-                                                tr("Max speed (°/s)"), tr("Minutes"), tr("Notes")});
+                                                tr("Max speed (°/s)"), tr("Minutes"),
+                                                tr("Therapy plan"), tr("Notes")});
     m_prescriptions->setAccessibleName(tr("Prescriptions"));
     m_lowerLabel->setText(tr("&Lower angle:"));
     m_lower->setSuffix(tr(" °"));
@@ -303,6 +314,11 @@ void PatientsPage::retranslateUi() {
     m_prescriptionError->setAccessibleName(tr("Prescription form problem"));
     m_addPrescriptionButton->setText(tr("New &prescription"));
     m_addPrescriptionButton->setAccessibleName(tr("New prescription"));
+    m_planButton->setText(tr("T&herapy plan…"));
+    m_planButton->setAccessibleName(tr("Therapy plan of the chosen prescription"));
+    m_planButton->setToolTip(
+        tr("How range and speed progress from session to session towards a goal, inside the "
+           "chosen prescription (the newest when none is chosen)."));
 }
 
 void PatientsPage::changeEvent(QEvent* event) {
@@ -350,6 +366,7 @@ void PatientsPage::updateEnabled() {
     m_newButton->setEnabled(canEdit);
     m_saveButton->setEnabled(canEdit);
     m_addPrescriptionButton->setEnabled(canEdit && m_editedId != 0);
+    m_planButton->setEnabled(canEdit && m_editedId != 0 && m_prescriptions->rowCount() > 0);
     for (QWidget* field :
          {static_cast<QWidget*>(m_lower), static_cast<QWidget*>(m_upper),
           static_cast<QWidget*>(m_speed), static_cast<QWidget*>(m_minutes),
@@ -532,6 +549,35 @@ bool PatientsPage::addPrescription() {
     return true;
 }
 
+bool PatientsPage::editPlan() {
+    RecordStore* store = m_context.records();
+    if (!store || m_editedId == 0 || !m_context.user() || m_prescriptions->rowCount() == 0) {
+        return false;
+    }
+    const QList<QTableWidgetItem*> selected = m_prescriptions->selectedItems();
+    const int row = selected.isEmpty() ? 0 : selected.first()->row();  // newest first
+    const qint64 id = m_prescriptions->item(row, kValidFromColumn)->data(Qt::UserRole).toLongLong();
+    std::optional<Prescription> prescription;
+    try {
+        prescription = store->prescription(id);
+    } catch (const RecordsError& error) {
+        showError(m_prescriptionError, error.message());
+        return false;
+    }
+    if (!prescription) {
+        return false;
+    }
+    auto* dialog = new TherapyPlanDialog(*store, *m_context.user(), *prescription, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this] {
+        reloadPrescriptions();
+        // The session setup page reads the plan's proposal when the patient changes.
+        emit m_context.patientChanged();
+    });
+    dialog->open();
+    return true;
+}
+
 void PatientsPage::reloadPrescriptions() {
     std::vector<Prescription> list;
     if (m_context.records() && m_editedId != 0) {
@@ -558,10 +604,27 @@ void PatientsPage::reloadPrescriptions() {
         m_prescriptions->setItem(row, kUpperColumn, number(p.upperDeg, 1));
         m_prescriptions->setItem(row, kSpeedColumn, number(p.maxSpeedDegPerS, 1));
         m_prescriptions->setItem(row, kMinutesColumn, number(p.sessionMinutes, 0));
+        std::optional<TherapyPlan> plan;
+        try {
+            plan = m_context.records()->therapyPlan(p.id);
+        } catch (const RecordsError&) {
+            // shown as no plan; the dialog names the error when opened
+        }
+        m_prescriptions->setItem(
+            row, kPlanColumn,
+            new QTableWidgetItem(plan ? tr("%1 to %2 ° → %3 to %4 °, %5 → %6 °/s")
+                                            .arg(locale.toString(plan->startLowerDeg, 'f', 0),
+                                                 locale.toString(plan->startUpperDeg, 'f', 0),
+                                                 locale.toString(plan->goalLowerDeg, 'f', 0),
+                                                 locale.toString(plan->goalUpperDeg, 'f', 0),
+                                                 locale.toString(plan->startSpeedDegPerS, 'f', 1),
+                                                 locale.toString(plan->goalSpeedDegPerS, 'f', 1))
+                                      : QStringLiteral("–")));
         m_prescriptions->setItem(row, kNotesColumn, new QTableWidgetItem(p.notes));
     }
     m_prescriptions->resizeColumnsToContents();
     m_prescriptions->horizontalHeader()->setStretchLastSection(true);
+    updateEnabled();
 }
 
 }  // namespace softcpm

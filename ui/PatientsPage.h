@@ -56,6 +56,10 @@ public slots:
     bool savePatient();
     /// Adds the prescription in the form to the edited patient; false when refused.
     bool addPrescription();
+    /// Opens the therapy plan dialog (TherapyPlanDialog) for the prescription chosen in the
+    /// list, or the newest one; it is a child of the page, found by findChild(). False when the
+    /// patient has no prescription.
+    bool editPlan();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -113,6 +117,7 @@ private:
     QLineEdit* m_prescriptionNotes = nullptr;
     QLabel* m_prescriptionError = nullptr;
     QPushButton* m_addPrescriptionButton = nullptr;
+    QPushButton* m_planButton = nullptr;
 };
 
 }  // namespace softcpm

@@ -16,6 +16,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -31,19 +32,6 @@ namespace softcpm {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-enum Column {
-    kNumberColumn,
-    kDateColumn,
-    kStatusColumn,
-    kRangeColumn,
-    kRmsColumn,
-    kPeakLoadColumn,
-    kMeanLoadColumn,
-    kReverseColumn,
-    kTimeColumn,
-    kColumnCount
-};
 
 /// A metric from the session's JSON, NaN when absent or null (the session never ran).
 double metricValue(const QJsonObject& metrics, const char* key) {
@@ -148,6 +136,29 @@ void ProgressView::buildUi() {
     m_prescribedUpper->setSymbol(tickSymbol(QColor(200, 80, 0)));
     m_prescribedUpper->setItemAttribute(QwtPlotItem::Legend, false);
     m_prescribedUpper->attach(m_rangePlot);
+    // The plan's proposal per session: a dashed line through the planned ends.
+    const QColor planned(20, 150, 60);
+    for (QwtPlotCurve** curve : {&m_plannedLower, &m_plannedUpper}) {
+        *curve = new QwtPlotCurve;
+        (*curve)->setPen(QPen(planned, 1.5, Qt::DashLine));
+        (*curve)->setSymbol(
+            new QwtSymbol(QwtSymbol::XCross, QBrush(planned), QPen(planned, 2), QSize(9, 9)));
+        (*curve)->attach(m_rangePlot);
+    }
+    m_plannedUpper->setItemAttribute(QwtPlotItem::Legend, false);
+    // Speeds of a plan's sessions on the right axis: planned (proposal) and run (accepted).
+    m_plannedSpeed = new QwtPlotCurve;
+    m_plannedSpeed->setPen(QPen(planned, 1.0, Qt::DotLine));
+    m_plannedSpeed->setSymbol(
+        new QwtSymbol(QwtSymbol::Ellipse, QBrush(Qt::white), QPen(planned, 2), QSize(8, 8)));
+    m_plannedSpeed->setYAxis(QwtAxis::YRight);
+    m_plannedSpeed->attach(m_rangePlot);
+    m_acceptedSpeed = new QwtPlotCurve;
+    m_acceptedSpeed->setStyle(QwtPlotCurve::NoCurve);
+    m_acceptedSpeed->setSymbol(new QwtSymbol(QwtSymbol::Diamond, QBrush(QColor(70, 130, 180)),
+                                             QPen(QColor(30, 70, 120)), QSize(7, 7)));
+    m_acceptedSpeed->setYAxis(QwtAxis::YRight);
+    m_acceptedSpeed->attach(m_rangePlot);
 
     m_errorPlot = makePlot();
     m_errorPlot->setObjectName(QStringLiteral("errorPlot"));
@@ -199,13 +210,17 @@ void ProgressView::buildUi() {
     grid->addWidget(m_loadPlot, 1, 0);
     grid->addWidget(m_timePlot, 1, 1);
 
-    m_table = new QTableWidget(0, kColumnCount, splitter);
+    m_table = new QTableWidget(0, ProgressView::ColumnCount, splitter);
     m_table->setObjectName(QStringLiteral("progressTable"));
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->verticalHeader()->setVisible(false);
     m_table->setAlternatingRowColors(true);
     m_table->setTabKeyNavigation(false);
+    // Room for the header and four sessions: on a 768-pixel screen the splitter gave it one.
+    m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height() +
+                              m_table->verticalHeader()->defaultSectionSize() * 4 +
+                              m_table->horizontalScrollBar()->sizeHint().height() + 4);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 1);
 }
@@ -224,6 +239,11 @@ void ProgressView::retranslateUi() {
     m_rangeBars->setTitle(tr("Range reached (min to max)"));
     m_prescribedLower->setTitle(tr("Prescribed limits"));
     m_prescribedUpper->setTitle(tr("Prescribed limits"));
+    m_plannedLower->setTitle(tr("Planned range (therapy plan)"));
+    m_plannedUpper->setTitle(tr("Planned range (therapy plan)"));
+    m_plannedSpeed->setTitle(tr("Planned speed"));
+    m_acceptedSpeed->setTitle(tr("Speed run"));
+    m_rangePlot->setAxisTitle(QwtAxis::YRight, tr("Speed (deg/s)"));
     m_rmsCurve->setTitle(tr("RMS tracking error"));
     m_peakLoadCurve->setTitle(tr("Peak load"));
     m_meanLoadCurve->setTitle(tr("Mean load"));
@@ -234,10 +254,10 @@ void ProgressView::retranslateUi() {
     m_errorPlot->setAccessibleName(tr("Tracking error per session"));
     m_loadPlot->setAccessibleName(tr("Resistance per session"));
     m_timePlot->setAccessibleName(tr("Completed versus prescribed time per session"));
-    m_table->setHorizontalHeaderLabels({tr("No."), tr("Date"), tr("Status"), tr("Range (deg)"),
-                                        tr("RMS error (deg)"), tr("Peak load (Nm)"),
-                                        tr("Mean load (Nm)"), tr("Reverse on load"),
-                                        tr("Completed / prescribed (min)")});
+    m_table->setHorizontalHeaderLabels(
+        {tr("No."), tr("Date"), tr("Status"), tr("Plan step"), tr("Planned"), tr("Accepted"),
+         tr("Range (deg)"), tr("RMS error (deg)"), tr("Peak load (Nm)"), tr("Mean load (Nm)"),
+         tr("Reverse on load"), tr("Completed / prescribed (min)")});
     m_table->setAccessibleName(tr("Sessions of the patient"));
     for (QwtPlot* plot : {m_rangePlot, m_errorPlot, m_loadPlot, m_timePlot}) plot->replot();
 }
@@ -297,7 +317,16 @@ void ProgressView::reload() {
 
     QVector<QwtIntervalSample> ranges;
     QVector<QPointF> lower, upper, rms, peak, mean, reverse, completed, prescribed;
+    QVector<QPointF> plannedLower, plannedUpper, plannedSpeed, acceptedSpeed;
     for (const SessionPoint& p : points) {
+        if (p.record.planStep) {  // planned, whether or not the session ran
+            const double x = p.number;
+            const PlanSettings& planned = p.record.planStep->proposal.settings;
+            plannedLower.append({x, planned.lowerDeg});
+            plannedUpper.append({x, planned.upperDeg});
+            plannedSpeed.append({x, planned.speedDegPerS});
+            acceptedSpeed.append({x, p.record.planStep->accepted.speedDegPerS});
+        }
         if (!p.plotted()) continue;
         const double x = p.number;
         ranges.append(QwtIntervalSample(x, p.minAngle, p.maxAngle));
@@ -315,6 +344,16 @@ void ProgressView::reload() {
     m_rangeBars->setSamples(ranges);
     m_prescribedLower->setSamples(lower);
     m_prescribedUpper->setSamples(upper);
+    m_plannedLower->setSamples(plannedLower);
+    m_plannedUpper->setSamples(plannedUpper);
+    m_plannedSpeed->setSamples(plannedSpeed);
+    m_acceptedSpeed->setSamples(acceptedSpeed);
+    // The speed axis only when the patient has sessions of a plan.
+    const bool planned = !plannedSpeed.isEmpty();
+    m_rangePlot->setAxisVisible(QwtAxis::YRight, planned);
+    for (QwtPlotCurve* curve : {m_plannedSpeed, m_acceptedSpeed}) {
+        curve->setItemAttribute(QwtPlotItem::Legend, planned);
+    }
     m_rmsCurve->setSamples(rms);
     m_peakLoadCurve->setSamples(peak);
     m_meanLoadCurve->setSamples(mean);
@@ -342,6 +381,7 @@ void ProgressView::reload() {
     fromZero(m_loadPlot, QwtAxis::YLeft, largest({&peak, &mean}), 1.0);
     fromZero(m_loadPlot, QwtAxis::YRight, std::ceil(largest({&reverse})), 4.0);
     fromZero(m_timePlot, QwtAxis::YLeft, largest({&completed, &prescribed}), 5.0);
+    fromZero(m_rangePlot, QwtAxis::YRight, largest({&plannedSpeed, &acceptedSpeed}), 10.0);
     for (QwtPlot* plot : {m_rangePlot, m_errorPlot, m_loadPlot, m_timePlot}) plot->replot();
 
     const QLocale locale;
@@ -355,23 +395,44 @@ void ProgressView::reload() {
     m_table->setRowCount(static_cast<int>(points.size()));
     for (int row = 0; row < static_cast<int>(points.size()); ++row) {
         const SessionPoint& p = points[static_cast<std::size_t>(row)];
-        m_table->setItem(row, kNumberColumn, number(p.number, 0));
-        m_table->setItem(row, kDateColumn,
+        m_table->setItem(row, ProgressView::NumberColumn, number(p.number, 0));
+        m_table->setItem(row, ProgressView::DateColumn,
                          new QTableWidgetItem(locale.toString(p.record.startedAt.toLocalTime(),
                                                               QLocale::ShortFormat)));
-        m_table->setItem(row, kStatusColumn, new QTableWidgetItem(statusText(p.record.status)));
-        m_table->setItem(row, kRangeColumn,
+        m_table->setItem(row, ProgressView::StatusColumn,
+                         new QTableWidgetItem(statusText(p.record.status)));
+        const auto settingsText = [&](const PlanSettings& s) {
+            return tr("%1 to %2, %3 deg/s")
+                .arg(locale.toString(s.lowerDeg, 'f', 1), locale.toString(s.upperDeg, 'f', 1),
+                     locale.toString(s.speedDegPerS, 'f', 1));
+        };
+        if (const auto& step = p.record.planStep) {
+            m_table->setItem(
+                row, PlanStepColumn,
+                new QTableWidgetItem(
+                    tr("%1 of %2").arg(step->proposal.step).arg(step->proposal.steps)));
+            m_table->setItem(row, PlannedColumn,
+                             new QTableWidgetItem(settingsText(step->proposal.settings)));
+            m_table->setItem(row, AcceptedColumn,
+                             new QTableWidgetItem(step->changed() ? settingsText(step->accepted)
+                                                                  : tr("as planned")));
+        } else {
+            for (int column : {PlanStepColumn, PlannedColumn, AcceptedColumn}) {
+                m_table->setItem(row, column, new QTableWidgetItem(QStringLiteral("–")));
+            }
+        }
+        m_table->setItem(row, ProgressView::RangeColumn,
                          new QTableWidgetItem(std::isfinite(p.minAngle)
                                                   ? tr("%1 to %2")
                                                         .arg(locale.toString(p.minAngle, 'f', 1),
                                                              locale.toString(p.maxAngle, 'f', 1))
                                                   : QStringLiteral("–")));
-        m_table->setItem(row, kRmsColumn, number(p.rms, 2));
-        m_table->setItem(row, kPeakLoadColumn, number(p.peakLoad, 2));
-        m_table->setItem(row, kMeanLoadColumn, number(p.meanLoad, 2));
-        m_table->setItem(row, kReverseColumn, number(p.reverseCount, 0));
+        m_table->setItem(row, ProgressView::RmsColumn, number(p.rms, 2));
+        m_table->setItem(row, ProgressView::PeakLoadColumn, number(p.peakLoad, 2));
+        m_table->setItem(row, ProgressView::MeanLoadColumn, number(p.meanLoad, 2));
+        m_table->setItem(row, ProgressView::ReverseColumn, number(p.reverseCount, 0));
         m_table->setItem(
-            row, kTimeColumn,
+            row, ProgressView::TimeColumn,
             new QTableWidgetItem(tr("%1 / %2").arg(
                 std::isfinite(p.completedMin) ? locale.toString(p.completedMin, 'f', 1)
                                               : QStringLiteral("–"),
@@ -384,6 +445,29 @@ void ProgressView::reload() {
 int ProgressView::plottedSessionCount() const { return static_cast<int>(m_rmsCurve->dataSize()); }
 
 int ProgressView::tableRowCount() const { return m_table->rowCount(); }
+
+std::vector<std::array<double, 3>> ProgressView::planSpeeds() const {
+    std::vector<std::array<double, 3>> speeds;
+    for (size_t i = 0; i < m_plannedSpeed->dataSize(); ++i) {
+        const QPointF planned = m_plannedSpeed->sample(i);
+        speeds.push_back({planned.x(), planned.y(), m_acceptedSpeed->sample(i).y()});
+    }
+    return speeds;
+}
+
+std::vector<std::array<double, 3>> ProgressView::plannedRanges() const {
+    std::vector<std::array<double, 3>> ranges;
+    for (size_t i = 0; i < m_plannedLower->dataSize(); ++i) {
+        const QPointF lower = m_plannedLower->sample(i);
+        ranges.push_back({lower.x(), lower.y(), m_plannedUpper->sample(i).y()});
+    }
+    return ranges;
+}
+
+QString ProgressView::cellText(int row, int column) const {
+    const QTableWidgetItem* item = m_table->item(row, column);
+    return item ? item->text() : QString();
+}
 
 std::vector<double> ProgressView::rmsErrors() const {
     std::vector<double> values;

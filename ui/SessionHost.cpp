@@ -55,13 +55,15 @@ void SessionHost::setLockStepSpeed(double speed) {
     }
 }
 
-bool SessionHost::start(const SessionRequest& request, const User& user, qint64 patientId) {
+bool SessionHost::start(const SessionRequest& request, const User& user, qint64 patientId,
+                        std::optional<PlanProposal> planProposal) {
     if (m_phase == HostPhase::Preparing || m_phase == HostPhase::Running) {
         return false;
     }
     m_request = request;
     m_user = user;
     m_patientId = patientId;
+    m_planProposal = std::move(planProposal);
     m_sessionId = 0;
     m_state = SessionState::Idle;
     m_leftIdle = false;
@@ -102,7 +104,7 @@ void SessionHost::onPrepared(const QString& error) {
     }
     std::optional<SessionRecordsTarget> records;
     if (m_records && m_location) {
-        records = SessionRecordsTarget{m_records, *m_location, m_user, m_patientId};
+        records = SessionRecordsTarget{m_records, *m_location, m_user, m_patientId, m_planProposal};
     }
     if (!m_runner->start(std::move(records))) {
         failStart(m_runner->error());

@@ -51,8 +51,11 @@ public:
     void setRecords(RecordStore* store, std::optional<DatabaseLocation> location);
 
     /// Starts a session: returns at once; preparing() then started() or startFailed(reason).
-    /// @p user and @p patientId go into the session record. False when one is running.
-    bool start(const SessionRequest& request, const User& user, qint64 patientId);
+    /// @p user and @p patientId go into the session record, and with them @p planProposal, the
+    /// therapy plan's proposal the request answers (recorded and audited with the request's
+    /// range and speed as what was accepted). False when one is running.
+    bool start(const SessionRequest& request, const User& user, qint64 patientId,
+               std::optional<PlanProposal> planProposal = std::nullopt);
 
     /// Queue a command for the engine's next tick. False when nothing runs or the queue is full.
     bool pause();
@@ -137,6 +140,7 @@ private:
     SessionRequest m_request;
     User m_user;
     qint64 m_patientId = 0;
+    std::optional<PlanProposal> m_planProposal;
     qint64 m_sessionId = 0;
     std::vector<EngineSample> m_frame;  // reused every frame
     bool m_auditFailureShown = false;

@@ -570,6 +570,47 @@ QString eventValue(const RecordedEvent& e, double value) {
     return withUnit(value, 3, unit);
 }
 
+/// Which step of its therapy plan the session was ("Plan step 4 of 10: range -20.0 ° to 35.0 °,
+/// 10.0 °/s."), why the plan proposed it, and what the therapist changed; or that it had none.
+QString planStepText(const SessionRecord& s) {
+    if (!s.planStep) {
+        return tr("This session had no therapy plan.");
+    }
+    const PlanProposal& p = s.planStep->proposal;
+    const auto settings = [](const PlanSettings& v) {
+        return tr("range %1 to %2, %3")
+            .arg(withUnit(v.lowerDeg, 1, QStringLiteral("°")),
+                 withUnit(v.upperDeg, 1, QStringLiteral("°")),
+                 withUnit(v.speedDegPerS, 1, QStringLiteral("°/s")));
+    };
+    QString text = tr("Plan step %1 of %2: %3.")
+                       .arg(QString::number(p.step), QString::number(p.steps), settings(p.settings));
+    if (p.basis == QLatin1String("first")) {
+        text += QLatin1Char(' ') + tr("The first session of the plan (its start settings).");
+    } else if (p.basis == QLatin1String("advance")) {
+        text += QLatin1Char(' ') +
+                tr("Widened from the range session %1 reached.").arg(p.basedOnSessionId);
+    } else if (p.basis == QLatin1String("goal")) {
+        text += QLatin1Char(' ') + tr("The plan's goal, reached before.");
+    } else if (p.basis == QLatin1String("hold")) {
+        QStringList reasons;
+        for (const QString& reason : p.holdReasons) {
+            reasons << (reason == QLatin1String("reverse_on_load") ? tr("reverse on load")
+                        : reason == QLatin1String("patient_stop")  ? tr("a patient stop")
+                                                                   : tr("it did not complete"));
+        }
+        text += QLatin1Char(' ') + tr("Held at the settings of session %1 (%2).")
+                                       .arg(QString::number(p.basedOnSessionId),
+                                            reasons.join(QLatin1String(", ")));
+    }
+    text += QLatin1Char(' ') +
+            (s.planStep->changed()
+                 ? tr("The therapist changed the proposal: the session ran %1.")
+                       .arg(settings(s.planStep->accepted))
+                 : tr("The therapist accepted the proposal."));
+    return text;
+}
+
 /// The outcome in words for page 1: completed, stopped, interrupted, or aborted with the cause,
 /// its session time and the measurement against its limit.
 QString outcomeText(const SessionReportData& data, QColor* colour) {
@@ -799,6 +840,9 @@ int paintReport(const SessionReportData& data, QPdfWriter& writer, QPainter& pai
                                   degrees("prescribed_upper_deg", "°"),
                                   degrees("prescribed_max_speed_deg_per_s", "°/s")));
     }
+
+    layout.heading(tr("Therapy plan"));
+    layout.paragraph(planStepText(s));
 
     layout.heading(tr("Results"));
     layout.grid(metricPairs(s.metrics), 2, 0.55);

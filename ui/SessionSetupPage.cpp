@@ -166,6 +166,25 @@ void SessionSetupPage::buildUi() {
     patientGrid->setColumnStretch(1, 1);
     patientGrid->setColumnStretch(2, 1);
 
+    // --- therapy plan (shown when the prescription has one) ---
+    m_planBox = new QGroupBox();
+    m_planBox->setObjectName(QStringLiteral("planBox"));
+    m_planInfo = new QLabel();
+    m_planInfo->setObjectName(QStringLiteral("planInfo"));
+    m_planInfo->setWordWrap(true);
+    m_planInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_planStatus = new QLabel();
+    m_planStatus->setObjectName(QStringLiteral("planStatus"));
+    m_planStatus->setWordWrap(true);
+    m_planApply = new QPushButton();
+    m_planApply->setObjectName(QStringLiteral("planApply"));
+    auto* planGrid = new QGridLayout(m_planBox);
+    planGrid->addWidget(m_planInfo, 0, 0, 1, 2);
+    planGrid->addWidget(m_planStatus, 1, 0);
+    planGrid->addWidget(m_planApply, 1, 1, Qt::AlignRight | Qt::AlignTop);
+    planGrid->setColumnStretch(0, 1);
+    m_planBox->setVisible(false);
+
     // --- motion ---
     m_motionBox = new QGroupBox();
     m_lowerLabel = new QLabel();
@@ -280,6 +299,7 @@ void SessionSetupPage::buildUi() {
     auto* content = new QWidget();
     auto* column = new QVBoxLayout(content);
     column->addWidget(m_patientBox);
+    column->addWidget(m_planBox);
     column->addWidget(m_motionBox);
     column->addWidget(m_presetBox);
     column->addWidget(m_preview, 1);
@@ -299,11 +319,11 @@ void SessionSetupPage::buildUi() {
     layout->addLayout(bottom);
 
     // Tab order follows the form from top to bottom.
-    QWidget* order[] = {m_search,      m_patientCombo, m_side,         m_lower,       m_upper,
-                        m_speed,       m_pauseLower,   m_pauseUpper,   m_byCycles,    m_cycles,
-                        m_byDuration,  m_duration,     m_warmup,       m_restEnabled, m_rest,
-                        m_presetCombo, m_presetLoad,   m_presetDelete, m_presetName,  m_presetSave,
-                        m_start};
+    QWidget* order[] = {m_search,     m_patientCombo, m_side,       m_planApply,    m_lower,
+                        m_upper,      m_speed,        m_pauseLower, m_pauseUpper,   m_byCycles,
+                        m_cycles,     m_byDuration,   m_duration,   m_warmup,       m_restEnabled,
+                        m_rest,       m_presetCombo,  m_presetLoad, m_presetDelete, m_presetName,
+                        m_presetSave, m_start};
     for (std::size_t i = 1; i < std::size(order); ++i) {
         setTabOrder(order[i - 1], order[i]);
     }
@@ -326,6 +346,7 @@ void SessionSetupPage::buildUi() {
     });
     connect(m_presetCombo, &QComboBox::currentIndexChanged, this, &SessionSetupPage::revalidate);
     connect(m_presetName, &QLineEdit::textChanged, this, &SessionSetupPage::revalidate);
+    connect(m_planApply, &QPushButton::clicked, this, &SessionSetupPage::applyPlanProposal);
     connect(m_presetSave, &QPushButton::clicked, this, &SessionSetupPage::savePreset);
     connect(m_presetLoad, &QPushButton::clicked, this, &SessionSetupPage::loadPreset);
     connect(m_presetDelete, &QPushButton::clicked, this, &SessionSetupPage::deletePreset);
@@ -349,6 +370,13 @@ void SessionSetupPage::retranslateUi() {
     m_side->setItemText(0, tr("Left"));
     m_side->setItemText(1, tr("Right"));
     m_side->setAccessibleName(tr("Joint side"));
+
+    m_planBox->setTitle(tr("Therapy plan"));
+    m_planApply->setText(tr("Use the plan's &proposal"));
+    m_planApply->setAccessibleName(tr("Put the plan's proposed range and speed into the fields"));
+    m_planApply->setToolTip(
+        tr("The range and speed the plan proposes for this session, from the last session's "
+           "recorded results. Start records the proposal and what you accepted."));
 
     m_motionBox->setTitle(tr("CPM motion"));
     m_lowerLabel->setText(tr("&Lower angle:"));
@@ -415,6 +443,7 @@ void SessionSetupPage::retranslateUi() {
     m_start->setAccessibleName(tr("Start session"));
     m_summary->setAccessibleName(tr("Setup status"));
     updatePatientInfo();
+    updatePlanInfo();
     revalidate();
 }
 
@@ -440,8 +469,19 @@ void SessionSetupPage::showEvent(QShowEvent* event) {
         } catch (const RecordsError&) {
             return;  // keep what was read before
         }
+        // A session recorded since changes the plan's proposal: the fields take the new one.
+        const std::optional<PlanProposal> previous = m_planProposal;
+        readPlanProposal();
+        const bool newProposal =
+            m_planProposal && (!previous || previous->planId != m_planProposal->planId ||
+                               previous->basedOnSessionId != m_planProposal->basedOnSessionId);
         updatePatientInfo();
-        revalidate();
+        if (newProposal) {
+            applyPlanProposal();  // revalidates
+        } else {
+            updatePlanInfo();
+            revalidate();
+        }
     }
 }
 
@@ -528,13 +568,20 @@ void SessionSetupPage::onPatientChosen() {
             m_side->setCurrentIndex(side);
         }
     }
+    readPlanProposal();
     if (m_prescription) {
-        // Start from the prescription: its full range and at most its speed and time.
+        // Start from the prescription: its full range and at most its speed and time; with a
+        // therapy plan, from the plan's proposal for this session.
         m_updating = true;
         m_lower->setValue(m_prescription->lowerDeg);
         m_upper->setValue(m_prescription->upperDeg);
         m_speed->setValue(std::min(m_speed->value(), m_prescription->maxSpeedDegPerS));
         m_duration->setValue(m_prescription->sessionMinutes);
+        if (m_planProposal) {
+            m_lower->setValue(m_planProposal->settings.lowerDeg);
+            m_upper->setValue(m_planProposal->settings.upperDeg);
+            m_speed->setValue(m_planProposal->settings.speedDegPerS);
+        }
         m_updating = false;
     }
     if (m_ctx.patientId() != id) {
@@ -548,7 +595,93 @@ void SessionSetupPage::onPatientChosen() {
     }
     m_presetStatus->clear();
     reloadPresets();
+    updatePlanInfo();
     revalidate();
+}
+
+// --- therapy plan -------------------------------------------------------------------------
+
+void SessionSetupPage::readPlanProposal() {
+    m_planProposal.reset();
+    m_planError.clear();
+    RecordStore* store = m_ctx.records();
+    const qint64 id = selectedPatientId();
+    if (store == nullptr || id == 0 || !m_prescription) {
+        return;
+    }
+    try {
+        m_planProposal = store->nextPlanProposal(id);
+    } catch (const RecordsError& e) {
+        m_planError = e.message();
+    }
+}
+
+bool SessionSetupPage::followsPlanProposal() const {
+    if (!m_planProposal) {
+        return false;
+    }
+    const PlanSettings fields{m_lower->value(), m_upper->value(), m_speed->value()};
+    return fields.sameAs(m_planProposal->settings);
+}
+
+bool SessionSetupPage::applyPlanProposal() {
+    if (!m_planProposal || sessionActive()) {
+        return false;
+    }
+    m_updating = true;
+    m_lower->setValue(m_planProposal->settings.lowerDeg);
+    m_upper->setValue(m_planProposal->settings.upperDeg);
+    m_speed->setValue(m_planProposal->settings.speedDegPerS);
+    m_updating = false;
+    updatePlanInfo();
+    revalidate();
+    return true;
+}
+
+void SessionSetupPage::updatePlanInfo() {
+    if (m_planBox == nullptr) {
+        return;
+    }
+    m_planBox->setVisible(m_planProposal.has_value() || !m_planError.isEmpty());
+    if (!m_planError.isEmpty()) {
+        m_planInfo->setText(tr("The therapy plan could not be read: %1").arg(m_planError));
+        m_planStatus->clear();
+        m_planApply->setEnabled(false);
+        return;
+    }
+    if (!m_planProposal) {
+        return;
+    }
+    const PlanProposal& p = *m_planProposal;
+    QString basis;
+    if (p.basis == QLatin1String("first")) {
+        basis = tr("the first session of the plan: its start settings");
+    } else if (p.basis == QLatin1String("advance")) {
+        basis = tr("widened from the range session %1 reached").arg(p.basedOnSessionId);
+    } else if (p.basis == QLatin1String("goal")) {
+        basis = tr("the goal is reached: its settings again");
+    } else {
+        QStringList reasons;
+        for (const QString& reason : p.holdReasons) {
+            reasons << (reason == QLatin1String("reverse_on_load") ? tr("reverse on load")
+                        : reason == QLatin1String("patient_stop")  ? tr("a patient stop")
+                                                                   : tr("it did not complete"));
+        }
+        basis = tr("held at the settings of session %1 (%2)")
+                    .arg(p.basedOnSessionId)
+                    .arg(reasons.join(QLatin1String(", ")));
+    }
+    m_planInfo->setText(tr("Plan step %1 of %2: range %3 to %4, %5 deg/s; %6.")
+                            .arg(p.step)
+                            .arg(p.steps)
+                            .arg(deg(p.settings.lowerDeg), deg(p.settings.upperDeg),
+                                 num(p.settings.speedDegPerS), basis));
+    const bool follows = followsPlanProposal();
+    m_planStatus->setStyleSheet(follows ? QString() : kWarningStyle);
+    m_planStatus->setText(follows ? tr("The fields hold the proposal: Start accepts it.")
+                                  : tr("Changed from the proposal: Start records the change "
+                                       "with the proposal in the audit log."));
+    m_planApply->setEnabled(!follows && !sessionActive());
 }
 
 void SessionSetupPage::updatePatientInfo() {
@@ -797,6 +930,8 @@ void SessionSetupPage::revalidate() {
         }
     }
 
+    updatePlanInfo();
+
     // Enable what may be changed now.
     const bool active = sessionActive();
     setEditable(!active);
@@ -861,7 +996,18 @@ void SessionSetupPage::setEditable(bool editable) {
     }
 }
 
-void SessionSetupPage::onSessionPhaseChanged() { revalidate(); }
+void SessionSetupPage::onSessionPhaseChanged() {
+    if (!sessionActive() && m_planProposal) {
+        // The session just recorded is the plan's last one now: propose the next.
+        const std::optional<PlanProposal> previous = m_planProposal;
+        readPlanProposal();
+        if (m_planProposal && previous->basedOnSessionId != m_planProposal->basedOnSessionId) {
+            applyPlanProposal();
+            return;
+        }
+    }
+    revalidate();
+}
 
 // --- request and start ------------------------------------------------------------------
 
@@ -887,7 +1033,8 @@ bool SessionSetupPage::startSession() {
     if (!isValid() || sessionActive() || !m_ctx.user()) {
         return false;
     }
-    const bool ok = m_ctx.session().start(request(), *m_ctx.user(), selectedPatientId());
+    const bool ok =
+        m_ctx.session().start(request(), *m_ctx.user(), selectedPatientId(), m_planProposal);
     revalidate();
     if (!ok) {
         m_summary->setStyleSheet(kProblemStyle);

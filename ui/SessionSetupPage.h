@@ -66,6 +66,15 @@ public:
     qint64 selectedPatientId() const;
     /// The current prescription of the selected patient, if any.
     const std::optional<Prescription>& prescription() const { return m_prescription; }
+    /// What the therapy plan of that prescription proposes for this session, if it has one
+    /// (RecordStore::nextPlanProposal). Choosing the patient fills the range and speed with it;
+    /// the therapist may change them, and Start records the proposal with what was accepted.
+    const std::optional<PlanProposal>& planProposal() const { return m_planProposal; }
+    /// True when the range and speed fields hold the proposal (false without a plan).
+    bool followsPlanProposal() const;
+    /// Puts the proposal's range and speed into the fields (the "Use the plan's proposal"
+    /// button); false without a plan.
+    bool applyPlanProposal();
 
 public slots:
     /// Validates and starts the session through ctx.session(). False when refused.
@@ -87,6 +96,8 @@ private:
     void loadPreset();
     void deletePreset();
     void updatePatientInfo();
+    void readPlanProposal();
+    void updatePlanInfo();
     CpmSessionConfig config() const;
     double allowedLowerDeg() const;
     double allowedUpperDeg() const;
@@ -97,6 +108,8 @@ private:
     AppContext& m_ctx;
     std::optional<Prescription> m_prescription;
     std::optional<Patient> m_patient;
+    std::optional<PlanProposal> m_planProposal;
+    QString m_planError;
     QMap<QString, QString> m_problems;
     QMap<QString, QString> m_warnings;
     QString m_presetMessage;
@@ -111,6 +124,11 @@ private:
     QLabel* m_patientReason = nullptr;
     QLabel* m_sideLabel = nullptr;
     QComboBox* m_side = nullptr;
+
+    QGroupBox* m_planBox = nullptr;
+    QLabel* m_planInfo = nullptr;
+    QLabel* m_planStatus = nullptr;
+    QPushButton* m_planApply = nullptr;
 
     QGroupBox* m_motionBox = nullptr;
     QLabel* m_lowerLabel = nullptr;
