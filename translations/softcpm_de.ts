@@ -737,6 +737,14 @@
         <source>sign-in</source>
         <translation>Anmeldung</translation>
     </message>
+    <message>
+        <source>therapy plan</source>
+        <translation>Therapieplan</translation>
+    </message>
+    <message>
+        <source>plan step</source>
+        <translation>Planschritt</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::CalibrationWizard</name>

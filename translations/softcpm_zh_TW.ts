@@ -736,6 +736,14 @@
         <source>sign-in</source>
         <translation>登入</translation>
     </message>
+    <message>
+        <source>therapy plan</source>
+        <translation>治療計畫</translation>
+    </message>
+    <message>
+        <source>plan step</source>
+        <translation>計畫步驟</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::CalibrationWizard</name>

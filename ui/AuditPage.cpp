@@ -104,6 +104,8 @@ QString AuditPage::entityLabel(const QString& entity) const {
     if (entity == QLatin1String("calibration")) return tr("calibration");
     if (entity == QLatin1String("user")) return tr("user");
     if (entity == QLatin1String("preset")) return tr("preset");
+    if (entity == QLatin1String("plan")) return tr("therapy plan");
+    if (entity == QLatin1String("plan_step")) return tr("plan step");
     if (entity == QLatin1String("login")) return tr("sign-in");
     return entity;
 }
