@@ -3,8 +3,11 @@
 // pause/resume, the emergency stop (button and Esc) reaches the safe state and holds the valves,
 // acknowledge returns to Idle and closes the record, a recording failure stops the session
 // safely with a message, role gates remove pages, the simulation is announced, log off hides
-// everything, automatic log-off waits for the session's end, the login dialog, and the language
-// switch.
+// everything, automatic log-off waits for the session's end, the login dialog, the language
+// switch, and every page fitting a 1366x768 screen.
+
+#include <qwt_scale_div.h>
+#include <qwt_scale_widget.h>
 
 #include <QAbstractButton>
 #include <QAction>
@@ -13,6 +16,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSqlDatabase>
@@ -35,8 +40,10 @@
 #include "ui/LanguageManager.h"
 #include "ui/LoginDialog.h"
 #include "ui/MainWindow.h"
+#include "ui/LivePlot.h"
 #include "ui/PlotPanel.h"
 #include "ui/SessionHost.h"
+#include "ui/SessionSetupPage.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
 
@@ -509,6 +516,78 @@ private slots:
         QVERIFY(m_languages->setLanguage(QStringLiteral("en")));
         QCoreApplication::processEvents();
         QCOMPARE(estop->text(), english);
+    }
+
+    /// Issue 13, item 7: at 1680x1050 the session setup page shows everything without
+    /// scrolling; every page fits a 1366x768 laptop (a window of 1366x700 leaves room for a
+    /// title bar and a panel) in English and in German, the longer language, with and without
+    /// the engineer curves; there the four plots need no scrolling (the seven may scroll), no
+    /// plot's axis title is cut and no tick labels touch.
+    void everyPageFitsASmallLaptopScreen() {
+        // Idle, as the therapist sets a session up: at 1680x1050 nothing on the setup page scrolls.
+        m_ctx->setUser(m_engineer);
+        m_window->resize(1680, 1050);
+        m_window->showPage(QStringLiteral("sessionPage"));
+        QCoreApplication::processEvents();
+        auto* setupScroll = m_window->findChild<SessionSetupPage*>()->findChild<QScrollArea*>();
+        QVERIFY(setupScroll != nullptr);
+        QVERIFY2(setupScroll->verticalScrollBar()->maximum() == 0,
+                 qPrintable(QStringLiteral("the setup page scrolls by %1 px in a %2 px view")
+                                .arg(setupScroll->verticalScrollBar()->maximum())
+                                .arg(setupScroll->viewport()->height())));
+
+        startRunning();
+        auto* plotPanel = m_window->findChild<PlotPanel*>();
+        QVERIFY(plotPanel != nullptr);
+        for (const QString& language : {QStringLiteral("en"), QStringLiteral("de")}) {
+            QVERIFY(m_languages->setLanguage(language));
+            for (const bool engineerCurves : {false, true}) {
+                plotPanel->setEngineerCurvesVisible(engineerCurves);
+                QCoreApplication::processEvents();
+                const QSize minimum = m_window->minimumSizeHint();
+                QVERIFY2(minimum.width() <= 1366 && minimum.height() <= 700,
+                         qPrintable(QStringLiteral("%1, engineer curves %2: minimum %3x%4")
+                                        .arg(language)
+                                        .arg(engineerCurves)
+                                        .arg(minimum.width())
+                                        .arg(minimum.height())));
+                m_window->resize(1366, 700);
+                m_window->showPage(QStringLiteral("sessionPage"));
+                QCoreApplication::processEvents();
+                QCOMPARE(m_window->size(), QSize(1366, 700));
+                // The four plots fit without scrolling; the seven may scroll, at full height each.
+                if (!engineerCurves) {
+                    QCOMPARE(plotPanel->findChild<QScrollArea*>(QStringLiteral("plotScroll"))
+                                 ->verticalScrollBar()
+                                 ->maximum(),
+                             0);
+                }
+                for (LivePlot* plot : plotPanel->plots()) {
+                    if (!plot->isVisible()) continue;
+                    const QString where = language + QLatin1Char(' ') + plot->objectName();
+                    const int canvasHeight = plot->canvas()->height();
+                    const QFontMetrics metrics(plot->axisWidget(QwtAxis::YLeft)->font());
+                    const QString title = plot->shownYAxisTitle();
+                    QVERIFY2(metrics.horizontalAdvance(title) <= canvasHeight,
+                             qPrintable(where + QStringLiteral(": '%1' in %2 px")
+                                                    .arg(title)
+                                                    .arg(canvasHeight)));
+                    const auto ticks =
+                        plot->axisScaleDiv(QwtAxis::YLeft).ticks(QwtScaleDiv::MajorTick);
+                    if (ticks.size() > 1) {
+                        const double spacing =
+                            canvasHeight * (ticks.back() - ticks.front()) /
+                            (plot->axisScaleDiv(QwtAxis::YLeft).range() * (ticks.size() - 1));
+                        QVERIFY2(spacing >= metrics.height(),
+                                 qPrintable(where + QStringLiteral(": %1 labels %2 px apart")
+                                                        .arg(ticks.size())
+                                                        .arg(spacing)));
+                    }
+                }
+            }
+        }
+        plotPanel->setEngineerCurvesVisible(false);
+        QVERIFY(m_languages->setLanguage(QStringLiteral("en")));
     }
 
     void screenshotOfARunningSession() {

@@ -22,6 +22,7 @@
 #include <QLocale>
 #include <QPainter>
 #include <QPen>
+#include <QResizeEvent>
 #include <QStringList>
 #include <algorithm>
 #include <cmath>
@@ -82,7 +83,7 @@ LivePlot::LivePlot(const QString& title, const QString& yAxisTitle, double windo
 
     setAxisScale(QwtAxis::XBottom, 0.0, m_windowS);
     setAxisScale(QwtAxis::YLeft, m_fixedMin, m_fixedMax);
-    setAxisMaxMajor(QwtAxis::YLeft, 5);  // stacked plots are short: few labels
+    setAxisMaxMajor(QwtAxis::YLeft, m_maxMajorY);  // stacked plots are short: few labels
     setAxisMaxMinor(QwtAxis::YLeft, 2);
     // Same left axis width whatever the labels, so stacked plots share their time axis.
     const QFontMetrics metrics(axisWidget(QwtAxis::YLeft)->font());
@@ -125,17 +126,61 @@ void LivePlot::changeEvent(QEvent* event) {
     }
 }
 
-void LivePlot::setTitles(const QString& title, const QString& yAxisTitle) {
+void LivePlot::setTitles(const QString& title, const QString& yAxisTitle,
+                         const QString& yAxisShortTitle) {
     QwtText titleText(title);
     QFont titleFont = font();
     titleFont.setPointSizeF(titleFont.pointSizeF() * 1.1);
     titleFont.setBold(true);
     titleText.setFont(titleFont);
     setTitle(titleText);
+    m_yAxisTitle = yAxisTitle;
+    m_yAxisShortTitle = yAxisShortTitle;
+    m_yAxisTitleShort = false;
     // One line (Qwt wraps by default), so stacked plots keep equal axis widths.
     QwtText axisText(yAxisTitle);
     axisText.setRenderFlags(Qt::AlignCenter);
     setAxisTitle(QwtAxis::YLeft, axisText);
+    fitAxesToHeight();
+}
+
+QString LivePlot::shownYAxisTitle() const { return axisTitle(QwtAxis::YLeft).text(); }
+
+void LivePlot::resizeEvent(QResizeEvent* event) {
+    QwtPlot::resizeEvent(event);  // lays out the canvas first: its new height is known below
+    fitAxesToHeight();
+}
+
+void LivePlot::fitAxesToHeight() {
+    const int height = canvas()->height();
+    if (height <= 0) {
+        return;
+    }
+    const QFontMetrics metrics(axisWidget(QwtAxis::YLeft)->font());
+    // A label needs about 1.6 lines of its own, or neighbouring labels touch.
+    const int maxMajor = std::clamp(static_cast<int>(height / (1.6 * metrics.height())), 1, 5);
+    bool changed = false;
+    if (maxMajor != m_maxMajorY) {
+        m_maxMajorY = maxMajor;
+        setAxisMaxMajor(QwtAxis::YLeft, maxMajor);
+        changed = true;
+    }
+    // The rotated title runs along the axis: cut when longer than the plot is high.
+    const bool useShort = !m_yAxisShortTitle.isEmpty() &&
+                          metrics.horizontalAdvance(m_yAxisTitle) + metrics.height() > height;
+    if (useShort != m_yAxisTitleShort) {
+        m_yAxisTitleShort = useShort;
+        QwtText axisText(useShort ? m_yAxisShortTitle : m_yAxisTitle);
+        axisText.setRenderFlags(Qt::AlignCenter);
+        setAxisTitle(QwtAxis::YLeft, axisText);
+        changed = true;
+    }
+    if (changed) {
+        updateYScale(true);
+        updateAxes();
+        updateLayout();
+        replot();
+    }
 }
 
 void LivePlot::setTimeAxisTitleVisible(bool visible) {
@@ -327,7 +372,7 @@ void LivePlot::emitUserTimeRange() {
     emit timeRangeChangedByUser(visibleTimeFrom(), visibleTimeTo());
 }
 
-void LivePlot::updateYScale() {
+void LivePlot::updateYScale(bool force) {
     const QwtScaleDiv& current = axisScaleDiv(QwtAxis::YLeft);
     double low = 0.0;
     double high = 0.0;
@@ -375,8 +420,19 @@ void LivePlot::updateYScale() {
         low = m_fixedMin;
         high = m_fixedMax;
     }
-    if (low != current.lowerBound() || high != current.upperBound()) {
-        setAxisScale(QwtAxis::YLeft, low, high, m_autoscale || m_symmetricY ? 0.0 : m_fixedStep);
+    double step = m_autoscale || m_symmetricY ? 0.0 : m_fixedStep;
+    if (step > 0.0 && high > low && canvas()->height() > 0) {
+        // Too many labels for this height: the first multiple of the step that leaves room.
+        const double need = 1.3 * QFontMetrics(axisWidget(QwtAxis::YLeft)->font()).height();
+        for (const double factor : {1.0, 1.5, 2.0, 3.0, 5.0, 10.0}) {
+            if (canvas()->height() * step * factor / (high - low) >= need || factor == 10.0) {
+                step *= factor;
+                break;
+            }
+        }
+    }
+    if (force || low != current.lowerBound() || high != current.upperBound()) {
+        setAxisScale(QwtAxis::YLeft, low, high, step);
     }
 }
 

@@ -79,8 +79,12 @@ public:
     /// The ring of curve @p index (tests, benchmarks). GUI thread.
     const RingSeriesData& curveData(int index) const { return *m_curves.at(index).data; }
 
-    /// Sets the plot and y axis titles (language change). GUI thread.
-    void setTitles(const QString& title, const QString& yAxisTitle);
+    /// Sets the plot and y axis titles (language change). @p yAxisShortTitle (the unit, say)
+    /// takes the place of @p yAxisTitle while the plot is too short to show it uncut. GUI thread.
+    void setTitles(const QString& title, const QString& yAxisTitle,
+                   const QString& yAxisShortTitle = QString());
+    /// The y axis title on show: the full one, or the short one on a short plot. GUI thread.
+    QString shownYAxisTitle() const;
     /// Shows the x axis title ("Time (s)") and tick labels; stacked plots show them on the
     /// bottom one only. GUI thread.
     void setTimeAxisTitleVisible(bool visible);
@@ -179,10 +183,13 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void retranslateUi();
-    void updateYScale();
+    /// Fewer y labels and the short y title on a short plot, so that neither overlaps nor is cut.
+    void fitAxesToHeight();
+    void updateYScale(bool force = false);
     void applyLiveTimeRange();
     void emitUserTimeRange();
 
@@ -203,6 +210,10 @@ private:
     std::deque<EventMarker> m_eventMarkers;
     bool m_eventLabels = true;
     bool m_timeAxisTitle = true;
+    QString m_yAxisTitle;
+    QString m_yAxisShortTitle;
+    bool m_yAxisTitleShort = false;
+    int m_maxMajorY = 5;
     QString m_valueUnit;
     std::uint64_t m_appended = 0;
     double m_latestTimeS = 0.0;

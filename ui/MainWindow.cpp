@@ -245,7 +245,7 @@ void MainWindow::buildUi() {
     big.setPointSizeF(big.pointSizeF() * 1.5);
     big.setBold(true);
     m_emergencyButton->setFont(big);
-    m_emergencyButton->setMinimumHeight(QFontMetrics(big).height() * 3);
+    m_emergencyButton->setMinimumHeight(QFontMetrics(big).height() * 9 / 4);
     m_emergencyButton->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     m_emergencyButton->setStyleSheet(
         QStringLiteral("QPushButton#emergencyStopButton { background: #C62828; color: white;"
@@ -325,9 +325,11 @@ void MainWindow::buildUi() {
     m_splitter->addWidget(eventsBox);
     m_splitter->setStretchFactor(0, 1);
     m_splitter->setStretchFactor(1, 0);
-    m_events->setMinimumHeight(m_events->fontMetrics().height() * 4);
+    m_events->setMinimumHeight(m_events->fontMetrics().height() * 2);  // header and a row at least
+    // The events start a few rows high (the plots above need the height on a 768-line screen);
+    // a drag on the handle makes them taller.
     m_splitter->setSizes(
-        {m_events->fontMetrics().height() * 40, m_events->fontMetrics().height() * 6});
+        {m_events->fontMetrics().height() * 40, m_events->fontMetrics().height() * 4});
     layout->addWidget(m_splitter, 1);
     setCentralWidget(central);
 

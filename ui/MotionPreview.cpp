@@ -176,7 +176,7 @@ MotionPreview::MotionPreview(QWidget* parent) : QWidget(parent) {
     m_plot->setObjectName(QStringLiteral("previewPlot"));
     // Small enough for a narrow column, tall enough to read the strokes (font-relative: high-DPI).
     const int line = fontMetrics().height();
-    m_plot->setMinimumSize(line * 14, line * 13);
+    m_plot->setMinimumSize(line * 14, line * 7);
 
     auto* grid = new QwtPlotGrid();
     grid->setMajorPen(QColor(210, 210, 210), 0.0, Qt::DotLine);

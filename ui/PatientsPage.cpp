@@ -13,6 +13,7 @@
 #include <QLocale>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
@@ -117,8 +118,15 @@ void PatientsPage::buildUi() {
     m_newButton->setObjectName(QStringLiteral("newPatient"));
     leftLayout->addWidget(m_newButton, 0, Qt::AlignLeft);
 
-    // Right: the patient form, then the prescriptions.
-    auto* right = new QWidget(splitter);
+    // Right: the patient form, then the prescriptions; they scroll on a short screen (768 lines)
+    // rather than push the window off it.
+    auto* rightScroll = new QScrollArea(splitter);
+    rightScroll->setObjectName(QStringLiteral("patientFormScroll"));
+    rightScroll->setWidgetResizable(true);
+    rightScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    rightScroll->setFrameShape(QFrame::NoFrame);
+    auto* right = new QWidget();
+    rightScroll->setWidget(right);
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
 

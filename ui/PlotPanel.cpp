@@ -14,6 +14,7 @@
 #include <QLocale>
 #include <QPainter>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -258,32 +259,46 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
     layout->addWidget(m_toolBar);
 
     // --- plots ---
+    // In a scroll area: the four plots fit a 768-line screen, the seven with the engineer curves
+    // scroll there instead of being squeezed below what their axes need (or pushing the window
+    // off the screen).
+    auto* plotScroll = new QScrollArea(this);
+    plotScroll->setObjectName(QStringLiteral("plotScroll"));
+    plotScroll->setWidgetResizable(true);
+    plotScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    plotScroll->setFrameShape(QFrame::NoFrame);
+    auto* plotHost = new QWidget();
+    auto* plotLayout = new QVBoxLayout(plotHost);
+    plotLayout->setContentsMargins(0, 0, 0, 0);
+    plotLayout->setSpacing(2);
+    plotScroll->setWidget(plotHost);
+    layout->addWidget(plotScroll, 1);
     const int line = QFontMetrics(font()).lineSpacing();
     auto makePlot = [&](const char* name, int stretch, int minLines) {
-        auto* plot = new LivePlot(QString(), QString(), kDefaultWindowS, kCapacity, this);
+        auto* plot = new LivePlot(QString(), QString(), kDefaultWindowS, kCapacity, plotHost);
         plot->setObjectName(QString::fromLatin1(name));
         plot->setMinimumHeight(minLines * line);
         plot->setEventLabelsVisible(false);
-        layout->addWidget(plot, stretch);
+        plotLayout->addWidget(plot, stretch);
         connect(plot, &LivePlot::timeRangeChangedByUser, this,
                 [this, plot](double t0, double t1) { syncTimeRange(plot, t0, t1); });
         return plot;
     };
-    m_anglePlot = makePlot("anglePlot", 3, 7);
+    m_anglePlot = makePlot("anglePlot", 3, 5);
     m_anglePlot->addCurve(QString(), kReferenceColor, kLiveWidth, true);
     m_anglePlot->addCurve(QString(), kMeasuredColor, kLiveWidth);
     // Top centre: the corners carry the range limits' labels (setRangeLimits()).
     m_anglePlot->showLegend(Qt::AlignTop | Qt::AlignHCenter);
-    m_anglePlot->setFixedYRange(-kMaxAngleAxisDeg, kMaxAngleAxisDeg);
+    m_anglePlot->setFixedYRange(-kMaxAngleAxisDeg, kMaxAngleAxisDeg, 20.0);  // 30 when short
     m_anglePlot->setValueUnit(QStringLiteral("°"));
     m_anglePlot->setEventLabelsVisible(true);
 
-    m_errorPlot = makePlot("errorPlot", 2, 5);
+    m_errorPlot = makePlot("errorPlot", 2, 4);
     m_errorPlot->addCurve(QString(), kErrorColor, kLiveWidth);
     m_errorPlot->setSymmetricAutoYRange(1.0);
     m_errorPlot->setValueUnit(QStringLiteral("°"));
 
-    m_pressurePlot = makePlot("pressurePlot", 3, 6);
+    m_pressurePlot = makePlot("pressurePlot", 3, 5);
     m_pressurePlot->addCurve(QString(), kMuscleAColor, kLiveWidth, true);
     m_pressurePlot->addCurve(QString(), kMuscleAColor, kLiveWidth);
     m_pressurePlot->addCurve(QString(), kMuscleBColor, kLiveWidth, true);
@@ -292,7 +307,7 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
     m_pressurePlot->setFixedYRange(0.0, kMaxPressureAxisBar);
     m_pressurePlot->setValueUnit(QStringLiteral(" bar"));
 
-    m_controlPlot = makePlot("controlPlot", 3, 8);  // also carries the time axis
+    m_controlPlot = makePlot("controlPlot", 3, 7);  // also carries the time axis
     m_controlPlot->addCurve(QString(), kControlColor, kLiveWidth);
     m_controlPlot->setSymmetricAutoYRange(1.0);
     m_controlPlot->setValueUnit(QStringLiteral(" bar"));
@@ -308,7 +323,7 @@ PlotPanel::PlotPanel(AppContext& ctx, QWidget* parent) : QWidget(parent), m_ctx(
     m_fHatPlot->addCurve(QString(), kFHatColor, kLiveWidth);
     m_fHatPlot->setSymmetricAutoYRange(1.0);
 
-    m_activationPlot = makePlot("activationPlot", 2, 5);
+    m_activationPlot = makePlot("activationPlot", 2, 7);  // carries the time axis when shown
     m_activationPlot->setAxisScaleDraw(QwtAxis::YLeft, new FuzzySetScaleDraw());
     m_activationPlot->setFixedYRange(-0.5, kFuzzySetCount - 0.5, 6.0);  // NVB, ZO, PVB
     m_activationPlot->setAxisMaxMinor(QwtAxis::YLeft, 0);
@@ -375,20 +390,21 @@ void PlotPanel::retranslateUi() {
                                          "to return")
                                     : QString());
 
-    m_anglePlot->setTitles(tr("Joint angle"), tr("Angle (°)"));
+    m_anglePlot->setTitles(tr("Joint angle"), tr("Angle (°)"), QStringLiteral("°"));
     m_anglePlot->setAccessibleName(tr("Joint angle plot"));
     m_anglePlot->setCurveTitle(0, tr("Reference"));
     m_anglePlot->setCurveTitle(1, tr("Measured"));
-    m_errorPlot->setTitles(tr("Tracking error (measured − reference)"), tr("Error (°)"));
+    m_errorPlot->setTitles(tr("Tracking error (measured − reference)"), tr("Error (°)"),
+                            QStringLiteral("°"));
     m_errorPlot->setAccessibleName(tr("Tracking error plot"));
     m_errorPlot->setCurveTitle(0, tr("Error"));
-    m_pressurePlot->setTitles(tr("Muscle pressures"), tr("Pressure (bar)"));
+    m_pressurePlot->setTitles(tr("Muscle pressures"), tr("Pressure (bar)"), QStringLiteral("bar"));
     m_pressurePlot->setAccessibleName(tr("Muscle pressure plot"));
     m_pressurePlot->setCurveTitle(0, tr("A commanded"));
     m_pressurePlot->setCurveTitle(1, tr("A measured"));
     m_pressurePlot->setCurveTitle(2, tr("B commanded"));
     m_pressurePlot->setCurveTitle(3, tr("B measured"));
-    m_controlPlot->setTitles(tr("Control signal Δp"), tr("Δp (bar)"));
+    m_controlPlot->setTitles(tr("Control signal Δp"), tr("Δp (bar)"), QStringLiteral("bar"));
     m_controlPlot->setAccessibleName(tr("Control signal plot"));
     m_controlPlot->setCurveTitle(0, tr("Δp"));
     m_slidingPlot->setTitles(tr("Sliding variable s and boundary layer ±φ"), tr("s"));
@@ -396,10 +412,11 @@ void PlotPanel::retranslateUi() {
     m_slidingPlot->setCurveTitle(0, tr("s"));
     m_slidingPlot->setCurveTitle(1, tr("+φ"));
     m_slidingPlot->setCurveTitle(2, tr("−φ"));
-    m_fHatPlot->setTitles(tr("Estimated dynamics f̂"), tr("f̂ (°/s²)"));
+    m_fHatPlot->setTitles(tr("Estimated dynamics f̂"), tr("f̂ (°/s²)"), QStringLiteral("°/s²"));
     m_fHatPlot->setAccessibleName(tr("Estimated dynamics plot"));
     m_fHatPlot->setCurveTitle(0, tr("f̂"));
-    m_activationPlot->setTitles(tr("Fuzzy activations ξ (white 0, dark blue 1)"), tr("Set"));
+    m_activationPlot->setTitles(tr("Fuzzy activations ξ (white 0, dark blue 1)"), tr("Set"),
+                              QStringLiteral("ξ"));
     m_activationPlot->setAccessibleName(tr("Fuzzy activation strip"));
 
     if (m_haveLimits) {

@@ -93,7 +93,7 @@ QwtPlot* ProgressView::makePlot() {
     auto* plot = new QwtPlot(this);
     plot->setCanvasBackground(Qt::white);
     plot->setAutoReplot(false);
-    plot->setMinimumSize(260, 180);
+    plot->setMinimumSize(260, 130);  // two rows of plots and the table fit a 768-line screen
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QColor(220, 220, 220), 0.0, Qt::DotLine);
     grid->attach(plot);

@@ -2,6 +2,7 @@
 
 #include <QEvent>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
 #include <QProgressBar>
@@ -92,23 +93,30 @@ SessionProgressPanel::SessionProgressPanel(AppContext& context, QWidget* parent)
     m_progress->setRange(0, 1000);
     m_progress->setTextVisible(false);
 
+    // Two columns of rows: the plots below need the height on a 768-line screen.
     auto* grid = new QGridLayout();
-    int row = 0;
+    int index = 0;
     for (auto [label, value] : {std::pair{m_stateLabel, m_state},
                                 {m_elapsedLabel, m_elapsed},
                                 {m_remainingLabel, m_remaining},
                                 {m_cyclesLabel, m_cycles},
                                 {m_rangeLabel, m_range}}) {
         label->setBuddy(value);
-        grid->addWidget(label, row, 0);
-        grid->addWidget(value, row, 1);
-        ++row;
+        const int row = index < 3 ? index : index - 3;
+        const int column = index < 3 ? 0 : 3;
+        grid->addWidget(label, row, column);
+        grid->addWidget(value, row, column + 1);
+        ++index;
     }
+    grid->setColumnMinimumWidth(2, fontMetrics().horizontalAdvance(QLatin1Char('M')) * 2);
     grid->setColumnStretch(1, 1);
+    grid->setColumnStretch(4, 2);
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(m_title);
+    auto* titleRow = new QHBoxLayout();
+    titleRow->addWidget(m_title);
+    titleRow->addWidget(m_progress, 1);  // beside the title: one line less above the plots
+    layout->addLayout(titleRow);
     layout->addLayout(grid);
-    layout->addWidget(m_progress);
     layout->addStretch(1);
 
     SessionHost& host = m_ctx.session();

@@ -228,12 +228,15 @@ void SessionSetupPage::buildUi() {
     m_pauseUpperLabel->setBuddy(m_pauseUpper);
     m_warmupLabel->setBuddy(m_warmup);
 
+    // The motion on the left, its length and rest on the right: in one column the planned-motion
+    // plot below would not fit on the page even at 1680x1050.
     auto* grid = new QGridLayout(m_motionBox);
     int row = 0;
+    int gridColumn = 0;
     const auto addRow = [&](QWidget* label, QWidget* field, QLabel* reason) {
-        grid->addWidget(label, row, 0);
-        grid->addWidget(field, row, 1);
-        grid->addWidget(reason, row, 2);
+        grid->addWidget(label, row, gridColumn);
+        grid->addWidget(field, row, gridColumn + 1);
+        grid->addWidget(reason, row, gridColumn + 2);
         ++row;
     };
     addRow(m_lowerLabel, m_lower, m_lowerReason);
@@ -241,11 +244,14 @@ void SessionSetupPage::buildUi() {
     addRow(m_speedLabel, m_speed, m_speedReason);
     addRow(m_pauseLowerLabel, m_pauseLower, m_pauseLowerReason);
     addRow(m_pauseUpperLabel, m_pauseUpper, m_pauseUpperReason);
+    row = 0;
+    gridColumn = 3;
     addRow(m_byCycles, m_cycles, m_cyclesReason);
     addRow(m_byDuration, m_duration, m_durationReason);
     addRow(m_warmupLabel, m_warmup, m_warmupReason);
     addRow(m_restEnabled, m_rest, m_restReason);
     grid->setColumnStretch(2, 1);
+    grid->setColumnStretch(5, 1);
 
     // --- presets ---
     m_presetBox = new QGroupBox();
@@ -268,21 +274,23 @@ void SessionSetupPage::buildUi() {
     m_presetStatus->setObjectName(QStringLiteral("presetStatus"));
     m_presetStatus->setWordWrap(true);
     auto* presetGrid = new QGridLayout(m_presetBox);
-    presetGrid->addWidget(m_presetCombo, 0, 0, 1, 2);
-    presetGrid->addWidget(m_presetLoad, 0, 2);
-    presetGrid->addWidget(m_presetDelete, 0, 3);
-    presetGrid->addWidget(m_presetNameLabel, 1, 0);
-    presetGrid->addWidget(m_presetName, 1, 1, 1, 2);
-    presetGrid->addWidget(m_presetSave, 1, 3);
-    presetGrid->addWidget(m_presetStatus, 2, 0, 1, 4);
-    presetGrid->setColumnStretch(1, 1);
+    // One row (choose, load, delete | name, save): the page must fit a 1050-line screen unscrolled.
+    presetGrid->addWidget(m_presetCombo, 0, 0);
+    presetGrid->addWidget(m_presetLoad, 0, 1);
+    presetGrid->addWidget(m_presetDelete, 0, 2);
+    presetGrid->addWidget(m_presetNameLabel, 0, 3);
+    presetGrid->addWidget(m_presetName, 0, 4);
+    presetGrid->addWidget(m_presetSave, 0, 5);
+    presetGrid->addWidget(m_presetStatus, 1, 0, 1, 6);
+    presetGrid->setColumnStretch(0, 1);
+    presetGrid->setColumnStretch(4, 1);
 
     // --- preview, summary, start ---
     m_preview = new MotionPreview();
     m_preview->setObjectName(QStringLiteral("motionPreview"));
     // Tall enough for its axes and titles: on a short screen the page scrolls instead of
     // squeezing the plot until its labels are cut.
-    m_preview->setMinimumHeight(fontMetrics().height() * 16);
+    m_preview->setMinimumHeight(fontMetrics().height() * 8);
     m_summary = new QLabel();
     m_summary->setObjectName(QStringLiteral("setupSummary"));
     m_summary->setWordWrap(true);
@@ -298,6 +306,7 @@ void SessionSetupPage::buildUi() {
 
     auto* content = new QWidget();
     auto* column = new QVBoxLayout(content);
+    column->setContentsMargins(9, 4, 9, 4);  // every line counts on a 1050-line screen
     column->addWidget(m_patientBox);
     column->addWidget(m_planBox);
     column->addWidget(m_motionBox);
