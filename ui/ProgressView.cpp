@@ -93,7 +93,7 @@ QwtPlot* ProgressView::makePlot() {
     auto* plot = new QwtPlot(this);
     plot->setCanvasBackground(Qt::white);
     plot->setAutoReplot(false);
-    plot->setMinimumSize(260, 130);  // two rows of plots and the table fit a 768-line screen
+    plot->setMinimumSize(220, 160);
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QColor(220, 220, 220), 0.0, Qt::DotLine);
     grid->attach(plot);
@@ -207,8 +207,9 @@ void ProgressView::buildUi() {
 
     grid->addWidget(m_rangePlot, 0, 0);
     grid->addWidget(m_errorPlot, 0, 1);
-    grid->addWidget(m_loadPlot, 1, 0);
-    grid->addWidget(m_timePlot, 1, 1);
+    // One row of four: two rows and the table do not fit a 768-line screen.
+    grid->addWidget(m_loadPlot, 0, 2);
+    grid->addWidget(m_timePlot, 0, 3);
 
     m_table = new QTableWidget(0, ProgressView::ColumnCount, splitter);
     m_table->setObjectName(QStringLiteral("progressTable"));
