@@ -517,8 +517,11 @@ private slots:
         SimulatedJointDevice* joint = m_factory->lastCalibrationDevice;
         QVERIFY(joint != nullptr && joint->plant() != nullptr);
         wizard.setValveDrive(true, 3.2, 2.7);
-        QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint->plant()->state().commandABar - 3.2) < 1e-9, 5000);
-        QCOMPARE(joint->plant()->state().commandBBar, 2.7);
+        // Both at once: the engine thread writes A and then B, and a loaded machine can let this
+        // thread look in between (seen in a run of the whole suite beside a build).
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint->plant()->state().commandABar - 3.2) < 1e-9 &&
+                                     std::abs(joint->plant()->state().commandBBar - 2.7) < 1e-9,
+                                 5000);
     }
 
     void calibrationWizardRefusesDuringASession() {

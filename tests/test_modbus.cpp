@@ -706,11 +706,15 @@ TEST_F(ModbusHil, ServerKilledMidRunFailsWithConnectionLost) {
 }
 
 TEST_F(ModbusHil, DelayedRepliesTimeOut) {
-    ASSERT_TRUE(m_hil.start({"--delay-ms", "20"}));
+    // Replies 200 ms late: the late reply to the read below arrives long after the write's own
+    // 5 ms wait is over, however the threads are scheduled (with 20 ms, two runs of the whole
+    // suite beside a build saw it arrive during the write's wait, which then failed on a stale
+    // reply instead of a timeout).
+    ASSERT_TRUE(m_hil.start({"--delay-ms", "200"}));
     ModbusJointDevice device(clientConfig());
     // activate() uses the setup timeout (1 s), so a slow server still comes up...
     ASSERT_TRUE(bringUp(device));
-    // ...but in the loop a 20 ms reply is 15 ms past the 5 ms timeout.
+    // ...but in the loop a 200 ms reply is far past the 5 ms timeout.
     JointReading reading;
     const auto t0 = Clock::now();
     EXPECT_FALSE(device.read(reading));
