@@ -38,9 +38,9 @@
 #include "ui/CalibrationWizard.h"
 #include "ui/InactivityWatcher.h"
 #include "ui/LanguageManager.h"
+#include "ui/LivePlot.h"
 #include "ui/LoginDialog.h"
 #include "ui/MainWindow.h"
-#include "ui/LivePlot.h"
 #include "ui/PlotPanel.h"
 #include "ui/SessionHost.h"
 #include "ui/SessionSetupPage.h"
@@ -568,10 +568,10 @@ private slots:
                     const int canvasHeight = plot->canvas()->height();
                     const QFontMetrics metrics(plot->axisWidget(QwtAxis::YLeft)->font());
                     const QString title = plot->shownYAxisTitle();
-                    QVERIFY2(metrics.horizontalAdvance(title) <= canvasHeight,
-                             qPrintable(where + QStringLiteral(": '%1' in %2 px")
-                                                    .arg(title)
-                                                    .arg(canvasHeight)));
+                    QVERIFY2(
+                        metrics.horizontalAdvance(title) <= canvasHeight,
+                        qPrintable(where +
+                                   QStringLiteral(": '%1' in %2 px").arg(title).arg(canvasHeight)));
                     const auto ticks =
                         plot->axisScaleDiv(QwtAxis::YLeft).ticks(QwtScaleDiv::MajorTick);
                     if (ticks.size() > 1) {

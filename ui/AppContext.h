@@ -14,10 +14,10 @@
 #include <memory>
 #include <optional>
 
-#include "ui/session/RigFactory.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/RecordTypes.h"
+#include "ui/session/RigFactory.h"
 
 namespace softcpm {
 

@@ -395,7 +395,7 @@ void PlotPanel::retranslateUi() {
     m_anglePlot->setCurveTitle(0, tr("Reference"));
     m_anglePlot->setCurveTitle(1, tr("Measured"));
     m_errorPlot->setTitles(tr("Tracking error (measured − reference)"), tr("Error (°)"),
-                            QStringLiteral("°"));
+                           QStringLiteral("°"));
     m_errorPlot->setAccessibleName(tr("Tracking error plot"));
     m_errorPlot->setCurveTitle(0, tr("Error"));
     m_pressurePlot->setTitles(tr("Muscle pressures"), tr("Pressure (bar)"), QStringLiteral("bar"));
@@ -416,7 +416,7 @@ void PlotPanel::retranslateUi() {
     m_fHatPlot->setAccessibleName(tr("Estimated dynamics plot"));
     m_fHatPlot->setCurveTitle(0, tr("f̂"));
     m_activationPlot->setTitles(tr("Fuzzy activations ξ (white 0, dark blue 1)"), tr("Set"),
-                              QStringLiteral("ξ"));
+                                QStringLiteral("ξ"));
     m_activationPlot->setAccessibleName(tr("Fuzzy activation strip"));
 
     if (m_haveLimits) {

@@ -25,8 +25,8 @@
 #include <memory>
 #include <utility>
 
-#include "ui/records/PrivateFiles.h"
 #include "ui/FaultText.h"
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/RecordStore.h"
 
 namespace softcpm {
@@ -583,8 +583,9 @@ QString planStepText(const SessionRecord& s) {
                  withUnit(v.upperDeg, 1, QStringLiteral("°")),
                  withUnit(v.speedDegPerS, 1, QStringLiteral("°/s")));
     };
-    QString text = tr("Plan step %1 of %2: %3.")
-                       .arg(QString::number(p.step), QString::number(p.steps), settings(p.settings));
+    QString text =
+        tr("Plan step %1 of %2: %3.")
+            .arg(QString::number(p.step), QString::number(p.steps), settings(p.settings));
     if (p.basis == QLatin1String("first")) {
         text += QLatin1Char(' ') + tr("The first session of the plan (its start settings).");
     } else if (p.basis == QLatin1String("advance")) {
@@ -599,15 +600,14 @@ QString planStepText(const SessionRecord& s) {
                         : reason == QLatin1String("patient_stop")  ? tr("a patient stop")
                                                                    : tr("it did not complete"));
         }
-        text += QLatin1Char(' ') + tr("Held at the settings of session %1 (%2).")
-                                       .arg(QString::number(p.basedOnSessionId),
-                                            reasons.join(QLatin1String(", ")));
+        text += QLatin1Char(' ') +
+                tr("Held at the settings of session %1 (%2).")
+                    .arg(QString::number(p.basedOnSessionId), reasons.join(QLatin1String(", ")));
     }
-    text += QLatin1Char(' ') +
-            (s.planStep->changed()
-                 ? tr("The therapist changed the proposal: the session ran %1.")
-                       .arg(settings(s.planStep->accepted))
-                 : tr("The therapist accepted the proposal."));
+    text += QLatin1Char(' ') + (s.planStep->changed()
+                                    ? tr("The therapist changed the proposal: the session ran %1.")
+                                          .arg(settings(s.planStep->accepted))
+                                    : tr("The therapist accepted the proposal."));
     return text;
 }
 

@@ -11,8 +11,8 @@
 #include <QWidget>
 #include <optional>
 
-#include "ui/session/RigFactory.h"
 #include "ui/records/RecordTypes.h"
+#include "ui/session/RigFactory.h"
 
 class QCheckBox;
 class QComboBox;

@@ -14,8 +14,8 @@
 #include <cmath>
 
 #include "ui/AppContext.h"
-#include "ui/session/RigFactory.h"
 #include "ui/SessionHost.h"
+#include "ui/session/RigFactory.h"
 
 namespace softcpm {
 
