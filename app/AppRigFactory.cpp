@@ -1,6 +1,7 @@
 #include "app/AppRigFactory.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonObject>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "app/DeviceConfigFile.h"
+#include "app/IdentifiedModelFile.h"
 #include "app/JsonReader.h"
 #include "app/SimulatedPatients.h"
 #include "core/ControllerFactory.h"
@@ -223,6 +225,149 @@ QString AppRigFactory::saveCalibration(const JointCalibration& calibration) {
     }
     QString error;
     if (!saveDeviceConfig(m_configPath, config, &error)) {
+        return error;
+    }
+    return {};
+}
+
+IdentificationRunConfig AppRigFactory::identificationConfig() const {
+    IdentificationRunConfig config;
+    config.machineLimitDeg = machineLimitDeg();
+    config.periodS = kPeriodS;
+    if (m_parsed.kind == DeviceSpec::Kind::Simulation) {
+        config.supplyPressureBar = m_identificationPlant.supplyPressureBar;
+    }
+    config.nominalPressureBar = 0.5 * config.supplyPressureBar;
+    return config;
+}
+
+QString AppRigFactory::identificationRefusal() const {
+    if (m_parsed.kind != DeviceSpec::Kind::Comedi) {
+        return {};  // the simulator is its own truth; a Modbus rig reports calibrated values
+    }
+    if (m_configPath.isEmpty() || !QFileInfo::exists(m_configPath)) {
+        return tr("%1 is not calibrated: it has no device file (%2). Calibrate angle and both "
+                  "pressures first.")
+            .arg(deviceName(), m_configPath);
+    }
+    try {
+        const QJsonObject file = readJsonObjectFile(m_configPath);
+        deviceConfigFromJson(file, m_configPath);
+        if (const QString missing = missingCalibration(file); !missing.isEmpty()) {
+            return tr("%1 is not calibrated: %2 has no calibration for %3. Calibrate them "
+                      "first.")
+                .arg(deviceName(), m_configPath, missing);
+        }
+    } catch (const std::exception& e) {
+        return tr("The device file cannot be read: %1").arg(QString::fromUtf8(e.what()));
+    }
+    return {};
+}
+
+IdentificationRunOutcome AppRigFactory::identify(const IdentificationRunConfig& config,
+                                                 const std::function<void(double)>& progress,
+                                                 const std::atomic<bool>* cancel) const {
+    std::unique_ptr<JointDevice> device;
+    switch (m_parsed.kind) {
+        case DeviceSpec::Kind::Simulation: {
+            SimulatedJointConfig sc;
+            sc.plant = m_identificationPlant;
+            sc.samplePeriodS = config.periodS;
+            sc.nominalPressureBar = config.nominalPressureBar;
+            sc.initialAngleDeg = config.restAngleDeg;
+            device = std::make_unique<SimulatedJointDevice>(sc);
+            break;
+        }
+        case DeviceSpec::Kind::Modbus: {
+            ModbusJointConfig mc = modbusDeviceConfig();
+            mc.safePressureBar = config.nominalPressureBar;
+            device = std::make_unique<ModbusJointDevice>(mc);
+            break;
+        }
+        case DeviceSpec::Kind::Comedi:
+            device = std::make_unique<ComediJointDevice>(comediDeviceConfig(),
+                                                         std::make_unique<LibComediApi>());
+            break;
+    }
+    if (!device) {
+        throw std::invalid_argument(checkDeviceSpec(m_spec).toStdString());
+    }
+    std::string error;
+    if (!device->configure(&error) || !device->activate(&error)) {
+        device->cleanup();
+        throw std::runtime_error(device->name() + ": " + error + "; nothing identified");
+    }
+    struct Deactivate {
+        JointDevice& d;
+        ~Deactivate() {
+            d.deactivate();
+            d.cleanup();
+        }
+    } guard{*device};
+    return runIdentification(*device, config, progress, cancel);
+}
+
+std::optional<IdentifiedModel> AppRigFactory::identifiedModel(QString* error) const {
+    if (m_configPath.isEmpty() || !QFileInfo::exists(m_configPath)) {
+        if (error != nullptr) {
+            *error =
+                tr("No identified model: the device file %1 does not exist yet.").arg(m_configPath);
+        }
+        return std::nullopt;
+    }
+    try {
+        const QJsonObject file = readJsonObjectFile(m_configPath);
+        if (!file.contains(QStringLiteral("identified_model"))) {
+            if (error != nullptr) {
+                *error = tr("No identified model is stored in %1 yet.").arg(m_configPath);
+            }
+            return std::nullopt;
+        }
+        return loadIdentifiedModel(m_configPath);
+    } catch (const std::exception& e) {
+        if (error != nullptr) {
+            *error = QString::fromUtf8(e.what());
+        }
+        return std::nullopt;
+    }
+}
+
+std::optional<IdentifiedModel> AppRigFactory::readIdentifiedModel(const QString& path,
+                                                                  QString* error) const {
+    try {
+        return loadIdentifiedModel(path);
+    } catch (const std::exception& e) {
+        if (error != nullptr) {
+            *error = QString::fromUtf8(e.what());
+        }
+        return std::nullopt;
+    }
+}
+
+QString AppRigFactory::storeIdentifiedModel(const IdentifiedModel& model, double machineTimeS) {
+    if (m_configPath.isEmpty()) {
+        return tr("No device file is set, so the model cannot be stored.");
+    }
+    IdentificationProvenance provenance;
+    provenance.device = deviceName();
+    provenance.simulation = isSimulation();
+    provenance.identifiedAt = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+    provenance.machineTimeS = machineTimeS;
+    provenance.supplyPressureBar = identificationConfig().supplyPressureBar;
+    QString error;
+    if (!QFileInfo::exists(m_configPath)) {
+        // A machine without a device file yet (the simulator, a Modbus rig): start one with
+        // the defaults, which load again, then add the model to it.
+        const QFileInfo info(m_configPath);
+        if (!QDir().mkpath(info.absolutePath())) {
+            return tr("Cannot create the folder %1.").arg(info.absolutePath());
+        }
+        if (!saveDeviceConfig(m_configPath, ComediDeviceConfig{}, &error)) {
+            return error;
+        }
+    }
+    if (!softcpm::storeIdentifiedModel(m_configPath, identifiedModelToJson(model, provenance),
+                                       &error)) {
         return error;
     }
     return {};

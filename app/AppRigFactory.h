@@ -16,7 +16,7 @@
 
 namespace softcpm {
 
-class AppRigFactory final : public RigFactory {
+class AppRigFactory : public RigFactory {
 public:
     /// Where the Comedi device config comes from when no path is given.
     enum class ConfigFile {
@@ -58,6 +58,20 @@ public:
     QString calibrationPath() const override { return m_configPath; }
     QString saveCalibration(const JointCalibration& calibration) override;
 
+    /// The simulated machine an identification runs on (device "sim"; default the reference
+    /// plant): softcpm --plant and tests. Owner thread, before identify().
+    void setIdentificationPlant(const PlantParameters& plant) { m_identificationPlant = plant; }
+    IdentificationRunConfig identificationConfig() const override;
+    QString identificationRefusal() const override;
+    /// Any thread (builds its own device; reads only this factory's settings).
+    IdentificationRunOutcome identify(const IdentificationRunConfig& config,
+                                      const std::function<void(double)>& progress,
+                                      const std::atomic<bool>* cancel) const override;
+    std::optional<IdentifiedModel> identifiedModel(QString* error) const override;
+    std::optional<IdentifiedModel> readIdentifiedModel(const QString& path,
+                                                       QString* error) const override;
+    QString storeIdentifiedModel(const IdentifiedModel& model, double machineTimeS) override;
+
 private:
     /// The device's settings with the spec's address or device file. Throws InputError for
     /// a damaged device config file.
@@ -68,6 +82,7 @@ private:
     DeviceSpec m_parsed;
     QString m_configPath;
     ModbusJointConfig m_modbus;
+    PlantParameters m_identificationPlant = referencePlantParameters();
 };
 
 }  // namespace softcpm

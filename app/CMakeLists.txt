@@ -12,7 +12,6 @@ add_library(softcpm_app STATIC
   CliCommands.h CliCommands.cpp
   IdentifiedModelFile.h IdentifiedModelFile.cpp
   GainsFile.h GainsFile.cpp
-  WhatIfReplay.h WhatIfReplay.cpp
   CommissioningCommands.h CommissioningCommands.cpp
   DeviceConfigFile.h DeviceConfigFile.cpp
   SessionCommandLine.h SessionCommandLine.cpp

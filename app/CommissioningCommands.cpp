@@ -12,14 +12,17 @@
 #include "app/GainsFile.h"
 #include "app/IdentifiedModelFile.h"
 #include "app/JsonReader.h"
+#include "app/RecordsCommands.h"
 #include "app/RunOutputs.h"
 #include "app/Scenario.h"
-#include "app/WhatIfReplay.h"
 #include "core/LoopModel.h"
 #include "devices/ComediJointDevice.h"
 #include "devices/IdentificationRun.h"
 #include "devices/ModbusJointDevice.h"
 #include "devices/SimulatedJointDevice.h"
+#include "devices/WhatIfReplay.h"
+#include "ui/WhatIfPanel.h"
+#include "ui/records/RecordStore.h"
 #include "ui/records/RecordTypes.h"
 #include "ui/records/SessionExport.h"
 #include "ui/session/DeviceSpec.h"
@@ -113,20 +116,26 @@ int identifyCommand(const QStringList& args) {
     const char* const usage =
         "usage: softcpm-cli identify --device sim|modbus://HOST:PORT|comedi:/dev/comediN --out DIR "
         "[--device-config FILE] [--plant PLANT.json] [--nominal-pressure BAR] [--angles A,B,C] "
-        "--no-patient-attached";
+        "[--db DB --user LOGIN] --no-patient-attached";
     QString outDir;
     QString deviceConfigPath;
     IdentificationRunConfig config;
     std::unique_ptr<JointDevice> device;
+    std::optional<CliRecords> records;
     try {
-        const Options o =
-            parseOptions(args,
-                         {QStringLiteral("--device"), QStringLiteral("--out"),
-                          QStringLiteral("--device-config"), QStringLiteral("--plant"),
-                          QStringLiteral("--nominal-pressure"), QStringLiteral("--angles")},
-                         {QStringLiteral("--no-patient-attached")}, usage);
+        const Options o = parseOptions(
+            args,
+            {QStringLiteral("--device"), QStringLiteral("--out"), QStringLiteral("--device-config"),
+             QStringLiteral("--plant"), QStringLiteral("--nominal-pressure"),
+             QStringLiteral("--angles"), QStringLiteral("--db"), QStringLiteral("--user")},
+            {QStringLiteral("--no-patient-attached")}, usage);
         if (!o.has("--device") || !o.has("--out")) {
             throw InputError(usage);
+        }
+        if (o.has("--db") != o.has("--user")) {
+            throw InputError(
+                "--db and --user: give both (the stored model is audited in the records as that "
+                "engineer; the password comes from SOFTCPM_PASSWORD) or neither");
         }
         if (!o.flag("--no-patient-attached")) {
             throw InputError(
@@ -209,10 +218,22 @@ int identifyCommand(const QStringList& args) {
                 break;
             }
         }
+        if (o.has("--db")) {
+            records = openRecordsAs(o.value("--db"), o.value("--user"), QStringLiteral("--user"));
+            try {
+                requireRole(records->user, Role::Engineer,
+                            QStringLiteral("Storing an identified model"));
+            } catch (const PermissionDenied& e) {
+                throw InputError(("--user: " + e.message()).toStdString());
+            }
+        }
         prepareOutputDir(outDir);
     } catch (const InputError& e) {
         printError(QString::fromUtf8(e.what()));
         return 2;
+    } catch (const RecordsError& e) {
+        printError(QStringLiteral("--db: %1").arg(e.message()));
+        return 1;
     }
 
     std::string error;
@@ -247,6 +268,34 @@ int identifyCommand(const QStringList& args) {
     provenance.supplyPressureBar = config.supplyPressureBar;
     const QJsonObject json = identifiedModelToJson(m, provenance);
     const QDir out(outDir);
+    if (records) {
+        // The audit row first: a model that cannot be audited is not stored (as in the GUI).
+        try {
+            RecordStore(*records->db)
+                .recordCommissioning(
+                    records->user, QStringLiteral("identified_model"), 0,
+                    provenance.device + QStringLiteral(" -> ") +
+                        (deviceConfigPath.isEmpty() ? out.filePath(QStringLiteral("model.json"))
+                                                    : deviceConfigPath),
+                    QString(),
+                    QStringLiteral("tau %1 +/- %2 ms, D %3 +/- %4 ms (VAF %5 %), b %6 +/- %7 "
+                                   "deg/s^2/bar (VAF %8 %), static map VAF %9 %")
+                        .arg(m.valveTimeConstantS.value * 1e3, 0, 'f', 2)
+                        .arg(m.valveTimeConstantS.uncertainty * 1e3, 0, 'f', 2)
+                        .arg(m.valveDeadTimeS.value * 1e3, 0, 'f', 2)
+                        .arg(m.valveDeadTimeS.uncertainty * 1e3, 0, 'f', 2)
+                        .arg(m.valveVafPercent, 0, 'f', 1)
+                        .arg(m.controlGain.value, 0, 'f', 0)
+                        .arg(m.controlGain.uncertainty, 0, 'f', 0)
+                        .arg(m.controlGainVafPercent, 0, 'f', 1)
+                        .arg(m.staticMap.vafPercent, 0, 'f', 1));
+        } catch (const RecordsError& e) {
+            printError(QStringLiteral("--db: the audit entry could not be written (%1); nothing "
+                                      "stored")
+                           .arg(e.message()));
+            return 1;
+        }
+    }
     QString writeError;
     if (!writeFileAtomically(out.filePath(QStringLiteral("model.json")),
                              QJsonDocument(json).toJson(QJsonDocument::Indented), &writeError) ||
@@ -389,26 +438,12 @@ int whatIfCommand(const QStringList& args) {
         } catch (const RecordsError& e) {
             throw InputError(e.what());
         }
-        for (const RecordedSample& s : samples) {
-            if (s.state == QLatin1String("running")) {
-                motion.timeS.push_back(s.timeS);
-                motion.referenceDeg.push_back(s.referenceDeg);
-                motion.angleDeg.push_back(s.angleDeg);
-            }
+        QString problem;
+        std::optional<RecordedMotion> running = WhatIfPanel::motionFromSamples(samples, &problem);
+        if (!running) {
+            throw InputError(("--samples " + samplesPath + ": " + problem).toStdString());
         }
-        if (motion.timeS.size() < 1000) {
-            throw InputError(("--samples " + samplesPath +
-                              ": fewer than 1000 samples in the running state (a session's "
-                              "samples.csv from softcpm-cli session or an export)")
-                                 .toStdString());
-        }
-        motion.samplePeriodS =
-            (motion.timeS.back() - motion.timeS.front()) / double(motion.timeS.size() - 1);
-        if (!(motion.samplePeriodS > 1e-4 && motion.samplePeriodS < 0.011)) {
-            throw InputError(("--samples " + samplesPath +
-                              ": the running samples are not evenly spaced at 0.1 to 10 ms")
-                                 .toStdString());
-        }
+        motion = std::move(*running);
         const double recordS = motion.timeS.back() - motion.timeS.front();
         periodS = numberOption(o, "--period", 0.5, 86400, recordS, "s");
         outDir = o.value("--out");
@@ -451,6 +486,177 @@ int whatIfCommand(const QStringList& args) {
     }
     std::fputs(table.constData(), stdout);
     return 0;
+}
+
+int gainsCommand(const QStringList& args) {
+    const char* const usage =
+        "usage: softcpm-cli gains list --db DB --user LOGIN [--controller ASTFC|PID|FSMC] | "
+        "softcpm-cli gains save --db DB --user LOGIN --gains GAINS.json --controller K --name "
+        "NAME | softcpm-cli gains show --db DB --user LOGIN --controller K --name NAME [--out "
+        "GAINS.json]";
+    const QString action = args.value(0);
+    std::optional<CliRecords> records;
+    Options o;
+    QString kind;
+    try {
+        if (action != QLatin1String("list") && action != QLatin1String("save") &&
+            action != QLatin1String("show")) {
+            throw InputError(usage);
+        }
+        o = parseOptions(
+            args.mid(1),
+            {QStringLiteral("--db"), QStringLiteral("--user"), QStringLiteral("--controller"),
+             QStringLiteral("--gains"), QStringLiteral("--name"), QStringLiteral("--out")},
+            {}, usage);
+        if (!o.has("--db") || !o.has("--user")) {
+            throw InputError(usage);
+        }
+        if (o.has("--controller")) {
+            kind = o.value("--controller");
+            if (kind != QLatin1String("ASTFC") && kind != QLatin1String("PID") &&
+                kind != QLatin1String("FSMC")) {
+                throw InputError("--controller: must be ASTFC, PID or FSMC");
+            }
+        }
+        if (action != QLatin1String("list") && (kind.isEmpty() || !o.has("--name"))) {
+            throw InputError(("gains " + action + ": --controller and --name are required (" +
+                              QLatin1String(usage) + ")")
+                                 .toStdString());
+        }
+        if (action == QLatin1String("save") && !o.has("--gains")) {
+            throw InputError("gains save: --gains GAINS.json is required (from softcpm-cli tune)");
+        }
+        if (action != QLatin1String("save") && o.has("--gains")) {
+            throw InputError("--gains: only with gains save");
+        }
+        if (action != QLatin1String("show") && o.has("--out")) {
+            throw InputError("--out: only with gains show");
+        }
+        records = openRecordsAs(o.value("--db"), o.value("--user"), QStringLiteral("--user"));
+        try {
+            requireRole(records->user, Role::Engineer, QStringLiteral("Gain sets"));
+        } catch (const PermissionDenied& e) {
+            throw InputError(("--user: " + e.message()).toStdString());
+        }
+    } catch (const InputError& e) {
+        printError(QString::fromUtf8(e.what()));
+        return 2;
+    } catch (const RecordsError& e) {
+        printError(QStringLiteral("--db: %1").arg(e.message()));
+        return 1;
+    }
+    RecordStore store(*records->db);
+    auto marginsText = [](const std::optional<GainSetMargins>& m) {
+        return m ? QStringLiteral("PM %1 deg, GM %2 dB, crossover %3 Hz")
+                       .arg(m->phaseMarginDeg, 0, 'f', 1)
+                       .arg(m->gainMarginDb, 0, 'f', 1)
+                       .arg(m->crossoverHz, 0, 'f', 2)
+                 : QStringLiteral("no predicted margins (saved by hand)");
+    };
+    try {
+        if (action == QLatin1String("list")) {
+            for (const GainSet& set : store.gainSets(kind)) {
+                std::printf("%s\t%s\t%s\n", set.controllerKind.toUtf8().constData(),
+                            set.name.toUtf8().constData(),
+                            marginsText(set.margins).toUtf8().constData());
+            }
+            return 0;
+        }
+        if (action == QLatin1String("save")) {
+            const QString path = o.value("--gains");
+            GainSet set;
+            set.name = o.value("--name");
+            set.controllerKind = kind;
+            try {
+                for (const auto& [name, value] : loadGainsFor(path, kind.toStdString())) {
+                    set.parameters.insert(QString::fromStdString(name), value);
+                }
+                const QJsonObject top = readJsonObjectFile(path);
+                JsonObjectReader r(top, path, QString());
+                JsonObjectReader controllers(r.object(QStringLiteral("controllers"), true), path,
+                                             QStringLiteral("controllers"));
+                JsonObjectReader entry(controllers.object(kind, true), path,
+                                       controllers.childPath(kind));
+                if (entry.has(QStringLiteral("predicted"))) {
+                    JsonObjectReader p(entry.object(QStringLiteral("predicted"), true), path,
+                                       entry.childPath(QStringLiteral("predicted")));
+                    JsonObjectReader t(r.object(QStringLiteral("targets"), true), path,
+                                       QStringLiteral("targets"));
+                    GainSetMargins m;
+                    m.phaseMarginDeg = p.number(QStringLiteral("phase_margin_deg"), -180, 180,
+                                                std::nullopt, "deg");
+                    m.gainMarginDb =
+                        p.number(QStringLiteral("gain_margin_db"), -200, 200, std::nullopt, "dB");
+                    m.crossoverHz =
+                        p.number(QStringLiteral("crossover_hz"), 0, 1e4, std::nullopt, "Hz");
+                    m.targetPhaseMarginDeg = t.number(QStringLiteral("min_phase_margin_deg"), 0, 90,
+                                                      std::nullopt, "deg");
+                    m.targetGainMarginDb =
+                        t.number(QStringLiteral("min_gain_margin_db"), 0, 60, std::nullopt, "dB");
+                    m.plant = r.object(QStringLiteral("plant"));
+                    set.margins = m;
+                }
+            } catch (const InputError& e) {
+                printError(QString::fromUtf8(e.what()));
+                return 2;
+            }
+            const qint64 id = store.saveGainSet(records->user, set);
+            std::printf("saved %s gain set \"%s\" (#%lld): %s\n", kind.toUtf8().constData(),
+                        set.name.toUtf8().constData(), static_cast<long long>(id),
+                        marginsText(set.margins).toUtf8().constData());
+            return 0;
+        }
+        // show
+        std::optional<GainSet> found;
+        for (const GainSet& set : store.gainSets(kind)) {
+            if (set.name == o.value("--name")) {
+                found = set;
+            }
+        }
+        if (!found) {
+            printError(QStringLiteral("--name: there is no %1 gain set \"%2\" (softcpm-cli gains "
+                                      "list shows them)")
+                           .arg(kind, o.value("--name")));
+            return 2;
+        }
+        std::printf("%s gain set \"%s\": %s\n", kind.toUtf8().constData(),
+                    found->name.toUtf8().constData(),
+                    marginsText(found->margins).toUtf8().constData());
+        for (auto it = found->parameters.begin(); it != found->parameters.end(); ++it) {
+            std::printf("  %s = %.10g\n", it.key().toUtf8().constData(), it.value().toDouble());
+        }
+        if (o.has("--out")) {
+            QJsonObject entry{{QStringLiteral("parameters"), found->parameters}};
+            if (found->margins) {
+                entry.insert(
+                    QStringLiteral("predicted"),
+                    QJsonObject{
+                        {QStringLiteral("phase_margin_deg"), found->margins->phaseMarginDeg},
+                        {QStringLiteral("gain_margin_db"), found->margins->gainMarginDb},
+                        {QStringLiteral("crossover_hz"), found->margins->crossoverHz}});
+            }
+            const QJsonObject file{{QStringLiteral("format"), QStringLiteral("softcpm-gains")},
+                                   {QStringLiteral("version"), 1},
+                                   {QStringLiteral("name"), found->name},
+                                   {QStringLiteral("controllers"), QJsonObject{{kind, entry}}}};
+            QString error;
+            if (!writeFileAtomically(o.value("--out"),
+                                     QJsonDocument(file).toJson(QJsonDocument::Indented), &error)) {
+                printError(error);
+                return 1;
+            }
+        }
+        return 0;
+    } catch (const PermissionDenied& e) {
+        printError(e.message());
+        return 2;
+    } catch (const InvalidRecord& e) {
+        printError(e.message());
+        return 2;
+    } catch (const RecordsError& e) {
+        printError(e.message());
+        return 1;
+    }
 }
 
 }  // namespace softcpm

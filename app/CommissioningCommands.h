@@ -26,4 +26,13 @@ int tuneCommand(const QStringList& args);
 /// gains; writes DIR/whatif.csv (both angles against time) and DIR/whatif.md (the table).
 int whatIfCommand(const QStringList& args);
 
+/// softcpm-cli gains list --db DB --user LOGIN [--controller ASTFC|PID|FSMC]
+/// softcpm-cli gains save --db DB --user LOGIN --gains GAINS.json --controller K --name NAME
+/// softcpm-cli gains show --db DB --user LOGIN --controller K --name NAME [--out GAINS.json]
+/// The records' named gain sets (engineer and up; the password from SOFTCPM_PASSWORD): list
+/// them with their predicted margins, save the tuned gains of one controller of a gains.json
+/// (from softcpm-cli tune) with its predicted margins (audited), show one and write it as a
+/// gains.json that run --gains and session --gains take.
+int gainsCommand(const QStringList& args);
+
 }  // namespace softcpm

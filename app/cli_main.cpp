@@ -38,7 +38,8 @@ const char* const kUsage =
     "  plant-params                                       every plant parameter as JSON\n"
     "  identify --device sim|modbus://HOST:PORT|comedi:/dev/comediN --out DIR\n"
     "          [--device-config DEVICE.json] [--plant PLANT.json] [--nominal-pressure BAR]\n"
-    "          [--angles A,B,C] --no-patient-attached   identify valves, b, static map and\n"
+    "          [--angles A,B,C] [--db DB --user LOGIN]  (--db: the stored model is audited)\n"
+    "          --no-patient-attached                      identify valves, b, static map and\n"
     "                                                     friction; writes DIR/model.json and\n"
     "                                                     stores it in DEVICE.json\n"
     "  tune --model DIR/model.json --out DIR2 [--phase-margin DEG] [--gain-margin DB]\n"
@@ -48,6 +49,10 @@ const char* const kUsage =
     "          [--controller ASTFC|PID|FSMC] [--period S] --out DIR3\n"
     "                                                     a recorded motion replayed on the\n"
     "                                                     identified plant with the gains\n"
+    "  gains list|save|show --db DB --user LOGIN [--controller K] [--name NAME]\n"
+    "          [--gains GAINS.json (save)] [--out GAINS.json (show)]\n"
+    "                                                     named gain sets in the records, with\n"
+    "                                                     their predicted margins (audited)\n"
     "records (DB: an existing SQLite file or postgresql://USER@HOST:PORT/DB, whose password\n"
     "comes from PGPASSWORD, ~/.pgpass (mode 0600) or a service file, never from DB; the acting\n"
     "user's password in SOFTCPM_PASSWORD, a new user's in SOFTCPM_NEW_PASSWORD):\n"
@@ -92,6 +97,9 @@ int runCommand(const QString& command, const QStringList& args) {
     }
     if (command == QLatin1String("whatif")) {
         return softcpm::whatIfCommand(args);
+    }
+    if (command == QLatin1String("gains")) {
+        return softcpm::gainsCommand(args);
     }
     if (command == QLatin1String("tune")) {
         return softcpm::tuneCommand(args);

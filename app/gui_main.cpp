@@ -19,23 +19,28 @@
 #include <QMessageBox>
 #include <QPixmap>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 
 #include "app/AppRigFactory.h"
 #include "app/ApplicationLog.h"
 #include "ui/AppContext.h"
+#include "ui/CommissioningPage.h"
+#include "ui/IdentificationWizard.h"
 #include "ui/InactivityWatcher.h"
 #include "ui/LanguageManager.h"
 #include "ui/LoginDialog.h"
 #include "ui/MainWindow.h"
 #include "ui/SessionHost.h"
 #include "ui/SessionSetupPage.h"
+#include "ui/WhatIfPanel.h"
 #include "ui/records/Database.h"
 #include "ui/records/MigrationProgress.h"
 #include "ui/records/PrivateFiles.h"
@@ -124,6 +129,79 @@ DemoUsers createDemoRecords(RecordStore& store) {
     return d;
 }
 
+/// The commissioning screens: the identification wizard on the simulated machine (its safety
+/// page and its fits), the tuning with the Bode plot, the gain sets and the what-if replay of
+/// the demo session. False when a step failed (printed).
+bool commissioningShots(AppContext& ctx, MainWindow& window, const QDir& dir, qint64 sessionId) {
+    SessionHost& host = ctx.session();
+    for (int i = 0; i < 100 && host.phase() == HostPhase::Running; ++i) {
+        host.stop();
+        host.advance(0.5);
+    }
+    settle(100);
+    if (!window.showPage(QStringLiteral("commissioningPage"))) {
+        return true;
+    }
+    auto* page = window.findChild<CommissioningPage*>();
+    if (page == nullptr) {
+        return false;
+    }
+    bool ok = true;
+    auto waitUntil = [](const std::function<bool()>& done) {
+        for (int i = 0; i < 6000 && !done(); ++i) {
+            settle(20);
+        }
+        return done();
+    };
+    page->openIdentificationWizard();
+    settle(100);
+    if (auto* wizard = window.findChild<IdentificationWizard*>()) {
+        wizard->setNoPatientAttached(true);
+        settle(100);
+        ok = saveShot(wizard, dir, QStringLiteral("identify.png")) && ok;
+        wizard->next();
+        if (!waitUntil([wizard] { return !wizard->isRunning(); }) || !wizard->outcome()) {
+            printError(QStringLiteral("the demo identification did not finish: %1")
+                           .arg(wizard->statusText()));
+            return false;
+        }
+        wizard->next();
+        settle(100);
+        ok = saveShot(wizard, dir, QStringLiteral("identify-result.png")) && ok;
+        wizard->button(QWizard::FinishButton)->click();
+        settle(100);
+    }
+    if (page->startTuning() && waitUntil([page] { return !page->isTuning(); }) &&
+        !page->tunedGains().empty()) {
+        settle(100);
+        ok = saveShot(&window, dir, QStringLiteral("commissioning.png")) && ok;
+        page->saveTunedGainSet(QStringLiteral("ASTFC"), QStringLiteral("demo tuned"));
+        page->saveTunedGainSet(QStringLiteral("PID"), QStringLiteral("demo tuned"));
+        auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("commissioningTabs"));
+        tabs->setCurrentIndex(1);
+        settle(100);
+        ok = saveShot(&window, dir, QStringLiteral("gain-sets.png")) && ok;
+        WhatIfPanel* whatIf = page->whatIfPanel();
+        whatIf->refreshSessions();
+        if (whatIf->loadSession(sessionId) &&
+            whatIf->startReplay(QStringLiteral("ASTFC"), QStringLiteral("demo tuned")) &&
+            waitUntil([whatIf] { return !whatIf->isReplaying(); })) {
+            tabs->setCurrentIndex(2);
+            settle(100);
+            ok = saveShot(&window, dir, QStringLiteral("what-if.png")) && ok;
+        } else {
+            printError(
+                QStringLiteral("the demo what-if did not run: %1").arg(whatIf->statusText()));
+            ok = false;
+        }
+        tabs->setCurrentIndex(0);
+    } else {
+        printError(QStringLiteral("the demo tuning did not run: %1").arg(page->statusText()));
+        ok = false;
+    }
+    return ok;
+}
+
 /// The --screenshots run: returns the exit code.
 int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, const QDir& dir) {
     bool ok = true;
@@ -162,6 +240,7 @@ int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, c
         return 1;
     }
     host.advance(25.0);  // well into the profile
+    const qint64 demoSessionId = host.sessionId();
     ok = saveShot(&window, dir, QStringLiteral("session-running.png")) && ok;
     if (window.showPage(QStringLiteral("engineeringPage"))) {
         ok = saveShot(&window, dir, QStringLiteral("engineering.png")) && ok;
@@ -189,6 +268,7 @@ int runScreenshots(AppContext& ctx, MainWindow& window, const DemoUsers& demo, c
     if (window.showPage(QStringLiteral("auditPage"))) {
         ok = saveShot(&window, dir, QStringLiteral("audit.png")) && ok;
     }
+    ok = commissioningShots(ctx, window, dir, demoSessionId) && ok;
     ctx.setUser(demo.admin);
     settle(100);
     if (window.showPage(QStringLiteral("usersPage"))) {

@@ -12,6 +12,7 @@ add_library(softcpm_devices STATIC
   DeviceHandle.h DeviceHandle.cpp
   SimulationHooks.h
   IdentificationRun.h IdentificationRun.cpp
+  WhatIfReplay.h WhatIfReplay.cpp
   FaultInjectingDevice.h FaultInjectingDevice.cpp
   MuscleLoadEstimator.h MuscleLoadEstimator.cpp
   ModbusRegisterMap.h

@@ -163,6 +163,9 @@ if(SOFTCPM_WITH_QT)
   softcpm_add_qt_test(test_gui_setup SERIAL SOURCES test_gui_setup.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_gui_engineer SERIAL SOURCES test_gui_engineer.cpp LIBS softcpm_app)
   softcpm_add_qt_test(test_gui_records SOURCES test_gui_records.cpp LIBS softcpm_app)
+  # SERIAL: lock-step identifications and a recorded session on worker threads.
+  softcpm_add_qt_test(test_gui_commissioning SERIAL SOURCES test_gui_commissioning.cpp
+    LIBS softcpm_app)
   softcpm_add_qt_test(test_plots SOURCES test_plots.cpp LIBS softcpm_ui)
   softcpm_add_qt_test(test_report SOURCES test_report.cpp LIBS softcpm_ui)
   # Therapy plans in the GUI (issue 11, item 5): the setup page's proposal, a lock-step

@@ -708,5 +708,112 @@ TEST_F(Export, TheFirstUserMustBeAnAdministrator) {
     EXPECT_TRUE(second.err.contains(QStringLiteral("--as ADMIN"))) << second.all().toStdString();
 }
 
+// Commissioning through the CLI with records (docs/commissioning.md): identify --db audits the
+// model it stores, gains save keeps a tuned set with its predicted margins (audited), gains
+// list and show read it back, and show --out writes a gains.json that run --gains takes.
+TEST_F(Export, IdentifyAuditsAndGainSetsAreSavedListedAndShownThroughTheCli) {
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("clinic.sqlite"));
+    const QString adminPassword = QStringLiteral("admin-secret-9");
+    const QString evePassword = QStringLiteral("engineer-secret-9");
+    const QString tinaPassword = QStringLiteral("therapist-secret-9");
+    ASSERT_EQ(cli({"user", "add", "--db", db, "--login", "admin", "--name", "A", "--role",
+                   "administrator"},
+                  QString(), adminPassword)
+                  .exitCode,
+              0);
+    ASSERT_EQ(cli({"user", "add", "--db", db, "--login", "eve", "--name", "Eve", "--role",
+                   "engineer", "--as", "admin"},
+                  adminPassword, evePassword)
+                  .exitCode,
+              0);
+    ASSERT_EQ(cli({"user", "add", "--db", db, "--login", "tina", "--name", "Tina", "--role",
+                   "therapist", "--as", "admin"},
+                  adminPassword, tinaPassword)
+                  .exitCode,
+              0);
+    const QString device = dir.filePath(QStringLiteral("device.json"));
+    writeAll(device, R"({"type": "comedi", "description": "rig 3"})");
+    const QString model = dir.filePath(QStringLiteral("model"));
+    // --db without --user, and a therapist: refused before anything moves.
+    CliRun r = cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model, "--db",
+                    db});
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--user"))) << r.all().toStdString();
+    r = cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model, "--db", db,
+             "--user", "tina"},
+            tinaPassword);
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("engineer"))) << r.all().toStdString();
+    EXPECT_FALSE(QFile::exists(model));
+    r = cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model,
+             "--device-config", device, "--db", db, "--user", "eve"},
+            evePassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    EXPECT_TRUE(readAll(device).contains("\"identified_model\""));
+
+    const QString tuned = dir.filePath(QStringLiteral("tuned"));
+    r = cli({"tune", "--model", QDir(model).filePath(QStringLiteral("model.json")), "--out", tuned});
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    const QString gains = QDir(tuned).filePath(QStringLiteral("gains.json"));
+    r = cli({"gains", "save", "--db", db, "--user", "eve", "--gains", gains, "--controller", "PID",
+             "--name", "rig 3 tuned"},
+            evePassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("saved PID gain set \"rig 3 tuned\"")))
+        << r.all().toStdString();
+    r = cli({"gains", "save", "--db", db, "--user", "tina", "--gains", gains, "--controller", "PID",
+             "--name", "x"},
+            tinaPassword);
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("engineer")));
+    r = cli({"gains", "list", "--db", db, "--user", "eve"}, evePassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    const QJsonObject file = QJsonDocument::fromJson(readAll(gains)).object();
+    const double pm = file["controllers"]["PID"]["predicted"]["phase_margin_deg"].toDouble();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("PID\trig 3 tuned\tPM %1 deg").arg(pm, 0, 'f', 1)))
+        << r.all().toStdString();
+    const QString shown = dir.filePath(QStringLiteral("shown.json"));
+    r = cli({"gains", "show", "--db", db, "--user", "eve", "--controller", "PID", "--name",
+             "rig 3 tuned", "--out", shown},
+            evePassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("kp_bar_per_deg = "))) << r.all().toStdString();
+    r = cli({"gains", "show", "--db", db, "--user", "eve", "--controller", "PID", "--name",
+             "no such set"},
+            evePassword);
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    const QString scenario = dir.filePath(QStringLiteral("run.json"));
+    writeAll(scenario, R"({"duration_s": 1, "controller": {"type": "PID"},
+        "trajectory": {"type": "sine", "amplitude_deg": 5, "frequency_hz": 0.2}})");
+    r = cli({"run", scenario, "--gains", shown, "--out", dir.filePath(QStringLiteral("run"))});
+    EXPECT_EQ(r.exitCode, 0) << r.all().toStdString();
+
+    // The audit log has the stored model and the saved set, by eve.
+    auto records = Database::open(DatabaseLocation::parse(db));
+    RecordStore store(*records);
+    const auto admin = store.authenticate("admin", adminPassword);
+    ASSERT_TRUE(admin.has_value());
+    int modelRows = 0;
+    int marginRows = 0;
+    for (const AuditEntry& e : store.auditLog(*admin)) {
+        if (e.entity == QLatin1String("identified_model") && e.login == QLatin1String("eve")) {
+            ++modelRows;
+            EXPECT_TRUE(e.field.contains(device)) << e.field.toStdString();
+            EXPECT_TRUE(e.newValue.contains(QStringLiteral("VAF"))) << e.newValue.toStdString();
+        }
+        if (e.entity == QLatin1String("gain_set") && e.field == QLatin1String("predicted_margins") &&
+            e.login == QLatin1String("eve")) {
+            ++marginRows;
+        }
+    }
+    EXPECT_EQ(modelRows, 1);
+    EXPECT_EQ(marginRows, 1);
+    const std::vector<GainSet> sets = store.gainSets(QStringLiteral("PID"));
+    ASSERT_EQ(sets.size(), 1u);
+    ASSERT_TRUE(sets[0].margins.has_value());
+    EXPECT_DOUBLE_EQ(sets[0].margins->phaseMarginDeg, pm);
+}
+
 }  // namespace
 }  // namespace softcpm

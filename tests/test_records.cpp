@@ -949,9 +949,10 @@ TEST_P(BackendTest, MigrationFromSchema4AddsTheFailedSignInsTable) {
     }
     withRaw([](QSqlDatabase& db) {
         ASSERT_TRUE(rawExec(db, "DROP TABLE login_failures"));
-        // Schema 6's additions too (a schema-4 database has none of them).
+        // Schema 6's and 7's additions too (a schema-4 database has none of them).
         ASSERT_TRUE(rawExec(db, "DROP TABLE therapy_plans"));
         ASSERT_TRUE(rawExec(db, "ALTER TABLE sessions DROP COLUMN plan_json"));
+        ASSERT_TRUE(rawExec(db, "DROP TABLE gain_set_margins"));
         ASSERT_TRUE(rawExec(db, "UPDATE schema_info SET value = '4' WHERE key = 'schema_version'"));
     });
     m_db = Database::open(m_location);
@@ -1242,6 +1243,70 @@ TEST_P(StoreTest, PlanStepsAreRecordedAuditedAndFollowTheRecordedResults) {
                     m_store->beginSession(m_therapist, foreign);
                 }).contains("not a plan of this session's patient"));
     EXPECT_EQ(countRows("SELECT count(*) FROM sessions"), sessionsBefore);
+}
+
+TEST_P(BackendTest, MigrationFromSchema6AddsTheGainSetMarginsTableKeepingTheSets) {
+    {
+        auto db = Database::open(m_location, Database::OpenMode::CreateIfMissing);
+        RecordStore store(*db);
+        const User admin = store.createFirstAdministrator("admin", "Admin", kPassword);
+        const User engineer = store.createUser(admin, "eve", "Eve", Role::Engineer, kPassword);
+        GainSet set;
+        set.name = "hand";
+        set.controllerKind = "PID";
+        set.parameters = QJsonObject{{"kp_bar_per_deg", 0.5}};
+        store.saveGainSet(engineer, set);
+    }
+    withRaw([](QSqlDatabase& db) {
+        ASSERT_TRUE(rawExec(db, "DROP TABLE gain_set_margins"));
+        ASSERT_TRUE(rawExec(db, "UPDATE schema_info SET value = '6' WHERE key = 'schema_version'"));
+    });
+    m_db = Database::open(m_location);
+    EXPECT_EQ(m_db->schemaVersion(), 7);
+    RecordStore store(*m_db);
+    const auto engineer = store.authenticate("eve", kPassword);
+    ASSERT_TRUE(engineer.has_value());
+    std::vector<GainSet> sets = store.gainSets("PID");
+    ASSERT_EQ(sets.size(), 1u);
+    EXPECT_EQ(sets[0].name, QStringLiteral("hand"));
+    EXPECT_FALSE(sets[0].margins.has_value());
+    // A tuned save stores the margins; saving the set by hand again drops them, both audited.
+    GainSet tuned = sets[0];
+    GainSetMargins margins;
+    margins.phaseMarginDeg = 35.9;
+    margins.gainMarginDb = 16.7;
+    margins.crossoverHz = 5.13;
+    margins.plant = QJsonObject{{"b_deg_per_s2_per_bar", 3285.0}};
+    tuned.margins = margins;
+    store.saveGainSet(*engineer, tuned);
+    sets = store.gainSets("PID");
+    ASSERT_TRUE(sets[0].margins.has_value());
+    EXPECT_DOUBLE_EQ(sets[0].margins->phaseMarginDeg, 35.9);
+    EXPECT_DOUBLE_EQ(sets[0].margins->gainMarginDb, 16.7);
+    EXPECT_DOUBLE_EQ(sets[0].margins->crossoverHz, 5.13);
+    EXPECT_DOUBLE_EQ(sets[0].margins->targetPhaseMarginDeg, 35.0);
+    EXPECT_DOUBLE_EQ(sets[0].margins->plant.value("b_deg_per_s2_per_bar").toDouble(), 3285.0);
+    EXPECT_TRUE(sets[0].margins->tunedAt.isValid());
+    GainSet byHand = sets[0];
+    byHand.margins.reset();
+    store.saveGainSet(*engineer, byHand);
+    EXPECT_FALSE(store.gainSets("PID")[0].margins.has_value());
+    int marginRows = 0;
+    const auto admin = store.authenticate("admin", kPassword);
+    ASSERT_TRUE(admin.has_value());
+    for (const AuditEntry& e : store.auditLog(*admin)) {
+        if (e.entity == "gain_set" && e.field == "predicted_margins") {
+            ++marginRows;
+            EXPECT_EQ(e.login, QStringLiteral("eve"));
+        }
+    }
+    EXPECT_EQ(marginRows, 2);
+    // The commissioning audit: engineers only, known entities only.
+    store.recordCommissioning(*engineer, "gain_set", sets[0].id, "used for the next session", "",
+                              "PID hand");
+    EXPECT_THROW(store.recordCommissioning(*engineer, "patient", 1, "x", "", ""), InvalidRecord);
+    const User therapist = store.createUser(*admin, "tom", "Tom", Role::Therapist, kPassword);
+    EXPECT_THROW(store.recordCommissioning(therapist, "gains", 0, "x", "", ""), PermissionDenied);
 }
 
 TEST_P(StoreTest, RolesAreEnforcedInEveryMutatingMethod) {

@@ -646,6 +646,30 @@
         <source>Cannot create the folder %1.</source>
         <translation>Der Ordner %1 kann nicht angelegt werden.</translation>
     </message>
+    <message>
+        <source>%1 is not calibrated: it has no device file (%2). Calibrate angle and both pressures first.</source>
+        <translation>%1 ist nicht kalibriert: Es gibt keine Gerätedatei (%2). Kalibrieren Sie zuerst Winkel und beide Drücke.</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated: %2 has no calibration for %3. Calibrate them first.</source>
+        <translation>%1 ist nicht kalibriert: %2 enthält keine Kalibrierung für %3. Kalibrieren Sie diese zuerst.</translation>
+    </message>
+    <message>
+        <source>The device file cannot be read: %1</source>
+        <translation>Die Gerätedatei kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>No identified model: the device file %1 does not exist yet.</source>
+        <translation>Kein identifiziertes Modell: Die Gerätedatei %1 existiert noch nicht.</translation>
+    </message>
+    <message>
+        <source>No identified model is stored in %1 yet.</source>
+        <translation>In %1 ist noch kein identifiziertes Modell gespeichert.</translation>
+    </message>
+    <message>
+        <source>No device file is set, so the model cannot be stored.</source>
+        <translation>Es ist keine Gerätedatei festgelegt, daher kann das Modell nicht gespeichert werden.</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::AuditPage</name>
@@ -744,6 +768,77 @@
     <message>
         <source>plan step</source>
         <translation>Planschritt</translation>
+    </message>
+    <message>
+        <source>gain set</source>
+        <translation>Verstärkungssatz</translation>
+    </message>
+    <message>
+        <source>identified model</source>
+        <translation>identifiziertes Modell</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::BodePlot</name>
+    <message>
+        <source>No loop to show: identify the machine or load a model, then tune.</source>
+        <translation>Kein Regelkreis anzuzeigen: Identifizieren Sie die Maschine oder laden Sie ein Modell und stimmen Sie dann ab.</translation>
+    </message>
+    <message>
+        <source>%1: phase margin %2 deg at %3 Hz (gain crossover)</source>
+        <translation>%1: Phasenreserve %2° bei %3 Hz (Durchtrittsfrequenz)</translation>
+    </message>
+    <message>
+        <source>gain margin %1 dB at %2 Hz (phase crossover)</source>
+        <translation>Amplitudenreserve %1 dB bei %2 Hz (Phasendurchgang)</translation>
+    </message>
+    <message>
+        <source>|L| (dB)</source>
+        <translation>|L| (dB)</translation>
+    </message>
+    <message>
+        <source>Phase of L (deg)</source>
+        <translation>Phase von L (°)</translation>
+    </message>
+    <message>
+        <source>Frequency (Hz)</source>
+        <translation>Frequenz (Hz)</translation>
+    </message>
+    <message>
+        <source>Open loop of %1</source>
+        <translation>Offener Regelkreis von %1</translation>
+    </message>
+    <message>
+        <source>Open loop (Bode plot)</source>
+        <translation>Offener Regelkreis (Bode-Diagramm)</translation>
+    </message>
+    <message>
+        <source>Loop magnitude</source>
+        <translation>Betrag des Regelkreises</translation>
+    </message>
+    <message>
+        <source>Loop phase</source>
+        <translation>Phase des Regelkreises</translation>
+    </message>
+    <message>
+        <source>magnitude</source>
+        <translation>Betrag</translation>
+    </message>
+    <message>
+        <source>phase</source>
+        <translation>Phase</translation>
+    </message>
+    <message>
+        <source>PM %1 deg</source>
+        <translation>PR %1°</translation>
+    </message>
+    <message>
+        <source>GM %1 dB</source>
+        <translation>AR %1 dB</translation>
+    </message>
+    <message>
+        <source>crossover %1 Hz</source>
+        <translation>Durchtritt %1 Hz</translation>
     </message>
 </context>
 <context>
@@ -948,6 +1043,257 @@
     </message>
 </context>
 <context>
+    <name>softcpm::CommissioningPage</name>
+    <message>
+        <source>Load an identified model</source>
+        <translation>Identifiziertes Modell laden</translation>
+    </message>
+    <message>
+        <source>Identified model or device file (*.json)</source>
+        <translation>Identifiziertes Modell oder Gerätedatei (*.json)</translation>
+    </message>
+    <message>
+        <source>Using the model stored for this machine.</source>
+        <translation>Das für diese Maschine gespeicherte Modell wird verwendet.</translation>
+    </message>
+    <message>
+        <source>Choose a tuned controller in the table first.</source>
+        <translation>Wählen Sie zuerst einen abgestimmten Regler in der Tabelle.</translation>
+    </message>
+    <message>
+        <source>Choose a gain set in the table first.</source>
+        <translation>Wählen Sie zuerst einen Verstärkungssatz in der Tabelle.</translation>
+    </message>
+    <message>
+        <source>Tuning needs the engineer role.</source>
+        <translation>Das Abstimmen erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>A tuning is already running.</source>
+        <translation>Eine Abstimmung läuft bereits.</translation>
+    </message>
+    <message>
+        <source>No identified model: identify the machine or load a model file first.</source>
+        <translation>Kein identifiziertes Modell: Identifizieren Sie zuerst die Maschine oder laden Sie eine Modelldatei.</translation>
+    </message>
+    <message>
+        <source>Tuning the ASTFC, PID and FSMC on the identified model...</source>
+        <translation>ASTFC, PID und FSMC werden am identifizierten Modell abgestimmt …</translation>
+    </message>
+    <message>
+        <source>Tuning cancelled; nothing changed.</source>
+        <translation>Abstimmung abgebrochen; nichts geändert.</translation>
+    </message>
+    <message>
+        <source>Tuning refused: %1</source>
+        <translation>Abstimmung abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>Tuned for a phase margin of at least %1 deg and a gain margin of at least %2 dB. Choose a controller to see its loop, then save it as a gain set.</source>
+        <translation>Abgestimmt auf eine Phasenreserve von mindestens %1° und eine Amplitudenreserve von mindestens %2 dB. Wählen Sie einen Regler, um seinen Regelkreis zu sehen, und speichern Sie ihn dann als Verstärkungssatz.</translation>
+    </message>
+    <message>
+        <source>Saving gain sets needs the engineer role.</source>
+        <translation>Das Speichern von Verstärkungssätzen erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>No records database: gain sets cannot be saved.</source>
+        <translation>Keine Datenbank: Verstärkungssätze können nicht gespeichert werden.</translation>
+    </message>
+    <message>
+        <source>Gain set name: 1 to 100 characters.</source>
+        <translation>Name des Verstärkungssatzes: 1 bis 100 Zeichen.</translation>
+    </message>
+    <message>
+        <source>Nothing tuned for %1: tune first.</source>
+        <translation>Für %1 ist nichts abgestimmt: Zuerst abstimmen.</translation>
+    </message>
+    <message>
+        <source>Gain set not saved: %1</source>
+        <translation>Verstärkungssatz nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Gain set &quot;%1&quot; saved for %2 with its predicted margins (phase %3 deg, gain %4 dB).</source>
+        <translation>Verstärkungssatz „%1“ für %2 mit seinen vorhergesagten Reserven gespeichert (Phase %3°, Amplitude %4 dB).</translation>
+    </message>
+    <message>
+        <source>Changing gains needs the engineer role.</source>
+        <translation>Das Ändern von Verstärkungen erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>Cannot read the gain sets: %1</source>
+        <translation>Die Verstärkungssätze können nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>There is no %1 gain set &quot;%2&quot;.</source>
+        <translation>Es gibt keinen %1-Verstärkungssatz „%2“.</translation>
+    </message>
+    <message>
+        <source>Not applied: the audit log could not be written: %1</source>
+        <translation>Nicht angewendet: Das Audit-Protokoll konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>The next session uses the %1 controller with gain set &quot;%2&quot;.</source>
+        <translation>Die nächste Sitzung verwendet den %1-Regler mit dem Verstärkungssatz „%2“.</translation>
+    </message>
+    <message>
+        <source>Identification needs the engineer role.</source>
+        <translation>Die Identifikation erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>Model not loaded: %1</source>
+        <translation>Modell nicht geladen: %1</translation>
+    </message>
+    <message>
+        <source>Model loaded from %1 (for tuning and what-if; the machine&apos;s stored model is unchanged).</source>
+        <translation>Modell aus %1 geladen (für Abstimmung und Was-wäre-wenn; das gespeicherte Modell der Maschine bleibt unverändert).</translation>
+    </message>
+    <message>
+        <source>No identified model. %1</source>
+        <translation>Kein identifiziertes Modell. %1</translation>
+    </message>
+    <message>
+        <source>Valve time constant %1 +/- %2 ms, dead time %3 +/- %4 ms (VAF %5 %)&lt;br&gt;Control gain b %6 +/- %7 deg/s^2/bar (VAF %8 %)&lt;br&gt;Holding map VAF %9 %, friction %10 bar&lt;br&gt;&lt;i&gt;From %11&lt;/i&gt;</source>
+        <translation>Ventilzeitkonstante %1 ± %2 ms, Totzeit %3 ± %4 ms (VAF %5 %)&lt;br&gt;Stellverstärkung b %6 ± %7 °/s²/bar (VAF %8 %)&lt;br&gt;Haltekennlinie VAF %9 %, Reibung %10 bar&lt;br&gt;&lt;i&gt;Aus %11&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>not tuned</source>
+        <translation>nicht abgestimmt</translation>
+    </message>
+    <message>
+        <source>Model and tuning</source>
+        <translation>Modell und Abstimmung</translation>
+    </message>
+    <message>
+        <source>Gain sets</source>
+        <translation>Verstärkungssätze</translation>
+    </message>
+    <message>
+        <source>What-if</source>
+        <translation>Was-wäre-wenn</translation>
+    </message>
+    <message>
+        <source>Identified model of this machine</source>
+        <translation>Identifiziertes Modell dieser Maschine</translation>
+    </message>
+    <message>
+        <source>&amp;Identify the machine...</source>
+        <translation>Maschine &amp;identifizieren …</translation>
+    </message>
+    <message>
+        <source>Runs the identification (about a minute, no patient attached) and stores the model in the machine&apos;s device file.</source>
+        <translation>Führt die Identifikation aus (etwa eine Minute, kein Patient angeschlossen) und speichert das Modell in der Gerätedatei der Maschine.</translation>
+    </message>
+    <message>
+        <source>Load model &amp;file...</source>
+        <translation>Modell&amp;datei laden …</translation>
+    </message>
+    <message>
+        <source>A model.json from softcpm-cli identify, or another machine&apos;s device file.</source>
+        <translation>Eine model.json von softcpm-cli identify oder die Gerätedatei einer anderen Maschine.</translation>
+    </message>
+    <message>
+        <source>Use &amp;stored model</source>
+        <translation>&amp;Gespeichertes Modell verwenden</translation>
+    </message>
+    <message>
+        <source>Tuning with margins</source>
+        <translation>Abstimmung mit Reserven</translation>
+    </message>
+    <message>
+        <source>&amp;Phase margin at least:</source>
+        <translation>&amp;Phasenreserve mindestens:</translation>
+    </message>
+    <message>
+        <source>&amp;Gain margin at least:</source>
+        <translation>&amp;Amplitudenreserve mindestens:</translation>
+    </message>
+    <message>
+        <source>Motion &amp;period:</source>
+        <translation>Bewegungs&amp;periode:</translation>
+    </message>
+    <message>
+        <source>Period of the motion the ASTFC&apos;s Fourier terms learn; it sets how many harmonics stay below a fifth of the crossover.</source>
+        <translation>Periode der Bewegung, die die Fourier-Terme des ASTFC lernen; sie bestimmt, wie viele Harmonische unter einem Fünftel der Durchtrittsfrequenz bleiben.</translation>
+    </message>
+    <message>
+        <source>&amp;Tune</source>
+        <translation>&amp;Abstimmen</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>Abbre&amp;chen</translation>
+    </message>
+    <message>
+        <source>Tuning progress</source>
+        <translation>Fortschritt der Abstimmung</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Phase margin (deg)</source>
+        <translation>Phasenreserve (°)</translation>
+    </message>
+    <message>
+        <source>Gain margin (dB)</source>
+        <translation>Amplitudenreserve (dB)</translation>
+    </message>
+    <message>
+        <source>Crossover (Hz)</source>
+        <translation>Durchtritt (Hz)</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Tuned gains</source>
+        <translation>Abgestimmte Verstärkungen</translation>
+    </message>
+    <message>
+        <source>Gain set &amp;name:</source>
+        <translation>&amp;Name des Verstärkungssatzes:</translation>
+    </message>
+    <message>
+        <source>1 to 100 characters</source>
+        <translation>1 bis 100 Zeichen</translation>
+    </message>
+    <message>
+        <source>Save as gain &amp;set</source>
+        <translation>Als Verstärkungs&amp;satz speichern</translation>
+    </message>
+    <message>
+        <source>Saves the chosen controller&apos;s tuned gains with their predicted margins in the records (audited).</source>
+        <translation>Speichert die abgestimmten Verstärkungen des gewählten Reglers mit ihren vorhergesagten Reserven in der Datenbank (protokolliert).</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>Gespeichert</translation>
+    </message>
+    <message>
+        <source>Saved gain sets</source>
+        <translation>Gespeicherte Verstärkungssätze</translation>
+    </message>
+    <message>
+        <source>&amp;Use for next session</source>
+        <translation>Für nächste Sitzung &amp;verwenden</translation>
+    </message>
+    <message>
+        <source>The next session starts with the chosen set (recorded in the audit log). A set saved by hand has no predicted margins: it is checked on the identified model first. Replay it on the What-if tab before using it.</source>
+        <translation>Die nächste Sitzung beginnt mit dem gewählten Satz (im Audit-Protokoll festgehalten). Ein von Hand gespeicherter Satz hat keine vorhergesagten Reserven: Er wird zuerst am identifizierten Modell geprüft. Spielen Sie ihn vor der Verwendung auf der Registerkarte Was-wäre-wenn ab.</translation>
+    </message>
+    <message>
+        <source>Commissioning status</source>
+        <translation>Status der Inbetriebnahme</translation>
+    </message>
+</context>
+<context>
     <name>softcpm::ControllerInternalsView</name>
     <message>
         <source>SATURATED</source>
@@ -1031,6 +1377,213 @@
     <message>
         <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
         <translation>Gerät: Der Modbus-Port muss zwischen 1 und 65535 liegen (angegeben: %1).</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::IdentificationWizard</name>
+    <message>
+        <source>Holding angles: &quot;%1&quot; is not a number (give 3 to 9 ascending angles in deg, e.g. -15, 0, 15).</source>
+        <translation>Haltewinkel: „%1“ ist keine Zahl (geben Sie 3 bis 9 aufsteigende Winkel in Grad an, z. B. -15, 0, 15).</translation>
+    </message>
+    <message>
+        <source>Refused: %1.</source>
+        <translation>Abgelehnt: %1.</translation>
+    </message>
+    <message>
+        <source>Identification needs the engineer role.</source>
+        <translation>Die Identifikation erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>A session is running: identification needs the machine. Stop the session first.</source>
+        <translation>Eine Sitzung läuft: Die Identifikation benötigt die Maschine. Beenden Sie zuerst die Sitzung.</translation>
+    </message>
+    <message>
+        <source>Confirm that no patient is attached to the machine.</source>
+        <translation>Bestätigen Sie, dass kein Patient an der Maschine angeschlossen ist.</translation>
+    </message>
+    <message>
+        <source>Identifying: the joint moves between the holding angles with a small excitation; the supervisor watches every tick.</source>
+        <translation>Identifikation läuft: Das Gelenk bewegt sich mit kleiner Anregung zwischen den Haltewinkeln; die Überwachung prüft jeden Takt.</translation>
+    </message>
+    <message>
+        <source>Cancelling: the session stops and ramps down to the safe state...</source>
+        <translation>Abbruch: Die Sitzung stoppt und fährt in den sicheren Zustand herunter …</translation>
+    </message>
+    <message>
+        <source>The identification could not start: %1. Nothing was stored.</source>
+        <translation>Die Identifikation konnte nicht starten: %1. Nichts wurde gespeichert.</translation>
+    </message>
+    <message>
+        <source>Identified in %1 s of machine time. Next shows the fits.</source>
+        <translation>In %1 s Maschinenzeit identifiziert. Weiter zeigt die Anpassungen.</translation>
+    </message>
+    <message>
+        <source>The run completed but a fit is below its quality: %1. Next shows the fits; nothing will be stored.</source>
+        <translation>Der Lauf ist abgeschlossen, aber eine Anpassung liegt unter ihrer Güte: %1. Weiter zeigt die Anpassungen; nichts wird gespeichert.</translation>
+    </message>
+    <message>
+        <source>Stopped by a fault: %1</source>
+        <translation>Durch einen Fehler gestoppt: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled: the session stopped and ramped down to the safe state. Nothing was stored.</source>
+        <translation>Abgebrochen: Die Sitzung wurde gestoppt und in den sicheren Zustand heruntergefahren. Nichts wurde gespeichert.</translation>
+    </message>
+    <message>
+        <source>Valve time constant (ms)</source>
+        <translation>Ventilzeitkonstante (ms)</translation>
+    </message>
+    <message>
+        <source>Valve dead time (ms)</source>
+        <translation>Ventiltotzeit (ms)</translation>
+    </message>
+    <message>
+        <source>Control gain b (deg/s^2/bar)</source>
+        <translation>Stellverstärkung b (°/s²/bar)</translation>
+    </message>
+    <message>
+        <source>Holding dp at 0 deg (bar)</source>
+        <translation>Halte-dp bei 0° (bar)</translation>
+    </message>
+    <message>
+        <source>Stiffness at 0 deg (bar/deg)</source>
+        <translation>Steifigkeit bei 0° (bar/°)</translation>
+    </message>
+    <message>
+        <source>Friction (bar of dp)</source>
+        <translation>Reibung (bar dp)</translation>
+    </message>
+    <message>
+        <source>Nothing stored: %1</source>
+        <translation>Nichts gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Nothing stored: no identification has run.</source>
+        <translation>Nichts gespeichert: Es wurde keine Identifikation ausgeführt.</translation>
+    </message>
+    <message>
+        <source>Storing the model needs the engineer role.</source>
+        <translation>Das Speichern des Modells erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>Not stored: the audit log could not be written: %1</source>
+        <translation>Nicht gespeichert: Das Audit-Protokoll konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>Not stored: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Model stored in %1.</source>
+        <translation>Modell in %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Identify the machine</source>
+        <translation>Maschine identifizieren</translation>
+    </message>
+    <message>
+        <source>Before the identification</source>
+        <translation>Vor der Identifikation</translation>
+    </message>
+    <message>
+        <source>The identification moves the joint between holding angles with a small pressure excitation and a slow sweep, for about a minute of machine time, under the safety supervisor (machine range +/- %1 deg, pressures, speed). No patient may be attached: the excitation is not a therapy motion. The result is stored for this machine (%2) only when every fit meets its quality.</source>
+        <translation>Die Identifikation bewegt das Gelenk mit einer kleinen Druckanregung und einem langsamen Durchlauf zwischen Haltewinkeln, etwa eine Minute Maschinenzeit lang, unter der Sicherheitsüberwachung (Maschinenbereich ± %1°, Drücke, Geschwindigkeit). Es darf kein Patient angeschlossen sein: Die Anregung ist keine Therapiebewegung. Das Ergebnis wird für diese Maschine (%2) nur gespeichert, wenn jede Anpassung ihre Güte erreicht.</translation>
+    </message>
+    <message>
+        <source>&amp;Holding angles (deg):</source>
+        <translation>&amp;Haltewinkel (°):</translation>
+    </message>
+    <message>
+        <source>&amp;No patient is attached to the machine</source>
+        <translation>&amp;Kein Patient ist an der Maschine angeschlossen</translation>
+    </message>
+    <message>
+        <source>Identification running</source>
+        <translation>Identifikation läuft</translation>
+    </message>
+    <message>
+        <source>Cancel stops the session and ramps the joint down to the safe state; nothing is stored.</source>
+        <translation>Abbrechen stoppt die Sitzung und fährt das Gelenk in den sicheren Zustand herunter; nichts wird gespeichert.</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel run</source>
+        <translation>Lauf abbre&amp;chen</translation>
+    </message>
+    <message>
+        <source>Identification progress</source>
+        <translation>Fortschritt der Identifikation</translation>
+    </message>
+    <message>
+        <source>Fit results</source>
+        <translation>Ergebnisse der Anpassung</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Uncertainty (1 s.e.)</source>
+        <translation>Unsicherheit (1 Standardfehler)</translation>
+    </message>
+    <message>
+        <source>VAF on held-out data (%)</source>
+        <translation>VAF auf zurückgehaltenen Daten (%)</translation>
+    </message>
+    <message>
+        <source>Required VAF (%)</source>
+        <translation>Geforderte VAF (%)</translation>
+    </message>
+    <message>
+        <source>Every fit meets its quality. Finish stores the model in the device file of this machine (audited).</source>
+        <translation>Jede Anpassung erreicht ihre Güte. Fertigstellen speichert das Modell in der Gerätedatei dieser Maschine (protokolliert).</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>Abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Store model</source>
+        <translation>Modell &amp;speichern</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>Valve: pressure of muscle a</source>
+        <translation>Ventil: Druck von Muskel a</translation>
+    </message>
+    <message>
+        <source>bar</source>
+        <translation>bar</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>held out</source>
+        <translation>zurückgehalten</translation>
+    </message>
+    <message>
+        <source>Joint: filtered acceleration</source>
+        <translation>Gelenk: gefilterte Beschleunigung</translation>
+    </message>
+    <message>
+        <source>deg/s^2</source>
+        <translation>°/s²</translation>
     </message>
 </context>
 <context>
@@ -1596,6 +2149,57 @@
     <message>
         <source>STOPPED: the session did not end within its time limit.</source>
         <translation>BEENDET: Die Sitzung endete nicht innerhalb ihrer Zeitgrenze.</translation>
+    </message>
+    <message>
+        <source>&amp;Commissioning</source>
+        <translation>&amp;Inbetriebnahme</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::MarginWarning</name>
+    <message>
+        <source>No identified model: the margins of these gains are not known.</source>
+        <translation>Kein identifiziertes Modell: Die Reserven dieser Verstärkungen sind nicht bekannt.</translation>
+    </message>
+    <message>
+        <source>The margins of this controller cannot be predicted.</source>
+        <translation>Die Reserven dieses Reglers lassen sich nicht vorhersagen.</translation>
+    </message>
+    <message>
+        <source>Predicted phase margin %1 deg, gain margin %2 dB at %3 Hz.</source>
+        <translation>Vorhergesagte Phasenreserve %1°, Amplitudenreserve %2 dB bei %3 Hz.</translation>
+    </message>
+    <message>
+        <source>Low phase margin</source>
+        <translation>Geringe Phasenreserve</translation>
+    </message>
+    <message>
+        <source>With these %1 gains the identified machine&apos;s loop model predicts a phase margin of %2 deg, below %3 deg: the joint may ring or oscillate.
+
+%4
+
+Apply them anyway? Your confirmation is recorded in the audit log.</source>
+        <translation>Mit diesen %1-Verstärkungen sagt das Regelkreismodell der identifizierten Maschine eine Phasenreserve von %2° voraus, unter %3°: Das Gelenk kann nachschwingen oder schwingen.
+
+%4
+
+Trotzdem anwenden? Ihre Bestätigung wird im Audit-Protokoll festgehalten.</translation>
+    </message>
+    <message>
+        <source>Apply anyway</source>
+        <translation>Trotzdem anwenden</translation>
+    </message>
+    <message>
+        <source>Not applied: the predicted phase margin is %1 deg, below %2 deg.</source>
+        <translation>Nicht angewendet: Die vorhergesagte Phasenreserve beträgt %1°, unter %2°.</translation>
+    </message>
+    <message>
+        <source>Not applied: the confirmation could not be written to the audit log: %1</source>
+        <translation>Nicht angewendet: Die Bestätigung konnte nicht ins Audit-Protokoll geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>Applied against the warning (recorded): %1</source>
+        <translation>Trotz Warnung angewendet (protokolliert): %1</translation>
     </message>
 </context>
 <context>
@@ -3241,6 +3845,30 @@
         <source>Speed step must be more than 0 °/s when the goal speed is above the start speed.</source>
         <translation>Der Geschwindigkeitsschritt muss größer als 0 °/s sein, wenn die Zielgeschwindigkeit über der Startgeschwindigkeit liegt.</translation>
     </message>
+    <message>
+        <source>The predicted margins must be finite numbers.</source>
+        <translation>Die vorhergesagten Reserven müssen endliche Zahlen sein.</translation>
+    </message>
+    <message>
+        <source>Commissioning</source>
+        <translation>Inbetriebnahme</translation>
+    </message>
+    <message>
+        <source>Commissioning entry must be one of %1 (got &quot;%2&quot;).</source>
+        <translation>Ein Inbetriebnahme-Eintrag muss einer von %1 sein (erhalten: „%2“).</translation>
+    </message>
+    <message>
+        <source>Audit field</source>
+        <translation>Audit-Feld</translation>
+    </message>
+    <message>
+        <source>recording the commissioning</source>
+        <translation>Protokollieren der Inbetriebnahme</translation>
+    </message>
+    <message>
+        <source>adding the gain set margins table</source>
+        <translation>Hinzufügen der Tabelle der Reserven von Verstärkungssätzen</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3310,6 +3938,25 @@
     <message>
         <source>Page %1</source>
         <translation>Seite %1</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::RigFactory</name>
+    <message>
+        <source>This device cannot be identified.</source>
+        <translation>Dieses Gerät kann nicht identifiziert werden.</translation>
+    </message>
+    <message>
+        <source>No identified model is stored for this device.</source>
+        <translation>Für dieses Gerät ist kein identifiziertes Modell gespeichert.</translation>
+    </message>
+    <message>
+        <source>This factory reads no model files.</source>
+        <translation>Diese Fabrik liest keine Modelldateien.</translation>
+    </message>
+    <message>
+        <source>This factory stores no identified model.</source>
+        <translation>Diese Fabrik speichert kein identifiziertes Modell.</translation>
     </message>
 </context>
 <context>
@@ -5092,6 +5739,18 @@
         <source>Tuning status</source>
         <translation>Einstellungsstatus</translation>
     </message>
+    <message>
+        <source>Predicted margins: no identified model (Commissioning page).</source>
+        <translation>Vorhergesagte Reserven: kein identifiziertes Modell (Seite Inbetriebnahme).</translation>
+    </message>
+    <message>
+        <source>Predicted with the identified model: phase margin %1 deg, gain margin %2 dB at %3 Hz%4</source>
+        <translation>Mit dem identifizierten Modell vorhergesagt: Phasenreserve %1°, Amplitudenreserve %2 dB bei %3 Hz%4</translation>
+    </message>
+    <message>
+        <source> (below %1 deg: applying asks for confirmation)</source>
+        <translation> (unter %1°: Anwenden verlangt eine Bestätigung)</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::UsersPage</name>
@@ -5322,6 +5981,185 @@
     <message>
         <source>Failed sign-ins of %1 cleared.</source>
         <translation>Fehlgeschlagene Anmeldungen von %1 gelöscht.</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::WhatIfPanel</name>
+    <message>
+        <source>fewer than %1 samples in the running state (%2): a session&apos;s samples.csv from softcpm-cli session, an export, or a recorded session</source>
+        <translation>weniger als %1 Abtastwerte im Zustand Laufend (%2): die samples.csv einer Sitzung aus softcpm-cli session, ein Export oder eine aufgezeichnete Sitzung</translation>
+    </message>
+    <message>
+        <source>the running samples are not evenly spaced at 0.1 to 10 ms</source>
+        <translation>die Abtastwerte im Zustand Laufend haben keinen gleichmäßigen Abstand von 0,1 bis 10 ms</translation>
+    </message>
+    <message>
+        <source>Recorded samples</source>
+        <translation>Aufgezeichnete Abtastwerte</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv)</source>
+        <translation>Abtastwerte (*.csv)</translation>
+    </message>
+    <message>
+        <source>Choose a gain set to replay.</source>
+        <translation>Wählen Sie einen Verstärkungssatz zum Abspielen.</translation>
+    </message>
+    <message>
+        <source>#%1 %2, %3, %4 samples</source>
+        <translation>#%1 %2, %3, %4 Abtastwerte</translation>
+    </message>
+    <message>
+        <source>Cannot read the sessions: %1</source>
+        <translation>Die Sitzungen können nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the gain sets: %1</source>
+        <translation>Die Verstärkungssätze können nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Samples not loaded: %1</source>
+        <translation>Abtastwerte nicht geladen: %1</translation>
+    </message>
+    <message>
+        <source>Samples not loaded: %1: %2</source>
+        <translation>Abtastwerte nicht geladen: %1: %2</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>Session #%1 not loaded: %2</source>
+        <translation>Sitzung #%1 nicht geladen: %2</translation>
+    </message>
+    <message>
+        <source>session #%1</source>
+        <translation>Sitzung #%1</translation>
+    </message>
+    <message>
+        <source>Motion loaded; choose a candidate gain set and replay it.</source>
+        <translation>Bewegung geladen; wählen Sie einen Kandidaten-Verstärkungssatz und spielen Sie ihn ab.</translation>
+    </message>
+    <message>
+        <source>The what-if replay needs the engineer role.</source>
+        <translation>Das Was-wäre-wenn-Abspielen erfordert die Rolle Techniker.</translation>
+    </message>
+    <message>
+        <source>A replay is already running.</source>
+        <translation>Ein Abspielen läuft bereits.</translation>
+    </message>
+    <message>
+        <source>Load a recorded session or a samples.csv first.</source>
+        <translation>Laden Sie zuerst eine aufgezeichnete Sitzung oder eine samples.csv.</translation>
+    </message>
+    <message>
+        <source>No identified model: the replay runs on the identified plant.</source>
+        <translation>Kein identifiziertes Modell: Das Abspielen läuft auf der identifizierten Strecke.</translation>
+    </message>
+    <message>
+        <source>There is no %1 gain set &quot;%2&quot;.</source>
+        <translation>Es gibt keinen %1-Verstärkungssatz „%2“.</translation>
+    </message>
+    <message>
+        <source>Replaying %1 on the identified plant...</source>
+        <translation>%1 wird auf der identifizierten Strecke abgespielt …</translation>
+    </message>
+    <message>
+        <source>Replay failed: %1</source>
+        <translation>Abspielen fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Replayed %1: RMS error %2 deg on the identified plant against %3 deg recorded. A replay is a simulation of the identified model, not a promise.</source>
+        <translation>%1 abgespielt: RMS-Fehler %2° auf der identifizierten Strecke gegenüber %3° aufgezeichnet. Ein Abspielen ist eine Simulation des identifizierten Modells, kein Versprechen.</translation>
+    </message>
+    <message>
+        <source>Recorded &amp;session:</source>
+        <translation>Aufgezeichnete &amp;Sitzung:</translation>
+    </message>
+    <message>
+        <source>&amp;Load session</source>
+        <translation>Sitzung &amp;laden</translation>
+    </message>
+    <message>
+        <source>samples.&amp;csv...</source>
+        <translation>samples.&amp;csv …</translation>
+    </message>
+    <message>
+        <source>The samples.csv of softcpm-cli session or of an export.</source>
+        <translation>Die samples.csv von softcpm-cli session oder aus einem Export.</translation>
+    </message>
+    <message>
+        <source>Candidate &amp;gain set:</source>
+        <translation>Kandidaten-&amp;Verstärkungssatz:</translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation>&amp;Abspielen</translation>
+    </message>
+    <message>
+        <source>Motion: %1, %2 s of running samples at %3 ms.</source>
+        <translation>Bewegung: %1, %2 s laufende Abtastwerte im Abstand von %3 ms.</translation>
+    </message>
+    <message>
+        <source>No motion loaded: choose a recorded session or a samples.csv.</source>
+        <translation>Keine Bewegung geladen: Wählen Sie eine aufgezeichnete Sitzung oder eine samples.csv.</translation>
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>What-if angles</source>
+        <translation>Was-wäre-wenn-Winkel</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>what-if</source>
+        <translation>Was-wäre-wenn</translation>
+    </message>
+    <message>
+        <source>what-if: %1</source>
+        <translation>Was-wäre-wenn: %1</translation>
+    </message>
+    <message>
+        <source>RMS error (deg)</source>
+        <translation>RMS-Fehler (°)</translation>
+    </message>
+    <message>
+        <source>95 % of abs error (deg)</source>
+        <translation>95 % des Betragsfehlers (°)</translation>
+    </message>
+    <message>
+        <source>Max abs error (deg)</source>
+        <translation>Max. Betragsfehler (°)</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>Aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>What-if</source>
+        <translation>Was-wäre-wenn</translation>
+    </message>
+    <message>
+        <source>What-if: %1</source>
+        <translation>Was-wäre-wenn: %1</translation>
+    </message>
+    <message>
+        <source>What-if figures</source>
+        <translation>Was-wäre-wenn-Kennzahlen</translation>
     </message>
 </context>
 </TS>

@@ -645,6 +645,30 @@
         <source>Cannot create the folder %1.</source>
         <translation>無法建立資料夾 %1。</translation>
     </message>
+    <message>
+        <source>%1 is not calibrated: it has no device file (%2). Calibrate angle and both pressures first.</source>
+        <translation>%1 尚未校正：沒有裝置檔（%2）。請先校正角度與兩個壓力。</translation>
+    </message>
+    <message>
+        <source>%1 is not calibrated: %2 has no calibration for %3. Calibrate them first.</source>
+        <translation>%1 尚未校正：%2 沒有 %3 的校正。請先校正它們。</translation>
+    </message>
+    <message>
+        <source>The device file cannot be read: %1</source>
+        <translation>無法讀取裝置檔：%1</translation>
+    </message>
+    <message>
+        <source>No identified model: the device file %1 does not exist yet.</source>
+        <translation>沒有已辨識的模型：裝置檔 %1 尚不存在。</translation>
+    </message>
+    <message>
+        <source>No identified model is stored in %1 yet.</source>
+        <translation>%1 中尚未儲存已辨識的模型。</translation>
+    </message>
+    <message>
+        <source>No device file is set, so the model cannot be stored.</source>
+        <translation>未設定裝置檔，因此無法儲存模型。</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::AuditPage</name>
@@ -743,6 +767,77 @@
     <message>
         <source>plan step</source>
         <translation>計畫步驟</translation>
+    </message>
+    <message>
+        <source>gain set</source>
+        <translation>增益組</translation>
+    </message>
+    <message>
+        <source>identified model</source>
+        <translation>已辨識模型</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::BodePlot</name>
+    <message>
+        <source>No loop to show: identify the machine or load a model, then tune.</source>
+        <translation>沒有可顯示的迴路：請先辨識機器或載入模型，再進行調校。</translation>
+    </message>
+    <message>
+        <source>%1: phase margin %2 deg at %3 Hz (gain crossover)</source>
+        <translation>%1：相位裕度 %2 度，於 %3 Hz（增益交越）</translation>
+    </message>
+    <message>
+        <source>gain margin %1 dB at %2 Hz (phase crossover)</source>
+        <translation>增益裕度 %1 dB，於 %2 Hz（相位交越）</translation>
+    </message>
+    <message>
+        <source>|L| (dB)</source>
+        <translation>|L|（dB）</translation>
+    </message>
+    <message>
+        <source>Phase of L (deg)</source>
+        <translation>L 的相位（度）</translation>
+    </message>
+    <message>
+        <source>Frequency (Hz)</source>
+        <translation>頻率（Hz）</translation>
+    </message>
+    <message>
+        <source>Open loop of %1</source>
+        <translation>%1 的開迴路</translation>
+    </message>
+    <message>
+        <source>Open loop (Bode plot)</source>
+        <translation>開迴路（波德圖）</translation>
+    </message>
+    <message>
+        <source>Loop magnitude</source>
+        <translation>迴路幅值</translation>
+    </message>
+    <message>
+        <source>Loop phase</source>
+        <translation>迴路相位</translation>
+    </message>
+    <message>
+        <source>magnitude</source>
+        <translation>幅值</translation>
+    </message>
+    <message>
+        <source>phase</source>
+        <translation>相位</translation>
+    </message>
+    <message>
+        <source>PM %1 deg</source>
+        <translation>相位裕度 %1 度</translation>
+    </message>
+    <message>
+        <source>GM %1 dB</source>
+        <translation>增益裕度 %1 dB</translation>
+    </message>
+    <message>
+        <source>crossover %1 Hz</source>
+        <translation>交越 %1 Hz</translation>
     </message>
 </context>
 <context>
@@ -947,6 +1042,257 @@
     </message>
 </context>
 <context>
+    <name>softcpm::CommissioningPage</name>
+    <message>
+        <source>Load an identified model</source>
+        <translation>載入已辨識的模型</translation>
+    </message>
+    <message>
+        <source>Identified model or device file (*.json)</source>
+        <translation>已辨識模型或裝置檔（*.json）</translation>
+    </message>
+    <message>
+        <source>Using the model stored for this machine.</source>
+        <translation>使用此機器已儲存的模型。</translation>
+    </message>
+    <message>
+        <source>Choose a tuned controller in the table first.</source>
+        <translation>請先在表格中選擇已調校的控制器。</translation>
+    </message>
+    <message>
+        <source>Choose a gain set in the table first.</source>
+        <translation>請先在表格中選擇增益組。</translation>
+    </message>
+    <message>
+        <source>Tuning needs the engineer role.</source>
+        <translation>調校需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>A tuning is already running.</source>
+        <translation>調校已在進行中。</translation>
+    </message>
+    <message>
+        <source>No identified model: identify the machine or load a model file first.</source>
+        <translation>沒有已辨識的模型：請先辨識機器或載入模型檔。</translation>
+    </message>
+    <message>
+        <source>Tuning the ASTFC, PID and FSMC on the identified model...</source>
+        <translation>正在依已辨識的模型調校 ASTFC、PID 與 FSMC……</translation>
+    </message>
+    <message>
+        <source>Tuning cancelled; nothing changed.</source>
+        <translation>調校已取消；沒有任何變更。</translation>
+    </message>
+    <message>
+        <source>Tuning refused: %1</source>
+        <translation>調校遭拒：%1</translation>
+    </message>
+    <message>
+        <source>Tuned for a phase margin of at least %1 deg and a gain margin of at least %2 dB. Choose a controller to see its loop, then save it as a gain set.</source>
+        <translation>已依至少 %1 度相位裕度與至少 %2 dB 增益裕度調校。選擇控制器以檢視其迴路，再將其儲存為增益組。</translation>
+    </message>
+    <message>
+        <source>Saving gain sets needs the engineer role.</source>
+        <translation>儲存增益組需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>No records database: gain sets cannot be saved.</source>
+        <translation>沒有紀錄資料庫：無法儲存增益組。</translation>
+    </message>
+    <message>
+        <source>Gain set name: 1 to 100 characters.</source>
+        <translation>增益組名稱：1 至 100 個字元。</translation>
+    </message>
+    <message>
+        <source>Nothing tuned for %1: tune first.</source>
+        <translation>%1 尚未調校：請先調校。</translation>
+    </message>
+    <message>
+        <source>Gain set not saved: %1</source>
+        <translation>增益組未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Gain set &quot;%1&quot; saved for %2 with its predicted margins (phase %3 deg, gain %4 dB).</source>
+        <translation>已為 %2 儲存增益組「%1」及其預測裕度（相位 %3 度，增益 %4 dB）。</translation>
+    </message>
+    <message>
+        <source>Changing gains needs the engineer role.</source>
+        <translation>變更增益需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>Cannot read the gain sets: %1</source>
+        <translation>無法讀取增益組：%1</translation>
+    </message>
+    <message>
+        <source>There is no %1 gain set &quot;%2&quot;.</source>
+        <translation>沒有 %1 增益組「%2」。</translation>
+    </message>
+    <message>
+        <source>Not applied: the audit log could not be written: %1</source>
+        <translation>未套用：無法寫入稽核日誌：%1</translation>
+    </message>
+    <message>
+        <source>The next session uses the %1 controller with gain set &quot;%2&quot;.</source>
+        <translation>下一次療程使用 %1 控制器與增益組「%2」。</translation>
+    </message>
+    <message>
+        <source>Identification needs the engineer role.</source>
+        <translation>辨識需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>Model not loaded: %1</source>
+        <translation>模型未載入：%1</translation>
+    </message>
+    <message>
+        <source>Model loaded from %1 (for tuning and what-if; the machine&apos;s stored model is unchanged).</source>
+        <translation>已從 %1 載入模型（用於調校與假設模擬；機器已儲存的模型不變）。</translation>
+    </message>
+    <message>
+        <source>No identified model. %1</source>
+        <translation>沒有已辨識的模型。%1</translation>
+    </message>
+    <message>
+        <source>Valve time constant %1 +/- %2 ms, dead time %3 +/- %4 ms (VAF %5 %)&lt;br&gt;Control gain b %6 +/- %7 deg/s^2/bar (VAF %8 %)&lt;br&gt;Holding map VAF %9 %, friction %10 bar&lt;br&gt;&lt;i&gt;From %11&lt;/i&gt;</source>
+        <translation>閥時間常數 %1 ± %2 ms，死區時間 %3 ± %4 ms（VAF %5 %）&lt;br&gt;控制增益 b %6 ± %7 度/秒²/bar（VAF %8 %）&lt;br&gt;保持特性 VAF %9 %，摩擦 %10 bar&lt;br&gt;&lt;i&gt;來源：%11&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>not tuned</source>
+        <translation>未調校</translation>
+    </message>
+    <message>
+        <source>Model and tuning</source>
+        <translation>模型與調校</translation>
+    </message>
+    <message>
+        <source>Gain sets</source>
+        <translation>增益組</translation>
+    </message>
+    <message>
+        <source>What-if</source>
+        <translation>假設模擬</translation>
+    </message>
+    <message>
+        <source>Identified model of this machine</source>
+        <translation>此機器的已辨識模型</translation>
+    </message>
+    <message>
+        <source>&amp;Identify the machine...</source>
+        <translation>辨識機器(&amp;I)……</translation>
+    </message>
+    <message>
+        <source>Runs the identification (about a minute, no patient attached) and stores the model in the machine&apos;s device file.</source>
+        <translation>執行辨識（約一分鐘，不可連接病患）並將模型儲存於機器的裝置檔。</translation>
+    </message>
+    <message>
+        <source>Load model &amp;file...</source>
+        <translation>載入模型檔(&amp;F)……</translation>
+    </message>
+    <message>
+        <source>A model.json from softcpm-cli identify, or another machine&apos;s device file.</source>
+        <translation>來自 softcpm-cli identify 的 model.json，或另一部機器的裝置檔。</translation>
+    </message>
+    <message>
+        <source>Use &amp;stored model</source>
+        <translation>使用已儲存的模型(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Tuning with margins</source>
+        <translation>依裕度調校</translation>
+    </message>
+    <message>
+        <source>&amp;Phase margin at least:</source>
+        <translation>相位裕度至少(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>&amp;Gain margin at least:</source>
+        <translation>增益裕度至少(&amp;G)：</translation>
+    </message>
+    <message>
+        <source>Motion &amp;period:</source>
+        <translation>運動週期(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>Period of the motion the ASTFC&apos;s Fourier terms learn; it sets how many harmonics stay below a fifth of the crossover.</source>
+        <translation>ASTFC 傅立葉項學習的運動週期；它決定有多少諧波保持在交越頻率的五分之一以下。</translation>
+    </message>
+    <message>
+        <source>&amp;Tune</source>
+        <translation>調校(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>取消(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Tuning progress</source>
+        <translation>調校進度</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>控制器</translation>
+    </message>
+    <message>
+        <source>Phase margin (deg)</source>
+        <translation>相位裕度（度）</translation>
+    </message>
+    <message>
+        <source>Gain margin (dB)</source>
+        <translation>增益裕度（dB）</translation>
+    </message>
+    <message>
+        <source>Crossover (Hz)</source>
+        <translation>交越頻率（Hz）</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>參數</translation>
+    </message>
+    <message>
+        <source>Tuned gains</source>
+        <translation>已調校的增益</translation>
+    </message>
+    <message>
+        <source>Gain set &amp;name:</source>
+        <translation>增益組名稱(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>1 to 100 characters</source>
+        <translation>1 至 100 個字元</translation>
+    </message>
+    <message>
+        <source>Save as gain &amp;set</source>
+        <translation>儲存為增益組(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Saves the chosen controller&apos;s tuned gains with their predicted margins in the records (audited).</source>
+        <translation>將所選控制器的已調校增益及其預測裕度存入紀錄（受稽核）。</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名稱</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>儲存時間</translation>
+    </message>
+    <message>
+        <source>Saved gain sets</source>
+        <translation>已儲存的增益組</translation>
+    </message>
+    <message>
+        <source>&amp;Use for next session</source>
+        <translation>用於下一次療程(&amp;U)</translation>
+    </message>
+    <message>
+        <source>The next session starts with the chosen set (recorded in the audit log). A set saved by hand has no predicted margins: it is checked on the identified model first. Replay it on the What-if tab before using it.</source>
+        <translation>下一次療程將以所選增益組開始（記錄於稽核日誌）。手動儲存的增益組沒有預測裕度：會先以已辨識模型檢查。使用前請在「假設模擬」分頁重播。</translation>
+    </message>
+    <message>
+        <source>Commissioning status</source>
+        <translation>試運轉狀態</translation>
+    </message>
+</context>
+<context>
     <name>softcpm::ControllerInternalsView</name>
     <message>
         <source>SATURATED</source>
@@ -1030,6 +1376,213 @@
     <message>
         <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
         <translation>裝置：Modbus 連接埠必須介於 1 至 65535（輸入為 %1）。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::IdentificationWizard</name>
+    <message>
+        <source>Holding angles: &quot;%1&quot; is not a number (give 3 to 9 ascending angles in deg, e.g. -15, 0, 15).</source>
+        <translation>保持角度：「%1」不是數字（請輸入 3 至 9 個遞增角度，單位度，例如 -15, 0, 15）。</translation>
+    </message>
+    <message>
+        <source>Refused: %1.</source>
+        <translation>已拒絕：%1。</translation>
+    </message>
+    <message>
+        <source>Identification needs the engineer role.</source>
+        <translation>辨識需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>A session is running: identification needs the machine. Stop the session first.</source>
+        <translation>療程進行中：辨識需要使用機器。請先停止療程。</translation>
+    </message>
+    <message>
+        <source>Confirm that no patient is attached to the machine.</source>
+        <translation>請確認機器上沒有連接病患。</translation>
+    </message>
+    <message>
+        <source>Identifying: the joint moves between the holding angles with a small excitation; the supervisor watches every tick.</source>
+        <translation>辨識中：關節以小幅激勵在各保持角度之間移動；監控器檢查每個週期。</translation>
+    </message>
+    <message>
+        <source>Cancelling: the session stops and ramps down to the safe state...</source>
+        <translation>取消中：療程停止並降至安全狀態……</translation>
+    </message>
+    <message>
+        <source>The identification could not start: %1. Nothing was stored.</source>
+        <translation>辨識無法開始：%1。未儲存任何內容。</translation>
+    </message>
+    <message>
+        <source>Identified in %1 s of machine time. Next shows the fits.</source>
+        <translation>已於 %1 秒機器時間內完成辨識。「下一步」顯示擬合結果。</translation>
+    </message>
+    <message>
+        <source>The run completed but a fit is below its quality: %1. Next shows the fits; nothing will be stored.</source>
+        <translation>執行已完成，但有擬合低於其品質要求：%1。「下一步」顯示擬合結果；不會儲存任何內容。</translation>
+    </message>
+    <message>
+        <source>Stopped by a fault: %1</source>
+        <translation>因故障而停止：%1</translation>
+    </message>
+    <message>
+        <source>Cancelled: the session stopped and ramped down to the safe state. Nothing was stored.</source>
+        <translation>已取消：療程已停止並降至安全狀態。未儲存任何內容。</translation>
+    </message>
+    <message>
+        <source>Valve time constant (ms)</source>
+        <translation>閥時間常數（ms）</translation>
+    </message>
+    <message>
+        <source>Valve dead time (ms)</source>
+        <translation>閥死區時間（ms）</translation>
+    </message>
+    <message>
+        <source>Control gain b (deg/s^2/bar)</source>
+        <translation>控制增益 b（度/秒²/bar）</translation>
+    </message>
+    <message>
+        <source>Holding dp at 0 deg (bar)</source>
+        <translation>0 度時的保持 dp（bar）</translation>
+    </message>
+    <message>
+        <source>Stiffness at 0 deg (bar/deg)</source>
+        <translation>0 度時的剛性（bar/度）</translation>
+    </message>
+    <message>
+        <source>Friction (bar of dp)</source>
+        <translation>摩擦（dp 的 bar）</translation>
+    </message>
+    <message>
+        <source>Nothing stored: %1</source>
+        <translation>未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Nothing stored: no identification has run.</source>
+        <translation>未儲存：尚未執行辨識。</translation>
+    </message>
+    <message>
+        <source>Storing the model needs the engineer role.</source>
+        <translation>儲存模型需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>Not stored: the audit log could not be written: %1</source>
+        <translation>未儲存：無法寫入稽核日誌：%1</translation>
+    </message>
+    <message>
+        <source>Not stored: %1</source>
+        <translation>未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Model stored in %1.</source>
+        <translation>模型已儲存於 %1。</translation>
+    </message>
+    <message>
+        <source>Identify the machine</source>
+        <translation>辨識機器</translation>
+    </message>
+    <message>
+        <source>Before the identification</source>
+        <translation>辨識之前</translation>
+    </message>
+    <message>
+        <source>The identification moves the joint between holding angles with a small pressure excitation and a slow sweep, for about a minute of machine time, under the safety supervisor (machine range +/- %1 deg, pressures, speed). No patient may be attached: the excitation is not a therapy motion. The result is stored for this machine (%2) only when every fit meets its quality.</source>
+        <translation>辨識會在安全監控下（機器範圍 ± %1 度、壓力、速度），以小幅壓力激勵與緩慢掃描使關節在各保持角度之間移動，約需一分鐘機器時間。不可連接病患：激勵並非治療動作。只有在每項擬合皆達品質要求時，才會為此機器（%2）儲存結果。</translation>
+    </message>
+    <message>
+        <source>&amp;Holding angles (deg):</source>
+        <translation>保持角度（度）(&amp;H)：</translation>
+    </message>
+    <message>
+        <source>&amp;No patient is attached to the machine</source>
+        <translation>機器上沒有連接病患(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Identification running</source>
+        <translation>辨識進行中</translation>
+    </message>
+    <message>
+        <source>Cancel stops the session and ramps the joint down to the safe state; nothing is stored.</source>
+        <translation>取消會停止療程並使關節降至安全狀態；不會儲存任何內容。</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel run</source>
+        <translation>取消執行(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Identification progress</source>
+        <translation>辨識進度</translation>
+    </message>
+    <message>
+        <source>Fit results</source>
+        <translation>擬合結果</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>量</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>數值</translation>
+    </message>
+    <message>
+        <source>Uncertainty (1 s.e.)</source>
+        <translation>不確定度（1 個標準誤）</translation>
+    </message>
+    <message>
+        <source>VAF on held-out data (%)</source>
+        <translation>保留資料上的 VAF（%）</translation>
+    </message>
+    <message>
+        <source>Required VAF (%)</source>
+        <translation>要求的 VAF（%）</translation>
+    </message>
+    <message>
+        <source>Every fit meets its quality. Finish stores the model in the device file of this machine (audited).</source>
+        <translation>每項擬合皆達品質要求。「完成」會將模型儲存於此機器的裝置檔（受稽核）。</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>已拒絕：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Store model</source>
+        <translation>儲存模型(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>關閉(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Valve: pressure of muscle a</source>
+        <translation>閥：肌肉 a 的壓力</translation>
+    </message>
+    <message>
+        <source>bar</source>
+        <translation>bar</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>時間（秒）</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>量測</translation>
+    </message>
+    <message>
+        <source>model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <source>held out</source>
+        <translation>保留段</translation>
+    </message>
+    <message>
+        <source>Joint: filtered acceleration</source>
+        <translation>關節：濾波後加速度</translation>
+    </message>
+    <message>
+        <source>deg/s^2</source>
+        <translation>度/秒²</translation>
     </message>
 </context>
 <context>
@@ -1595,6 +2148,57 @@
     <message>
         <source>STOPPED: the session did not end within its time limit.</source>
         <translation>已停止：療程未在時間上限內結束。</translation>
+    </message>
+    <message>
+        <source>&amp;Commissioning</source>
+        <translation>試運轉(&amp;C)</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::MarginWarning</name>
+    <message>
+        <source>No identified model: the margins of these gains are not known.</source>
+        <translation>沒有已辨識的模型：這些增益的穩定裕度未知。</translation>
+    </message>
+    <message>
+        <source>The margins of this controller cannot be predicted.</source>
+        <translation>無法預測此控制器的穩定裕度。</translation>
+    </message>
+    <message>
+        <source>Predicted phase margin %1 deg, gain margin %2 dB at %3 Hz.</source>
+        <translation>預測相位裕度 %1 度，增益裕度 %2 dB，於 %3 Hz。</translation>
+    </message>
+    <message>
+        <source>Low phase margin</source>
+        <translation>相位裕度偏低</translation>
+    </message>
+    <message>
+        <source>With these %1 gains the identified machine&apos;s loop model predicts a phase margin of %2 deg, below %3 deg: the joint may ring or oscillate.
+
+%4
+
+Apply them anyway? Your confirmation is recorded in the audit log.</source>
+        <translation>使用這些 %1 增益時，已辨識機器的迴路模型預測相位裕度為 %2 度，低於 %3 度：關節可能振鈴或振盪。
+
+%4
+
+仍要套用嗎？您的確認將記錄於稽核日誌。</translation>
+    </message>
+    <message>
+        <source>Apply anyway</source>
+        <translation>仍要套用</translation>
+    </message>
+    <message>
+        <source>Not applied: the predicted phase margin is %1 deg, below %2 deg.</source>
+        <translation>未套用：預測相位裕度為 %1 度，低於 %2 度。</translation>
+    </message>
+    <message>
+        <source>Not applied: the confirmation could not be written to the audit log: %1</source>
+        <translation>未套用：確認無法寫入稽核日誌：%1</translation>
+    </message>
+    <message>
+        <source>Applied against the warning (recorded): %1</source>
+        <translation>不顧警告而套用（已記錄）：%1</translation>
     </message>
 </context>
 <context>
@@ -3237,6 +3841,30 @@
         <source>Speed step must be more than 0 °/s when the goal speed is above the start speed.</source>
         <translation>目標速度高於起始速度時，速度步幅必須大於 0 °/s。</translation>
     </message>
+    <message>
+        <source>The predicted margins must be finite numbers.</source>
+        <translation>預測裕度必須為有限數值。</translation>
+    </message>
+    <message>
+        <source>Commissioning</source>
+        <translation>試運轉</translation>
+    </message>
+    <message>
+        <source>Commissioning entry must be one of %1 (got &quot;%2&quot;).</source>
+        <translation>試運轉紀錄必須為 %1 其中之一（收到「%2」）。</translation>
+    </message>
+    <message>
+        <source>Audit field</source>
+        <translation>稽核欄位</translation>
+    </message>
+    <message>
+        <source>recording the commissioning</source>
+        <translation>記錄試運轉</translation>
+    </message>
+    <message>
+        <source>adding the gain set margins table</source>
+        <translation>新增增益組裕度資料表</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::ReplayPlotWindow</name>
@@ -3306,6 +3934,25 @@
     <message>
         <source>Page %1</source>
         <translation>第 %1 頁</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::RigFactory</name>
+    <message>
+        <source>This device cannot be identified.</source>
+        <translation>此裝置無法辨識。</translation>
+    </message>
+    <message>
+        <source>No identified model is stored for this device.</source>
+        <translation>此裝置沒有已儲存的辨識模型。</translation>
+    </message>
+    <message>
+        <source>This factory reads no model files.</source>
+        <translation>此工廠不讀取模型檔。</translation>
+    </message>
+    <message>
+        <source>This factory stores no identified model.</source>
+        <translation>此工廠不儲存已辨識的模型。</translation>
     </message>
 </context>
 <context>
@@ -5082,6 +5729,18 @@
         <source>Tuning status</source>
         <translation>調校狀態</translation>
     </message>
+    <message>
+        <source>Predicted margins: no identified model (Commissioning page).</source>
+        <translation>預測裕度：沒有已辨識的模型（試運轉頁面）。</translation>
+    </message>
+    <message>
+        <source>Predicted with the identified model: phase margin %1 deg, gain margin %2 dB at %3 Hz%4</source>
+        <translation>依已辨識模型預測：相位裕度 %1 度，增益裕度 %2 dB，於 %3 Hz%4</translation>
+    </message>
+    <message>
+        <source> (below %1 deg: applying asks for confirmation)</source>
+        <translation>（低於 %1 度：套用時需要確認）</translation>
+    </message>
 </context>
 <context>
     <name>softcpm::UsersPage</name>
@@ -5312,6 +5971,185 @@
     <message>
         <source>Failed sign-ins of %1 cleared.</source>
         <translation>已清除 %1 的登入失敗紀錄。</translation>
+    </message>
+</context>
+<context>
+    <name>softcpm::WhatIfPanel</name>
+    <message>
+        <source>fewer than %1 samples in the running state (%2): a session&apos;s samples.csv from softcpm-cli session, an export, or a recorded session</source>
+        <translation>執行狀態中的樣本少於 %1 個（%2）：應為 softcpm-cli session 的 samples.csv、匯出檔或已記錄的療程</translation>
+    </message>
+    <message>
+        <source>the running samples are not evenly spaced at 0.1 to 10 ms</source>
+        <translation>執行狀態的樣本並非以 0.1 至 10 ms 等間隔分布</translation>
+    </message>
+    <message>
+        <source>Recorded samples</source>
+        <translation>已記錄的樣本</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv)</source>
+        <translation>樣本（*.csv）</translation>
+    </message>
+    <message>
+        <source>Choose a gain set to replay.</source>
+        <translation>請選擇要重播的增益組。</translation>
+    </message>
+    <message>
+        <source>#%1 %2, %3, %4 samples</source>
+        <translation>#%1 %2，%3，%4 個樣本</translation>
+    </message>
+    <message>
+        <source>Cannot read the sessions: %1</source>
+        <translation>無法讀取療程：%1</translation>
+    </message>
+    <message>
+        <source>Cannot read the gain sets: %1</source>
+        <translation>無法讀取增益組：%1</translation>
+    </message>
+    <message>
+        <source>Samples not loaded: %1</source>
+        <translation>樣本未載入：%1</translation>
+    </message>
+    <message>
+        <source>Samples not loaded: %1: %2</source>
+        <translation>樣本未載入：%1：%2</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>沒有開啟的紀錄資料庫。</translation>
+    </message>
+    <message>
+        <source>Session #%1 not loaded: %2</source>
+        <translation>療程 #%1 未載入：%2</translation>
+    </message>
+    <message>
+        <source>session #%1</source>
+        <translation>療程 #%1</translation>
+    </message>
+    <message>
+        <source>Motion loaded; choose a candidate gain set and replay it.</source>
+        <translation>已載入運動；請選擇候選增益組並重播。</translation>
+    </message>
+    <message>
+        <source>The what-if replay needs the engineer role.</source>
+        <translation>假設模擬重播需要工程師角色。</translation>
+    </message>
+    <message>
+        <source>A replay is already running.</source>
+        <translation>重播已在進行中。</translation>
+    </message>
+    <message>
+        <source>Load a recorded session or a samples.csv first.</source>
+        <translation>請先載入已記錄的療程或 samples.csv。</translation>
+    </message>
+    <message>
+        <source>No identified model: the replay runs on the identified plant.</source>
+        <translation>沒有已辨識的模型：重播是在已辨識的受控體上執行。</translation>
+    </message>
+    <message>
+        <source>There is no %1 gain set &quot;%2&quot;.</source>
+        <translation>沒有 %1 增益組「%2」。</translation>
+    </message>
+    <message>
+        <source>Replaying %1 on the identified plant...</source>
+        <translation>正在已辨識的受控體上重播 %1……</translation>
+    </message>
+    <message>
+        <source>Replay failed: %1</source>
+        <translation>重播失敗：%1</translation>
+    </message>
+    <message>
+        <source>Replayed %1: RMS error %2 deg on the identified plant against %3 deg recorded. A replay is a simulation of the identified model, not a promise.</source>
+        <translation>已重播 %1：在已辨識受控體上的 RMS 誤差為 %2 度，記錄值為 %3 度。重播是已辨識模型的模擬，並非保證。</translation>
+    </message>
+    <message>
+        <source>Recorded &amp;session:</source>
+        <translation>已記錄的療程(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>&amp;Load session</source>
+        <translation>載入療程(&amp;L)</translation>
+    </message>
+    <message>
+        <source>samples.&amp;csv...</source>
+        <translation>samples.csv(&amp;C)……</translation>
+    </message>
+    <message>
+        <source>The samples.csv of softcpm-cli session or of an export.</source>
+        <translation>softcpm-cli session 或匯出檔的 samples.csv。</translation>
+    </message>
+    <message>
+        <source>Candidate &amp;gain set:</source>
+        <translation>候選增益組(&amp;G)：</translation>
+    </message>
+    <message>
+        <source>&amp;Replay</source>
+        <translation>重播(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Motion: %1, %2 s of running samples at %3 ms.</source>
+        <translation>運動：%1，%2 秒的執行樣本，間隔 %3 ms。</translation>
+    </message>
+    <message>
+        <source>No motion loaded: choose a recorded session or a samples.csv.</source>
+        <translation>未載入運動：請選擇已記錄的療程或 samples.csv。</translation>
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation>角度（度）</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>時間（秒）</translation>
+    </message>
+    <message>
+        <source>What-if angles</source>
+        <translation>假設模擬角度</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>參考</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>已記錄</translation>
+    </message>
+    <message>
+        <source>what-if</source>
+        <translation>假設模擬</translation>
+    </message>
+    <message>
+        <source>what-if: %1</source>
+        <translation>假設模擬：%1</translation>
+    </message>
+    <message>
+        <source>RMS error (deg)</source>
+        <translation>RMS 誤差（度）</translation>
+    </message>
+    <message>
+        <source>95 % of abs error (deg)</source>
+        <translation>絕對誤差的 95 %（度）</translation>
+    </message>
+    <message>
+        <source>Max abs error (deg)</source>
+        <translation>最大絕對誤差（度）</translation>
+    </message>
+    <message>
+        <source>Recorded</source>
+        <translation>已記錄</translation>
+    </message>
+    <message>
+        <source>What-if</source>
+        <translation>假設模擬</translation>
+    </message>
+    <message>
+        <source>What-if: %1</source>
+        <translation>假設模擬：%1</translation>
+    </message>
+    <message>
+        <source>What-if figures</source>
+        <translation>假設模擬數據</translation>
     </message>
 </context>
 </TS>

@@ -20,6 +20,22 @@ AppContext::AppContext(std::unique_ptr<Database> database, std::unique_ptr<RigFa
     if (m_database) {
         m_session->setRecords(m_records.get(), m_database->location());
     }
+    QString problem;
+    m_model = m_factory->identifiedModel(&problem);
+    m_modelSource = m_model ? m_factory->calibrationPath() : problem;
+}
+
+void AppContext::setIdentifiedModel(std::optional<IdentifiedModel> model, const QString& source) {
+    m_model = std::move(model);
+    m_modelSource = source;
+    emit identifiedModelChanged();
+}
+
+void AppContext::reloadIdentifiedModel() {
+    QString problem;
+    std::optional<IdentifiedModel> model = m_factory->identifiedModel(&problem);
+    const bool found = model.has_value();
+    setIdentifiedModel(std::move(model), found ? m_factory->calibrationPath() : problem);
 }
 
 AppContext::~AppContext() {

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/Identification.h"
 #include "ui/records/Database.h"
 #include "ui/records/RecordStore.h"
 #include "ui/records/RecordTypes.h"
@@ -54,6 +55,16 @@ public:
                              const QString& gainSetName = QString());
     QString gainSetName(const QString& kind) const;
 
+    /// The identified model that the tuning, the margin checks and the what-if use: the one
+    /// stored for the machine (reloadIdentifiedModel) or one the engineer loaded from a file.
+    const std::optional<IdentifiedModel>& identifiedModel() const { return m_model; }
+    /// Where the model came from (a file path), or why there is none.
+    QString identifiedModelSource() const { return m_modelSource; }
+    void setIdentifiedModel(std::optional<IdentifiedModel> model, const QString& source);
+    /// Reads the machine's stored model through the factory (after an identification or a
+    /// change of device).
+    void reloadIdentifiedModel();
+
     /// The patient chosen on the setup page (0: none).
     qint64 patientId() const { return m_patientId; }
     void setPatientId(qint64 id);
@@ -62,6 +73,7 @@ signals:
     void userChanged();
     void controllerChanged();
     void patientChanged();
+    void identifiedModelChanged();
 
 private:
     std::unique_ptr<Database> m_database;
@@ -74,6 +86,8 @@ private:
     std::map<QString, QJsonObject> m_gains;
     std::map<QString, QString> m_gainSetNames;
     qint64 m_patientId = 0;
+    std::optional<IdentifiedModel> m_model;
+    QString m_modelSource;
 };
 
 }  // namespace softcpm

@@ -107,6 +107,8 @@ QString AuditPage::entityLabel(const QString& entity) const {
     if (entity == QLatin1String("plan")) return tr("therapy plan");
     if (entity == QLatin1String("plan_step")) return tr("plan step");
     if (entity == QLatin1String("login")) return tr("sign-in");
+    if (entity == QLatin1String("gain_set")) return tr("gain set");
+    if (entity == QLatin1String("identified_model")) return tr("identified model");
     return entity;
 }
 

@@ -18,9 +18,16 @@ add_library(softcpm_ui STATIC
   MotionPreview.h MotionPreview.cpp
   SessionSetupPage.h SessionSetupPage.cpp
   SessionProgressPanel.h SessionProgressPanel.cpp
+  GainMargins.h GainMargins.cpp
+  MarginWarning.h MarginWarning.cpp
   TuningPanel.h TuningPanel.cpp
   ControllerInternalsView.h ControllerInternalsView.cpp
+  GatedWizardPage.h
   CalibrationWizard.h CalibrationWizard.cpp
+  BodePlot.h BodePlot.cpp
+  IdentificationWizard.h IdentificationWizard.cpp
+  WhatIfPanel.h WhatIfPanel.cpp
+  CommissioningPage.h CommissioningPage.cpp
   TrainingPanel.h TrainingPanel.cpp
   PatientsPage.h PatientsPage.cpp
   TherapyPlanDialog.h TherapyPlanDialog.cpp

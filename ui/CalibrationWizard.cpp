@@ -25,28 +25,14 @@
 #include "devices/CalibrationMode.h"
 #include "devices/ControlEngine.h"
 #include "ui/AppContext.h"
+#include "ui/GatedWizardPage.h"
 #include "ui/SessionHost.h"
 
 namespace softcpm {
 
 namespace {
 
-/// A wizard page whose Next/Finish follows a predicate.
-class GatedPage final : public QWizardPage {
-public:
-    explicit GatedPage(std::function<bool()> complete) : m_complete(std::move(complete)) {}
-    bool isComplete() const override { return m_complete(); }
-    void refresh() { emit completeChanged(); }
-
-private:
-    std::function<bool()> m_complete;
-};
-
-void refreshPage(QWizardPage* page) {
-    if (auto* gated = dynamic_cast<GatedPage*>(page)) {
-        gated->refresh();
-    }
-}
+void refreshPage(QWizardPage* page) { GatedWizardPage::refresh(page); }
 
 LinearCalibration& channelOf(JointCalibration& c, CalibrationChannel channel) {
     switch (channel) {
@@ -98,7 +84,7 @@ CalibrationWizard::CalibrationWizard(AppContext& context, QWidget* parent)
     connect(m_timer, &QTimer::timeout, this, &CalibrationWizard::onTimer);
 
     // --- channel page --------------------------------------------------------------------
-    m_channelPage = new GatedPage([this] { return m_refusal.isEmpty(); });
+    m_channelPage = new GatedWizardPage([this] { return m_refusal.isEmpty(); });
     m_channelIntro = new QLabel;
     m_channelIntro->setWordWrap(true);
     m_refusalLabel = new QLabel;
@@ -133,7 +119,7 @@ CalibrationWizard::CalibrationWizard(AppContext& context, QWidget* parent)
     // --- the two points ---------------------------------------------------------------------
     for (int index : {1, 2}) {
         PointWidgets& p = point(index);
-        p.page = new GatedPage([this, index] {
+        p.page = new GatedWizardPage([this, index] {
             return m_refusal.isEmpty() && point(index).raw.has_value() && !isCapturing();
         });
         p.instructions = new QLabel;
@@ -168,7 +154,7 @@ CalibrationWizard::CalibrationWizard(AppContext& context, QWidget* parent)
 
     // --- result ------------------------------------------------------------------------------
     m_resultPage =
-        new GatedPage([this] { return m_refusal.isEmpty() && newCalibration().has_value(); });
+        new GatedWizardPage([this] { return m_refusal.isEmpty() && newCalibration().has_value(); });
     m_resultPage->setFinalPage(true);
     m_resultLabel = new QLabel;
     m_resultLabel->setObjectName(QStringLiteral("calibrationResult"));

@@ -25,6 +25,7 @@
 #include "ui/AppContext.h"
 #include "ui/AuditPage.h"
 #include "ui/CalibrationWizard.h"
+#include "ui/CommissioningPage.h"
 #include "ui/ControllerInternalsView.h"
 #include "ui/FaultText.h"
 #include "ui/LanguageManager.h"
@@ -398,6 +399,12 @@ void MainWindow::buildPages() {
     m_pages.push_back({engineering, [] { return tr("&Engineering"); },
                        [&ctx] { return ctx.can(Role::Engineer); }});
 
+    // Commissioning (engineers): identification, tuning with margins, gain sets, what-if.
+    auto* commissioning = new CommissioningPage(ctx);
+    commissioning->setObjectName(QStringLiteral("commissioningPage"));
+    m_pages.push_back({commissioning, [] { return tr("&Commissioning"); },
+                       [&ctx] { return ctx.can(Role::Engineer); }});
+
     // Training: only on a simulated joint.
     auto* training = new TrainingPanel(ctx);
     training->setObjectName(QStringLiteral("trainingPage"));
@@ -677,6 +684,7 @@ void MainWindow::openCalibration() {
 
 void MainWindow::onDeviceMaybeChanged() {
     m_banner->setVisible(m_context.factory().isSimulation());
+    m_context.reloadIdentifiedModel();  // the model of the machine now chosen
     retranslateUi();  // title, device label, role gates (the Training page follows the device)
 }
 

@@ -56,8 +56,9 @@ public:
 
     /// Titles of the pages the present user sees, in tab order (tests, screenshots).
     QStringList pageTitles() const;
-    /// Shows the page with this objectName ("sessionPage", "engineeringPage", "trainingPage",
-    /// "patientsPage", "sessionsPage", "usersPage", "auditPage"); false when not present.
+    /// Shows the page with this objectName ("sessionPage", "engineeringPage",
+    /// "commissioningPage", "trainingPage", "patientsPage", "sessionsPage", "usersPage",
+    /// "auditPage"); false when not present.
     bool showPage(const QString& objectName);
     /// The page widget with this objectName when the present user sees it, else nullptr.
     QWidget* page(const QString& objectName) const;

@@ -18,6 +18,8 @@
 #include <limits>
 
 #include "ui/AppContext.h"
+#include "ui/GainMargins.h"
+#include "ui/MarginWarning.h"
 #include "ui/SessionHost.h"
 
 namespace softcpm {
@@ -121,6 +123,9 @@ TuningPanel::TuningPanel(AppContext& context, QWidget* parent)
     m_status->setObjectName(QStringLiteral("tuningStatus"));
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_margins = new QLabel(this);
+    m_margins->setObjectName(QStringLiteral("predictedMargins"));
+    m_margins->setWordWrap(true);
 
     auto* top = new QHBoxLayout;
     top->addWidget(m_kindLabel);
@@ -147,6 +152,7 @@ TuningPanel::TuningPanel(AppContext& context, QWidget* parent)
     layout->addLayout(top);
     layout->addWidget(m_roleLabel);
     layout->addWidget(m_table, 1);
+    layout->addWidget(m_margins);
     layout->addLayout(buttons);
     layout->addLayout(sets);
     layout->addWidget(m_status);
@@ -189,6 +195,8 @@ TuningPanel::TuningPanel(AppContext& context, QWidget* parent)
     });
     connect(&m_context, &AppContext::userChanged, this, [this] { refreshEnabled(); });
     connect(&m_context, &AppContext::controllerChanged, this, [this] { refreshInEffect(); });
+    connect(&m_context, &AppContext::identifiedModelChanged, this,
+            [this] { refreshPredictedMargins(); });
 
     const int index = m_kindCombo->findText(m_context.controllerKind());
     if (index >= 0) {
@@ -238,6 +246,15 @@ bool TuningPanel::isPending(const QString& name) const {
 }
 
 QString TuningPanel::statusText() const { return m_status->text(); }
+
+bool TuningPanel::anyPending() const {
+    for (const ParameterSpec& spec : m_specs) {
+        if (isPending(QString::fromStdString(spec.name))) {
+            return true;
+        }
+    }
+    return false;
+}
 
 std::map<QString, double> TuningPanel::editedValues() const {
     std::map<QString, double> values;
@@ -370,7 +387,37 @@ void TuningPanel::refreshHighlight() {
                                             : QString());
         m_editors[i]->setProperty("pending", pending);
     }
+    refreshPredictedMargins();
 }
+
+void TuningPanel::refreshPredictedMargins() {
+    const std::optional<IdentifiedModel>& model = m_context.identifiedModel();
+    if (!model) {
+        m_margins->setText(tr("Predicted margins: no identified model (Commissioning page)."));
+        m_margins->setStyleSheet(QString());
+        return;
+    }
+    const std::optional<LoopMargins> margins =
+        predictedMargins(*model, controllerKind(), m_specs, editedValues());
+    if (!margins) {
+        m_margins->setText(QString());
+        return;
+    }
+    const bool low = margins->phaseMarginDeg < kMinManualPhaseMarginDeg;
+    m_margins->setText(
+        tr("Predicted with the identified model: phase margin %1 deg, gain margin %2 dB at "
+           "%3 Hz%4")
+            .arg(margins->phaseMarginDeg, 0, 'f', 1)
+            .arg(margins->gainMarginDb, 0, 'f', 1)
+            .arg(margins->crossoverHz, 0, 'f', 2)
+            .arg(low ? tr(" (below %1 deg: applying asks for confirmation)")
+                           .arg(kMinManualPhaseMarginDeg, 0, 'f', 0)
+                     : QString()));
+    m_margins->setStyleSheet(low ? QStringLiteral("color: #b00020; font-weight: bold;")
+                                 : QString());
+}
+
+QString TuningPanel::predictedMarginsText() const { return m_margins->text(); }
 
 void TuningPanel::refreshEnabled() {
     const bool engineer = m_context.can(Role::Engineer);
@@ -432,6 +479,12 @@ void TuningPanel::applyLive() {
                    true);
         return;
     }
+    QString marginNote;
+    if (anyPending() && !confirmPredictedMargins(this, m_context, controllerKind(), m_specs,
+                                                 editedValues(), host.sessionId(), &marginNote)) {
+        showStatus(marginNote, true);
+        return;
+    }
     QStringList applied;
     QStringList waiting;
     QStringList refused;
@@ -476,6 +529,12 @@ void TuningPanel::useForNextSession() {
         return;
     }
     const QString kind = controllerKind();
+    QString marginNote;
+    if (anyPending() &&
+        !confirmPredictedMargins(this, m_context, kind, m_specs, editedValues(), 0, &marginNote)) {
+        showStatus(marginNote, true);
+        return;
+    }
     std::map<QString, double> previous;
     for (const auto& spec : m_specs) {
         previous[QString::fromStdString(spec.name)] = spec.defaultValue;

@@ -3,7 +3,10 @@
 /// The engineer's gain editor: every parameter of the chosen controller with its unit, allowed
 /// range, whether it can change live, and a tooltip that says what it does. Changes are applied
 /// live to the running session (bounded, at a tick boundary, audited), or kept for the next
-/// session, reverted, reset to the defaults, or saved and loaded as named gain sets.
+/// session, reverted, reset to the defaults, or saved and loaded as named gain sets. With an
+/// identified model, the predicted margins of the edited values are shown, and a change that
+/// leaves less than 20 deg of phase margin is flagged before it is applied (the engineer must
+/// confirm; the confirmation is audited; ui/MarginWarning.h).
 ///
 /// GUI thread only.
 
@@ -45,8 +48,13 @@ public:
     double valueInEffect(const QString& name) const;
     /// True when the editor differs from the value in effect (the row is highlighted).
     bool isPending(const QString& name) const;
+    /// True when any editor differs from the value in effect.
+    bool anyPending() const;
     /// The last message shown (refusals, what was applied). GUI thread.
     QString statusText() const;
+    /// What the loop model of the identified machine predicts for the edited values (phase
+    /// and gain margin), or that no model is known. GUI thread.
+    QString predictedMarginsText() const;
 
     /// The buttons' actions, for the buttons and tests. GUI thread.
     void applyLive();
@@ -68,6 +76,7 @@ private:
     void refreshHighlight();
     void refreshEnabled();
     void refreshGainSets();
+    void refreshPredictedMargins();
     void showStatus(const QString& text, bool error);
     int rowOf(const QString& name) const;
     std::map<QString, double> editedValues() const;
@@ -95,6 +104,7 @@ private:
     QComboBox* m_loadCombo = nullptr;
     QPushButton* m_loadButton = nullptr;
     QLabel* m_status = nullptr;
+    QLabel* m_margins = nullptr;
 };
 
 }  // namespace softcpm

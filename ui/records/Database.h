@@ -57,7 +57,7 @@ public:
 /// its own with openAnother() on that thread.
 class Database {
 public:
-    static constexpr int kSchemaVersion = 6;  ///< the schema this program writes
+    static constexpr int kSchemaVersion = 7;  ///< the schema this program writes
 
     /// Whether open() may create a missing SQLite file (and its missing folders, 0700).
     enum class OpenMode {

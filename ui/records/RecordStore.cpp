@@ -1234,6 +1234,77 @@ std::vector<CpmPreset> RecordStore::presets(qint64 patientId) {
 
 // --- engineering --------------------------------------------------------------------------------
 
+namespace {
+
+QString marginsText(const GainSetMargins& m) {
+    return QStringLiteral("PM %1 deg, GM %2 dB at %3 Hz (targets %4 deg, %5 dB)")
+        .arg(m.phaseMarginDeg, 0, 'f', 1)
+        .arg(m.gainMarginDb, 0, 'f', 1)
+        .arg(m.crossoverHz, 0, 'f', 2)
+        .arg(m.targetPhaseMarginDeg, 0, 'f', 1)
+        .arg(m.targetGainMarginDb, 0, 'f', 1);
+}
+
+/// Replaces the predicted margins of gain set @p id (none: the set was saved by hand, and the
+/// margins of an earlier tuned version no longer hold). Audited as field "predicted_margins".
+void saveGainSetMargins(Database& db, const User& actor, qint64 id,
+                        const std::optional<GainSetMargins>& margins, const QString& what) {
+    const auto before = selectOne<QString>(
+        db,
+        QStringLiteral("SELECT phase_margin_deg, gain_margin_db, crossover_hz,"
+                       " target_phase_margin_deg, target_gain_margin_db FROM gain_set_margins"
+                       " WHERE gain_set_id = ?"),
+        {id},
+        [](const QSqlQuery& q) {
+            GainSetMargins m;
+            m.phaseMarginDeg = q.value(0).toDouble();
+            m.gainMarginDb = q.value(1).toDouble();
+            m.crossoverHz = q.value(2).toDouble();
+            m.targetPhaseMarginDeg = q.value(3).toDouble();
+            m.targetGainMarginDb = q.value(4).toDouble();
+            return marginsText(m);
+        },
+        what);
+    QSqlQuery remove = prepareSql(
+        db.sql(), QStringLiteral("DELETE FROM gain_set_margins WHERE gain_set_id = ?"), what);
+    remove.addBindValue(id);
+    execPrepared(remove, what);
+    remove.finish();
+    if (margins) {
+        for (double v : {margins->phaseMarginDeg, margins->gainMarginDb, margins->crossoverHz,
+                         margins->targetPhaseMarginDeg, margins->targetGainMarginDb}) {
+            if (!std::isfinite(v)) {
+                throw InvalidRecord(QCoreApplication::translate(
+                    "softcpm::Records", "The predicted margins must be finite numbers."));
+            }
+        }
+        QSqlQuery insert =
+            prepareSql(db.sql(),
+                       QStringLiteral("INSERT INTO gain_set_margins (gain_set_id, phase_margin_deg,"
+                                      " gain_margin_db, crossover_hz, target_phase_margin_deg,"
+                                      " target_gain_margin_db, plant_json, tuned_at)"
+                                      " VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+                       what);
+        insert.addBindValue(id);
+        insert.addBindValue(margins->phaseMarginDeg);
+        insert.addBindValue(margins->gainMarginDb);
+        insert.addBindValue(margins->crossoverHz);
+        insert.addBindValue(margins->targetPhaseMarginDeg);
+        insert.addBindValue(margins->targetGainMarginDb);
+        insert.addBindValue(jsonText(margins->plant));
+        insert.addBindValue(nowText());
+        execPrepared(insert, what);
+        insert.finish();
+    }
+    const QString after = margins ? marginsText(*margins) : QString();
+    if (before.value_or(QString()) != after) {
+        audit(db, actor, QStringLiteral("gain_set"), id, QStringLiteral("predicted_margins"),
+              before.value_or(QString()), after);
+    }
+}
+
+}  // namespace
+
 qint64 RecordStore::saveGainSet(const User& actor, const GainSet& gains) {
     const User verified =
         verifiedActor(m_db, actor, Role::Engineer,
@@ -1305,19 +1376,23 @@ qint64 RecordStore::saveGainSet(const User& actor, const GainSet& gains) {
             audit(m_db, verified, entity, id, key, {}, jsonValueText(gains.parameters.value(key)));
         }
     }
+    saveGainSetMargins(m_db, verified, id, gains.margins, what);
     transaction.commit();
     return id;
 }
 
 std::vector<GainSet> RecordStore::gainSets(const QString& controllerKind) {
     QString sql = QStringLiteral(
-        "SELECT id, name, controller_kind, parameters_json, created_by, created_at FROM gain_sets");
+        "SELECT g.id, g.name, g.controller_kind, g.parameters_json, g.created_by, g.created_at,"
+        " m.phase_margin_deg, m.gain_margin_db, m.crossover_hz, m.target_phase_margin_deg,"
+        " m.target_gain_margin_db, m.plant_json, m.tuned_at"
+        " FROM gain_sets g LEFT JOIN gain_set_margins m ON m.gain_set_id = g.id");
     QVariantList binds;
     if (!controllerKind.isEmpty()) {
-        sql += QStringLiteral(" WHERE controller_kind = ?");
+        sql += QStringLiteral(" WHERE g.controller_kind = ?");
         binds << controllerKind;
     }
-    sql += QStringLiteral(" ORDER BY controller_kind, name");
+    sql += QStringLiteral(" ORDER BY g.controller_kind, g.name");
     return selectAll<GainSet>(
         m_db, sql, binds,
         [](const QSqlQuery& q) {
@@ -1328,6 +1403,17 @@ std::vector<GainSet> RecordStore::gainSets(const QString& controllerKind) {
             g.parameters = jsonObject(q.value(3).toString());
             g.createdBy = q.value(4).toLongLong();
             g.createdAt = fromDbTimestamp(q.value(5).toString());
+            if (!q.isNull(6)) {
+                GainSetMargins m;
+                m.phaseMarginDeg = q.value(6).toDouble();
+                m.gainMarginDb = q.value(7).toDouble();
+                m.crossoverHz = q.value(8).toDouble();
+                m.targetPhaseMarginDeg = q.value(9).toDouble();
+                m.targetGainMarginDb = q.value(10).toDouble();
+                m.plant = jsonObject(q.value(11).toString());
+                m.tunedAt = fromDbTimestamp(q.value(12).toString());
+                g.margins = m;
+            }
             return g;
         },
         QCoreApplication::translate("softcpm::Records", "reading gain sets"));
@@ -1355,6 +1441,28 @@ void RecordStore::recordGainChange(const User& actor, qint64 sessionId,
         QCoreApplication::translate("softcpm::Records", "recording the gain change"));
     audit(m_db, verified, QStringLiteral("gains"), sessionId, field, numberText(oldValue),
           numberText(newValue));
+    transaction.commit();
+}
+
+void RecordStore::recordCommissioning(const User& actor, const QString& entity, qint64 entityId,
+                                      const QString& field, const QString& oldValue,
+                                      const QString& newValue) {
+    const User verified =
+        verifiedActor(m_db, actor, Role::Engineer,
+                      QCoreApplication::translate("softcpm::Records", "Commissioning"));
+    static const QStringList entities{QStringLiteral("gain_set"), QStringLiteral("gains"),
+                                      QStringLiteral("identified_model")};
+    if (!entities.contains(entity)) {
+        throw InvalidRecord(
+            QCoreApplication::translate("softcpm::Records",
+                                        "Commissioning entry must be one of %1 (got \"%2\").")
+                .arg(entities.join(QLatin1String(", ")), entity.left(40)));
+    }
+    requireLength(QCoreApplication::translate("softcpm::Records", "Audit field"), field, 1, 200);
+    SqlTransaction transaction(
+        m_db.sql(), m_db.isPostgres(),
+        QCoreApplication::translate("softcpm::Records", "recording the commissioning"));
+    audit(m_db, verified, entity, entityId, field, oldValue, newValue);
     transaction.commit();
 }
 

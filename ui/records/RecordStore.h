@@ -109,6 +109,13 @@ public:
     /// 0).
     void recordGainChange(const User& actor, qint64 sessionId, const QString& controllerKind,
                           const QString& parameter, double oldValue, double newValue, bool live);
+    /// Audits a commissioning action (docs/commissioning.md), engineer and up: @p entity
+    /// "gain_set" (a set used for the next session, entityId = the set), "gains" (a gain
+    /// change confirmed against a low-margin warning) or "identified_model" (a model stored in
+    /// the machine's device file, entityId 0). Throws PermissionDenied, InvalidRecord.
+    void recordCommissioning(const User& actor, const QString& entity, qint64 entityId,
+                             const QString& field, const QString& oldValue,
+                             const QString& newValue);
     /// A calibration change of one channel ("angle", "pressure_a", ...): old and new
     /// {"gain":..,"offset":..} as JSON text. Audited.
     void recordCalibrationChange(const User& actor, const QString& channel,

@@ -176,6 +176,17 @@ struct CpmPreset {
     QJsonObject settings;
 };
 
+/// What the tuning with margins predicted for a gain set (docs/commissioning.md).
+struct GainSetMargins {
+    double phaseMarginDeg = 0.0;
+    double gainMarginDb = 0.0;
+    double crossoverHz = 0.0;
+    double targetPhaseMarginDeg = 35.0;
+    double targetGainMarginDb = 6.0;
+    QJsonObject plant;  ///< the loop plant the margins were computed on
+    QDateTime tunedAt;  ///< UTC; set by the store when saved
+};
+
 /// Named controller gains: {"sigma": 60, "eta": 800, ...} for one controller kind.
 struct GainSet {
     qint64 id = 0;
@@ -184,6 +195,9 @@ struct GainSet {
     QJsonObject parameters;
     qint64 createdBy = 0;
     QDateTime createdAt;
+    /// From the tuning with margins; unset for a set saved by hand (saving one by hand over a
+    /// tuned set drops its margins, which no longer hold).
+    std::optional<GainSetMargins> margins;
 };
 
 /// How a session ended. Running while it is recorded; Interrupted when the program died.
@@ -221,9 +235,10 @@ struct AuditEntry {
     QString login;
     /// "patient", "prescription", "plan" (a therapy plan set or replaced, entityId = the plan),
     /// "plan_step" (a proposal accepted or changed, entityId = the session), "preset", "gain_set"
-    /// (a named set, entityId = its id), "gains" (a single change, entityId = session or 0),
-    /// "calibration", "user", "login" (a failed or throttled sign-in, an unlock, a hash upgrade;
-    /// entityId = the user or 0)
+    /// (a named set, entityId = its id; also its use for the next session), "gains" (a single
+    /// change, entityId = session or 0; also a confirmed low-margin warning), "identified_model"
+    /// (a model stored in the device file), "calibration", "user", "login" (a failed or
+    /// throttled sign-in, an unlock, a hash upgrade; entityId = the user or 0)
     QString entity;
     qint64 entityId = 0;
     QString field;     ///< which field, e.g. "name", "sigma"

@@ -187,6 +187,22 @@ void migrationTherapyPlans(QSqlDatabase& db, bool postgres) {
            QCoreApplication::translate("softcpm::Records", "adding therapy plans"));
 }
 
+/// Version 7: the margins a tuned gain set was computed for (docs/commissioning.md): the
+/// phase and gain margin and crossover the loop model predicted, the targets and the loop
+/// plant (identified model) they were computed on. One row per gain set that came from the
+/// tuning; a set saved by hand has none.
+void migrationGainSetMargins(QSqlDatabase& db, bool postgres) {
+    runAll(db, postgres,
+           {
+               "CREATE TABLE gain_set_margins (gain_set_id BIGINT PRIMARY KEY"
+               " REFERENCES gain_sets(id), phase_margin_deg {REAL} NOT NULL,"
+               " gain_margin_db {REAL} NOT NULL, crossover_hz {REAL} NOT NULL,"
+               " target_phase_margin_deg {REAL} NOT NULL, target_gain_margin_db {REAL} NOT NULL,"
+               " plant_json TEXT NOT NULL DEFAULT '{}', tuned_at TEXT NOT NULL)",
+           },
+           QCoreApplication::translate("softcpm::Records", "adding the gain set margins table"));
+}
+
 bool tableExists(QSqlDatabase& db, bool postgres, const QString& table) {
     QSqlQuery query = prepareSql(
         db,
@@ -225,6 +241,7 @@ const std::vector<Migration>& schemaMigrations() {
         {3, QStringLiteral("session archives"), migrationSessionArchives},
         {4, QStringLiteral("failed sign-ins per login"), migrationLoginFailures},
         {5, QStringLiteral("therapy plans, sessions.plan_json"), migrationTherapyPlans},
+        {6, QStringLiteral("predicted margins of tuned gain sets"), migrationGainSetMargins},
     };
     return migrations;
 }

@@ -5,20 +5,26 @@
 /// a session. The app (app/AppRigFactory) is the only place that knows the concrete types; the
 /// ui sees this interface.
 
+#include <QCoreApplication>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/Controller.h"
 #include "core/CpmSession.h"
+#include "core/Identification.h"
 #include "core/SafetySupervisor.h"
 #include "devices/Calibration.h"
 #include "devices/DeviceHandle.h"
+#include "devices/IdentificationRun.h"
 #include "devices/LoadEstimator.h"
 #include "sim/Disturbance.h"
 #include "sim/PlantParameters.h"
@@ -104,6 +110,65 @@ public:
 
     /// The machine's range is +/- this (deg); the setup page validates against it.
     virtual double machineLimitDeg() const { return 40.0; }
+
+    // --- commissioning (docs/commissioning.md). The defaults: not available on this factory.
+
+    /// The identification settings of this machine (range, supply and nominal pressure, the
+    /// default plan). Owner thread.
+    virtual IdentificationRunConfig identificationConfig() const {
+        IdentificationRunConfig config;
+        config.machineLimitDeg = machineLimitDeg();
+        return config;
+    }
+    /// Why this machine cannot be identified now (no device of this factory, a Comedi card
+    /// whose device file does not calibrate angle and pressures, ...); empty when it can.
+    /// Owner thread.
+    virtual QString identificationRefusal() const {
+        return QCoreApplication::translate("softcpm::RigFactory",
+                                           "This device cannot be identified.");
+    }
+    /// Runs an identification (devices/IdentificationRun.h) through a ControlEngine under the
+    /// SafetySupervisor on a device this factory builds, configures, activates and deactivates
+    /// here: nothing else touches the device. Blocks for the whole run, so the GUI calls it on a
+    /// worker thread, never on the GUI thread; @p progress (0..1) is called on that thread and
+    /// @p cancel ends the run through the session's stop (the safe state). Throws
+    /// std::exception with a message when the device cannot be built or started. Any thread.
+    virtual IdentificationRunOutcome identify(const IdentificationRunConfig& config,
+                                              const std::function<void(double)>& progress,
+                                              const std::atomic<bool>* cancel) const {
+        (void)config;
+        (void)progress;
+        (void)cancel;
+        throw std::runtime_error(identificationRefusal().toStdString());
+    }
+    /// The model stored for this machine ("identified_model" of its device file); nullopt
+    /// with the reason in @p error when there is none or it does not load. Owner thread.
+    virtual std::optional<IdentifiedModel> identifiedModel(QString* error) const {
+        if (error != nullptr) {
+            *error = QCoreApplication::translate("softcpm::RigFactory",
+                                                 "No identified model is stored for this device.");
+        }
+        return std::nullopt;
+    }
+    /// Reads a model.json (softcpm-cli identify) or the model of another device file; nullopt
+    /// with the reason (file and key) in @p error. Owner thread.
+    virtual std::optional<IdentifiedModel> readIdentifiedModel(const QString& path,
+                                                               QString* error) const {
+        (void)path;
+        if (error != nullptr) {
+            *error = QCoreApplication::translate("softcpm::RigFactory",
+                                                 "This factory reads no model files.");
+        }
+        return std::nullopt;
+    }
+    /// Stores @p model in this machine's device file (atomically, keeping every other key).
+    /// Empty when done, else why not. Owner thread.
+    virtual QString storeIdentifiedModel(const IdentifiedModel& model, double machineTimeS) {
+        (void)model;
+        (void)machineTimeS;
+        return QCoreApplication::translate("softcpm::RigFactory",
+                                           "This factory stores no identified model.");
+    }
 };
 
 }  // namespace softcpm

@@ -1,4 +1,4 @@
-#include "app/WhatIfReplay.h"
+#include "devices/WhatIfReplay.h"
 
 #include <algorithm>
 #include <cmath>
