@@ -32,7 +32,7 @@ QwtPlot* makePlot(QWidget* parent) {
     grid->setMajorPen(QColor(200, 200, 200), 0.0, Qt::SolidLine);
     grid->setMinorPen(QColor(235, 235, 235), 0.0, Qt::DotLine);
     grid->attach(plot);
-    plot->setMinimumHeight(150);
+    plot->setMinimumHeight(110);
     return plot;
 }
 

@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -166,9 +167,14 @@ CommissioningPage::CommissioningPage(AppContext& context, QWidget* parent)
     leftLayout->setContentsMargins(0, 0, 0, 0);
     leftLayout->addWidget(m_modelBox);
     leftLayout->addWidget(m_tuneBox, 1);
+    // The controls scroll rather than push the window past a 1366x768 screen.
+    auto* leftScroll = new QScrollArea(m_tuningTab);
+    leftScroll->setWidgetResizable(true);
+    leftScroll->setFrameShape(QFrame::NoFrame);
+    leftScroll->setWidget(left);
     auto* split = new QSplitter(Qt::Horizontal, m_tuningTab);
     split->setChildrenCollapsible(false);
-    split->addWidget(left);
+    split->addWidget(leftScroll);
     split->addWidget(m_bode);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 1);

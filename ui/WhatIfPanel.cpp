@@ -117,7 +117,7 @@ WhatIfPanel::WhatIfPanel(AppContext& context, QWidget* parent)
     grid->setMajorPen(QColor(220, 220, 220), 0.0, Qt::SolidLine);
     grid->attach(m_plot);
     m_plot->insertLegend(new QwtLegend, QwtPlot::BottomLegend);
-    m_plot->setMinimumHeight(200);
+    m_plot->setMinimumHeight(140);
     m_reference = makeCurve(m_plot, QColor(120, 120, 120), 1.2, Qt::DashLine);
     m_recorded = makeCurve(m_plot, QColor(31, 119, 180), 1.6, Qt::SolidLine);
     m_replay = makeCurve(m_plot, QColor(214, 39, 40), 1.6, Qt::SolidLine);
