@@ -86,14 +86,18 @@ int runScenarioCommand(const QStringList& args) {
     Scenario scenario;
     QString outDir;
     try {
+        QStringList valued = args;
+        const bool bumpless = valued.removeAll(QStringLiteral("--bumpless-start")) > 0;
         const ParsedArgs parsed = parseArgs(
-            args, {QStringLiteral("--out"), QStringLiteral("--plant"), QStringLiteral("--gains")});
+            valued,
+            {QStringLiteral("--out"), QStringLiteral("--plant"), QStringLiteral("--gains")});
         if (parsed.positional.size() != 1 || parsed.out.isEmpty()) {
             throw InputError(
                 "usage: softcpm-cli run SCENARIO.json [--plant PLANT.json] [--gains GAINS.json] "
-                "--out DIR");
+                "[--bumpless-start] --out DIR");
         }
         scenario = loadScenario(parsed.positional.front(), parsed.plant);
+        scenario.bumplessStart = bumpless;
         if (const std::string joint = checkScenarioJoint(scenario); !joint.empty()) {
             throw InputError(QStringLiteral("%1: the simulated joint cannot run with these plant "
                                             "and session values together: %2")
@@ -205,15 +209,21 @@ int reproducePaperCommand(const QStringList& args) {
 int evaluateCommand(const QStringList& args) {
     const char* const usage =
         "usage: softcpm-cli evaluate --plants FAMILY.json --scenarios DIR --out DIR "
-        "[--controllers KIND[:name=value...],...] [--gains GAINS.json] [--threads N]";
+        "[--controllers KIND[:name=value...],...] [--gains GAINS.json | --commission "
+        "[--phase-margin DEG] [--gain-margin DB]] [--threads N]";
     EvaluationPlan plan;
+    bool commission = false;
+    TuningTargets targets;
     QString outDir;
     int threads = 1;
     try {
+        QStringList valued = args;
+        commission = valued.removeAll(QStringLiteral("--commission")) > 0;
         const ParsedArgs parsed =
-            parseArgs(args, {QStringLiteral("--plants"), QStringLiteral("--scenarios"),
-                             QStringLiteral("--out"), QStringLiteral("--controllers"),
-                             QStringLiteral("--gains"), QStringLiteral("--threads")});
+            parseArgs(valued, {QStringLiteral("--plants"), QStringLiteral("--scenarios"),
+                               QStringLiteral("--out"), QStringLiteral("--controllers"),
+                               QStringLiteral("--gains"), QStringLiteral("--threads"),
+                               QStringLiteral("--phase-margin"), QStringLiteral("--gain-margin")});
         const QString plants = parsed.values.value(QStringLiteral("--plants"));
         const QString scenarios = parsed.values.value(QStringLiteral("--scenarios"));
         if (!parsed.positional.isEmpty() || plants.isEmpty() || scenarios.isEmpty() ||
@@ -227,8 +237,37 @@ int evaluateCommand(const QStringList& args) {
             controllers.push_back(parseControllerSetup(item.trimmed()));
         }
         if (parsed.values.contains(QStringLiteral("--gains"))) {
+            if (commission) {
+                throw InputError(
+                    "--gains and --commission exclude each other: --commission tunes the gains "
+                    "of each plant itself");
+            }
             applyGains(loadGainsFile(parsed.values.value(QStringLiteral("--gains"))), controllers);
         }
+        const auto margin = [&](const char* name, double lo, double hi, double fallback,
+                                const char* unit) {
+            const QString key = QLatin1String(name);
+            if (!parsed.values.contains(key)) {
+                return fallback;
+            }
+            if (!commission) {
+                throw InputError(std::string(name) + ": only with --commission");
+            }
+            bool ok = false;
+            const double v = parsed.values.value(key).toDouble(&ok);
+            if (!ok || !(v >= lo && v <= hi)) {
+                throw InputError(
+                    QStringLiteral("%1: must be a number between %2 and %3 %4 (got '%5')")
+                        .arg(key)
+                        .arg(lo)
+                        .arg(hi)
+                        .arg(QLatin1String(unit), parsed.values.value(key))
+                        .toStdString());
+            }
+            return v;
+        };
+        targets.minPhaseMarginDeg = margin("--phase-margin", 10, 80, 35, "deg");
+        targets.minGainMarginDb = margin("--gain-margin", 1, 30, 6, "dB");
         const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
         if (parsed.values.contains(QStringLiteral("--threads"))) {
             bool ok = false;
@@ -245,6 +284,19 @@ int evaluateCommand(const QStringList& args) {
     } catch (const InputError& e) {
         printError(QString::fromStdString(e.what()));
         return 2;
+    }
+    if (commission) {
+        commissionPlants(plan, targets, threads);
+        int failed = 0;
+        for (const PlantCommissioning& c : plan.commissioning) {
+            if (c.gains.empty()) {
+                ++failed;
+                std::fprintf(stderr, "commission %s: %s; its cases run the given gains\n",
+                             c.plant.c_str(), c.message.c_str());
+            }
+        }
+        std::fprintf(stderr, "commissioned %zu of %zu plants\n",
+                     plan.commissioning.size() - std::size_t(failed), plan.commissioning.size());
     }
     const std::vector<EvaluationRow> rows = runEvaluation(plan, threads);
     QString error;

@@ -14,6 +14,8 @@
 #include "app/JsonReader.h"
 #include "app/RunOutputs.h"
 #include "core/ControllerFactory.h"
+#include "devices/IdentificationRun.h"
+#include "devices/SimulatedJointDevice.h"
 
 namespace softcpm {
 
@@ -237,37 +239,122 @@ EvaluationPlan loadEvaluationPlan(const QString& familyPath, const QString& scen
     return plan;
 }
 
-std::vector<EvaluationRow> runEvaluation(const EvaluationPlan& plan, int threads) {
-    const std::size_t scenarioCount = plan.scenarioNames.size();
-    const std::size_t controllerCount = plan.controllers.size();
-    const std::size_t total = plan.family.plants.size() * scenarioCount * controllerCount;
-    std::vector<EvaluationRow> rows(total);
+namespace {
+
+/// Runs @p work(i) for i in [0, count) on @p threads threads, handing indices out from a counter.
+template <typename Work>
+void forEachIndex(std::size_t count, int threads, const Work& work) {
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-        for (std::size_t index = next++; index < total; index = next++) {
-            const std::size_t plant = index / (scenarioCount * controllerCount);
-            const std::size_t scenarioIndex = (index / controllerCount) % scenarioCount;
-            const ControllerSetup& setup = plan.controllers[index % controllerCount];
-            Scenario scenario = plan.scenarios[plant][scenarioIndex];
-            scenario.controllerKind = setup.kind;
-            scenario.controllerParameters = setup.parameters;
-            const RunResult result = runScenario(scenario);
-            EvaluationRow& row = rows[index];
-            row.plant = plan.family.plants[plant].name;
-            row.scenario = plan.scenarioNames[scenarioIndex];
-            row.controller = setup.label;
-            row.figures = evaluateRun(scenario, result);
+        for (std::size_t index = next++; index < count; index = next++) {
+            work(index);
         }
     };
     std::vector<std::thread> pool;
-    const int count = std::clamp(threads, 1, 64);
-    for (int i = 1; i < count; ++i) {
+    const int n = std::clamp(threads, 1, 64);
+    for (int i = 1; i < n; ++i) {
         pool.emplace_back(worker);
     }
     worker();
     for (std::thread& t : pool) {
         t.join();
     }
+}
+
+PlantCommissioning commissionPlant(const FamilyPlant& plant, const TuningTargets& targets) {
+    PlantCommissioning c;
+    c.plant = plant.name;
+    const double p0 = 0.5 * plant.parameters.supplyPressureBar;
+    c.trueValveTimeConstantS = plant.parameters.valveTimeConstantS;
+    c.trueValveDeadTimeS = plant.parameters.valveDeadTimeS;
+    c.trueGainDegPerS2PerBar = nominalControlGainDegPerS2PerBar(plant.parameters, p0);
+    SimulatedJointConfig sc;
+    sc.plant = plant.parameters;
+    sc.nominalPressureBar = p0;
+    SimulatedJointDevice device(sc);
+    IdentificationRunConfig config;
+    config.nominalPressureBar = p0;
+    config.supplyPressureBar = plant.parameters.supplyPressureBar;
+    std::string error;
+    if (!device.configure(&error) || !device.activate(&error)) {
+        c.message = "simulated joint: " + error;
+        return c;
+    }
+    IdentificationRunOutcome outcome;
+    try {
+        outcome = runIdentification(device, config);
+    } catch (const std::exception& e) {
+        c.message = e.what();
+    }
+    device.deactivate();
+    c.machineTimeS = outcome.machineTimeS;
+    if (outcome.status != IdentificationStatus::Identified) {
+        if (c.message.empty()) {
+            c.message = std::string("identification ") + identificationStatusName(outcome.status) +
+                        ": " + outcome.message;
+        }
+        return c;
+    }
+    const IdentifiedModel& m = outcome.result.model;
+    c.identified = true;
+    c.valveTimeConstantS = m.valveTimeConstantS.value;
+    c.valveDeadTimeS = m.valveDeadTimeS.value;
+    c.gainDegPerS2PerBar = m.controlGain.value;
+    try {
+        c.tuned = tuneControllers(loopPlantFrom(m), targets);
+    } catch (const std::invalid_argument& e) {
+        c.message = std::string("tuning: ") + e.what();
+        return c;
+    }
+    for (const TunedGains& g : c.tuned) {
+        c.gains.emplace_back(g.kind, g.parameters);
+    }
+    return c;
+}
+
+}  // namespace
+
+void commissionPlants(EvaluationPlan& plan, const TuningTargets& targets, int threads) {
+    const std::size_t count = plan.family.plants.size();
+    plan.commissioning.assign(count, PlantCommissioning{});
+    forEachIndex(count, threads, [&](std::size_t i) {
+        plan.commissioning[i] = commissionPlant(plan.family.plants[i], targets);
+    });
+    plan.plantGains.clear();
+    for (const PlantCommissioning& c : plan.commissioning) {
+        plan.plantGains.push_back(c.gains);
+    }
+}
+
+std::vector<EvaluationRow> runEvaluation(const EvaluationPlan& plan, int threads) {
+    const std::size_t scenarioCount = plan.scenarioNames.size();
+    const std::size_t controllerCount = plan.controllers.size();
+    const std::size_t total = plan.family.plants.size() * scenarioCount * controllerCount;
+    std::vector<EvaluationRow> rows(total);
+    forEachIndex(total, threads, [&](std::size_t index) {
+        const std::size_t plant = index / (scenarioCount * controllerCount);
+        const std::size_t scenarioIndex = (index / controllerCount) % scenarioCount;
+        const ControllerSetup& setup = plan.controllers[index % controllerCount];
+        Scenario scenario = plan.scenarios[plant][scenarioIndex];
+        scenario.controllerKind = setup.kind;
+        scenario.bumplessStart = true;  // as every session starts (docs/evaluation.md)
+        scenario.controllerParameters.clear();
+        if (plant < plan.plantGains.size()) {
+            for (const auto& [kind, parameters] : plan.plantGains[plant]) {
+                if (kind == setup.kind) {
+                    scenario.controllerParameters = parameters;
+                }
+            }
+        }
+        scenario.controllerParameters.insert(scenario.controllerParameters.end(),
+                                             setup.parameters.begin(), setup.parameters.end());
+        const RunResult result = runScenario(scenario);
+        EvaluationRow& row = rows[index];
+        row.plant = plan.family.plants[plant].name;
+        row.scenario = plan.scenarioNames[scenarioIndex];
+        row.controller = setup.label;
+        row.figures = evaluateRun(scenario, result);
+    });
     return rows;
 }
 
@@ -425,6 +512,40 @@ QJsonObject evaluationToJson(const EvaluationPlan& plan, const std::vector<Evalu
         plants.append(QString::fromStdString(p.name));
     }
     QJsonObject top;
+    if (!plan.commissioning.empty()) {
+        QJsonArray commissioning;
+        for (const PlantCommissioning& c : plan.commissioning) {
+            QJsonObject o;
+            o[QStringLiteral("plant")] = QString::fromStdString(c.plant);
+            o[QStringLiteral("identified")] = c.identified;
+            o[QStringLiteral("message")] = QString::fromStdString(c.message);
+            o[QStringLiteral("machine_time_s")] = number(c.machineTimeS);
+            o[QStringLiteral("valve_time_constant_s")] =
+                QJsonObject{{QStringLiteral("identified"), number(c.valveTimeConstantS)},
+                            {QStringLiteral("true"), number(c.trueValveTimeConstantS)}};
+            o[QStringLiteral("valve_dead_time_s")] =
+                QJsonObject{{QStringLiteral("identified"), number(c.valveDeadTimeS)},
+                            {QStringLiteral("true"), number(c.trueValveDeadTimeS)}};
+            o[QStringLiteral("b_deg_per_s2_per_bar")] =
+                QJsonObject{{QStringLiteral("identified"), number(c.gainDegPerS2PerBar)},
+                            {QStringLiteral("true"), number(c.trueGainDegPerS2PerBar)}};
+            QJsonObject tuned;
+            for (const TunedGains& g : c.tuned) {
+                QJsonObject parameters;
+                for (const auto& [name, value] : g.parameters) {
+                    parameters[QString::fromStdString(name)] = value;
+                }
+                tuned[QString::fromStdString(g.kind)] = QJsonObject{
+                    {QStringLiteral("parameters"), parameters},
+                    {QStringLiteral("phase_margin_deg"), number(g.margins.phaseMarginDeg)},
+                    {QStringLiteral("gain_margin_db"), number(g.margins.gainMarginDb)},
+                    {QStringLiteral("crossover_hz"), number(g.margins.crossoverHz)}};
+            }
+            o[QStringLiteral("tuned")] = tuned;
+            commissioning.append(o);
+        }
+        top[QStringLiteral("commissioning")] = commissioning;
+    }
     top[QStringLiteral("plants")] = plants;
     top[QStringLiteral("scenarios")] = scenarios;
     top[QStringLiteral("controllers")] = controllers;
@@ -462,6 +583,33 @@ QByteArray evaluationToMarkdown(const EvaluationPlan& plan, const std::vector<Ev
                        fmt(median(s.rmsFromStart), 3))
                   .arg(fmt(median(s.maxError), 3), fmt(worst(s.maxError), 2), fmt(median(s.pp), 3),
                        fmt(median(s.lag), 4), fmt(median(s.ripple), 4));
+    }
+    if (!plan.commissioning.empty()) {
+        md += QStringLiteral(
+            "\n## Commissioning (identification and tuning on each plant)\n\n"
+            "| plant | identified | tau (ms) | true | D (ms) | true | b (deg/s^2/bar) | true | "
+            "ASTFC PM (deg) / GM (dB) / crossover (Hz) | PID PM / GM / crossover | note |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|\n");
+        for (const PlantCommissioning& c : plan.commissioning) {
+            auto margins = [&](const char* kind) {
+                for (const TunedGains& g : c.tuned) {
+                    if (g.kind == kind) {
+                        return QStringLiteral("%1 / %2 / %3")
+                            .arg(fmt(g.margins.phaseMarginDeg, 1), fmt(g.margins.gainMarginDb, 1),
+                                 fmt(g.margins.crossoverHz, 2));
+                    }
+                }
+                return QStringLiteral("-");
+            };
+            md += QStringLiteral("| %1 | %2 | %3 | %4 | %5 | %6 | %7 | %8 | %9 | %10 | %11 |\n")
+                      .arg(QString::fromStdString(c.plant),
+                           c.identified ? QStringLiteral("yes") : QStringLiteral("no"),
+                           fmt(1e3 * c.valveTimeConstantS, 1),
+                           fmt(1e3 * c.trueValveTimeConstantS, 1), fmt(1e3 * c.valveDeadTimeS, 2),
+                           fmt(1e3 * c.trueValveDeadTimeS, 2), fmt(c.gainDegPerS2PerBar, 0),
+                           fmt(c.trueGainDegPerS2PerBar, 0), margins("ASTFC"))
+                      .arg(margins("PID"), QString::fromStdString(c.message));
+        }
     }
     md += QStringLiteral(
         "\n## Every case\n\n"

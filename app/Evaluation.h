@@ -14,6 +14,7 @@
 #include "app/PlantFamily.h"
 #include "app/Scenario.h"
 #include "app/ScenarioRunner.h"
+#include "core/LoopModel.h"
 #include "core/TrackingMetrics.h"
 
 namespace softcpm {
@@ -74,6 +75,27 @@ inline constexpr double kConvergenceBandFraction = 0.01;
 /// Computes the figures of a finished run of @p scenario. Any thread (allocates).
 CaseFigures evaluateRun(const Scenario& scenario, const RunResult& result);
 
+/// Gain overrides per controller kind ("ASTFC" -> {name, value}...), as a gains file gives them.
+using GainsByKind =
+    std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>;
+
+/// What `evaluate --commission` did on one plant: the identification run on the simulated
+/// plant, the tuning with margins and the gains the plant's cases then run with.
+struct PlantCommissioning {
+    std::string plant;
+    bool identified = false;  ///< false: the run failed or a fit was refused (message says why)
+    std::string message;
+    double machineTimeS = 0.0;
+    double valveTimeConstantS = 0.0;  ///< identified
+    double valveDeadTimeS = 0.0;
+    double gainDegPerS2PerBar = 0.0;
+    double trueValveTimeConstantS = 0.0;  ///< the simulator's truth
+    double trueValveDeadTimeS = 0.0;
+    double trueGainDegPerS2PerBar = 0.0;
+    std::vector<TunedGains> tuned;  ///< empty when not identified or the tuning failed
+    GainsByKind gains;              ///< what the cases of this plant run with (may be empty)
+};
+
 /// Everything an evaluation needs, validated. Loading reads the family and every scenario
 /// on every plant up front, so a bad entry is refused before anything runs.
 struct EvaluationPlan {
@@ -81,12 +103,22 @@ struct EvaluationPlan {
     std::vector<std::string> scenarioNames;        ///< file names without .json
     std::vector<std::vector<Scenario>> scenarios;  ///< [plant][scenario]
     std::vector<ControllerSetup> controllers;
+    /// Per plant (same order as family.plants), gains put in front of each setup's own
+    /// overrides; empty = every plant runs the setups as given.
+    std::vector<GainsByKind> plantGains;
+    std::vector<PlantCommissioning> commissioning;  ///< filled by commissionPlants()
 };
 
 /// Loads the family and every *.json of @p scenarioDir (sorted by name) on every plant; the
 /// controller section of a scenario file is ignored. Throws InputError. Off the loop.
 EvaluationPlan loadEvaluationPlan(const QString& familyPath, const QString& scenarioDir,
                                   std::vector<ControllerSetup> controllers);
+
+/// Identifies every plant of the plan on the simulator (the run `softcpm-cli identify --device
+/// sim` makes, p0 = half the plant's supply), tunes the ASTFC, PID and FSMC with @p targets
+/// and stores the tuned gains as plan.plantGains (plants whose identification or tuning failed
+/// keep the setups' gains; plan.commissioning says why). Off the loop.
+void commissionPlants(EvaluationPlan& plan, const TuningTargets& targets, int threads);
 
 /// Runs every case on @p threads worker threads (each run is independent and seeded, so the
 /// result does not depend on the thread count). Rows are ordered plant, scenario, controller.

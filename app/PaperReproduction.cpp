@@ -118,9 +118,32 @@ bool writePlots(const QString& outDir, const ExperimentResult& r, QString* error
 
 }  // namespace
 
+const std::vector<std::pair<std::string, double>>& referencePlantAstfcGains() {
+    static const std::vector<std::pair<std::string, double>> gains = {
+        {"mode", 0.0},
+        {"slope_per_s", 60.0},
+        {"robust_gain_deg_per_s2", 800.0},
+        {"boundary_layer_deg_per_s", 20.0},
+        {"nominal_gain_deg_per_s2_per_bar", 3327.0},
+        {"fa_gain_per_s", 25.0},
+        {"fa_harmonics", 6.0},
+        {"fa_weight_limit_deg_per_s2", 20000.0},
+        {"fa_leakage_per_s", 0.0},
+        {"fuzzy_input_scale_s_per_deg", 0.1},
+        {"fuzzy_gain_per_s2", 20.0},
+        {"fuzzy_leakage_per_deg", 0.05},
+        {"fuzzy_consequent_limit_deg_per_s2", 3000.0},
+        {"velocity_bandwidth_hz", 150.0},
+    };
+    return gains;
+}
+
 Scenario paperScenario(const std::string& controllerKind, bool disturbance, double frequencyHz) {
     Scenario s;
     s.controllerKind = controllerKind;
+    if (controllerKind == "ASTFC") {
+        s.controllerParameters = referencePlantAstfcGains();
+    }
     s.trajectoryKind = TrajectoryKind::Sine;
     s.sine.amplitudeDeg = 30.0;
     s.sine.frequencyHz = frequencyHz;
@@ -198,8 +221,10 @@ bool reproducePaper(const QString& outDir, QString* error) {
     const Scenario example = paperScenario("ASTFC", true);
     out << "# Reproduction of the paper's experiments\n\n"
         << "Written by `softcpm-cli reproduce-paper --out DIR`; every number below comes from "
-           "that run. Reference plant (docs/plant.md), default gains of each controller "
-           "(docs/controller.md), 1 kHz, seed "
+           "that run. Reference plant (docs/plant.md); the ASTFC runs the paper's law (mode 0) "
+           "with the gains tuned on this plant (`referencePlantAstfcGains()`, the defaults "
+           "before the robust defaults of docs/controller.md), the FSMC and the PID their "
+           "default gains; 1 kHz, seed "
         << example.seed << ".\n\n"
         << "Reference: sine of 30 deg amplitude at 0.2 Hz about 0 deg for 12 cycles (60 s). The "
            "paper does not give its amplitude and frequency; this is a typical CPM wave. "

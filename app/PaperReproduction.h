@@ -16,8 +16,14 @@ struct PaperExperiment {
     bool disturbance;  ///< the paper's Figure 9-like cylinder torque
 };
 
+/// The ASTFC gains of the paper experiments, given explicitly: the paper's law (mode 0) with
+/// the gains tuned on the reference plant (docs/controller.md, section 8), which were the
+/// shipped defaults until the robust defaults replaced them. Any thread.
+const std::vector<std::pair<std::string, double>>& referencePlantAstfcGains();
+
 /// The scenario the reproduction uses for @p controllerKind in @p experiment: a +/-30 deg
-/// sine at 0.2 Hz for 60 s; metrics on the cycles after the learning phase.
+/// sine at 0.2 Hz for 60 s; metrics on the cycles after the learning phase. The ASTFC runs
+/// referencePlantAstfcGains(), the others their defaults.
 Scenario paperScenario(const std::string& controllerKind, bool disturbance,
                        double frequencyHz = 0.2);
 

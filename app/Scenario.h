@@ -30,6 +30,9 @@ enum class TrajectoryKind { Sine, Cpm };
 struct Scenario {
     std::string controllerKind = "ASTFC";
     std::vector<std::pair<std::string, double>> controllerParameters;  ///< overrides, in file order
+    /// Start as a session does: the controller is preset with the valves' holding dp
+    /// (ClosedLoopOptions::bumplessStart). Set by the evaluation; not a file key.
+    bool bumplessStart = false;
     TrajectoryKind trajectoryKind = TrajectoryKind::Sine;
     SineTrajectoryConfig sine;
     CpmTrajectoryConfig cpm;

@@ -34,6 +34,7 @@ struct ScenarioRig {
         }
         options.samplePeriodS = scenario.samplePeriodS;
         options.mapping = {scenario.nominalPressureBar, scenario.plant.supplyPressureBar};
+        options.bumplessStart = scenario.bumplessStart;
     }
     ~ScenarioRig() { device.deactivate(); }
     ScenarioRig(const ScenarioRig&) = delete;

@@ -30,9 +30,11 @@ ParameterTable<AstfcParams> makeTable() {
           "phi: width of the boundary layer that replaces sgn(s) by sat(s/phi) to avoid chattering",
           "eta/phi = 40 rad/s keeps the loop inside the valve bandwidth (paper: 0.05)"},
          &P::boundaryLayerDegPerS},
-        {{"nominal_gain_deg_per_s2_per_bar", "deg/s^2/bar", 3327.0, 1.0, 1.0e6,
+        {{"nominal_gain_deg_per_s2_per_bar", "deg/s^2/bar", 5000.0, 1.0, 1.0e6,
           "b_m: nominal gain from control pressure to joint acceleration",
-          "linearised reference plant at 0 deg (docs/plant.md; paper: 18000 in its own units)"},
+          "conservative nominal: 1.5x the reference plant's 3327 (docs/plant.md), chosen on the "
+          "tuning family (docs/controller.md); paper: 18000 in its own units; identification "
+          "gives the machine's own"},
          &P::nominalGainDegPerS2PerBar},
         {{"fa_gain_per_s", "1/s", 25.0, 0.0, 1.0e5,
           "q = Q_f^-1: adaptation gain of the Fourier weights, W' = q*Z*s", "paper: Q_f = 0.04*I"},
@@ -57,10 +59,10 @@ ParameterTable<AstfcParams> makeTable() {
         {{"fuzzy_input_scale_s_per_deg", "s/deg", 0.1, 1.0e-4, 100.0,
           "scales s onto the fuzzy universe [-3, 3]", "|s| = 30 deg/s reaches the outer sets"},
          &P::fuzzyInputScaleSPerDeg},
-        {{"fuzzy_gain_per_s2", "1/s^2", 20.0, 0.0, 1.0e5,
+        {{"fuzzy_gain_per_s2", "1/s^2", 10.0, 0.0, 1.0e5,
           "gamma: adaptation gain of the fuzzy consequents, C' = gamma*s*xi - kappa*|s|*C",
-          "grid search: larger values raise the loop gain until it limit-cycles (paper: not "
-          "given)"},
+          "grid search on the tuning family: larger values raise the loop gain until it "
+          "limit-cycles (paper: not given)"},
          &P::fuzzyGainPerS2},
         {{"fuzzy_leakage_per_deg", "1/deg", 0.05, 0.0, 10.0,
           "kappa: leakage of the fuzzy consequents, pulls C back towards zero",
@@ -83,19 +85,26 @@ ParameterTable<AstfcParams> makeTable() {
           "0 = the paper's law (no error integral in s, no learning phase lead); 1 = extended",
           "docs/controller.md lists both departures and the evaluation behind them", true, false},
          &P::mode},
-        {{"integral_gain_per_s2", "1/s^2", 0.0, 0.0, 1.0e5,
+        {{"integral_gain_per_s2", "1/s^2", 300.0, 0.0, 1.0e5,
           "sigma_i: weight of the error integral in s = e' + sigma*e + sigma_i*int(e) (mode 1)",
-          "grid search on the tuning family (docs/evaluation.md); 0 = the paper's surface"},
+          "grid search on the tuning family (docs/controller.md); 0 = the paper's surface"},
          &P::integralGainPerS2},
-        {{"integral_limit_deg_per_s", "deg/s", 20.0, 0.0, 1.0e4,
+        {{"integral_limit_deg_per_s", "deg/s", 40.0, 0.0, 1.0e4,
           "bound on |sigma_i*int(e)|, so a long transient cannot wind the surface up",
-          "about the largest |s| of steady tracking plus a load step"},
+          "grid search on the tuning family (20 and 40 tried; 40 holds the family's load steps)"},
          &P::integralLimitDegPerS},
         {{"fa_phase_lead_s", "s", 0.0, 0.0, 0.5,
           "L: the Fourier weights learn from Z(t - L)*s, compensating the loop's delay at each "
           "harmonic (mode 1; robust repetitive control's phase lead)",
           "about the valve lag plus dead time; 0 = the paper's W' = q*Z*s", false, false},
          &P::faPhaseLeadS},
+        {{"fa_max_frequency_hz", "Hz", 2.0, 0.0, 1000.0,
+          "the Fourier basis keeps only the harmonics k with k/T at or below this frequency "
+          "(mode 1; robust repetitive control's low-pass); 0 = all fa_harmonics",
+          "grid search on the tuning family (1 and 2 Hz tried): harmonics near the loop's "
+          "crossover learn out of phase; 0 = the paper's basis",
+          false, false},
+         &P::faMaxFrequencyHz},
     });
 }
 
@@ -124,7 +133,13 @@ void AstfcController::configure(const ControllerContext& context) {
             "ASTFC: 'fa_base_period_s' is 0 and the reference motion has no period; set it");
     }
     m_omega = 2.0 * kPi / m_basePeriod;
-    m_terms = 2 * static_cast<int>(m_params.faHarmonics) + 1;
+    int harmonics = static_cast<int>(m_params.faHarmonics);
+    if (m_params.mode >= 0.5 && m_params.faMaxFrequencyHz > 0.0) {
+        // k/T <= f_max; the small tolerance keeps a harmonic exactly at f_max.
+        const double below = m_params.faMaxFrequencyHz * m_basePeriod * (1.0 + 1.0e-9);
+        harmonics = std::min(harmonics, static_cast<int>(std::floor(below)));
+    }
+    m_terms = 2 * harmonics + 1;
     m_basis.setZero(m_terms);
     m_learningBasis.setZero(m_terms);
     m_weights.setZero(m_terms);

@@ -16,6 +16,7 @@
 /// mode = 0, the paper's law:
 ///   s = e' + sigma*e + sigma_i*I,  I' = e (bounded, frozen with the adaptation)
 ///   W' = q * Z(t - L) * s           (learning phase lead L for the loop's own delay)
+///   Z holds only the harmonics k with k/T <= fa_max_frequency_hz (the learning low-pass)
 
 #include <Eigen/Core>
 
@@ -46,6 +47,7 @@ struct AstfcParams {
     double integralGainPerS2;             ///< sigma_i: weight of the error integral in s
     double integralLimitDegPerS;          ///< bound on |sigma_i * I|
     double faPhaseLeadS;                  ///< L: Z(t - L) in the Fourier adaptation
+    double faMaxFrequencyHz;              ///< harmonics above this are left out (mode 1; 0 = all)
 };
 
 class AstfcController final : public TunableController<AstfcParams> {
@@ -78,7 +80,7 @@ private:
     ControllerContext m_context;
     VelocityEstimator m_velocity;
     bool m_velocityInitialised = false;
-    int m_terms = 1;
+    int m_terms = 1;  ///< 2n+1 for the harmonics in use (fa_harmonics, capped in frequency)
     double m_omega = 0.0;
     double m_basePeriod = 1.0;
     Basis m_basis;

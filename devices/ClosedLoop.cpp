@@ -33,6 +33,9 @@ bool ClosedLoopStepper::tick(ClosedLoopSample& sample) noexcept {
     input.reference = reference;
     input.pressureABar = reading.pressureABar;
     input.pressureBBar = reading.pressureBBar;
+    if (m_tick == 0 && m_options.bumplessStart && readOk) {
+        m_controller.presetOutput(0.5 * (reading.pressureABar - reading.pressureBBar));
+    }
     const double control = readOk ? m_controller.update(input) : 0.0;
     const ValveCommand valves = m_options.mapping.toValves(control);
     const bool writeOk = readOk && m_device.write({valves.pressureABar, valves.pressureBBar});

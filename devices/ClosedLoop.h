@@ -21,6 +21,10 @@ namespace softcpm {
 struct ClosedLoopOptions {
     double samplePeriodS = 0.001;
     PressureMapping mapping;
+    /// Before the first update, preset the controller with the dp the valves hold at the start
+    /// ((p_a - p_b)/2 as measured), as the session engine does, so the limb does not sag while
+    /// the controller's holding term starts from zero.
+    bool bumplessStart = false;
 };
 
 /// Runs single ticks: read, reference, control, write. Construct off the loop (configures the

@@ -113,7 +113,10 @@ TEST(Astfc, ControlLawMatchesTheEquationBeforeAdaptation) {
     const double eDot = -refVel;
     const double s = eDot + p.slopePerS * e;
     const double robust = p.robustGainDegPerS2 * std::clamp(s / p.boundaryLayerDegPerS, -1.0, 1.0);
-    const double expected = (refAcc - p.slopePerS * eDot - robust) / p.nominalGainDegPerS2PerBar;
+    // The integral surface (mode 1) adds -sigma_i*e to the equivalent control; its integral
+    // starts at 0, so it is not yet in s.
+    const double expected = (refAcc - p.slopePerS * eDot - p.integralGainPerS2 * e - robust) /
+                            p.nominalGainDegPerS2PerBar;
     EXPECT_NEAR(u, expected, 1e-12);
     EXPECT_NEAR(astfc.diagnostics().slidingVariable, s, 1e-12);
 }
@@ -129,6 +132,7 @@ TEST(Astfc, JointAheadOfTheReferenceGetsANegativeCommand) {
 TEST(Astfc, FourierWeightsLearnAlongTheBasisWithTheSignOfS) {
     AstfcController astfc;
     astfc.setParameter("anti_windup", 0.0);
+    astfc.setParameter("fa_max_frequency_hz", 0.0);  // all six harmonics of the 1 s period
     astfc.configure(context(1.0));
     // Constant positive error: s > 0 everywhere, so f_hat grows and pulls u down over time.
     double first = 0.0;
@@ -250,6 +254,42 @@ TEST(Astfc, IntegralSurfaceGrowsWithAPersistentErrorAndStaysBounded) {
                 astfc.diagnostics().errorRateDegPerS + p.slopePerS * e + 20.0, 1e-6);
 }
 
+TEST(Astfc, MaxFrequencyKeepsOnlyTheHarmonicsBelowIt) {
+    // Base period 5 s: harmonics at 0.2, 0.4, ... 1.2 Hz. A 0.5 Hz cap keeps the constant and
+    // the first two (5 terms), a cap exactly on a harmonic keeps it, 0 keeps all of
+    // fa_harmonics, and the paper's law (mode 0) ignores the cap.
+    auto terms = [](double mode, double capHz, double periodS = 5.0) {
+        AstfcController astfc;
+        astfc.setParameter("mode", mode);
+        astfc.setParameter("fa_harmonics", 6.0);
+        astfc.setParameter("fa_max_frequency_hz", capHz);
+        astfc.configure(context(periodS));
+        return static_cast<int>(astfc.faWeights().size());
+    };
+    EXPECT_EQ(terms(1.0, 0.5), 5);
+    EXPECT_EQ(terms(1.0, 0.4), 5);
+    EXPECT_EQ(terms(1.0, 0.39), 3);
+    EXPECT_EQ(terms(1.0, 0.1), 1);
+    EXPECT_EQ(terms(1.0, 0.0), 13);
+    EXPECT_EQ(terms(1.0, 100.0), 13);
+    EXPECT_EQ(terms(0.0, 0.5), 13);
+    EXPECT_EQ(terms(1.0, 2.0, 1.25), 5);  // 0.8 Hz motion: 0.8 and 1.6 Hz
+    // The harmonics left out never enter f_hat: a capped controller's command equals that of
+    // one built with only those harmonics.
+    AstfcController capped;
+    capped.setParameter("fa_max_frequency_hz", 0.5);
+    capped.configure(context());
+    AstfcController two;
+    two.setParameter("fa_max_frequency_hz", 0.0);
+    two.setParameter("fa_harmonics", 2.0);
+    two.configure(context());
+    for (int k = 0; k < 3000; ++k) {
+        const double t = k * 0.001;
+        const ControlInput in = input(t, 0.3 + 0.1 * std::sin(3.0 * t), 0.0);
+        ASSERT_EQ(capped.update(in), two.update(in)) << "tick " << k;
+    }
+}
+
 TEST(Astfc, PhaseLeadShiftsWhatTheFourierWeightsLearn) {
     // Same error history, with and without a learning lead: the learnt weights differ, the
     // constant term (no phase) does not.
@@ -279,6 +319,8 @@ TEST(Astfc, BasisByRotationMatchesSinAndCosOverALongRun) {
     AstfcController astfc;
     astfc.setParameter("anti_windup", 0.0);
     astfc.setParameter("fuzzy_gain_per_s2", 0.0);
+    astfc.setParameter("integral_gain_per_s2", 0.0);  // keeps s = sigma*e constant
+    astfc.setParameter("fa_max_frequency_hz", 0.0);   // all six harmonics of the 2 s period
     astfc.configure(context(2.0));
     const int ticks = 20000;
     for (int k = 0; k < ticks; ++k) {

@@ -17,6 +17,7 @@
 
 #include "app/Evaluation.h"
 #include "app/JsonReader.h"
+#include "app/PaperReproduction.h"
 #include "app/PlantFamily.h"
 #include "app/RunOutputs.h"
 #include "app/Scenario.h"
@@ -159,6 +160,61 @@ TEST_F(FamilyFile, UnknownKeysDuplicateNamesAndEmptyListsAreRefused) {
               std::string::npos);
 }
 
+// --- the shipped default ASTFC on deliberately hard tuning plants --------------------------
+
+/// Every tuning scenario on one tuning plant with @p parameters (empty: the defaults), started
+/// bumpless as the evaluation does; the largest true error of each run from t = 0.
+std::vector<double> worstErrorsOnTuningPlant(
+    const std::string& plantName, const std::vector<std::pair<std::string, double>>& parameters) {
+    const PlantFamily family = loadPlantFamily(shipped(QStringLiteral("plants-tuning.json")));
+    const QDir dir(shipped(QStringLiteral("scenarios-tuning")));
+    std::vector<double> worst;
+    for (const FamilyPlant& plant : family.plants) {
+        if (plant.name != plantName) {
+            continue;
+        }
+        for (const QString& file :
+             dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+            Scenario scenario = loadScenarioOnPlant(dir.filePath(file), plant.parameters,
+                                                    ControllerSection::Optional);
+            scenario.controllerKind = "ASTFC";
+            scenario.controllerParameters = parameters;
+            scenario.bumplessStart = true;
+            const CaseFigures f = evaluateRun(scenario, runScenario(scenario));
+            worst.push_back(f.diverged ? std::max(f.maxAbsTrueErrorDeg, 1e9 * f.hardStop)
+                                       : f.maxAbsTrueErrorDeg);
+        }
+    }
+    return worst;
+}
+
+class RobustDefaults : public ::testing::TestWithParam<const char*> {};
+
+// The plants where the reference-plant gains diverged (T02) or that are the family's slowest
+// valve (T09, 48 ms), longest dead times (T12 7.2 ms, T15 6.9 ms) and heaviest slow-valve limb
+// (T05). T06 (0.68 kg limb, 8 ms dead time) is excluded: no gain set found on the tuning
+// family keeps it within 3 deg (docs/controller.md).
+TEST_P(RobustDefaults, DefaultAstfcStaysWithinThreeDegreesFromTheStart) {
+    const std::vector<double> worst = worstErrorsOnTuningPlant(GetParam(), {});
+    ASSERT_EQ(worst.size(), 4u);
+    for (std::size_t i = 0; i < worst.size(); ++i) {
+        EXPECT_LE(worst[i], kDivergedErrorDeg) << GetParam() << ", tuning scenario " << i;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(HardTuningPlants, RobustDefaults,
+                         ::testing::Values("T02", "T05", "T09", "T12", "T15"));
+
+TEST(RobustDefaults, TheReferencePlantGainsDivergeWhereTheDefaultsDoNot) {
+    // What the test above guards against: the former defaults (tuned on the reference plant,
+    // ~3 deg of phase margin) leave 3 deg on T02 in every tuning scenario.
+    const std::vector<double> worst = worstErrorsOnTuningPlant("T02", referencePlantAstfcGains());
+    ASSERT_EQ(worst.size(), 4u);
+    for (double w : worst) {
+        EXPECT_GT(w, kDivergedErrorDeg);
+    }
+}
+
 // --- softcpm-cli evaluate -------------------------------------------------------------------
 
 struct CliResult {
@@ -251,8 +307,9 @@ TEST_F(Evaluate, EveryCaseHoldsWhatADirectRunGives) {
     EXPECT_EQ(c[QStringLiteral("plant")].toString(), QStringLiteral("heavy-12bit"));
     EXPECT_EQ(c[QStringLiteral("scenario")].toString(), QStringLiteral("a-sine"));
     EXPECT_EQ(c[QStringLiteral("controller")].toString(), QStringLiteral("ASTFC"));
-    const Scenario scenario = loadScenario(m_dir.filePath(QStringLiteral("scenarios/a-sine.json")),
-                                           write(QStringLiteral("plant.json"), kTinyPlantFile));
+    Scenario scenario = loadScenario(m_dir.filePath(QStringLiteral("scenarios/a-sine.json")),
+                                     write(QStringLiteral("plant.json"), kTinyPlantFile));
+    scenario.bumplessStart = true;  // every evaluated case starts as a session does
     const RunResult direct = runScenario(scenario);
     const QJsonObject after = c[QStringLiteral("after_learning")].toObject();
     EXPECT_EQ(after[QStringLiteral("rms_error_deg")].toDouble(), direct.metrics.whole.rmsErrorDeg);
@@ -402,6 +459,71 @@ TEST_F(Evaluate, GainsFileAppliesPerControllerType) {
             .toDouble();
     };
     EXPECT_NE(firstRms(QStringLiteral("plain")), firstRms(QStringLiteral("soft")));
+}
+
+TEST_F(Evaluate, CommissionIdentifiesAndTunesEachPlant) {
+    const CliResult r = evaluate({QStringLiteral("--controllers"), QStringLiteral("ASTFC,PID"),
+                                  QStringLiteral("--commission")},
+                                 out(QStringLiteral("commissioned")));
+    ASSERT_EQ(r.exitCode, 0) << r.output.toStdString();
+    const QJsonObject json = readJson(out(QStringLiteral("commissioned/evaluation.json")));
+    const QJsonArray plants = json[QStringLiteral("commissioning")].toArray();
+    ASSERT_EQ(plants.size(), 2);
+    for (const QJsonValue& v : plants) {
+        const QJsonObject c = v.toObject();
+        EXPECT_TRUE(c[QStringLiteral("identified")].toBool())
+            << c[QStringLiteral("message")].toString().toStdString();
+        const QJsonObject b = c[QStringLiteral("b_deg_per_s2_per_bar")].toObject();
+        const double identified = b[QStringLiteral("identified")].toDouble();
+        EXPECT_NEAR(identified, b[QStringLiteral("true")].toDouble(),
+                    0.15 * b[QStringLiteral("true")].toDouble());
+        const QJsonObject astfc =
+            c[QStringLiteral("tuned")].toObject()[QStringLiteral("ASTFC")].toObject();
+        EXPECT_GE(astfc[QStringLiteral("phase_margin_deg")].toDouble(), 35.0);
+        // The tuned ASTFC runs on the identified b.
+        EXPECT_EQ(astfc[QStringLiteral("parameters")]
+                      .toObject()[QStringLiteral("nominal_gain_deg_per_s2_per_bar")]
+                      .toDouble(),
+                  identified);
+    }
+    // The cases ran the tuned gains: they differ from the defaults' cases.
+    ASSERT_EQ(evaluate({QStringLiteral("--controllers"), QStringLiteral("ASTFC,PID")},
+                       out(QStringLiteral("defaults")))
+                  .exitCode,
+              0);
+    const QJsonArray tuned = json[QStringLiteral("cases")].toArray();
+    const QJsonArray plain =
+        readJson(out(QStringLiteral("defaults/evaluation.json")))[QStringLiteral("cases")]
+            .toArray();
+    ASSERT_EQ(tuned.size(), plain.size());
+    for (int i = 0; i < tuned.size(); ++i) {
+        EXPECT_NE(tuned[i]
+                      .toObject()[QStringLiteral("after_learning")]
+                      .toObject()[QStringLiteral("rms_error_deg")]
+                      .toDouble(),
+                  plain[i]
+                      .toObject()[QStringLiteral("after_learning")]
+                      .toObject()[QStringLiteral("rms_error_deg")]
+                      .toDouble())
+            << "case " << i;
+    }
+    QFile md(out(QStringLiteral("commissioned/evaluation.md")));
+    ASSERT_TRUE(md.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(QString::fromUtf8(md.readAll())
+                    .contains(QStringLiteral("## Commissioning (identification and tuning")));
+    // --gains and --commission exclude each other; margins need --commission.
+    const QString gains =
+        write(QStringLiteral("g.json"), R"({"PID": {"parameters": {"kp_bar_per_deg": 0.02}}})");
+    expectRefused({QStringLiteral("--plants"), m_family, QStringLiteral("--scenarios"), m_scenarios,
+                   QStringLiteral("--commission"), QStringLiteral("--gains"), gains},
+                  {"--gains and --commission exclude each other"});
+    expectRefused({QStringLiteral("--plants"), m_family, QStringLiteral("--scenarios"), m_scenarios,
+                   QStringLiteral("--phase-margin"), QStringLiteral("40")},
+                  {"--phase-margin: only with --commission"});
+    expectRefused(
+        {QStringLiteral("--plants"), m_family, QStringLiteral("--scenarios"), m_scenarios,
+         QStringLiteral("--commission"), QStringLiteral("--phase-margin"), QStringLiteral("5")},
+        {"--phase-margin: must be a number between 10 and 80"});
 }
 
 }  // namespace
