@@ -30,9 +30,9 @@ ParameterTable<AstfcParams> makeTable() {
           "phi: width of the boundary layer that replaces sgn(s) by sat(s/phi) to avoid chattering",
           "eta/phi = 40 rad/s keeps the loop inside the valve bandwidth (paper: 0.05)"},
          &P::boundaryLayerDegPerS},
-        {{"nominal_gain_deg_per_s2_per_bar", "deg/s^2/bar", 5000.0, 1.0, 1.0e6,
+        {{"nominal_gain_deg_per_s2_per_bar", "deg/s^2/bar", 4000.0, 1.0, 1.0e6,
           "b_m: nominal gain from control pressure to joint acceleration",
-          "conservative nominal: 1.5x the reference plant's 3327 (docs/plant.md), chosen on the "
+          "conservative nominal: 1.2x the reference plant's 3327 (docs/plant.md), chosen on the "
           "tuning family (docs/controller.md); paper: 18000 in its own units; identification "
           "gives the machine's own"},
          &P::nominalGainDegPerS2PerBar},
