@@ -59,7 +59,7 @@ ParameterTable<AstfcParams> makeTable() {
         {{"fuzzy_input_scale_s_per_deg", "s/deg", 0.1, 1.0e-4, 100.0,
           "scales s onto the fuzzy universe [-3, 3]", "|s| = 30 deg/s reaches the outer sets"},
          &P::fuzzyInputScaleSPerDeg},
-        {{"fuzzy_gain_per_s2", "1/s^2", 10.0, 0.0, 1.0e5,
+        {{"fuzzy_gain_per_s2", "1/s^2", 15.0, 0.0, 1.0e5,
           "gamma: adaptation gain of the fuzzy consequents, C' = gamma*s*xi - kappa*|s|*C",
           "grid search on the tuning family: larger values raise the loop gain until it "
           "limit-cycles (paper: not given)"},

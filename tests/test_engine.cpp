@@ -462,7 +462,8 @@ TEST(ControlEngine, APatientResistingTheMotionMakesItReverse) {
                 reversedAt = e.timeS;
                 EXPECT_LT(e.value, -c.reverseOnLoadThresholdNm);  // the estimate, N*m
             }
-            EXPECT_NE(e.kind, EventKind::Fault) << faultKindName(e.fault);
+            EXPECT_NE(e.kind, EventKind::Fault) << faultKindName(e.fault) << " at " << e.timeS
+                                                << " s, value " << e.value << ", limit " << e.limit;
         }
     }
     EXPECT_GT(reversedAt, 6.0);
