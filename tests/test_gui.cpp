@@ -211,7 +211,17 @@ private slots:
         host().advance(0.1);
         QCOMPARE(host().state(), SessionState::Paused);
         QVERIFY(pause->text().contains(QStringLiteral("Resume")));
-        // Paused holds the reference: it does not move over a second.
+        // Paused brakes the reference to rest (how long depends on the speed at the click,
+        // which the GUI's wall-clock refresh makes vary), then holds it: no move over a second.
+        for (int i = 0; i < 50; ++i) {
+            m_samples.clear();
+            host().advance(0.1);
+            if (!m_samples.empty() && m_samples.back().loop.referenceVelocityDegPerS == 0.0) {
+                break;
+            }
+        }
+        QVERIFY(!m_samples.empty());
+        QCOMPARE(m_samples.back().loop.referenceVelocityDegPerS, 0.0);
         m_samples.clear();
         host().advance(1.0);
         QVERIFY(!m_samples.empty());
