@@ -12,6 +12,7 @@
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 #include <cmath>
 #include <numbers>
@@ -245,6 +246,36 @@ private slots:
                      "Aborted at 51.2 s of session time: pressure not following its command "
                      "(leak or stuck valve). Measured 0.930 bar, limit 0.500 bar.")),
                  qPrintable(first.left(1200)));
+    }
+
+    /// With the German translation installed, as the GUI installs it, the report is German:
+    /// its strings are looked up in the context lupdate filed them under ("SessionReport";
+    /// before, lupdate read the free tr() as "softcpm" and the report stayed English).
+    void reportIsInTheGuisLanguage() {
+        QTranslator german;
+        QVERIFY(german.load(QStringLiteral(":/i18n/softcpm_de.qm")));
+        QCoreApplication::installTranslator(&german);
+        const QString path = m_dir.filePath(QStringLiteral("german.pdf"));
+        QString error;
+        const bool rendered = renderSessionReportPdf(
+            sessionData(15, 95.5, SessionStatus::Completed, {}), path, &error);
+        QCoreApplication::removeTranslator(&german);
+        QVERIFY2(rendered, qPrintable(error));
+        const int pages = pageCount(path);
+        QVERIFY(pages >= 2);
+        const QString first = pageText(path, 1).simplified();
+        QVERIFY2(first.contains(QStringLiteral("SoftCPM-Sitzungsbericht")), qPrintable(first));
+        QVERIFY2(first.contains(QStringLiteral("Seite 1 von %1").arg(pages)), qPrintable(first));
+        QVERIFY(first.contains(QStringLiteral("Wie geplant abgeschlossen.")));
+        QVERIFY2(first.contains(QStringLiteral("Folgefehler (RMS) 0.41 °")), qPrintable(first));
+        QVERIFY(first.contains(QStringLiteral("Erreichter Bewegungsumfang 44.8 °")));
+        QVERIFY(!first.contains(QStringLiteral("Tracking error")));
+        QVERIFY(!first.contains(QStringLiteral("Page 1")));
+        // The translator removed, the next report is English again.
+        const QString english = m_dir.filePath(QStringLiteral("english.pdf"));
+        QVERIFY(renderSessionReportPdf(sessionData(15, 95.5, SessionStatus::Completed, {}), english,
+                                       &error));
+        QVERIFY(pageText(english, 1).contains(QStringLiteral("SoftCPM session report")));
     }
 };
 

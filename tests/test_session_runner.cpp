@@ -14,6 +14,7 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QTranslator>
 #include <memory>
 #include <optional>
 
@@ -274,6 +275,25 @@ TEST_F(SessionRunnerTest, ARecorderThatCannotStartClosesTheRecordAbortedWithTheC
 }
 
 // --- the one device-spec parser ---------------------------------------------------------------
+
+TEST(DeviceSpec, ItsMessagesFollowTheLanguage) {
+    // Every message from the one context lupdate files them under (a free tr() had put the
+    // forms message under "softcpm", so it stayed English in a German GUI).
+    ensureApplication();
+    QTranslator german;
+    ASSERT_TRUE(german.load(QStringLiteral(":/i18n/softcpm_de.qm")));
+    QCoreApplication::installTranslator(&german);
+    QString forms;
+    QString port;
+    const bool parsedForms = DeviceSpec::parse(QStringLiteral("bogus"), &forms).has_value();
+    const bool parsedPort = DeviceSpec::parse(QStringLiteral("modbus://h:0"), &port).has_value();
+    QCoreApplication::removeTranslator(&german);
+    EXPECT_FALSE(parsedForms);
+    EXPECT_FALSE(parsedPort);
+    EXPECT_TRUE(forms.startsWith(QString::fromUtf8("Gerät \"bogus\": verwenden Sie sim")))
+        << forms.toStdString();
+    EXPECT_TRUE(port.contains(QStringLiteral("zwischen 1 und 65535"))) << port.toStdString();
+}
 
 TEST(DeviceSpec, ReadsEveryFormIncludingIpv6Literals) {
     std::optional<DeviceSpec> d = DeviceSpec::parse(QStringLiteral("sim"));

@@ -102,6 +102,422 @@
         <source>session %1 does not exist</source>
         <translation>Sitzung %1 existiert nicht</translation>
     </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keine)</translation>
+    </message>
+    <message>
+        <source>SoftCPM session report</source>
+        <translation>SoftCPM-Sitzungsbericht</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>Seite %1</translation>
+    </message>
+    <message>
+        <source>Time in motion</source>
+        <translation>Zeit in Bewegung</translation>
+    </message>
+    <message>
+        <source>Cycles completed</source>
+        <translation>Abgeschlossene Zyklen</translation>
+    </message>
+    <message>
+        <source>Smallest angle</source>
+        <translation>Kleinster Winkel</translation>
+    </message>
+    <message>
+        <source>Largest angle</source>
+        <translation>Größter Winkel</translation>
+    </message>
+    <message>
+        <source>Range of motion reached</source>
+        <translation>Erreichter Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Tracking error (RMS)</source>
+        <translation>Folgefehler (RMS)</translation>
+    </message>
+    <message>
+        <source>Largest tracking error</source>
+        <translation>Größter Folgefehler</translation>
+    </message>
+    <message>
+        <source>Peak load torque</source>
+        <translation>Spitzen-Lastmoment</translation>
+    </message>
+    <message>
+        <source>Mean load torque (absolute)</source>
+        <translation>Mittleres Lastmoment (Betrag)</translation>
+    </message>
+    <message>
+        <source>Reversals on load</source>
+        <translation>Umkehrungen bei Last</translation>
+    </message>
+    <message>
+        <source>Patient stops</source>
+        <translation>Patienten-Stopps</translation>
+    </message>
+    <message>
+        <source>Faults</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>Samples (1 kHz)</source>
+        <translation>Messwerte (1 kHz)</translation>
+    </message>
+    <message>
+        <source>Final state</source>
+        <translation>Endzustand</translation>
+    </message>
+    <message>
+        <source>This session had no therapy plan.</source>
+        <translation>Diese Sitzung hatte keinen Therapieplan.</translation>
+    </message>
+    <message>
+        <source>range %1 to %2, %3</source>
+        <translation>Bereich %1 bis %2, %3</translation>
+    </message>
+    <message>
+        <source>Plan step %1 of %2: %3.</source>
+        <translation>Planschritt %1 von %2: %3.</translation>
+    </message>
+    <message>
+        <source>The first session of the plan (its start settings).</source>
+        <translation>Die erste Sitzung des Plans (seine Starteinstellungen).</translation>
+    </message>
+    <message>
+        <source>Widened from the range session %1 reached.</source>
+        <translation>Erweitert ab dem Bereich, den Sitzung %1 erreicht hat.</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s goal, reached before.</source>
+        <translation>Das Ziel des Plans, schon zuvor erreicht.</translation>
+    </message>
+    <message>
+        <source>reverse on load</source>
+        <translation>Umkehr bei Last</translation>
+    </message>
+    <message>
+        <source>a patient stop</source>
+        <translation>ein Patientenstopp</translation>
+    </message>
+    <message>
+        <source>it did not complete</source>
+        <translation>sie wurde nicht abgeschlossen</translation>
+    </message>
+    <message>
+        <source>Held at the settings of session %1 (%2).</source>
+        <translation>Auf den Einstellungen von Sitzung %1 gehalten (%2).</translation>
+    </message>
+    <message>
+        <source>The therapist changed the proposal: the session ran %1.</source>
+        <translation>Die Therapeutin/der Therapeut hat den Vorschlag geändert: die Sitzung lief mit %1.</translation>
+    </message>
+    <message>
+        <source>The therapist accepted the proposal.</source>
+        <translation>Die Therapeutin/der Therapeut hat den Vorschlag übernommen.</translation>
+    </message>
+    <message>
+        <source>Completed as planned.</source>
+        <translation>Wie geplant abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>Stopped before the plan was completed.</source>
+        <translation>Vor dem Ende des Plans gestoppt.</translation>
+    </message>
+    <message>
+        <source>Interrupted: the program ended while the session was recorded; the record ends with the last samples saved.</source>
+        <translation>Unterbrochen: Das Programm endete während der Aufzeichnung; die Aufzeichnung endet mit den zuletzt gespeicherten Messwerten.</translation>
+    </message>
+    <message>
+        <source>Still running when this report was written.</source>
+        <translation>Lief noch, als dieser Bericht erstellt wurde.</translation>
+    </message>
+    <message>
+        <source>Aborted at %1 s of session time: %2.</source>
+        <translation>Abgebrochen bei %1 s Sitzungszeit: %2.</translation>
+    </message>
+    <message>
+        <source>Measured %1, limit %2.</source>
+        <translation>Gemessen %1, Grenzwert %2.</translation>
+    </message>
+    <message>
+        <source>Measured %1.</source>
+        <translation>Gemessen %1.</translation>
+    </message>
+    <message>
+        <source>The machine went to the safe state.</source>
+        <translation>Die Maschine ging in den sicheren Zustand.</translation>
+    </message>
+    <message>
+        <source>Aborted: the machine went to the safe state (no fault event recorded).</source>
+        <translation>Abgebrochen: Die Maschine ging in den sicheren Zustand (kein Fehlerereignis aufgezeichnet).</translation>
+    </message>
+    <message>
+        <source>Patient %1: %2</source>
+        <translation>Patient %1: %2</translation>
+    </message>
+    <message>
+        <source>No patient (simulation training)</source>
+        <translation>Kein Patient (Simulationstraining)</translation>
+    </message>
+    <message>
+        <source>Session %1, %2</source>
+        <translation>Sitzung %1, %2</translation>
+    </message>
+    <message>
+        <source>Session %1, %2, started %3</source>
+        <translation>Sitzung %1, %2, begonnen %3</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source> (SIMULATION)</source>
+        <translation> (SIMULATION)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Started (wall clock)</source>
+        <translation>Beginn (Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>Ended (wall clock)</source>
+        <translation>Ende (Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>Session time (simulated)</source>
+        <translation>Sitzungszeit (simuliert)</translation>
+    </message>
+    <message>
+        <source>Wall-clock time</source>
+        <translation>Verstrichene Uhrzeit</translation>
+    </message>
+    <message>
+        <source>Duration (wall clock)</source>
+        <translation>Dauer (Uhrzeit)</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Messwerte</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Gerät</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>Station</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <source>Program version</source>
+        <translation>Programmversion</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Record number</source>
+        <translation>Aktennummer</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>Geburtsdatum</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>Gelenk</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Seite</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>Notizen: %1</translation>
+    </message>
+    <message>
+        <source>No patient: a simulation training session.</source>
+        <translation>Kein Patient: eine Trainingssitzung in der Simulation.</translation>
+    </message>
+    <message>
+        <source>Prescription</source>
+        <translation>Verordnung</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 bis %2</translation>
+    </message>
+    <message>
+        <source>Maximum speed</source>
+        <translation>Höchstgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Session time</source>
+        <translation>Sitzungsdauer</translation>
+    </message>
+    <message>
+        <source>Valid from</source>
+        <translation>Gültig ab</translation>
+    </message>
+    <message>
+        <source>No prescription on record; the session&apos;s limits: %1 to %2, at most %3.</source>
+        <translation>Keine Verordnung gespeichert; Grenzen der Sitzung: %1 bis %2, höchstens %3.</translation>
+    </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>Therapieplan</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Ergebnisse</translation>
+    </message>
+    <message>
+        <source>CPM settings</source>
+        <translation>CPM-Einstellungen</translation>
+    </message>
+    <message>
+        <source>Controller %1%2</source>
+        <translation>Regler %1%2</translation>
+    </message>
+    <message>
+        <source> (gain set &quot;%1&quot;)</source>
+        <translation> (Verstärkungssatz &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>Tracking and pressures</source>
+        <translation>Folgeverhalten und Drücke</translation>
+    </message>
+    <message>
+        <source>session time, simulated (s)</source>
+        <translation>Sitzungszeit, simuliert (s)</translation>
+    </message>
+    <message>
+        <source>session time (s)</source>
+        <translation>Sitzungszeit (s)</translation>
+    </message>
+    <message>
+        <source>Angle and reference</source>
+        <translation>Winkel und Sollwert</translation>
+    </message>
+    <message>
+        <source>angle (°)</source>
+        <translation>Winkel (°)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <source>measured angle</source>
+        <translation>gemessener Winkel</translation>
+    </message>
+    <message>
+        <source>Tracking error</source>
+        <translation>Folgefehler</translation>
+    </message>
+    <message>
+        <source>error (°)</source>
+        <translation>Fehler (°)</translation>
+    </message>
+    <message>
+        <source>angle - reference</source>
+        <translation>Winkel - Sollwert</translation>
+    </message>
+    <message>
+        <source>Muscle pressures</source>
+        <translation>Muskeldrücke</translation>
+    </message>
+    <message>
+        <source>pressure (bar)</source>
+        <translation>Druck (bar)</translation>
+    </message>
+    <message>
+        <source>muscle A</source>
+        <translation>Muskel A</translation>
+    </message>
+    <message>
+        <source>muscle B</source>
+        <translation>Muskel B</translation>
+    </message>
+    <message>
+        <source>Events (%1)</source>
+        <translation>Ereignisse (%1)</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start, simulated (faster than the wall clock).</source>
+        <translation>Zeiten sind Sitzungszeit ab dem Start, simuliert (schneller als die Uhr).</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start.</source>
+        <translation>Zeiten sind Sitzungszeit ab dem Start.</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>Ereignis</translation>
+    </message>
+    <message>
+        <source>cause</source>
+        <translation>Ursache</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <source>ch.</source>
+        <translation>Kan.</translation>
+    </message>
+    <message>
+        <source>detail</source>
+        <translation>Detail</translation>
+    </message>
+    <message>
+        <source>SoftCPM session %1</source>
+        <translation>SoftCPM-Sitzung %1</translation>
+    </message>
+    <message>
+        <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
+        <translation>der PDF-Bericht benötigt eine QApplication (Qwt-Diagramme sind Widgets)</translation>
+    </message>
+    <message>
+        <source>%1: the PDF cannot be started</source>
+        <translation>%1: das PDF kann nicht begonnen werden</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -219,417 +635,6 @@
     <message>
         <source>Updating the records database: %1</source>
         <translation>Die Datenbank der Aufzeichnungen wird aktualisiert: %1</translation>
-    </message>
-</context>
-<context>
-    <name>softcpm</name>
-    <message>
-        <source>Record number</source>
-        <translation>Aktennummer</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Name</translation>
-    </message>
-    <message>
-        <source>Maximum speed</source>
-        <translation>Höchstgeschwindigkeit</translation>
-    </message>
-    <message>
-        <source>Session time</source>
-        <translation>Sitzungsdauer</translation>
-    </message>
-    <message>
-        <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
-        <translation>der PDF-Bericht benötigt eine QApplication (Qwt-Diagramme sind Widgets)</translation>
-    </message>
-    <message>
-        <source>SoftCPM session %1</source>
-        <translation>SoftCPM-Sitzung %1</translation>
-    </message>
-    <message>
-        <source>%1: the PDF cannot be started</source>
-        <translation>%1: das PDF kann nicht begonnen werden</translation>
-    </message>
-    <message>
-        <source>SoftCPM session report</source>
-        <translation>SoftCPM-Sitzungsbericht</translation>
-    </message>
-    <message>
-        <source>Session</source>
-        <translation>Sitzung</translation>
-    </message>
-    <message>
-        <source> (SIMULATION)</source>
-        <translation> (SIMULATION)</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Status</translation>
-    </message>
-    <message>
-        <source>Samples</source>
-        <translation>Messwerte</translation>
-    </message>
-    <message>
-        <source>Device</source>
-        <translation>Gerät</translation>
-    </message>
-    <message>
-        <source>Station</source>
-        <translation>Station</translation>
-    </message>
-    <message>
-        <source>Program version</source>
-        <translation>Programmversion</translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation>Patient</translation>
-    </message>
-    <message>
-        <source>Joint</source>
-        <translation>Gelenk</translation>
-    </message>
-    <message>
-        <source>Side</source>
-        <translation>Seite</translation>
-    </message>
-    <message>
-        <source>Notes: %1</source>
-        <translation>Notizen: %1</translation>
-    </message>
-    <message>
-        <source>No patient: a simulation training session.</source>
-        <translation>Kein Patient: eine Trainingssitzung in der Simulation.</translation>
-    </message>
-    <message>
-        <source>Prescription</source>
-        <translation>Verordnung</translation>
-    </message>
-    <message>
-        <source>Range</source>
-        <translation>Bewegungsumfang</translation>
-    </message>
-    <message>
-        <source>Valid from</source>
-        <translation>Gültig ab</translation>
-    </message>
-    <message>
-        <source>CPM settings</source>
-        <translation>CPM-Einstellungen</translation>
-    </message>
-    <message>
-        <source>Controller %1%2</source>
-        <translation>Regler %1%2</translation>
-    </message>
-    <message>
-        <source> (gain set &quot;%1&quot;)</source>
-        <translation> (Verstärkungssatz &quot;%1&quot;)</translation>
-    </message>
-    <message>
-        <source>Tracking and pressures</source>
-        <translation>Folgeverhalten und Drücke</translation>
-    </message>
-    <message>
-        <source>Angle and reference</source>
-        <translation>Winkel und Sollwert</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <source>measured angle</source>
-        <translation>gemessener Winkel</translation>
-    </message>
-    <message>
-        <source>Tracking error</source>
-        <translation>Folgefehler</translation>
-    </message>
-    <message>
-        <source>angle - reference</source>
-        <translation>Winkel - Sollwert</translation>
-    </message>
-    <message>
-        <source>Muscle pressures</source>
-        <translation>Muskeldrücke</translation>
-    </message>
-    <message>
-        <source>pressure (bar)</source>
-        <translation>Druck (bar)</translation>
-    </message>
-    <message>
-        <source>muscle A</source>
-        <translation>Muskel A</translation>
-    </message>
-    <message>
-        <source>muscle B</source>
-        <translation>Muskel B</translation>
-    </message>
-    <message>
-        <source>Events (%1)</source>
-        <translation>Ereignisse (%1)</translation>
-    </message>
-    <message>
-        <source>event</source>
-        <translation>Ereignis</translation>
-    </message>
-    <message>
-        <source>cause</source>
-        <translation>Ursache</translation>
-    </message>
-    <message>
-        <source>state</source>
-        <translation>Zustand</translation>
-    </message>
-    <message>
-        <source>value</source>
-        <translation>Wert</translation>
-    </message>
-    <message>
-        <source>limit</source>
-        <translation>Grenze</translation>
-    </message>
-    <message>
-        <source>detail</source>
-        <translation>Detail</translation>
-    </message>
-    <message>
-        <source>User</source>
-        <translation>Benutzer</translation>
-    </message>
-    <message>
-        <source>Time in motion</source>
-        <translation>Zeit in Bewegung</translation>
-    </message>
-    <message>
-        <source>Cycles completed</source>
-        <translation>Abgeschlossene Zyklen</translation>
-    </message>
-    <message>
-        <source>Smallest angle</source>
-        <translation>Kleinster Winkel</translation>
-    </message>
-    <message>
-        <source>Largest angle</source>
-        <translation>Größter Winkel</translation>
-    </message>
-    <message>
-        <source>Range of motion reached</source>
-        <translation>Erreichter Bewegungsumfang</translation>
-    </message>
-    <message>
-        <source>Tracking error (RMS)</source>
-        <translation>Folgefehler (RMS)</translation>
-    </message>
-    <message>
-        <source>Largest tracking error</source>
-        <translation>Größter Folgefehler</translation>
-    </message>
-    <message>
-        <source>Peak load torque</source>
-        <translation>Spitzen-Lastmoment</translation>
-    </message>
-    <message>
-        <source>Mean load torque (absolute)</source>
-        <translation>Mittleres Lastmoment (Betrag)</translation>
-    </message>
-    <message>
-        <source>Reversals on load</source>
-        <translation>Umkehrungen bei Last</translation>
-    </message>
-    <message>
-        <source>Patient stops</source>
-        <translation>Patienten-Stopps</translation>
-    </message>
-    <message>
-        <source>Faults</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
-        <source>Samples (1 kHz)</source>
-        <translation>Messwerte (1 kHz)</translation>
-    </message>
-    <message>
-        <source>Final state</source>
-        <translation>Endzustand</translation>
-    </message>
-    <message>
-        <source>Completed as planned.</source>
-        <translation>Wie geplant abgeschlossen.</translation>
-    </message>
-    <message>
-        <source>Stopped before the plan was completed.</source>
-        <translation>Vor dem Ende des Plans gestoppt.</translation>
-    </message>
-    <message>
-        <source>Interrupted: the program ended while the session was recorded; the record ends with the last samples saved.</source>
-        <translation>Unterbrochen: Das Programm endete während der Aufzeichnung; die Aufzeichnung endet mit den zuletzt gespeicherten Messwerten.</translation>
-    </message>
-    <message>
-        <source>Still running when this report was written.</source>
-        <translation>Lief noch, als dieser Bericht erstellt wurde.</translation>
-    </message>
-    <message>
-        <source>Aborted at %1 s of session time: %2.</source>
-        <translation>Abgebrochen bei %1 s Sitzungszeit: %2.</translation>
-    </message>
-    <message>
-        <source>Measured %1, limit %2.</source>
-        <translation>Gemessen %1, Grenzwert %2.</translation>
-    </message>
-    <message>
-        <source>Measured %1.</source>
-        <translation>Gemessen %1.</translation>
-    </message>
-    <message>
-        <source>The machine went to the safe state.</source>
-        <translation>Die Maschine ging in den sicheren Zustand.</translation>
-    </message>
-    <message>
-        <source>Aborted: the machine went to the safe state (no fault event recorded).</source>
-        <translation>Abgebrochen: Die Maschine ging in den sicheren Zustand (kein Fehlerereignis aufgezeichnet).</translation>
-    </message>
-    <message>
-        <source>Patient %1: %2</source>
-        <translation>Patient %1: %2</translation>
-    </message>
-    <message>
-        <source>No patient (simulation training)</source>
-        <translation>Kein Patient (Simulationstraining)</translation>
-    </message>
-    <message>
-        <source>Session %1, %2</source>
-        <translation>Sitzung %1, %2</translation>
-    </message>
-    <message>
-        <source>Session %1, %2, started %3</source>
-        <translation>Sitzung %1, %2, begonnen %3</translation>
-    </message>
-    <message>
-        <source>Started (wall clock)</source>
-        <translation>Beginn (Uhrzeit)</translation>
-    </message>
-    <message>
-        <source>Ended (wall clock)</source>
-        <translation>Ende (Uhrzeit)</translation>
-    </message>
-    <message>
-        <source>Session time (simulated)</source>
-        <translation>Sitzungszeit (simuliert)</translation>
-    </message>
-    <message>
-        <source>Wall-clock time</source>
-        <translation>Verstrichene Uhrzeit</translation>
-    </message>
-    <message>
-        <source>Duration (wall clock)</source>
-        <translation>Dauer (Uhrzeit)</translation>
-    </message>
-    <message>
-        <source>Date of birth</source>
-        <translation>Geburtsdatum</translation>
-    </message>
-    <message>
-        <source>%1 to %2</source>
-        <translation>%1 bis %2</translation>
-    </message>
-    <message>
-        <source>No prescription on record; the session&apos;s limits: %1 to %2, at most %3.</source>
-        <translation>Keine Verordnung gespeichert; Grenzen der Sitzung: %1 bis %2, höchstens %3.</translation>
-    </message>
-    <message>
-        <source>Results</source>
-        <translation>Ergebnisse</translation>
-    </message>
-    <message>
-        <source>session time, simulated (s)</source>
-        <translation>Sitzungszeit, simuliert (s)</translation>
-    </message>
-    <message>
-        <source>session time (s)</source>
-        <translation>Sitzungszeit (s)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>Winkel (°)</translation>
-    </message>
-    <message>
-        <source>error (°)</source>
-        <translation>Fehler (°)</translation>
-    </message>
-    <message>
-        <source>Times are session time from the start, simulated (faster than the wall clock).</source>
-        <translation>Zeiten sind Sitzungszeit ab dem Start, simuliert (schneller als die Uhr).</translation>
-    </message>
-    <message>
-        <source>Times are session time from the start.</source>
-        <translation>Zeiten sind Sitzungszeit ab dem Start.</translation>
-    </message>
-    <message>
-        <source>time</source>
-        <translation>Zeit</translation>
-    </message>
-    <message>
-        <source>ch.</source>
-        <translation>Kan.</translation>
-    </message>
-    <message>
-        <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
-        <translation>Gerät &quot;%1&quot;: verwenden Sie sim, sim-realtime, modbus://HOST:PORT (HOST ein Name, eine IPv4-Adresse oder eine IPv6-Adresse in Klammern wie [::1]; PORT 1 bis 65535) oder comedi:/dev/comediN.</translation>
-    </message>
-    <message>
-        <source>This session had no therapy plan.</source>
-        <translation>Diese Sitzung hatte keinen Therapieplan.</translation>
-    </message>
-    <message>
-        <source>range %1 to %2, %3</source>
-        <translation>Bereich %1 bis %2, %3</translation>
-    </message>
-    <message>
-        <source>Plan step %1 of %2: %3.</source>
-        <translation>Planschritt %1 von %2: %3.</translation>
-    </message>
-    <message>
-        <source>The first session of the plan (its start settings).</source>
-        <translation>Die erste Sitzung des Plans (seine Starteinstellungen).</translation>
-    </message>
-    <message>
-        <source>Widened from the range session %1 reached.</source>
-        <translation>Erweitert ab dem Bereich, den Sitzung %1 erreicht hat.</translation>
-    </message>
-    <message>
-        <source>The plan&apos;s goal, reached before.</source>
-        <translation>Das Ziel des Plans, schon zuvor erreicht.</translation>
-    </message>
-    <message>
-        <source>reverse on load</source>
-        <translation>Umkehr bei Last</translation>
-    </message>
-    <message>
-        <source>a patient stop</source>
-        <translation>ein Patientenstopp</translation>
-    </message>
-    <message>
-        <source>it did not complete</source>
-        <translation>sie wurde nicht abgeschlossen</translation>
-    </message>
-    <message>
-        <source>Held at the settings of session %1 (%2).</source>
-        <translation>Auf den Einstellungen von Sitzung %1 gehalten (%2).</translation>
-    </message>
-    <message>
-        <source>The therapist changed the proposal: the session ran %1.</source>
-        <translation>Die Therapeutin/der Therapeut hat den Vorschlag geändert: die Sitzung lief mit %1.</translation>
-    </message>
-    <message>
-        <source>The therapist accepted the proposal.</source>
-        <translation>Die Therapeutin/der Therapeut hat den Vorschlag übernommen.</translation>
-    </message>
-    <message>
-        <source>Therapy plan</source>
-        <translation>Therapieplan</translation>
     </message>
 </context>
 <context>
@@ -1377,6 +1382,10 @@
     <message>
         <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
         <translation>Gerät: Der Modbus-Port muss zwischen 1 und 65535 liegen (angegeben: %1).</translation>
+    </message>
+    <message>
+        <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
+        <translation>Gerät &quot;%1&quot;: verwenden Sie sim, sim-realtime, modbus://HOST:PORT (HOST ein Name, eine IPv4-Adresse oder eine IPv6-Adresse in Klammern wie [::1]; PORT 1 bis 65535) oder comedi:/dev/comediN.</translation>
     </message>
 </context>
 <context>
@@ -3919,25 +3928,6 @@ Trotzdem anwenden? Ihre Bestätigung wird im Audit-Protokoll festgehalten.</tran
     <message>
         <source>Replayed tracking error</source>
         <translation>Wiedergegebener Folgefehler</translation>
-    </message>
-</context>
-<context>
-    <name>softcpm::ReportLayout</name>
-    <message>
-        <source>(none)</source>
-        <translation>(keine)</translation>
-    </message>
-    <message>
-        <source>SoftCPM session report</source>
-        <translation>SoftCPM-Sitzungsbericht</translation>
-    </message>
-    <message>
-        <source>Page %1 of %2</source>
-        <translation>Seite %1 von %2</translation>
-    </message>
-    <message>
-        <source>Page %1</source>
-        <translation>Seite %1</translation>
     </message>
 </context>
 <context>

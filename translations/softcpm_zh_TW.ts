@@ -102,6 +102,422 @@
         <source>session %1 does not exist</source>
         <translation>療程 %1 不存在</translation>
     </message>
+    <message>
+        <source>(none)</source>
+        <translation>（無）</translation>
+    </message>
+    <message>
+        <source>SoftCPM session report</source>
+        <translation>SoftCPM 療程報告</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>第 %1 頁，共 %2 頁</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>第 %1 頁</translation>
+    </message>
+    <message>
+        <source>Time in motion</source>
+        <translation>運動時間</translation>
+    </message>
+    <message>
+        <source>Cycles completed</source>
+        <translation>完成的循環數</translation>
+    </message>
+    <message>
+        <source>Smallest angle</source>
+        <translation>最小角度</translation>
+    </message>
+    <message>
+        <source>Largest angle</source>
+        <translation>最大角度</translation>
+    </message>
+    <message>
+        <source>Range of motion reached</source>
+        <translation>達到的活動範圍</translation>
+    </message>
+    <message>
+        <source>Tracking error (RMS)</source>
+        <translation>追蹤誤差（均方根）</translation>
+    </message>
+    <message>
+        <source>Largest tracking error</source>
+        <translation>最大追蹤誤差</translation>
+    </message>
+    <message>
+        <source>Peak load torque</source>
+        <translation>峰值負載扭矩</translation>
+    </message>
+    <message>
+        <source>Mean load torque (absolute)</source>
+        <translation>平均負載扭矩（絕對值）</translation>
+    </message>
+    <message>
+        <source>Reversals on load</source>
+        <translation>負載反轉次數</translation>
+    </message>
+    <message>
+        <source>Patient stops</source>
+        <translation>病患停止次數</translation>
+    </message>
+    <message>
+        <source>Faults</source>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source>Samples (1 kHz)</source>
+        <translation>樣本（1 kHz）</translation>
+    </message>
+    <message>
+        <source>Final state</source>
+        <translation>最終狀態</translation>
+    </message>
+    <message>
+        <source>This session had no therapy plan.</source>
+        <translation>此療程沒有治療計畫。</translation>
+    </message>
+    <message>
+        <source>range %1 to %2, %3</source>
+        <translation>範圍 %1 至 %2，%3</translation>
+    </message>
+    <message>
+        <source>Plan step %1 of %2: %3.</source>
+        <translation>計畫步驟 %1／%2：%3。</translation>
+    </message>
+    <message>
+        <source>The first session of the plan (its start settings).</source>
+        <translation>計畫的第一次療程（其起始設定）。</translation>
+    </message>
+    <message>
+        <source>Widened from the range session %1 reached.</source>
+        <translation>由療程 %1 實際達到的範圍擴大。</translation>
+    </message>
+    <message>
+        <source>The plan&apos;s goal, reached before.</source>
+        <translation>計畫的目標，先前已達到。</translation>
+    </message>
+    <message>
+        <source>reverse on load</source>
+        <translation>受阻反轉</translation>
+    </message>
+    <message>
+        <source>a patient stop</source>
+        <translation>病患停止</translation>
+    </message>
+    <message>
+        <source>it did not complete</source>
+        <translation>未完成</translation>
+    </message>
+    <message>
+        <source>Held at the settings of session %1 (%2).</source>
+        <translation>維持療程 %1 的設定（%2）。</translation>
+    </message>
+    <message>
+        <source>The therapist changed the proposal: the session ran %1.</source>
+        <translation>治療師變更了建議：療程以 %1 執行。</translation>
+    </message>
+    <message>
+        <source>The therapist accepted the proposal.</source>
+        <translation>治療師接受了建議。</translation>
+    </message>
+    <message>
+        <source>Completed as planned.</source>
+        <translation>依計畫完成。</translation>
+    </message>
+    <message>
+        <source>Stopped before the plan was completed.</source>
+        <translation>在計畫完成前停止。</translation>
+    </message>
+    <message>
+        <source>Interrupted: the program ended while the session was recorded; the record ends with the last samples saved.</source>
+        <translation>中斷：程式在記錄療程時結束；紀錄止於最後儲存的樣本。</translation>
+    </message>
+    <message>
+        <source>Still running when this report was written.</source>
+        <translation>撰寫本報告時仍在進行中。</translation>
+    </message>
+    <message>
+        <source>Aborted at %1 s of session time: %2.</source>
+        <translation>於療程時間 %1 秒中止：%2。</translation>
+    </message>
+    <message>
+        <source>Measured %1, limit %2.</source>
+        <translation>量測值 %1，限制 %2。</translation>
+    </message>
+    <message>
+        <source>Measured %1.</source>
+        <translation>量測值 %1。</translation>
+    </message>
+    <message>
+        <source>The machine went to the safe state.</source>
+        <translation>機器已進入安全狀態。</translation>
+    </message>
+    <message>
+        <source>Aborted: the machine went to the safe state (no fault event recorded).</source>
+        <translation>已中止：機器已進入安全狀態（未記錄故障事件）。</translation>
+    </message>
+    <message>
+        <source>Patient %1: %2</source>
+        <translation>病患 %1：%2</translation>
+    </message>
+    <message>
+        <source>No patient (simulation training)</source>
+        <translation>無病患（模擬訓練）</translation>
+    </message>
+    <message>
+        <source>Session %1, %2</source>
+        <translation>療程 %1，%2</translation>
+    </message>
+    <message>
+        <source>Session %1, %2, started %3</source>
+        <translation>療程 %1，%2，開始於 %3</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>療程</translation>
+    </message>
+    <message>
+        <source> (SIMULATION)</source>
+        <translation>（模擬）</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>狀態</translation>
+    </message>
+    <message>
+        <source>Started (wall clock)</source>
+        <translation>開始（時鐘時間）</translation>
+    </message>
+    <message>
+        <source>Ended (wall clock)</source>
+        <translation>結束（時鐘時間）</translation>
+    </message>
+    <message>
+        <source>Session time (simulated)</source>
+        <translation>療程時間（模擬）</translation>
+    </message>
+    <message>
+        <source>Wall-clock time</source>
+        <translation>實際經過時間</translation>
+    </message>
+    <message>
+        <source>Duration (wall clock)</source>
+        <translation>持續時間（時鐘時間）</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>取樣數</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>工作站</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>使用者</translation>
+    </message>
+    <message>
+        <source>Program version</source>
+        <translation>程式版本</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>病患</translation>
+    </message>
+    <message>
+        <source>Record number</source>
+        <translation>病歷號碼</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>姓名</translation>
+    </message>
+    <message>
+        <source>Date of birth</source>
+        <translation>出生日期</translation>
+    </message>
+    <message>
+        <source>Joint</source>
+        <translation>關節</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>側別</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>備註：%1</translation>
+    </message>
+    <message>
+        <source>No patient: a simulation training session.</source>
+        <translation>無病患：模擬訓練療程。</translation>
+    </message>
+    <message>
+        <source>Prescription</source>
+        <translation>處方</translation>
+    </message>
+    <message>
+        <source>Range</source>
+        <translation>活動範圍</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <source>Maximum speed</source>
+        <translation>最高速度</translation>
+    </message>
+    <message>
+        <source>Session time</source>
+        <translation>療程時間</translation>
+    </message>
+    <message>
+        <source>Valid from</source>
+        <translation>生效日期</translation>
+    </message>
+    <message>
+        <source>No prescription on record; the session&apos;s limits: %1 to %2, at most %3.</source>
+        <translation>無處方紀錄；療程限制：%1 至 %2，最多 %3。</translation>
+    </message>
+    <message>
+        <source>Therapy plan</source>
+        <translation>治療計畫</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>CPM settings</source>
+        <translation>CPM 設定</translation>
+    </message>
+    <message>
+        <source>Controller %1%2</source>
+        <translation>控制器 %1%2</translation>
+    </message>
+    <message>
+        <source> (gain set &quot;%1&quot;)</source>
+        <translation>（增益組「%1」）</translation>
+    </message>
+    <message>
+        <source>Tracking and pressures</source>
+        <translation>追蹤與壓力</translation>
+    </message>
+    <message>
+        <source>session time, simulated (s)</source>
+        <translation>療程時間，模擬（秒）</translation>
+    </message>
+    <message>
+        <source>session time (s)</source>
+        <translation>療程時間（秒）</translation>
+    </message>
+    <message>
+        <source>Angle and reference</source>
+        <translation>角度與參考值</translation>
+    </message>
+    <message>
+        <source>angle (°)</source>
+        <translation>角度（°）</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>參考值</translation>
+    </message>
+    <message>
+        <source>measured angle</source>
+        <translation>量測角度</translation>
+    </message>
+    <message>
+        <source>Tracking error</source>
+        <translation>追蹤誤差</translation>
+    </message>
+    <message>
+        <source>error (°)</source>
+        <translation>誤差（°）</translation>
+    </message>
+    <message>
+        <source>angle - reference</source>
+        <translation>角度 - 參考值</translation>
+    </message>
+    <message>
+        <source>Muscle pressures</source>
+        <translation>肌肉壓力</translation>
+    </message>
+    <message>
+        <source>pressure (bar)</source>
+        <translation>壓力 (bar)</translation>
+    </message>
+    <message>
+        <source>muscle A</source>
+        <translation>肌肉 A</translation>
+    </message>
+    <message>
+        <source>muscle B</source>
+        <translation>肌肉 B</translation>
+    </message>
+    <message>
+        <source>Events (%1)</source>
+        <translation>事件 (%1)</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start, simulated (faster than the wall clock).</source>
+        <translation>時間為自開始起的療程時間，模擬（比時鐘快）。</translation>
+    </message>
+    <message>
+        <source>Times are session time from the start.</source>
+        <translation>時間為自開始起的療程時間。</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>時間</translation>
+    </message>
+    <message>
+        <source>event</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <source>cause</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <translation>狀態</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>數值</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>ch.</source>
+        <translation>通道</translation>
+    </message>
+    <message>
+        <source>detail</source>
+        <translation>詳細資訊</translation>
+    </message>
+    <message>
+        <source>SoftCPM session %1</source>
+        <translation>SoftCPM 療程 %1</translation>
+    </message>
+    <message>
+        <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
+        <translation>PDF 報告需要 QApplication（Qwt 圖表為 widget）</translation>
+    </message>
+    <message>
+        <source>%1: the PDF cannot be started</source>
+        <translation>%1：無法開始產生 PDF</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -218,417 +634,6 @@
     <message>
         <source>Updating the records database: %1</source>
         <translation>正在更新紀錄資料庫：%1</translation>
-    </message>
-</context>
-<context>
-    <name>softcpm</name>
-    <message>
-        <source>Record number</source>
-        <translation>病歷號碼</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>姓名</translation>
-    </message>
-    <message>
-        <source>Maximum speed</source>
-        <translation>最高速度</translation>
-    </message>
-    <message>
-        <source>Session time</source>
-        <translation>療程時間</translation>
-    </message>
-    <message>
-        <source>the PDF report needs a QApplication (Qwt plots are widgets)</source>
-        <translation>PDF 報告需要 QApplication（Qwt 圖表為 widget）</translation>
-    </message>
-    <message>
-        <source>SoftCPM session %1</source>
-        <translation>SoftCPM 療程 %1</translation>
-    </message>
-    <message>
-        <source>%1: the PDF cannot be started</source>
-        <translation>%1：無法開始產生 PDF</translation>
-    </message>
-    <message>
-        <source>SoftCPM session report</source>
-        <translation>SoftCPM 療程報告</translation>
-    </message>
-    <message>
-        <source>Session</source>
-        <translation>療程</translation>
-    </message>
-    <message>
-        <source> (SIMULATION)</source>
-        <translation>（模擬）</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>狀態</translation>
-    </message>
-    <message>
-        <source>Samples</source>
-        <translation>取樣數</translation>
-    </message>
-    <message>
-        <source>Device</source>
-        <translation>裝置</translation>
-    </message>
-    <message>
-        <source>Station</source>
-        <translation>工作站</translation>
-    </message>
-    <message>
-        <source>Program version</source>
-        <translation>程式版本</translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation>病患</translation>
-    </message>
-    <message>
-        <source>Joint</source>
-        <translation>關節</translation>
-    </message>
-    <message>
-        <source>Side</source>
-        <translation>側別</translation>
-    </message>
-    <message>
-        <source>Notes: %1</source>
-        <translation>備註：%1</translation>
-    </message>
-    <message>
-        <source>No patient: a simulation training session.</source>
-        <translation>無病患：模擬訓練療程。</translation>
-    </message>
-    <message>
-        <source>Prescription</source>
-        <translation>處方</translation>
-    </message>
-    <message>
-        <source>Range</source>
-        <translation>活動範圍</translation>
-    </message>
-    <message>
-        <source>Valid from</source>
-        <translation>生效日期</translation>
-    </message>
-    <message>
-        <source>CPM settings</source>
-        <translation>CPM 設定</translation>
-    </message>
-    <message>
-        <source>Controller %1%2</source>
-        <translation>控制器 %1%2</translation>
-    </message>
-    <message>
-        <source> (gain set &quot;%1&quot;)</source>
-        <translation>（增益組「%1」）</translation>
-    </message>
-    <message>
-        <source>Tracking and pressures</source>
-        <translation>追蹤與壓力</translation>
-    </message>
-    <message>
-        <source>Angle and reference</source>
-        <translation>角度與參考值</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>參考值</translation>
-    </message>
-    <message>
-        <source>measured angle</source>
-        <translation>量測角度</translation>
-    </message>
-    <message>
-        <source>Tracking error</source>
-        <translation>追蹤誤差</translation>
-    </message>
-    <message>
-        <source>angle - reference</source>
-        <translation>角度 - 參考值</translation>
-    </message>
-    <message>
-        <source>Muscle pressures</source>
-        <translation>肌肉壓力</translation>
-    </message>
-    <message>
-        <source>pressure (bar)</source>
-        <translation>壓力 (bar)</translation>
-    </message>
-    <message>
-        <source>muscle A</source>
-        <translation>肌肉 A</translation>
-    </message>
-    <message>
-        <source>muscle B</source>
-        <translation>肌肉 B</translation>
-    </message>
-    <message>
-        <source>Events (%1)</source>
-        <translation>事件 (%1)</translation>
-    </message>
-    <message>
-        <source>event</source>
-        <translation>事件</translation>
-    </message>
-    <message>
-        <source>cause</source>
-        <translation>原因</translation>
-    </message>
-    <message>
-        <source>state</source>
-        <translation>狀態</translation>
-    </message>
-    <message>
-        <source>value</source>
-        <translation>數值</translation>
-    </message>
-    <message>
-        <source>limit</source>
-        <translation>限值</translation>
-    </message>
-    <message>
-        <source>detail</source>
-        <translation>詳細資訊</translation>
-    </message>
-    <message>
-        <source>User</source>
-        <translation>使用者</translation>
-    </message>
-    <message>
-        <source>Time in motion</source>
-        <translation>運動時間</translation>
-    </message>
-    <message>
-        <source>Cycles completed</source>
-        <translation>完成的循環數</translation>
-    </message>
-    <message>
-        <source>Smallest angle</source>
-        <translation>最小角度</translation>
-    </message>
-    <message>
-        <source>Largest angle</source>
-        <translation>最大角度</translation>
-    </message>
-    <message>
-        <source>Range of motion reached</source>
-        <translation>達到的活動範圍</translation>
-    </message>
-    <message>
-        <source>Tracking error (RMS)</source>
-        <translation>追蹤誤差（均方根）</translation>
-    </message>
-    <message>
-        <source>Largest tracking error</source>
-        <translation>最大追蹤誤差</translation>
-    </message>
-    <message>
-        <source>Peak load torque</source>
-        <translation>峰值負載扭矩</translation>
-    </message>
-    <message>
-        <source>Mean load torque (absolute)</source>
-        <translation>平均負載扭矩（絕對值）</translation>
-    </message>
-    <message>
-        <source>Reversals on load</source>
-        <translation>負載反轉次數</translation>
-    </message>
-    <message>
-        <source>Patient stops</source>
-        <translation>病患停止次數</translation>
-    </message>
-    <message>
-        <source>Faults</source>
-        <translation>故障</translation>
-    </message>
-    <message>
-        <source>Samples (1 kHz)</source>
-        <translation>樣本（1 kHz）</translation>
-    </message>
-    <message>
-        <source>Final state</source>
-        <translation>最終狀態</translation>
-    </message>
-    <message>
-        <source>Completed as planned.</source>
-        <translation>依計畫完成。</translation>
-    </message>
-    <message>
-        <source>Stopped before the plan was completed.</source>
-        <translation>在計畫完成前停止。</translation>
-    </message>
-    <message>
-        <source>Interrupted: the program ended while the session was recorded; the record ends with the last samples saved.</source>
-        <translation>中斷：程式在記錄療程時結束；紀錄止於最後儲存的樣本。</translation>
-    </message>
-    <message>
-        <source>Still running when this report was written.</source>
-        <translation>撰寫本報告時仍在進行中。</translation>
-    </message>
-    <message>
-        <source>Aborted at %1 s of session time: %2.</source>
-        <translation>於療程時間 %1 秒中止：%2。</translation>
-    </message>
-    <message>
-        <source>Measured %1, limit %2.</source>
-        <translation>量測值 %1，限制 %2。</translation>
-    </message>
-    <message>
-        <source>Measured %1.</source>
-        <translation>量測值 %1。</translation>
-    </message>
-    <message>
-        <source>The machine went to the safe state.</source>
-        <translation>機器已進入安全狀態。</translation>
-    </message>
-    <message>
-        <source>Aborted: the machine went to the safe state (no fault event recorded).</source>
-        <translation>已中止：機器已進入安全狀態（未記錄故障事件）。</translation>
-    </message>
-    <message>
-        <source>Patient %1: %2</source>
-        <translation>病患 %1：%2</translation>
-    </message>
-    <message>
-        <source>No patient (simulation training)</source>
-        <translation>無病患（模擬訓練）</translation>
-    </message>
-    <message>
-        <source>Session %1, %2</source>
-        <translation>療程 %1，%2</translation>
-    </message>
-    <message>
-        <source>Session %1, %2, started %3</source>
-        <translation>療程 %1，%2，開始於 %3</translation>
-    </message>
-    <message>
-        <source>Started (wall clock)</source>
-        <translation>開始（時鐘時間）</translation>
-    </message>
-    <message>
-        <source>Ended (wall clock)</source>
-        <translation>結束（時鐘時間）</translation>
-    </message>
-    <message>
-        <source>Session time (simulated)</source>
-        <translation>療程時間（模擬）</translation>
-    </message>
-    <message>
-        <source>Wall-clock time</source>
-        <translation>實際經過時間</translation>
-    </message>
-    <message>
-        <source>Duration (wall clock)</source>
-        <translation>持續時間（時鐘時間）</translation>
-    </message>
-    <message>
-        <source>Date of birth</source>
-        <translation>出生日期</translation>
-    </message>
-    <message>
-        <source>%1 to %2</source>
-        <translation>%1 至 %2</translation>
-    </message>
-    <message>
-        <source>No prescription on record; the session&apos;s limits: %1 to %2, at most %3.</source>
-        <translation>無處方紀錄；療程限制：%1 至 %2，最多 %3。</translation>
-    </message>
-    <message>
-        <source>Results</source>
-        <translation>結果</translation>
-    </message>
-    <message>
-        <source>session time, simulated (s)</source>
-        <translation>療程時間，模擬（秒）</translation>
-    </message>
-    <message>
-        <source>session time (s)</source>
-        <translation>療程時間（秒）</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>角度（°）</translation>
-    </message>
-    <message>
-        <source>error (°)</source>
-        <translation>誤差（°）</translation>
-    </message>
-    <message>
-        <source>Times are session time from the start, simulated (faster than the wall clock).</source>
-        <translation>時間為自開始起的療程時間，模擬（比時鐘快）。</translation>
-    </message>
-    <message>
-        <source>Times are session time from the start.</source>
-        <translation>時間為自開始起的療程時間。</translation>
-    </message>
-    <message>
-        <source>time</source>
-        <translation>時間</translation>
-    </message>
-    <message>
-        <source>ch.</source>
-        <translation>通道</translation>
-    </message>
-    <message>
-        <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
-        <translation>裝置「%1」：請使用 sim、sim-realtime、modbus://HOST:PORT（HOST 為名稱、IPv4 位址或以方括號括住的 IPv6 位址，例如 [::1]；PORT 為 1 到 65535）或 comedi:/dev/comediN。</translation>
-    </message>
-    <message>
-        <source>This session had no therapy plan.</source>
-        <translation>此療程沒有治療計畫。</translation>
-    </message>
-    <message>
-        <source>range %1 to %2, %3</source>
-        <translation>範圍 %1 至 %2，%3</translation>
-    </message>
-    <message>
-        <source>Plan step %1 of %2: %3.</source>
-        <translation>計畫步驟 %1／%2：%3。</translation>
-    </message>
-    <message>
-        <source>The first session of the plan (its start settings).</source>
-        <translation>計畫的第一次療程（其起始設定）。</translation>
-    </message>
-    <message>
-        <source>Widened from the range session %1 reached.</source>
-        <translation>由療程 %1 實際達到的範圍擴大。</translation>
-    </message>
-    <message>
-        <source>The plan&apos;s goal, reached before.</source>
-        <translation>計畫的目標，先前已達到。</translation>
-    </message>
-    <message>
-        <source>reverse on load</source>
-        <translation>受阻反轉</translation>
-    </message>
-    <message>
-        <source>a patient stop</source>
-        <translation>病患停止</translation>
-    </message>
-    <message>
-        <source>it did not complete</source>
-        <translation>未完成</translation>
-    </message>
-    <message>
-        <source>Held at the settings of session %1 (%2).</source>
-        <translation>維持療程 %1 的設定（%2）。</translation>
-    </message>
-    <message>
-        <source>The therapist changed the proposal: the session ran %1.</source>
-        <translation>治療師變更了建議：療程以 %1 執行。</translation>
-    </message>
-    <message>
-        <source>The therapist accepted the proposal.</source>
-        <translation>治療師接受了建議。</translation>
-    </message>
-    <message>
-        <source>Therapy plan</source>
-        <translation>治療計畫</translation>
     </message>
 </context>
 <context>
@@ -1376,6 +1381,10 @@
     <message>
         <source>Device: the Modbus port must be between 1 and 65535 (got %1).</source>
         <translation>裝置：Modbus 連接埠必須介於 1 至 65535（輸入為 %1）。</translation>
+    </message>
+    <message>
+        <source>Device &quot;%1&quot;: use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or comedi:/dev/comediN.</source>
+        <translation>裝置「%1」：請使用 sim、sim-realtime、modbus://HOST:PORT（HOST 為名稱、IPv4 位址或以方括號括住的 IPv6 位址，例如 [::1]；PORT 為 1 到 65535）或 comedi:/dev/comediN。</translation>
     </message>
 </context>
 <context>
@@ -3915,25 +3924,6 @@ Apply them anyway? Your confirmation is recorded in the audit log.</source>
     <message>
         <source>Replayed tracking error</source>
         <translation>重播的追蹤誤差</translation>
-    </message>
-</context>
-<context>
-    <name>softcpm::ReportLayout</name>
-    <message>
-        <source>(none)</source>
-        <translation>（無）</translation>
-    </message>
-    <message>
-        <source>SoftCPM session report</source>
-        <translation>SoftCPM 療程報告</translation>
-    </message>
-    <message>
-        <source>Page %1 of %2</source>
-        <translation>第 %1 頁，共 %2 頁</translation>
-    </message>
-    <message>
-        <source>Page %1</source>
-        <translation>第 %1 頁</translation>
     </message>
 </context>
 <context>

@@ -33,7 +33,12 @@ namespace softcpm {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("SessionReport", text); }
+/// The report's translation context, "SessionReport", for lupdate and QCoreApplication alike:
+/// a free tr() here was read by lupdate as "softcpm" or "softcpm::ReportLayout" (where it was
+/// called), so the German and Chinese reports stayed English.
+struct ReportText {
+    Q_DECLARE_TR_FUNCTIONS(SessionReport)
+};
 
 QString number(double v, int decimals) {
     return std::isfinite(v) ? QLocale::c().toString(v, 'f', decimals) : QStringLiteral("-");
@@ -188,7 +193,7 @@ public:
     void grid(const std::vector<std::pair<QString, QString>>& pairs, int columns,
               double labelFraction = 0.6) {
         if (pairs.empty()) {
-            paragraph(tr("(none)"));
+            paragraph(ReportText::tr("(none)"));
             return;
         }
         const double lh = QFontMetricsF(m_base, &m_writer).lineSpacing();
@@ -329,10 +334,10 @@ private:
         m_painter.setPen(QColor(60, 60, 60));
         const double lh = QFontMetricsF(m_small, &m_writer).lineSpacing();
         m_painter.drawText(QRectF(0, m_footerY, width(), lh), Qt::AlignLeft | Qt::AlignVCenter,
-                           tr("SoftCPM session report"));
-        const QString page = m_pageCount > 0
-                                 ? tr("Page %1 of %2").arg(m_pageNumber).arg(m_pageCount)
-                                 : tr("Page %1").arg(m_pageNumber);
+                           ReportText::tr("SoftCPM session report"));
+        const QString page =
+            m_pageCount > 0 ? ReportText::tr("Page %1 of %2").arg(m_pageNumber).arg(m_pageCount)
+                            : ReportText::tr("Page %1").arg(m_pageNumber);
         m_painter.drawText(QRectF(0, m_footerY, width(), lh), Qt::AlignRight | Qt::AlignVCenter,
                            page);
         m_painter.restore();
@@ -517,19 +522,20 @@ std::vector<std::pair<QString, QString>> metricPairs(const QJsonObject& metrics)
         int decimals;
     };
     const Metric known[] = {
-        {"running_s", tr("Time in motion"), QStringLiteral("s"), 1},
-        {"cycles_done", tr("Cycles completed"), QString(), 0},
-        {"min_angle_deg", tr("Smallest angle"), QStringLiteral("°"), 1},
-        {"max_angle_deg", tr("Largest angle"), QStringLiteral("°"), 1},
-        {"range_reached_deg", tr("Range of motion reached"), QStringLiteral("°"), 1},
-        {"rms_error_deg", tr("Tracking error (RMS)"), QStringLiteral("°"), 2},
-        {"max_abs_error_deg", tr("Largest tracking error"), QStringLiteral("°"), 2},
-        {"peak_load_nm", tr("Peak load torque"), QStringLiteral("N·m"), 2},
-        {"mean_abs_load_nm", tr("Mean load torque (absolute)"), QStringLiteral("N·m"), 2},
-        {"reverse_on_load_count", tr("Reversals on load"), QString(), 0},
-        {"patient_stops", tr("Patient stops"), QString(), 0},
-        {"faults", tr("Faults"), QString(), 0},
-        {"samples", tr("Samples (1 kHz)"), QString(), 0},
+        {"running_s", ReportText::tr("Time in motion"), QStringLiteral("s"), 1},
+        {"cycles_done", ReportText::tr("Cycles completed"), QString(), 0},
+        {"min_angle_deg", ReportText::tr("Smallest angle"), QStringLiteral("°"), 1},
+        {"max_angle_deg", ReportText::tr("Largest angle"), QStringLiteral("°"), 1},
+        {"range_reached_deg", ReportText::tr("Range of motion reached"), QStringLiteral("°"), 1},
+        {"rms_error_deg", ReportText::tr("Tracking error (RMS)"), QStringLiteral("°"), 2},
+        {"max_abs_error_deg", ReportText::tr("Largest tracking error"), QStringLiteral("°"), 2},
+        {"peak_load_nm", ReportText::tr("Peak load torque"), QStringLiteral("N·m"), 2},
+        {"mean_abs_load_nm", ReportText::tr("Mean load torque (absolute)"), QStringLiteral("N·m"),
+         2},
+        {"reverse_on_load_count", ReportText::tr("Reversals on load"), QString(), 0},
+        {"patient_stops", ReportText::tr("Patient stops"), QString(), 0},
+        {"faults", ReportText::tr("Faults"), QString(), 0},
+        {"samples", ReportText::tr("Samples (1 kHz)"), QString(), 0},
     };
     std::vector<std::pair<QString, QString>> pairs;
     QJsonObject rest = metrics;
@@ -545,7 +551,8 @@ std::vector<std::pair<QString, QString>> metricPairs(const QJsonObject& metrics)
         rest.remove(key);
     }
     if (rest.contains(QStringLiteral("final_state"))) {
-        pairs.emplace_back(tr("Final state"), rest.value(QStringLiteral("final_state")).toString());
+        pairs.emplace_back(ReportText::tr("Final state"),
+                           rest.value(QStringLiteral("final_state")).toString());
         rest.remove(QStringLiteral("final_state"));
     }
     for (auto& pair : pairsInWords(rest)) {
@@ -574,40 +581,45 @@ QString eventValue(const RecordedEvent& e, double value) {
 /// 10.0 °/s."), why the plan proposed it, and what the therapist changed; or that it had none.
 QString planStepText(const SessionRecord& s) {
     if (!s.planStep) {
-        return tr("This session had no therapy plan.");
+        return ReportText::tr("This session had no therapy plan.");
     }
     const PlanProposal& p = s.planStep->proposal;
     const auto settings = [](const PlanSettings& v) {
-        return tr("range %1 to %2, %3")
+        return ReportText::tr("range %1 to %2, %3")
             .arg(withUnit(v.lowerDeg, 1, QStringLiteral("°")),
                  withUnit(v.upperDeg, 1, QStringLiteral("°")),
                  withUnit(v.speedDegPerS, 1, QStringLiteral("°/s")));
     };
     QString text =
-        tr("Plan step %1 of %2: %3.")
+        ReportText::tr("Plan step %1 of %2: %3.")
             .arg(QString::number(p.step), QString::number(p.steps), settings(p.settings));
     if (p.basis == QLatin1String("first")) {
-        text += QLatin1Char(' ') + tr("The first session of the plan (its start settings).");
-    } else if (p.basis == QLatin1String("advance")) {
         text += QLatin1Char(' ') +
-                tr("Widened from the range session %1 reached.").arg(p.basedOnSessionId);
+                ReportText::tr("The first session of the plan (its start settings).");
+    } else if (p.basis == QLatin1String("advance")) {
+        text +=
+            QLatin1Char(' ') +
+            ReportText::tr("Widened from the range session %1 reached.").arg(p.basedOnSessionId);
     } else if (p.basis == QLatin1String("goal")) {
-        text += QLatin1Char(' ') + tr("The plan's goal, reached before.");
+        text += QLatin1Char(' ') + ReportText::tr("The plan's goal, reached before.");
     } else if (p.basis == QLatin1String("hold")) {
         QStringList reasons;
         for (const QString& reason : p.holdReasons) {
-            reasons << (reason == QLatin1String("reverse_on_load") ? tr("reverse on load")
-                        : reason == QLatin1String("patient_stop")  ? tr("a patient stop")
-                                                                   : tr("it did not complete"));
+            reasons << (reason == QLatin1String("reverse_on_load")
+                            ? ReportText::tr("reverse on load")
+                        : reason == QLatin1String("patient_stop")
+                            ? ReportText::tr("a patient stop")
+                            : ReportText::tr("it did not complete"));
         }
         text += QLatin1Char(' ') +
-                tr("Held at the settings of session %1 (%2).")
+                ReportText::tr("Held at the settings of session %1 (%2).")
                     .arg(QString::number(p.basedOnSessionId), reasons.join(QLatin1String(", ")));
     }
-    text += QLatin1Char(' ') + (s.planStep->changed()
-                                    ? tr("The therapist changed the proposal: the session ran %1.")
-                                          .arg(settings(s.planStep->accepted))
-                                    : tr("The therapist accepted the proposal."));
+    text += QLatin1Char(' ') +
+            (s.planStep->changed()
+                 ? ReportText::tr("The therapist changed the proposal: the session ran %1.")
+                       .arg(settings(s.planStep->accepted))
+                 : ReportText::tr("The therapist accepted the proposal."));
     return text;
 }
 
@@ -618,18 +630,18 @@ QString outcomeText(const SessionReportData& data, QColor* colour) {
     *colour = QColor(30, 120, 60);
     switch (s.status) {
         case SessionStatus::Completed:
-            return tr("Completed as planned.");
+            return ReportText::tr("Completed as planned.");
         case SessionStatus::Stopped:
             *colour = QColor(150, 110, 0);
-            return tr("Stopped before the plan was completed.");
+            return ReportText::tr("Stopped before the plan was completed.");
         case SessionStatus::Interrupted:
             *colour = QColor(170, 80, 0);
-            return tr(
+            return ReportText::tr(
                 "Interrupted: the program ended while the session was recorded; the record "
                 "ends with the last samples saved.");
         case SessionStatus::Running:
             *colour = QColor(150, 110, 0);
-            return tr("Still running when this report was written.");
+            return ReportText::tr("Still running when this report was written.");
         case SessionStatus::Aborted:
             break;
     }
@@ -641,18 +653,19 @@ QString outcomeText(const SessionReportData& data, QColor* colour) {
         }
         const std::optional<FaultKind> kind = faultKindFromName(e.cause);
         const QString cause = kind ? faultText(*kind) : e.cause;
-        QString text = tr("Aborted at %1 s of session time: %2.").arg(number(e.timeS, 1), cause);
+        QString text =
+            ReportText::tr("Aborted at %1 s of session time: %2.").arg(number(e.timeS, 1), cause);
         const QString value = eventValue(e, e.value);
         const QString limit = eventValue(e, e.limit);
         if (!value.isEmpty() && !limit.isEmpty()) {
-            text += QLatin1Char(' ') + tr("Measured %1, limit %2.").arg(value, limit);
+            text += QLatin1Char(' ') + ReportText::tr("Measured %1, limit %2.").arg(value, limit);
         } else if (!value.isEmpty()) {
-            text += QLatin1Char(' ') + tr("Measured %1.").arg(value);
+            text += QLatin1Char(' ') + ReportText::tr("Measured %1.").arg(value);
         }
-        text += QLatin1Char(' ') + tr("The machine went to the safe state.");
+        text += QLatin1Char(' ') + ReportText::tr("The machine went to the safe state.");
         return text;
     }
-    return tr("Aborted: the machine went to the safe state (no fault event recorded).");
+    return ReportText::tr("Aborted: the machine went to the safe state (no fault event recorded).");
 }
 
 }  // namespace
@@ -761,129 +774,136 @@ int paintReport(const SessionReportData& data, QPdfWriter& writer, QPainter& pai
                              ? s.startedAt.toUTC().toString(QStringLiteral("yyyy-MM-dd"))
                              : QStringLiteral("-");
     const QString who =
-        data.patient ? tr("Patient %1: %2").arg(data.patient->recordNumber, data.patient->name)
-                     : tr("No patient (simulation training)");
-    ReportLayout layout(writer, painter, who, tr("Session %1, %2").arg(s.id).arg(date), pageCount);
+        data.patient
+            ? ReportText::tr("Patient %1: %2").arg(data.patient->recordNumber, data.patient->name)
+            : ReportText::tr("No patient (simulation training)");
+    ReportLayout layout(writer, painter, who, ReportText::tr("Session %1, %2").arg(s.id).arg(date),
+                        pageCount);
 
     const double sessionTimeS = s.metrics.value(QStringLiteral("duration_s")).toDouble(NAN);
     const double wallS =
         s.endedAt.isValid() ? s.startedAt.msecsTo(s.endedAt) / 1000.0 : std::nan("");
-    layout.title(tr("SoftCPM session report"),
-                 tr("Session %1, %2, started %3")
+    layout.title(ReportText::tr("SoftCPM session report"),
+                 ReportText::tr("Session %1, %2, started %3")
                      .arg(s.id)
                      .arg(sessionStatusName(s.status), localTime(s.startedAt)));
     QColor outcomeColour;
     layout.notice(outcomeText(data, &outcomeColour), outcomeColour);
 
-    layout.heading(tr("Session"));
+    layout.heading(ReportText::tr("Session"));
     QString device = s.device;
     if (s.simulation && !device.contains(QLatin1String("SIMULATION"))) {
-        device += tr(" (SIMULATION)");
+        device += ReportText::tr(" (SIMULATION)");
     }
     // A simulation runs faster than the clock: its own time and the wall clock differ, so
     // both are given, each labelled. On hardware the two agree.
     std::vector<std::pair<QString, QString>> session = {
-        {tr("Status"), sessionStatusName(s.status)},
-        {tr("Started (wall clock)"), localTime(s.startedAt)},
-        {tr("Ended (wall clock)"), localTime(s.endedAt)},
+        {ReportText::tr("Status"), sessionStatusName(s.status)},
+        {ReportText::tr("Started (wall clock)"), localTime(s.startedAt)},
+        {ReportText::tr("Ended (wall clock)"), localTime(s.endedAt)},
     };
     if (s.simulation) {
-        session.emplace_back(tr("Session time (simulated)"), withUnit(sessionTimeS, 1, "s"));
-        session.emplace_back(tr("Wall-clock time"), withUnit(wallS, 1, "s"));
+        session.emplace_back(ReportText::tr("Session time (simulated)"),
+                             withUnit(sessionTimeS, 1, "s"));
+        session.emplace_back(ReportText::tr("Wall-clock time"), withUnit(wallS, 1, "s"));
     } else {
-        session.emplace_back(tr("Duration (wall clock)"), withUnit(wallS, 1, "s"));
+        session.emplace_back(ReportText::tr("Duration (wall clock)"), withUnit(wallS, 1, "s"));
     }
-    session.insert(session.end(),
-                   {{tr("Samples"), QString::number(data.samples)},
-                    {tr("Device"), device},
-                    {tr("Station"), s.station},
-                    {tr("User"), data.userName.isEmpty() ? data.userLogin
-                                                         : QStringLiteral("%1 (%2)").arg(
-                                                               data.userName, data.userLogin)},
-                    {tr("Program version"), s.programVersion}});
+    session.insert(
+        session.end(),
+        {{ReportText::tr("Samples"), QString::number(data.samples)},
+         {ReportText::tr("Device"), device},
+         {ReportText::tr("Station"), s.station},
+         {ReportText::tr("User"),
+          data.userName.isEmpty() ? data.userLogin
+                                  : QStringLiteral("%1 (%2)").arg(data.userName, data.userLogin)},
+         {ReportText::tr("Program version"), s.programVersion}});
     layout.grid(session, 1, 0.3);
 
-    layout.heading(tr("Patient"));
+    layout.heading(ReportText::tr("Patient"));
     if (data.patient) {
         const Patient& p = *data.patient;
-        layout.grid({{tr("Record number"), p.recordNumber},
-                     {tr("Name"), p.name},
-                     {tr("Date of birth"), p.dateOfBirth.toString(Qt::ISODate)},
-                     {tr("Joint"), p.joint},
-                     {tr("Side"), p.side}},
+        layout.grid({{ReportText::tr("Record number"), p.recordNumber},
+                     {ReportText::tr("Name"), p.name},
+                     {ReportText::tr("Date of birth"), p.dateOfBirth.toString(Qt::ISODate)},
+                     {ReportText::tr("Joint"), p.joint},
+                     {ReportText::tr("Side"), p.side}},
                     2, 0.3);
         if (!p.notes.isEmpty()) {
-            layout.paragraph(tr("Notes: %1").arg(p.notes));
+            layout.paragraph(ReportText::tr("Notes: %1").arg(p.notes));
         }
     } else {
-        layout.paragraph(tr("No patient: a simulation training session."));
+        layout.paragraph(ReportText::tr("No patient: a simulation training session."));
     }
 
-    layout.heading(tr("Prescription"));
+    layout.heading(ReportText::tr("Prescription"));
     if (data.prescription) {
         const Prescription& p = *data.prescription;
-        layout.grid(
-            {{tr("Range"),
-              tr("%1 to %2").arg(withUnit(p.lowerDeg, 1, "°"), withUnit(p.upperDeg, 1, "°"))},
-             {tr("Maximum speed"), withUnit(p.maxSpeedDegPerS, 1, "°/s")},
-             {tr("Session time"), withUnit(p.sessionMinutes, 0, "min")},
-             {tr("Valid from"), p.validFrom.toString(Qt::ISODate)}},
-            2, 0.4);
+        layout.grid({{ReportText::tr("Range"),
+                      ReportText::tr("%1 to %2")
+                          .arg(withUnit(p.lowerDeg, 1, "°"), withUnit(p.upperDeg, 1, "°"))},
+                     {ReportText::tr("Maximum speed"), withUnit(p.maxSpeedDegPerS, 1, "°/s")},
+                     {ReportText::tr("Session time"), withUnit(p.sessionMinutes, 0, "min")},
+                     {ReportText::tr("Valid from"), p.validFrom.toString(Qt::ISODate)}},
+                    2, 0.4);
     } else {
         const QJsonObject& c = s.cpmSettings;
         auto degrees = [&](const char* key, const char* unit) {
             return withUnit(c.value(QLatin1String(key)).toDouble(NAN), 1, unit);
         };
-        layout.paragraph(tr("No prescription on record; the session's limits: %1 to %2, at most "
-                            "%3.")
-                             .arg(degrees("prescribed_lower_deg", "°"),
-                                  degrees("prescribed_upper_deg", "°"),
-                                  degrees("prescribed_max_speed_deg_per_s", "°/s")));
+        layout.paragraph(
+            ReportText::tr("No prescription on record; the session's limits: %1 to %2, at most "
+                           "%3.")
+                .arg(degrees("prescribed_lower_deg", "°"), degrees("prescribed_upper_deg", "°"),
+                     degrees("prescribed_max_speed_deg_per_s", "°/s")));
     }
 
-    layout.heading(tr("Therapy plan"));
+    layout.heading(ReportText::tr("Therapy plan"));
     layout.paragraph(planStepText(s));
 
-    layout.heading(tr("Results"));
+    layout.heading(ReportText::tr("Results"));
     layout.grid(metricPairs(s.metrics), 2, 0.55);
 
-    layout.heading(tr("CPM settings"));
+    layout.heading(ReportText::tr("CPM settings"));
     layout.grid(pairsInWords(s.cpmSettings), 2, 0.65);
 
-    layout.heading(tr("Controller %1%2")
-                       .arg(s.controllerKind, s.gainSetName.isEmpty()
-                                                  ? QString()
-                                                  : tr(" (gain set \"%1\")").arg(s.gainSetName)));
+    layout.heading(
+        ReportText::tr("Controller %1%2")
+            .arg(s.controllerKind, s.gainSetName.isEmpty()
+                                       ? QString()
+                                       : ReportText::tr(" (gain set \"%1\")").arg(s.gainSetName)));
     layout.grid(pairsInWords(s.gains), 2, 0.55);
 
     layout.newPage();
-    layout.heading(tr("Tracking and pressures"));
-    const QString timeAxis =
-        s.simulation ? tr("session time, simulated (s)") : tr("session time (s)");
+    layout.heading(ReportText::tr("Tracking and pressures"));
+    const QString timeAxis = s.simulation ? ReportText::tr("session time, simulated (s)")
+                                          : ReportText::tr("session time (s)");
     const double plotHeight = (layout.remaining() - layout.lineHeight() * 3) / 3.0;
     {
         QwtPlot plot;
-        buildPlot(plot, tr("Angle and reference"), timeAxis, tr("angle (°)"),
-                  {{tr("reference"), &data.reference, QColor(120, 120, 120), true},
-                   {tr("measured angle"), &data.angle, QColor(0, 90, 200), false}});
+        buildPlot(plot, ReportText::tr("Angle and reference"), timeAxis,
+                  ReportText::tr("angle (°)"),
+                  {{ReportText::tr("reference"), &data.reference, QColor(120, 120, 120), true},
+                   {ReportText::tr("measured angle"), &data.angle, QColor(0, 90, 200), false}});
         layout.plot(plot, plotHeight);
     }
     {
         QwtPlot plot;
-        buildPlot(plot, tr("Tracking error"), timeAxis, tr("error (°)"),
-                  {{tr("angle - reference"), &data.error, QColor(200, 40, 40), false}});
+        buildPlot(plot, ReportText::tr("Tracking error"), timeAxis, ReportText::tr("error (°)"),
+                  {{ReportText::tr("angle - reference"), &data.error, QColor(200, 40, 40), false}});
         layout.plot(plot, plotHeight);
     }
     {
         QwtPlot plot;
-        buildPlot(plot, tr("Muscle pressures"), timeAxis, tr("pressure (bar)"),
-                  {{tr("muscle A"), &data.pressureA, QColor(0, 140, 70), false},
-                   {tr("muscle B"), &data.pressureB, QColor(200, 120, 0), false}});
+        buildPlot(plot, ReportText::tr("Muscle pressures"), timeAxis,
+                  ReportText::tr("pressure (bar)"),
+                  {{ReportText::tr("muscle A"), &data.pressureA, QColor(0, 140, 70), false},
+                   {ReportText::tr("muscle B"), &data.pressureB, QColor(200, 120, 0), false}});
         layout.plot(plot, plotHeight);
     }
 
     layout.newPage();
-    layout.heading(tr("Events (%1)").arg(data.events.size()));
+    layout.heading(ReportText::tr("Events (%1)").arg(data.events.size()));
     std::vector<QStringList> rows;
     rows.reserve(data.events.size());
     for (const RecordedEvent& e : data.events) {
@@ -898,11 +918,13 @@ int paintReport(const SessionReportData& data, QPdfWriter& writer, QPainter& pai
                         eventValue(e, e.value), eventValue(e, e.limit), QString::number(e.channel),
                         e.detail});
     }
-    layout.paragraph(s.simulation ? tr("Times are session time from the start, simulated "
-                                       "(faster than the wall clock).")
-                                  : tr("Times are session time from the start."));
-    layout.table({tr("time"), tr("event"), tr("cause"), tr("state"), tr("value"), tr("limit"),
-                  tr("ch."), tr("detail")},
+    layout.paragraph(s.simulation
+                         ? ReportText::tr("Times are session time from the start, simulated "
+                                          "(faster than the wall clock).")
+                         : ReportText::tr("Times are session time from the start."));
+    layout.table({ReportText::tr("time"), ReportText::tr("event"), ReportText::tr("cause"),
+                  ReportText::tr("state"), ReportText::tr("value"), ReportText::tr("limit"),
+                  ReportText::tr("ch."), ReportText::tr("detail")},
                  {0.1, 0.13, 0.22, 0.15, 0.1, 0.1, 0.05, 0.15}, rows);
     layout.finish();
     return layout.pageNumber();
@@ -912,7 +934,7 @@ void setUpWriter(QPdfWriter& writer, qint64 sessionId) {
     writer.setResolution(300);
     writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
                                      QMarginsF(15, 12, 15, 12), QPageLayout::Millimeter));
-    writer.setTitle(tr("SoftCPM session %1").arg(sessionId));
+    writer.setTitle(ReportText::tr("SoftCPM session %1").arg(sessionId));
     writer.setCreator(QStringLiteral("SoftCPM"));
 }
 
@@ -926,7 +948,7 @@ bool renderSessionReportPdf(const SessionReportData& data, const QString& path, 
         return false;
     };
     if (qobject_cast<QApplication*>(QCoreApplication::instance()) == nullptr) {
-        return fail(tr("the PDF report needs a QApplication (Qwt plots are widgets)"));
+        return fail(ReportText::tr("the PDF report needs a QApplication (Qwt plots are widgets)"));
     }
     // First pass into memory, only to learn the page count for the footers.
     int pageCount = 0;
@@ -937,7 +959,7 @@ bool renderSessionReportPdf(const SessionReportData& data, const QString& path, 
         setUpWriter(writer, data.session.id);
         QPainter painter;
         if (!painter.begin(&writer)) {
-            return fail(tr("%1: the PDF cannot be started").arg(path));
+            return fail(ReportText::tr("%1: the PDF cannot be started").arg(path));
         }
         pageCount = paintReport(data, writer, painter, 0);
         painter.end();
@@ -952,7 +974,7 @@ bool renderSessionReportPdf(const SessionReportData& data, const QString& path, 
         setUpWriter(writer, data.session.id);
         QPainter painter;
         if (!painter.begin(&writer)) {
-            return fail(tr("%1: the PDF cannot be started").arg(path));
+            return fail(ReportText::tr("%1: the PDF cannot be started").arg(path));
         }
         painter.setRenderHint(QPainter::Antialiasing, true);
         painter.setRenderHint(QPainter::TextAntialiasing, true);

@@ -8,12 +8,17 @@ namespace softcpm {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("softcpm::DeviceSpec", text); }
+/// One translation context, "softcpm::DeviceSpec", for lupdate and QCoreApplication alike (a
+/// free tr() outside DeviceSpec's members was read by lupdate as "softcpm").
+struct DeviceSpecText {
+    Q_DECLARE_TR_FUNCTIONS(softcpm::DeviceSpec)
+};
 
 QString formsText(const QString& text) {
-    return tr("Device \"%1\": use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 "
-              "address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or "
-              "comedi:/dev/comediN.")
+    return DeviceSpecText::tr(
+               "Device \"%1\": use sim, sim-realtime, modbus://HOST:PORT (HOST a name, an IPv4 "
+               "address or an IPv6 address in brackets such as [::1]; PORT 1 to 65535) or "
+               "comedi:/dev/comediN.")
         .arg(text);
 }
 
@@ -48,7 +53,8 @@ std::optional<DeviceSpec> DeviceSpec::parse(const QString& text, QString* error)
         if (!bracketed.isEmpty()) {
             const QHostAddress address(bracketed);
             if (address.protocol() != QAbstractSocket::IPv6Protocol) {
-                return fail(tr("Device \"%1\": [%2] is not an IPv6 address.").arg(spec, bracketed));
+                return fail(DeviceSpecText::tr("Device \"%1\": [%2] is not an IPv6 address.")
+                                .arg(spec, bracketed));
             }
             d.host = bracketed;
         } else {
@@ -57,7 +63,8 @@ std::optional<DeviceSpec> DeviceSpec::parse(const QString& text, QString* error)
         d.port = m.captured(3).toInt();
         if (d.port < 1 || d.port > 65535) {
             return fail(
-                tr("Device: the Modbus port must be between 1 and 65535 (got %1).").arg(d.port));
+                DeviceSpecText::tr("Device: the Modbus port must be between 1 and 65535 (got %1).")
+                    .arg(d.port));
         }
         return d;
     }
