@@ -255,7 +255,12 @@ private slots:
         QTranslator german;
         QVERIFY(german.load(QStringLiteral(":/i18n/softcpm_de.qm")));
         QCoreApplication::installTranslator(&german);
-        const QString path = m_dir.filePath(QStringLiteral("german.pdf"));
+        QString path = m_dir.filePath(QStringLiteral("german-session.pdf"));
+        if (const QString samples = qEnvironmentVariable("SOFTCPM_REPORT_SAMPLES_DIR");
+            !samples.isEmpty()) {
+            QDir().mkpath(samples);
+            path = QDir(samples).filePath(QStringLiteral("german-session.pdf"));
+        }
         QString error;
         const bool rendered = renderSessionReportPdf(
             sessionData(15, 95.5, SessionStatus::Completed, {}), path, &error);
@@ -268,7 +273,7 @@ private slots:
         QVERIFY2(first.contains(QStringLiteral("Seite 1 von %1").arg(pages)), qPrintable(first));
         QVERIFY(first.contains(QStringLiteral("Wie geplant abgeschlossen.")));
         QVERIFY2(first.contains(QStringLiteral("Folgefehler (RMS) 0.41 °")), qPrintable(first));
-        QVERIFY(first.contains(QStringLiteral("Erreichter Bewegungsumfang 44.8 °")));
+        QVERIFY2(first.contains(QStringLiteral("Kleinster Winkel -19.9 °")), qPrintable(first));
         QVERIFY(!first.contains(QStringLiteral("Tracking error")));
         QVERIFY(!first.contains(QStringLiteral("Page 1")));
         // The translator removed, the next report is English again.
