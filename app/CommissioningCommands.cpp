@@ -406,8 +406,9 @@ int tuneCommand(const QStringList& args) {
 
 int whatIfCommand(const QStringList& args) {
     const char* const usage =
-        "usage: softcpm-cli whatif --samples SAMPLES.csv --model DIR/model.json --gains "
-        "GAINS.json [--controller ASTFC|PID|FSMC] [--period S] --out DIR";
+        "usage: softcpm-cli whatif (--samples SAMPLES.csv | --db DB --user LOGIN --session ID) "
+        "--model DIR/model.json --gains GAINS.json [--controller ASTFC|PID|FSMC] [--period S] "
+        "--out DIR";
     QString outDir;
     RecordedMotion motion;
     IdentifiedModel model;
@@ -417,10 +418,23 @@ int whatIfCommand(const QStringList& args) {
     try {
         const Options o = parseOptions(
             args,
-            {QStringLiteral("--samples"), QStringLiteral("--model"), QStringLiteral("--gains"),
+            {QStringLiteral("--samples"), QStringLiteral("--db"), QStringLiteral("--user"),
+             QStringLiteral("--session"), QStringLiteral("--model"), QStringLiteral("--gains"),
              QStringLiteral("--controller"), QStringLiteral("--period"), QStringLiteral("--out")},
             {}, usage);
-        if (!o.has("--samples") || !o.has("--model") || !o.has("--gains") || !o.has("--out")) {
+        const bool fromRecords = o.has("--db") || o.has("--user") || o.has("--session");
+        if (fromRecords && o.has("--samples")) {
+            throw InputError(
+                "--samples and --db: give one source of the motion, a samples.csv or "
+                "a recorded session");
+        }
+        if (fromRecords && (!o.has("--db") || !o.has("--user") || !o.has("--session"))) {
+            throw InputError(
+                "--db, --user and --session go together: the session ID in the "
+                "records DB, read as LOGIN (password in SOFTCPM_PASSWORD)");
+        }
+        if ((!fromRecords && !o.has("--samples")) || !o.has("--model") || !o.has("--gains") ||
+            !o.has("--out")) {
             throw InputError(usage);
         }
         if (o.has("--controller")) {
@@ -431,17 +445,44 @@ int whatIfCommand(const QStringList& args) {
         }
         model = loadIdentifiedModel(o.value("--model"));
         parameters = loadGainsFor(o.value("--gains"), kind);
-        const QString samplesPath = o.value("--samples");
         std::vector<RecordedSample> samples;
-        try {
-            samples = importSamplesCsv(samplesPath);
-        } catch (const RecordsError& e) {
-            throw InputError(e.what());
+        QString source;
+        if (fromRecords) {
+            bool ok = false;
+            const QString idText = o.value("--session");
+            const qint64 sessionId = idText.toLongLong(&ok);
+            if (!ok || sessionId < 1) {
+                throw InputError(QStringLiteral("--session: '%1' is not a session id (1 or more)")
+                                     .arg(idText)
+                                     .toStdString());
+            }
+            source = QStringLiteral("--session %1").arg(sessionId);
+            // Reading a session's samples is what export allows any signed-in user. A
+            // database that cannot be opened is exit 1 (below), a wrong session exit 2.
+            CliRecords records =
+                openRecordsAs(o.value("--db"), o.value("--user"), QStringLiteral("--user"));
+            if (!RecordStore(*records.db).session(sessionId)) {
+                throw InputError((source + QStringLiteral(": no such session in ") +
+                                  records.db->location().displayName())
+                                     .toStdString());
+            }
+            try {
+                samples = loadSamples(*records.db, sessionId);  // archived: RecordsError
+            } catch (const RecordsError& e) {
+                throw InputError((source + QStringLiteral(": ") + e.message()).toStdString());
+            }
+        } else {
+            source = QStringLiteral("--samples ") + o.value("--samples");
+            try {
+                samples = importSamplesCsv(o.value("--samples"));
+            } catch (const RecordsError& e) {
+                throw InputError(e.what());
+            }
         }
         QString problem;
         std::optional<RecordedMotion> running = WhatIfPanel::motionFromSamples(samples, &problem);
         if (!running) {
-            throw InputError(("--samples " + samplesPath + ": " + problem).toStdString());
+            throw InputError((source + QStringLiteral(": ") + problem).toStdString());
         }
         motion = std::move(*running);
         const double recordS = motion.timeS.back() - motion.timeS.front();
@@ -451,6 +492,9 @@ int whatIfCommand(const QStringList& args) {
     } catch (const InputError& e) {
         printError(QString::fromUtf8(e.what()));
         return 2;
+    } catch (const RecordsError& e) {
+        printError(QStringLiteral("--db: %1").arg(e.message()));
+        return 1;
     }
     WhatIfResult r;
     try {

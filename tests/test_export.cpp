@@ -199,6 +199,57 @@ TEST_F(Export, TheSessionListShowsItWithPatientAndStatus) {
         << unknown.all().toStdString();
 }
 
+// whatif reads the recorded session from the records as export does: the replay of the
+// session from --db equals the one from the exported samples.csv; a wrong session, a second
+// source or a missing --user is refused (exit 2) with the option named, nothing written.
+TEST_F(Export, WhatIfReplaysASessionFromTheRecords) {
+    QTemporaryDir dir;
+    const QString model = dir.filePath(QStringLiteral("model"));
+    CliRun r = cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model});
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    const QString tuned = dir.filePath(QStringLiteral("tuned"));
+    r = cli(
+        {"tune", "--model", QDir(model).filePath(QStringLiteral("model.json")), "--out", tuned});
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    const QStringList common{"--model",      QDir(model).filePath(QStringLiteral("model.json")),
+                             "--gains",      QDir(tuned).filePath(QStringLiteral("gains.json")),
+                             "--controller", "PID"};
+    const QString fromDb = dir.filePath(QStringLiteral("from-db"));
+    r = cli(QStringList{"whatif", "--db", s_db, "--user", "tina", "--session",
+                        QString::number(s_sessionId), "--out", fromDb} +
+                common,
+            kTherapistPassword);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("| recorded |"))) << r.all().toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("| what-if: PID"))) << r.all().toStdString();
+    const QString fromCsv = dir.filePath(QStringLiteral("from-csv"));
+    const CliRun csv =
+        cli(QStringList{"whatif", "--samples", exported("samples.csv"), "--out", fromCsv} + common);
+    ASSERT_EQ(csv.exitCode, 0) << csv.all().toStdString();
+    EXPECT_EQ(readAll(QDir(fromDb).filePath(QStringLiteral("whatif.md"))),
+              readAll(QDir(fromCsv).filePath(QStringLiteral("whatif.md"))));
+
+    const QString refused = dir.filePath(QStringLiteral("refused"));
+    r = cli(QStringList{"whatif", "--db", s_db, "--user", "tina", "--session", "999", "--out",
+                        refused} +
+                common,
+            kTherapistPassword);
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--session 999: no such session")))
+        << r.all().toStdString();
+    r = cli(QStringList{"whatif", "--db", s_db, "--session", "1", "--out", refused} + common,
+            kTherapistPassword);
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--user"))) << r.all().toStdString();
+    r = cli(QStringList{"whatif", "--samples", exported("samples.csv"), "--db", s_db, "--user",
+                        "tina", "--session", "1", "--out", refused} +
+                common,
+            kTherapistPassword);
+    EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("one source"))) << r.all().toStdString();
+    EXPECT_FALSE(QFile::exists(refused));
+}
+
 TEST_F(Export, SamplesCsvHasOneRowPerTickAndEqualsTheCliFile) {
     ASSERT_EQ(s_exportRun.exitCode, 0) << s_exportRun.all().toStdString();
     const QByteArray csv = readAll(exported("samples.csv"));
@@ -736,8 +787,8 @@ TEST_F(Export, IdentifyAuditsAndGainSetsAreSavedListedAndShownThroughTheCli) {
     writeAll(device, R"({"type": "comedi", "description": "rig 3"})");
     const QString model = dir.filePath(QStringLiteral("model"));
     // --db without --user, and a therapist: refused before anything moves.
-    CliRun r = cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model, "--db",
-                    db});
+    CliRun r =
+        cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model, "--db", db});
     EXPECT_EQ(r.exitCode, 2) << r.all().toStdString();
     EXPECT_TRUE(r.err.contains(QStringLiteral("--user"))) << r.all().toStdString();
     r = cli({"identify", "--device", "sim", "--no-patient-attached", "--out", model, "--db", db,
@@ -753,7 +804,8 @@ TEST_F(Export, IdentifyAuditsAndGainSetsAreSavedListedAndShownThroughTheCli) {
     EXPECT_TRUE(readAll(device).contains("\"identified_model\""));
 
     const QString tuned = dir.filePath(QStringLiteral("tuned"));
-    r = cli({"tune", "--model", QDir(model).filePath(QStringLiteral("model.json")), "--out", tuned});
+    r = cli(
+        {"tune", "--model", QDir(model).filePath(QStringLiteral("model.json")), "--out", tuned});
     ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
     const QString gains = QDir(tuned).filePath(QStringLiteral("gains.json"));
     r = cli({"gains", "save", "--db", db, "--user", "eve", "--gains", gains, "--controller", "PID",
@@ -802,8 +854,8 @@ TEST_F(Export, IdentifyAuditsAndGainSetsAreSavedListedAndShownThroughTheCli) {
             EXPECT_TRUE(e.field.contains(device)) << e.field.toStdString();
             EXPECT_TRUE(e.newValue.contains(QStringLiteral("VAF"))) << e.newValue.toStdString();
         }
-        if (e.entity == QLatin1String("gain_set") && e.field == QLatin1String("predicted_margins") &&
-            e.login == QLatin1String("eve")) {
+        if (e.entity == QLatin1String("gain_set") &&
+            e.field == QLatin1String("predicted_margins") && e.login == QLatin1String("eve")) {
             ++marginRows;
         }
     }
