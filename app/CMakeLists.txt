@@ -37,8 +37,13 @@ target_link_libraries(softcpm PRIVATE softcpm_app)
 target_compile_definitions(softcpm PRIVATE SOFTCPM_VERSION="${PROJECT_VERSION}")
 install(TARGETS softcpm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(softcpm-hil hil_main.cpp HilServer.h HilServer.cpp)
-target_link_libraries(softcpm-hil PRIVATE softcpm_app)
+# The HIL server needs only the scenario reader and the Modbus server side, so it compiles those
+# few sources itself instead of linking softcpm_app (and with it the records, the GUI and Qwt):
+# it runs on a headless test PC with QtCore alone (test HilLinksNoGuiOrRecordsLibrary).
+add_executable(softcpm-hil hil_main.cpp HilServer.h HilServer.cpp
+  JsonReader.cpp StrictJsonParser.cpp Scenario.cpp ModbusTcpFramer.cpp ModbusRequestHandler.cpp)
+target_link_libraries(softcpm-hil PRIVATE softcpm_devices softcpm_sim softcpm_core Qt6::Core
+  Threads::Threads)
 target_compile_definitions(softcpm-hil PRIVATE SOFTCPM_VERSION="${PROJECT_VERSION}")
 install(TARGETS softcpm-hil RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

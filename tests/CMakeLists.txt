@@ -69,6 +69,10 @@ if(SOFTCPM_WITH_QT)
   add_dependencies(test_modbus softcpm-hil)
   target_compile_definitions(test_cli PRIVATE SOFTCPM_HIL_PATH="$<TARGET_FILE:softcpm-hil>")
   add_dependencies(test_cli softcpm-hil)
+  # softcpm-hil's dynamic section names QtCore but no GUI, SQL or Qwt library (issue 10).
+  add_test(NAME HilLinksNoGuiOrRecordsLibrary
+    COMMAND sh -c "readelf -d \"$1\" | grep -q 'Qt6Core' && ! readelf -d \"$1\" | grep -E 'Qt6(Gui|Widgets|Sql|Svg|Network)|qwt'"
+      sh $<TARGET_FILE:softcpm-hil>)
 endif()
 
 # --- Modbus against an independent implementation: Debian's python3-pymodbus ----------------
