@@ -10,7 +10,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(SOFTCPM_BUILD_TESTS "Build unit, closed-loop and GUI tests" ON)
 option(SOFTCPM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
-option(SOFTCPM_WITH_QT "Build the Qt parts (ui, app, translations); OFF builds core and sim only" ON)
+option(SOFTCPM_WITH_QT "Build the Qt parts (ui, app, translations); OFF builds core, sim, devices and their tests only" ON)
 option(SOFTCPM_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -55,8 +55,10 @@ softcpm_add_test(test_supervisor SOURCES test_supervisor.cpp AllocationCounter.c
 softcpm_add_test(test_session SOURCES test_session.cpp AllocationCounter.cpp LIBS softcpm_core)
 softcpm_add_test(test_comedi SOURCES test_comedi.cpp LIBS softcpm_devices)
 softcpm_add_test(test_calibration SOURCES test_calibration.cpp LIBS softcpm_devices)
+# The engine against the simulated joint needs no Qt: it is built without SOFTCPM_WITH_QT too.
+softcpm_add_test(test_engine SERIAL SOURCES test_engine.cpp AllocationCounter.cpp
+  LIBS softcpm_devices)
 if(SOFTCPM_WITH_QT)
-  softcpm_add_test(test_engine SERIAL SOURCES test_engine.cpp AllocationCounter.cpp LIBS softcpm_app)
   softcpm_add_test(test_device_config SOURCES test_device_config.cpp LIBS softcpm_app)
   softcpm_add_test(test_json_input SOURCES test_json_input.cpp LIBS softcpm_app)
   target_compile_definitions(test_json_input PRIVATE SOFTCPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
