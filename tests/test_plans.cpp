@@ -7,6 +7,8 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <memory>
@@ -349,6 +351,24 @@ TEST(PlanCli, SetShowProposeAndASessionThatRecordsItsStep) {
         const std::optional<SessionRecord> s = store.session(second);
         ASSERT_TRUE(s && s->planStep);
         EXPECT_TRUE(s->planStep->changed());
+    }
+    // The export's session.json (and so the HDF5 file's attributes) says which step it was.
+    const QString exported = dir.filePath(QStringLiteral("export"));
+    r = cli({"export", "--db", db, "--user", "tina", "--session", QString::number(second), "--out",
+             exported, "--no-pdf"},
+            kTherapist);
+    ASSERT_EQ(r.exitCode, 0) << r.all().toStdString();
+    {
+        QFile f(QDir(exported).filePath(QStringLiteral("session.json")));
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        const QJsonObject step =
+            QJsonDocument::fromJson(f.readAll()).object().value("plan_step").toObject();
+        EXPECT_EQ(step.value("step").toInt(), 2);
+        EXPECT_EQ(step.value("steps").toInt(), 6);
+        EXPECT_TRUE(step.value("changed").toBool());
+        EXPECT_DOUBLE_EQ(step.value("accepted").toObject().value("upper_deg").toDouble(), 10.0);
+        EXPECT_EQ(step.value("basis").toString(), QStringLiteral("advance"));
+        EXPECT_EQ(static_cast<qint64>(step.value("based_on_session").toDouble()), first);
     }
     r = cli({"session", "--device", "sim", "--scenario", scenario, "--db", db, "--user", "tina",
              "--patient", "K-1", "--plan", "maybe"},

@@ -447,6 +447,9 @@ QJsonObject sessionSummaryJson(Database& db, qint64 sessionId) {
                                                    {QStringLiteral("gains"), s.gains}}},
         {QStringLiteral("calibration"), s.calibration},
         {QStringLiteral("metrics"), s.metrics},
+        // The therapy plan step the session was (proposal and accepted settings); null: none.
+        {QStringLiteral("plan_step"),
+         s.planStep ? QJsonValue(s.planStep->toJson()) : QJsonValue(QJsonValue::Null)},
     };
     if (s.patientId != 0) {
         if (const std::optional<Patient> patient = store.patient(s.patientId)) {
