@@ -389,6 +389,7 @@ out["gains"] = {k: float(v) for k, v in f["controller"]["gains"].attrs.items()}
 out["lower_deg"] = float(f["cpm_settings"].attrs["lower_deg"])
 out["record_number"] = text(f["patient"].attrs["record_number"])
 out["session_id"] = float(f["session"].attrs["id"])
+out["plan_step"] = text(f.attrs["plan_step"])
 print(json.dumps(out))
 )";
     QProcess python;
@@ -435,6 +436,8 @@ print(json.dumps(out))
     EXPECT_EQ(found.value(QStringLiteral("record_number")).toString(), QStringLiteral("K-1001"));
     EXPECT_EQ(found.value(QStringLiteral("session_id")).toDouble(),
               static_cast<double>(s_sessionId));
+    // A session without a therapy plan: the plan_step attribute says so.
+    EXPECT_EQ(found.value(QStringLiteral("plan_step")).toString(), QStringLiteral("null"));
 }
 
 TEST_F(Export, Hdf5OptionsAreChecked) {
