@@ -313,7 +313,7 @@ int main(int argc, char* argv[]) {
             "Records database: an existing SQLite file or postgresql://USER@HOST:PORT/DB, the "
             "password from PGPASSWORD, ~/.pgpass or a service file (default: the setting "
             "records/location, else %1).")
-            .arg(DatabaseLocation::defaultLocation().displayName()),
+            .arg(DatabaseLocation::defaultSqlitePath()),  // --help creates no folder
         QCoreApplication::translate("main", "location"));
     const QCommandLineOption createOption(
         QStringLiteral("create"),

@@ -69,8 +69,9 @@ if(SOFTCPM_WITH_QT)
   softcpm_add_test(test_modbus SERIAL SOURCES test_modbus.cpp AllocationCounter.cpp LIBS softcpm_app)
   target_compile_definitions(test_modbus PRIVATE SOFTCPM_HIL_PATH="$<TARGET_FILE:softcpm-hil>")
   add_dependencies(test_modbus softcpm-hil)
-  target_compile_definitions(test_cli PRIVATE SOFTCPM_HIL_PATH="$<TARGET_FILE:softcpm-hil>")
-  add_dependencies(test_cli softcpm-hil)
+  target_compile_definitions(test_cli PRIVATE SOFTCPM_HIL_PATH="$<TARGET_FILE:softcpm-hil>"
+    SOFTCPM_GUI_PATH="$<TARGET_FILE:softcpm>")
+  add_dependencies(test_cli softcpm-hil softcpm)
   # softcpm-hil's dynamic section names QtCore but no GUI, SQL or Qwt library (issue 10).
   add_test(NAME HilLinksNoGuiOrRecordsLibrary
     COMMAND sh -c "readelf -d \"$1\" | grep -q 'Qt6Core' && ! readelf -d \"$1\" | grep -E 'Qt6(Gui|Widgets|Sql|Svg|Network)|qwt'"

@@ -109,6 +109,25 @@ TEST(CliPrograms, HelpAndVersionOfBothProgramsExit0WithTheProjectVersion) {
     }
 }
 
+// The GUI's --help names the default records file without creating its folder (help2man runs
+// it at build time, a user to read it: neither should leave a folder behind).
+TEST(CliPrograms, GuiHelpCreatesNoFolder) {
+    const fs::path home =
+        fs::temp_directory_path() / ("softcpm-gui-help-" + std::to_string(::getpid()));
+    fs::remove_all(home);
+    fs::create_directories(home);
+    const Result help =
+        runProgram("env QT_QPA_PLATFORM=offscreen HOME=" + home.string() +
+                       " XDG_DATA_HOME=" + (home / "data").string() +
+                       " XDG_CONFIG_HOME=" + (home / "config").string() + " " + SOFTCPM_GUI_PATH,
+                   "--help");
+    EXPECT_EQ(help.exitCode, 0) << help.output;
+    EXPECT_NE(help.output.find((home / "data").string()), std::string::npos) << help.output;
+    EXPECT_NE(help.output.find("softcpm.sqlite"), std::string::npos) << help.output;
+    EXPECT_FALSE(fs::exists(home / "data")) << "--help created the records folder";
+    fs::remove_all(home);
+}
+
 TEST_F(Cli, RunWritesSamplesAndMetrics) {
     const fs::path file = write("scenario.json", kValid);
     const fs::path out = m_dir / "out";

@@ -454,6 +454,11 @@ DatabaseLocation DatabaseLocation::parse(const QString& input) {
     return location;
 }
 
+QString DatabaseLocation::defaultSqlitePath() {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return dir.isEmpty() ? QString() : QDir(dir).filePath(QStringLiteral("softcpm.sqlite"));
+}
+
 DatabaseLocation DatabaseLocation::defaultLocation() {
     const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
     if (dir.isEmpty()) {

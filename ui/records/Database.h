@@ -36,6 +36,10 @@ struct DatabaseLocation {
     /// The default SQLite file: QStandardPaths::AppDataLocation/softcpm.sqlite. Any thread
     /// after QCoreApplication exists.
     static DatabaseLocation defaultLocation();
+    /// Where defaultLocation() is, without creating its folder or throwing (empty when the
+    /// system has no application data folder): for help texts. Any thread after
+    /// QCoreApplication exists.
+    static QString defaultSqlitePath();
     /// Printable (it never holds a secret). Any thread.
     QString displayName() const;
 };
