@@ -10,8 +10,6 @@ namespace softcpm {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // Search range of the valve fit. A fit at its edge is refused (the truth lies outside).
 constexpr double kMinTauS = 0.002;
 constexpr double kMaxTauS = 0.4;
