@@ -277,6 +277,10 @@ protected:
         ModbusJointConfig c;
         c.host = "127.0.0.1";
         c.port = m_hil.port();
+        // A stalled server (this VM stops a process for 100 ms now and then, SCHED_FIFO or
+        // not) would fail 50 ms of reads as "values frozen" in tests about something else;
+        // the freeze check has its own test with the default 50 reads.
+        c.frozenTicks = 5000;
         return c;
     }
 
