@@ -6,7 +6,9 @@
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
 #include <array>
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -122,8 +124,12 @@ TEST(CliPrograms, GuiHelpCreatesNoFolder) {
                        " XDG_CONFIG_HOME=" + (home / "config").string() + " " + SOFTCPM_GUI_PATH,
                    "--help");
     EXPECT_EQ(help.exitCode, 0) << help.output;
-    EXPECT_NE(help.output.find((home / "data").string()), std::string::npos) << help.output;
-    EXPECT_NE(help.output.find("softcpm.sqlite"), std::string::npos) << help.output;
+    // The help wraps long words: compare without the line breaks and indentation.
+    std::string compact = help.output;
+    std::erase_if(compact, [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+    EXPECT_NE(compact.find((home / "data" / "SoftCPM" / "SoftCPM" / "softcpm.sqlite").string()),
+              std::string::npos)
+        << help.output;
     EXPECT_FALSE(fs::exists(home / "data")) << "--help created the records folder";
     fs::remove_all(home);
 }
