@@ -24,8 +24,8 @@
 #include <optional>
 #include <vector>
 
-#include "ui/records/PrivateFiles.h"
 #include "ui/records/MigrationProgress.h"
+#include "ui/records/PrivateFiles.h"
 #include "ui/records/Schema.h"
 
 namespace softcpm {
