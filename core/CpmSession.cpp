@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 namespace softcpm {
 
@@ -26,21 +27,6 @@ std::string formatNumber(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%g", value);
     return buffer;
-}
-
-/// Message for a value outside [lo, hi] (empty when inside); @p why explains a bound that is
-/// not a fixed constant. The negated comparison also rejects NaN.
-std::string checkRange(const char* name, double value, double lo, double hi, const char* unit,
-                       const std::string& why = {}) {
-    if (value >= lo && value <= hi && std::isfinite(value)) {
-        return {};
-    }
-    std::string message = std::string(name) + " must be in [" + formatNumber(lo) + ", " +
-                          formatNumber(hi) + "] " + unit;
-    if (!why.empty()) {
-        message += " (" + why + ")";
-    }
-    return message + ", got " + formatNumber(value);
 }
 
 /// Duration of a trapezoidal (MotionGenerator) stroke from rest to rest.
@@ -69,158 +55,265 @@ bool samePrescription(const CpmSessionConfig& a, const CpmSessionConfig& b) noex
 
 // --- validation -----------------------------------------------------------------------------
 
-std::string CpmSession::validate(const CpmSessionConfig& c) {
+namespace {
+
+struct FieldInfo {
+    const char* name;  ///< snake case, as in scenario files and the CLI
+    const char* unit;  ///< "" for a count or a choice
+    bool integer;      ///< an int (or enumeration) field: formatted without %g
+};
+
+/// Indexed by CpmSessionField.
+constexpr FieldInfo kFieldInfo[] = {
+    {"machine_limit_deg", "deg", false},
+    {"prescribed_lower_deg", "deg", false},
+    {"prescribed_upper_deg", "deg", false},
+    {"prescribed_max_speed_deg_per_s", "deg/s", false},
+    {"lower_deg", "deg", false},
+    {"upper_deg", "deg", false},
+    {"speed_deg_per_s", "deg/s", false},
+    {"acceleration_deg_per_s2", "deg/s^2", false},
+    {"pause_lower_s", "s", false},
+    {"pause_upper_s", "s", false},
+    {"cycles", "", true},
+    {"duration_s", "s", false},
+    {"warmup_cycles", "", true},
+    {"rest_angle_deg", "deg", false},
+    {"approach_speed_deg_per_s", "deg/s", false},
+    {"approach_acceleration_deg_per_s2", "deg/s^2", false},
+    {"supply_pressure_bar", "bar", false},
+    {"nominal_pressure_bar", "bar", false},
+    {"checks_duration_s", "s", false},
+    {"checks_pressure_tolerance_bar", "bar", false},
+    {"ramp_down_s", "s", false},
+    {"rest_pressure_bar", "bar", false},
+    {"reverse_on_load_threshold_nm", "N m", false},
+    {"reverse_on_load_hold_s", "s", false},
+    {"reverse_on_load_max_count", "", true},
+    {"reverse_on_load_window_s", "s", false},
+    {"comfort_shrink_deg", "deg", false},
+    {"comfort_cycles", "", true},
+    {"comfort_climb_deg_per_cycle", "deg", false},
+    {"patient_stop_reaction", "", true},
+};
+static_assert(std::size(kFieldInfo) ==
+              static_cast<std::size_t>(CpmSessionField::PatientStopReaction) + 1);
+
+const FieldInfo& fieldInfo(CpmSessionField field) {
+    return kFieldInfo[static_cast<std::size_t>(field)];
+}
+
+/// Collects check()'s issues.
+class Checker {
+public:
+    explicit Checker(std::vector<CpmSessionIssue>& issues) : m_issues(issues) {}
+
+    /// Reports @p value outside [lo, hi]; true when it did. A range that is not finite or
+    /// empty derives from a bad field (reported already): nothing is checked against it. The
+    /// negated comparison also rejects NaN.
+    bool range(CpmSessionField field, double value, double lo, double hi,
+               CpmSessionLimit loFrom = CpmSessionLimit::Fixed,
+               CpmSessionLimit hiFrom = CpmSessionLimit::Fixed) {
+        if (!(std::isfinite(lo) && std::isfinite(hi) && lo <= hi)) {
+            return false;
+        }
+        if (value >= lo && value <= hi && std::isfinite(value)) {
+            return false;
+        }
+        CpmSessionIssue issue;
+        issue.field = field;
+        issue.rule = CpmSessionRule::Range;
+        issue.value = value;
+        issue.min = lo;
+        issue.max = hi;
+        issue.minFrom = loFrom;
+        issue.maxFrom = hiFrom;
+        m_issues.push_back(issue);
+        return true;
+    }
+
+    void add(const CpmSessionIssue& issue) { m_issues.push_back(issue); }
+
+private:
+    std::vector<CpmSessionIssue>& m_issues;
+};
+
+/// max(@p a, @p b), NaN when either is (std::max would drop a NaN @p b).
+double nanMax(double a, double b) noexcept { return std::isnan(b) ? b : std::max(a, b); }
+double nanMin(double a, double b) noexcept { return std::isnan(b) ? b : std::min(a, b); }
+
+}  // namespace
+
+std::vector<CpmSessionIssue> CpmSession::check(const CpmSessionConfig& c) {
+    using F = CpmSessionField;
+    using L = CpmSessionLimit;
+    std::vector<CpmSessionIssue> issues;
+    Checker report(issues);
     const double m = c.machineLimitDeg;
-    if (auto e = checkRange("machine_limit_deg", m, 1.0, kMaxMachineLimitDeg, "deg"); !e.empty()) {
-        return e;
+    report.range(F::MachineLimit, m, 1.0, kMaxMachineLimitDeg);
+    report.range(F::PrescribedLower, c.prescribedLowerDeg, -m, m, L::Machine, L::Machine);
+    const bool prescribedUpperBad =
+        report.range(F::PrescribedUpper, c.prescribedUpperDeg, -m, m, L::Machine, L::Machine);
+    const auto span = [&](F field, double lower, double upper, double lo, double hi, L loFrom,
+                          L hiFrom) {
+        // A lower end that is not a number has its own issue; a span from it says nothing.
+        if (std::isfinite(lower) && !(upper - lower >= kMinSpanDeg)) {
+            CpmSessionIssue issue;
+            issue.field = field;
+            issue.rule = CpmSessionRule::MinSpan;
+            issue.value = upper;
+            issue.other = lower;
+            issue.min = lo;
+            issue.max = hi;
+            issue.minFrom = loFrom;
+            issue.maxFrom = hiFrom;
+            report.add(issue);
+        }
+    };
+    if (!prescribedUpperBad) {
+        span(F::PrescribedUpper, c.prescribedLowerDeg, c.prescribedUpperDeg, -m, m, L::Machine,
+             L::Machine);
     }
-    const std::string machine = "machine range -" + formatNumber(m) + "..+" + formatNumber(m);
-    if (auto e = checkRange("prescribed_lower_deg", c.prescribedLowerDeg, -m, m, "deg", machine);
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("prescribed_upper_deg", c.prescribedUpperDeg, -m, m, "deg", machine);
-        !e.empty()) {
-        return e;
-    }
-    if (!(c.prescribedUpperDeg - c.prescribedLowerDeg >= kMinSpanDeg)) {
-        return "prescribed_upper_deg must exceed prescribed_lower_deg by at least " +
-               formatNumber(kMinSpanDeg) + " deg, got prescribed_lower_deg " +
-               formatNumber(c.prescribedLowerDeg) + ", prescribed_upper_deg " +
-               formatNumber(c.prescribedUpperDeg);
-    }
-    if (auto e = checkRange("prescribed_max_speed_deg_per_s", c.prescribedMaxSpeedDegPerS, 0.5,
-                            60.0, "deg/s");
-        !e.empty()) {
-        return e;
-    }
+    report.range(F::PrescribedMaxSpeed, c.prescribedMaxSpeedDegPerS, kMinSpeedDegPerS,
+                 kMaxSpeedDegPerS);
 
     // Every angle the session drives to must lie in both the machine range and the
     // prescription; every speed must respect the prescription.
-    const double lo = std::max(-m, c.prescribedLowerDeg);
-    const double hi = std::min(m, c.prescribedUpperDeg);
-    const std::string allowed = machine + " deg, prescribed " + formatNumber(c.prescribedLowerDeg) +
-                                ".." + formatNumber(c.prescribedUpperDeg) + " deg";
-    if (auto e = checkRange("lower_deg", c.lowerDeg, lo, hi, "deg", allowed); !e.empty()) {
-        return e;
+    const double lo = nanMax(-m, c.prescribedLowerDeg);
+    const double hi = nanMin(m, c.prescribedUpperDeg);
+    const L loFrom = c.prescribedLowerDeg > -m ? L::Prescription : L::Machine;
+    const L hiFrom = c.prescribedUpperDeg < m ? L::Prescription : L::Machine;
+    report.range(F::Lower, c.lowerDeg, lo, hi, loFrom, hiFrom);
+    if (!report.range(F::Upper, c.upperDeg, lo, hi, loFrom, hiFrom)) {
+        span(F::Upper, c.lowerDeg, c.upperDeg, lo, hi, loFrom, hiFrom);
     }
-    if (auto e = checkRange("upper_deg", c.upperDeg, lo, hi, "deg", allowed); !e.empty()) {
-        return e;
+    const double maxSpeed = nanMin(kMaxSpeedDegPerS, c.prescribedMaxSpeedDegPerS);
+    const L maxSpeedFrom =
+        c.prescribedMaxSpeedDegPerS < kMaxSpeedDegPerS ? L::Prescription : L::Fixed;
+    report.range(F::Speed, c.speedDegPerS, kMinSpeedDegPerS, maxSpeed, L::Fixed, maxSpeedFrom);
+    report.range(F::Acceleration, c.accelerationDegPerS2, 1.0, 500.0);
+    report.range(F::PauseLower, c.pauseLowerS, 0.0, kMaxPauseS);
+    report.range(F::PauseUpper, c.pauseUpperS, 0.0, kMaxPauseS);
+    const bool cyclesBad = report.range(F::Cycles, c.cycles, 0, kMaxCycles);
+    if (!report.range(F::Duration, c.durationS, 0.0, kMaxDurationS) && !cyclesBad &&
+        (c.cycles > 0) == (c.durationS > 0.0)) {
+        CpmSessionIssue issue;
+        issue.field = F::Duration;
+        issue.rule = CpmSessionRule::CyclesOrDuration;
+        issue.value = c.durationS;
+        issue.other = c.cycles;
+        issue.min = 0.0;
+        issue.max = kMaxDurationS;
+        report.add(issue);
     }
-    if (!(c.upperDeg - c.lowerDeg >= kMinSpanDeg)) {
-        return "upper_deg must exceed lower_deg by at least " + formatNumber(kMinSpanDeg) +
-               " deg (both in [" + formatNumber(lo) + ", " + formatNumber(hi) +
-               "] deg), got lower_deg " + formatNumber(c.lowerDeg) + ", upper_deg " +
-               formatNumber(c.upperDeg);
-    }
-    const double maxSpeed = std::min(60.0, c.prescribedMaxSpeedDegPerS);
-    const std::string speedWhy =
-        "prescribed maximum " + formatNumber(c.prescribedMaxSpeedDegPerS) + " deg/s";
-    if (auto e = checkRange("speed_deg_per_s", c.speedDegPerS, 0.5, maxSpeed, "deg/s", speedWhy);
-        !e.empty()) {
-        return e;
-    }
-    if (auto e =
-            checkRange("acceleration_deg_per_s2", c.accelerationDegPerS2, 1.0, 500.0, "deg/s^2");
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("pause_lower_s", c.pauseLowerS, 0.0, 600.0, "s"); !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("pause_upper_s", c.pauseUpperS, 0.0, 600.0, "s"); !e.empty()) {
-        return e;
-    }
-    if (c.cycles < 0 || c.cycles > kMaxCycles) {
-        return "cycles must be in [0, " + std::to_string(kMaxCycles) +
-               "] (0: run for duration_s), got " + std::to_string(c.cycles);
-    }
-    if (auto e = checkRange("duration_s", c.durationS, 0.0, kMaxDurationS, "s"); !e.empty()) {
-        return e;
-    }
-    if ((c.cycles > 0) == (c.durationS > 0.0)) {
-        return "exactly one of cycles (1.." + std::to_string(kMaxCycles) + ") and duration_s (0.." +
-               formatNumber(kMaxDurationS) + " s) must be > 0, got cycles " +
-               std::to_string(c.cycles) + ", duration_s " + formatNumber(c.durationS);
-    }
-    if (c.warmupCycles < 0 || c.warmupCycles > kMaxWarmupCycles) {
-        return "warmup_cycles must be in [0, " + std::to_string(kMaxWarmupCycles) + "], got " +
-               std::to_string(c.warmupCycles);
-    }
-    if (auto e = checkRange("rest_angle_deg", c.restAngleDeg, lo, hi, "deg", allowed); !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("approach_speed_deg_per_s", c.approachSpeedDegPerS, 0.5, maxSpeed,
-                            "deg/s", speedWhy);
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("approach_acceleration_deg_per_s2", c.approachAccelerationDegPerS2, 1.0,
-                            500.0, "deg/s^2");
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("supply_pressure_bar", c.supplyPressureBar, 0.5, 10.0, "bar");
-        !e.empty()) {
-        return e;
-    }
-    const std::string belowSupply = "at most supply_pressure_bar";
-    if (auto e = checkRange("nominal_pressure_bar", c.nominalPressureBar, 0.1, c.supplyPressureBar,
-                            "bar", belowSupply);
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("checks_duration_s", c.checksDurationS, 0.2, 60.0, "s"); !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("checks_pressure_tolerance_bar", c.checksPressureToleranceBar, 0.01,
-                            2.0, "bar");
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("ramp_down_s", c.rampDownS, 0.0, 60.0, "s"); !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("rest_pressure_bar", c.restPressureBar, 0.0, c.supplyPressureBar, "bar",
-                            belowSupply);
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("reverse_on_load_threshold_nm", c.reverseOnLoadThresholdNm, 0.1, 100.0,
-                            "N m");
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("reverse_on_load_hold_s", c.reverseOnLoadHoldS, 0.0, 5.0, "s");
-        !e.empty()) {
-        return e;
-    }
-    if (c.reverseOnLoadMaxCount < 1 || c.reverseOnLoadMaxCount > kMaxReversalsInWindow) {
-        return "reverse_on_load_max_count must be in [1, " + std::to_string(kMaxReversalsInWindow) +
-               "], got " + std::to_string(c.reverseOnLoadMaxCount);
-    }
-    if (auto e = checkRange("reverse_on_load_window_s", c.reverseOnLoadWindowS, 1.0, 3600.0, "s");
-        !e.empty()) {
-        return e;
-    }
-    if (auto e = checkRange("comfort_shrink_deg", c.comfortShrinkDeg, 0.0, 40.0, "deg");
-        !e.empty()) {
-        return e;
-    }
-    if (c.comfortCycles < 0 || c.comfortCycles > 1000) {
-        return "comfort_cycles must be in [0, 1000], got " + std::to_string(c.comfortCycles);
-    }
-    if (auto e =
-            checkRange("comfort_climb_deg_per_cycle", c.comfortClimbDegPerCycle, 0.01, 40.0, "deg");
-        !e.empty()) {
-        return e;
-    }
+    report.range(F::Warmup, c.warmupCycles, 0, kMaxWarmupCycles);
+    report.range(F::RestAngle, c.restAngleDeg, lo, hi, loFrom, hiFrom);
+    report.range(F::ApproachSpeed, c.approachSpeedDegPerS, kMinSpeedDegPerS, maxSpeed, L::Fixed,
+                 maxSpeedFrom);
+    report.range(F::ApproachAcceleration, c.approachAccelerationDegPerS2, 1.0, 500.0);
+    report.range(F::SupplyPressure, c.supplyPressureBar, 0.5, 10.0);
+    report.range(F::NominalPressure, c.nominalPressureBar, 0.1, c.supplyPressureBar, L::Fixed,
+                 L::Supply);
+    report.range(F::ChecksDuration, c.checksDurationS, 0.2, 60.0);
+    report.range(F::ChecksPressureTolerance, c.checksPressureToleranceBar, 0.01, 2.0);
+    report.range(F::RampDown, c.rampDownS, 0.0, 60.0);
+    report.range(F::RestPressure, c.restPressureBar, 0.0, c.supplyPressureBar, L::Fixed, L::Supply);
+    report.range(F::ReverseOnLoadThreshold, c.reverseOnLoadThresholdNm, 0.1, 100.0);
+    report.range(F::ReverseOnLoadHold, c.reverseOnLoadHoldS, 0.0, 5.0);
+    report.range(F::ReverseOnLoadMaxCount, c.reverseOnLoadMaxCount, 1, kMaxReversalsInWindow);
+    report.range(F::ReverseOnLoadWindow, c.reverseOnLoadWindowS, 1.0, 3600.0);
+    report.range(F::ComfortShrink, c.comfortShrinkDeg, 0.0, 40.0);
+    report.range(F::ComfortCycles, c.comfortCycles, 0, 1000);
+    report.range(F::ComfortClimb, c.comfortClimbDegPerCycle, 0.01, 40.0);
     if (c.patientStopReaction != PatientStopReaction::Stop &&
         c.patientStopReaction != PatientStopReaction::Reverse) {
-        return "patient_stop_reaction must be stop (0) or reverse (1), got " +
-               std::to_string(static_cast<int>(c.patientStopReaction));
+        CpmSessionIssue issue;
+        issue.field = F::PatientStopReaction;
+        issue.rule = CpmSessionRule::Choice;
+        issue.value = static_cast<int>(c.patientStopReaction);
+        issue.min = static_cast<int>(PatientStopReaction::Stop);
+        issue.max = static_cast<int>(PatientStopReaction::Reverse);
+        report.add(issue);
     }
-    return {};
+    return issues;
+}
+
+std::string CpmSession::message(const CpmSessionIssue& issue, const CpmSessionConfig& c) {
+    using F = CpmSessionField;
+    const FieldInfo& info = fieldInfo(issue.field);
+    const std::string name = info.name;
+    const auto number = [&info](double value) {
+        return info.integer ? std::to_string(static_cast<int>(value)) : formatNumber(value);
+    };
+    const std::string machine = "machine range -" + formatNumber(c.machineLimitDeg) + "..+" +
+                                formatNumber(c.machineLimitDeg);
+    switch (issue.rule) {
+        case CpmSessionRule::Range: {
+            // Why a bound is not a fixed constant.
+            std::string why;
+            switch (issue.field) {
+                case F::PrescribedLower:
+                case F::PrescribedUpper:
+                    why = machine;
+                    break;
+                case F::Lower:
+                case F::Upper:
+                case F::RestAngle:
+                    why = machine + " deg, prescribed " + formatNumber(c.prescribedLowerDeg) +
+                          ".." + formatNumber(c.prescribedUpperDeg) + " deg";
+                    break;
+                case F::Speed:
+                case F::ApproachSpeed:
+                    why = "prescribed maximum " + formatNumber(c.prescribedMaxSpeedDegPerS) +
+                          " deg/s";
+                    break;
+                case F::NominalPressure:
+                case F::RestPressure:
+                    why = "at most supply_pressure_bar";
+                    break;
+                case F::Cycles:
+                    why = "0: run for duration_s";
+                    break;
+                default:
+                    break;
+            }
+            std::string text =
+                name + " must be in [" + number(issue.min) + ", " + number(issue.max) + "]";
+            if (*info.unit != '\0') {
+                text += std::string(" ") + info.unit;
+            }
+            if (!why.empty()) {
+                text += " (" + why + ")";
+            }
+            return text + ", got " + number(issue.value);
+        }
+        case CpmSessionRule::MinSpan: {
+            const bool profile = issue.field == F::Upper;
+            const std::string lowerName = profile ? "lower_deg" : "prescribed_lower_deg";
+            std::string text = name + " must exceed " + lowerName + " by at least " +
+                               formatNumber(kMinSpanDeg) + " deg";
+            // Without a machine range or prescription (their own issues) there is no "both in".
+            if (profile && std::isfinite(issue.min) && std::isfinite(issue.max)) {
+                text += " (both in [" + formatNumber(issue.min) + ", " + formatNumber(issue.max) +
+                        "] deg)";
+            }
+            return text + ", got " + lowerName + " " + formatNumber(issue.other) + ", " + name +
+                   " " + formatNumber(issue.value);
+        }
+        case CpmSessionRule::CyclesOrDuration:
+            return "exactly one of cycles (1.." + std::to_string(kMaxCycles) +
+                   ") and duration_s (" + formatNumber(issue.min) + ".." + formatNumber(issue.max) +
+                   " s) must be > 0, got cycles " + std::to_string(static_cast<int>(issue.other)) +
+                   ", duration_s " + formatNumber(issue.value);
+        case CpmSessionRule::Choice:
+            return name + " must be stop (0) or reverse (1), got " + number(issue.value);
+    }
+    return name + " is invalid";
+}
+
+std::string CpmSession::validate(const CpmSessionConfig& c) {
+    const std::vector<CpmSessionIssue> issues = check(c);
+    return issues.empty() ? std::string() : message(issues.front(), c);
 }
 
 // --- construction and configuration (off the loop) ------------------------------------------

@@ -67,8 +67,10 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/MotionGenerator.h"
 #include "core/PressureMapping.h"
@@ -149,6 +151,80 @@ struct CpmSessionConfig {
 /// Largest CpmSessionConfig::reverseOnLoadMaxCount: the session keeps that many reversal times.
 inline constexpr int kMaxReversalsInWindow = 100;
 
+/// A field of CpmSessionConfig that CpmSession::check() can find a problem with, in the order
+/// it checks them (the order of validate()'s messages).
+enum class CpmSessionField : std::uint8_t {
+    MachineLimit,
+    PrescribedLower,
+    PrescribedUpper,
+    PrescribedMaxSpeed,
+    Lower,
+    Upper,
+    Speed,
+    Acceleration,
+    PauseLower,
+    PauseUpper,
+    Cycles,
+    Duration,
+    Warmup,
+    RestAngle,
+    ApproachSpeed,
+    ApproachAcceleration,
+    SupplyPressure,
+    NominalPressure,
+    ChecksDuration,
+    ChecksPressureTolerance,
+    RampDown,
+    RestPressure,
+    ReverseOnLoadThreshold,
+    ReverseOnLoadHold,
+    ReverseOnLoadMaxCount,
+    ReverseOnLoadWindow,
+    ComfortShrink,
+    ComfortCycles,
+    ComfortClimb,
+    PatientStopReaction,
+};
+
+/// The rule a CpmSessionIssue breaks.
+enum class CpmSessionRule : std::uint8_t {
+    /// The value is outside [min, max] or not finite.
+    Range,
+    /// The upper end (value; field Upper or PrescribedUpper) is less than
+    /// CpmSession::kMinSpanDeg above the lower end (other); both must lie in [min, max].
+    MinSpan,
+    /// Exactly one of cycles (other) and durationS (value; field Duration) must be > 0: cycles
+    /// in [1, CpmSession::kMaxCycles] or the duration in (min, max].
+    CyclesOrDuration,
+    /// An enumeration's value is none of its choices, which are numbered min..max.
+    Choice,
+};
+
+/// Where a limit of a CpmSessionIssue comes from.
+enum class CpmSessionLimit : std::uint8_t {
+    Fixed,         ///< a constant of the session (e.g. CpmSession::kMaxSpeedDegPerS)
+    Machine,       ///< the machine's range, +/- machineLimitDeg
+    Prescription,  ///< prescribedLowerDeg, prescribedUpperDeg or prescribedMaxSpeedDegPerS
+    Supply,        ///< supplyPressureBar
+};
+
+/// One problem CpmSession::check() found, in the units of CpmSessionConfig (a count's or an
+/// enumeration's value as a number). Plain data; any thread.
+struct CpmSessionIssue {
+    CpmSessionField field = CpmSessionField::MachineLimit;
+    CpmSessionRule rule = CpmSessionRule::Range;
+    double value = 0.0;  ///< the field's value
+    double min = 0.0;    ///< the allowed range (see CpmSessionRule)
+    double max = 0.0;
+    /// Where min and max come from: an angle above the prescription's upper angle but inside
+    /// the machine's range has maxFrom Prescription. Where the prescription's limit coincides
+    /// with another (training with the machine's range as the prescription), the other.
+    CpmSessionLimit minFrom = CpmSessionLimit::Fixed;
+    CpmSessionLimit maxFrom = CpmSessionLimit::Fixed;
+    /// MinSpan: the lower end; CyclesOrDuration: cycles; else NaN.
+    double other = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// What the engine saw this tick.
 struct SessionInput {
     double timeS = 0.0;            ///< engine time of this tick
@@ -188,9 +264,9 @@ struct SessionOutput {
 /// One CPM session. Owned by the app; the control engine drives it on its thread.
 ///
 /// Threads: update(), command(), fault(), pollEvent() only on the control thread (they are
-/// noexcept, never allocate, lock or block). acceptConfigChange() and validate() off the loop (any
-/// thread, they allocate). state() and nominalCyclePeriodS() from any thread. config() on the
-/// control thread, or anywhere while the engine is not running.
+/// noexcept, never allocate, lock or block). acceptConfigChange(), check(), message() and
+/// validate() off the loop (any thread, they allocate). state() and nominalCyclePeriodS() from any
+/// thread. config() on the control thread, or anywhere while the engine is not running.
 class CpmSession {
 public:
     static constexpr double kMaxMachineLimitDeg = 40.0;  ///< the reference machine's range
@@ -198,12 +274,26 @@ public:
     static constexpr int kMaxCycles = 100000;
     static constexpr double kMaxDurationS = 24.0 * 3600.0;
     static constexpr int kMaxWarmupCycles = 50;
+    static constexpr double kMinSpeedDegPerS = 0.5;  ///< profile, approach and prescribed speed
+    static constexpr double kMaxSpeedDegPerS = 60.0;
+    static constexpr double kMaxPauseS = 600.0;
     static constexpr std::size_t kEventCapacity = 64;
 
-    /// "" when the configuration is valid, else a message naming the first bad field (snake
-    /// case, e.g. "upper_deg") and its allowed range. Checks the profile against the machine
-    /// range and the prescription (range and maximum speed); NaN and infinity are rejected.
-    /// Off the loop (allocates).
+    /// Every problem of @p config, at most one a field, in CpmSessionField order; empty when it
+    /// is valid. Checks the profile against the machine range and the prescription (range and
+    /// maximum speed); NaN and infinity are rejected. A limit that derives from a bad field is
+    /// still used while it is a finite, non-empty range (a prescription beyond the machine's
+    /// range still checks the profile against the machine's), else the checks that need it are
+    /// left out. Off the loop (allocates); any thread.
+    static std::vector<CpmSessionIssue> check(const CpmSessionConfig& config);
+
+    /// The English message for @p issue of @p config (as check() reported it): the field in
+    /// snake case (e.g. "upper_deg"), its allowed range and why, and the value. Off the loop
+    /// (allocates); any thread.
+    static std::string message(const CpmSessionIssue& issue, const CpmSessionConfig& config);
+
+    /// "" when the configuration is valid, else message() of check()'s first issue. Off the
+    /// loop (allocates); any thread.
     static std::string validate(const CpmSessionConfig& config);
 
     /// Starts in Idle. Throws std::invalid_argument with validate()'s message. Off the loop.

@@ -1462,6 +1462,311 @@ TEST(CpmSession, ValidateNamesTheFieldAndTheRange) {
     }
 }
 
+/// An issue check() is expected to report (NaN value or other: expected NaN).
+struct ExpectedIssue {
+    CpmSessionField field;
+    CpmSessionRule rule;
+    double value;
+    double min;
+    double max;
+    CpmSessionLimit minFrom = CpmSessionLimit::Fixed;
+    CpmSessionLimit maxFrom = CpmSessionLimit::Fixed;
+    double other = kNaN;
+};
+
+bool sameOrBothNaN(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+void expectIssue(const CpmSessionIssue& got, const ExpectedIssue& want) {
+    EXPECT_EQ(static_cast<int>(got.field), static_cast<int>(want.field));
+    EXPECT_EQ(static_cast<int>(got.rule), static_cast<int>(want.rule));
+    EXPECT_TRUE(sameOrBothNaN(got.value, want.value)) << got.value << " vs " << want.value;
+    EXPECT_EQ(got.min, want.min);
+    EXPECT_EQ(got.max, want.max);
+    EXPECT_EQ(static_cast<int>(got.minFrom), static_cast<int>(want.minFrom));
+    EXPECT_EQ(static_cast<int>(got.maxFrom), static_cast<int>(want.maxFrom));
+    EXPECT_TRUE(sameOrBothNaN(got.other, want.other)) << got.other << " vs " << want.other;
+}
+
+TEST(CpmSession, CheckReportsEachRuleWithItsFieldValueAndLimits) {
+    using F = CpmSessionField;
+    using R = CpmSessionRule;
+    using L = CpmSessionLimit;
+    EXPECT_TRUE(CpmSession::check(CpmSessionConfig{}).empty());
+    EXPECT_TRUE(CpmSession::check(fastConfig()).empty());
+    struct Case {
+        const char* name;
+        std::function<void(CpmSessionConfig&)> change;
+        ExpectedIssue issue;  // the only one
+    };
+    // Defaults: machine and prescription -40..40 (the machine's limit where they coincide),
+    // prescribed maximum speed 30, supply 5.88 bar, 10 cycles.
+    const std::vector<Case> cases = {
+        {"machine",
+         [](CpmSessionConfig& c) { c.machineLimitDeg = 45.0; },
+         {F::MachineLimit, R::Range, 45.0, 1.0, 40.0}},
+        {"prescribed lower beyond the machine",
+         [](CpmSessionConfig& c) { c.prescribedLowerDeg = -45.0; },
+         {F::PrescribedLower, R::Range, -45.0, -40.0, 40.0, L::Machine, L::Machine}},
+        {"prescribed upper beyond the machine",
+         [](CpmSessionConfig& c) { c.prescribedUpperDeg = 50.0; },
+         {F::PrescribedUpper, R::Range, 50.0, -40.0, 40.0, L::Machine, L::Machine}},
+        // The speeds' limit derives from it and is empty: their checks are left out.
+        {"prescribed speed",
+         [](CpmSessionConfig& c) { c.prescribedMaxSpeedDegPerS = 0.0; },
+         {F::PrescribedMaxSpeed, R::Range, 0.0, 0.5, 60.0}},
+        {"lower beyond the machine",
+         [](CpmSessionConfig& c) { c.lowerDeg = -45.0; },
+         {F::Lower, R::Range, -45.0, -40.0, 40.0, L::Machine, L::Machine}},
+        {"lower below the prescription",
+         [](CpmSessionConfig& c) { c.prescribedLowerDeg = -20.0; },
+         {F::Lower, R::Range, -30.0, -20.0, 40.0, L::Prescription, L::Machine}},
+        {"NaN lower",
+         [](CpmSessionConfig& c) { c.lowerDeg = kNaN; },
+         {F::Lower, R::Range, kNaN, -40.0, 40.0, L::Machine, L::Machine}},
+        {"upper above the prescription",
+         [](CpmSessionConfig& c) {
+             c.prescribedUpperDeg = 30.0;
+             c.upperDeg = 35.0;
+         },
+         {F::Upper, R::Range, 35.0, -40.0, 30.0, L::Machine, L::Prescription}},
+        {"span",
+         [](CpmSessionConfig& c) {
+             c.lowerDeg = 10.0;
+             c.upperDeg = 11.0;
+         },
+         {F::Upper, R::MinSpan, 11.0, -40.0, 40.0, L::Machine, L::Machine, 10.0}},
+        {"speed above the prescription",
+         [](CpmSessionConfig& c) { c.speedDegPerS = 35.0; },
+         {F::Speed, R::Range, 35.0, 0.5, 30.0, L::Fixed, L::Prescription}},
+        {"speed above the fixed maximum",
+         [](CpmSessionConfig& c) {
+             c.prescribedMaxSpeedDegPerS = 60.0;
+             c.speedDegPerS = 70.0;
+         },
+         {F::Speed, R::Range, 70.0, 0.5, 60.0}},
+        {"acceleration",
+         [](CpmSessionConfig& c) { c.accelerationDegPerS2 = 0.0; },
+         {F::Acceleration, R::Range, 0.0, 1.0, 500.0}},
+        {"pause lower",
+         [](CpmSessionConfig& c) { c.pauseLowerS = 601.0; },
+         {F::PauseLower, R::Range, 601.0, 0.0, 600.0}},
+        {"pause upper",
+         [](CpmSessionConfig& c) { c.pauseUpperS = -1.0; },
+         {F::PauseUpper, R::Range, -1.0, 0.0, 600.0}},
+        // Its own problem: not also "exactly one of cycles and duration".
+        {"negative cycles",
+         [](CpmSessionConfig& c) { c.cycles = -1; },
+         {F::Cycles, R::Range, -1.0, 0.0, 100000.0}},
+        {"duration",
+         [](CpmSessionConfig& c) {
+             c.cycles = 0;
+             c.durationS = 90000.0;
+         },
+         {F::Duration, R::Range, 90000.0, 0.0, 86400.0}},
+        {"neither cycles nor duration",
+         [](CpmSessionConfig& c) { c.cycles = 0; },
+         {F::Duration, R::CyclesOrDuration, 0.0, 0.0, 86400.0, L::Fixed, L::Fixed, 0.0}},
+        {"both cycles and duration",
+         [](CpmSessionConfig& c) { c.durationS = 60.0; },
+         {F::Duration, R::CyclesOrDuration, 60.0, 0.0, 86400.0, L::Fixed, L::Fixed, 10.0}},
+        {"warm-up",
+         [](CpmSessionConfig& c) { c.warmupCycles = 51; },
+         {F::Warmup, R::Range, 51.0, 0.0, 50.0}},
+        {"rest",
+         [](CpmSessionConfig& c) { c.restAngleDeg = 45.0; },
+         {F::RestAngle, R::Range, 45.0, -40.0, 40.0, L::Machine, L::Machine}},
+        {"approach speed",
+         [](CpmSessionConfig& c) { c.approachSpeedDegPerS = 0.1; },
+         {F::ApproachSpeed, R::Range, 0.1, 0.5, 30.0, L::Fixed, L::Prescription}},
+        {"approach acceleration",
+         [](CpmSessionConfig& c) { c.approachAccelerationDegPerS2 = 600.0; },
+         {F::ApproachAcceleration, R::Range, 600.0, 1.0, 500.0}},
+        {"supply",
+         [](CpmSessionConfig& c) { c.supplyPressureBar = 11.0; },
+         {F::SupplyPressure, R::Range, 11.0, 0.5, 10.0}},
+        {"p0 above supply",
+         [](CpmSessionConfig& c) { c.nominalPressureBar = 6.0; },
+         {F::NominalPressure, R::Range, 6.0, 0.1, 5.88, L::Fixed, L::Supply}},
+        {"checks duration",
+         [](CpmSessionConfig& c) { c.checksDurationS = 0.1; },
+         {F::ChecksDuration, R::Range, 0.1, 0.2, 60.0}},
+        {"checks tolerance",
+         [](CpmSessionConfig& c) { c.checksPressureToleranceBar = 0.0; },
+         {F::ChecksPressureTolerance, R::Range, 0.0, 0.01, 2.0}},
+        {"ramp down",
+         [](CpmSessionConfig& c) { c.rampDownS = 61.0; },
+         {F::RampDown, R::Range, 61.0, 0.0, 60.0}},
+        {"rest pressure",
+         [](CpmSessionConfig& c) { c.restPressureBar = 6.0; },
+         {F::RestPressure, R::Range, 6.0, 0.0, 5.88, L::Fixed, L::Supply}},
+        {"threshold",
+         [](CpmSessionConfig& c) { c.reverseOnLoadThresholdNm = 0.0; },
+         {F::ReverseOnLoadThreshold, R::Range, 0.0, 0.1, 100.0}},
+        {"hold",
+         [](CpmSessionConfig& c) { c.reverseOnLoadHoldS = 6.0; },
+         {F::ReverseOnLoadHold, R::Range, 6.0, 0.0, 5.0}},
+        {"reversals",
+         [](CpmSessionConfig& c) { c.reverseOnLoadMaxCount = 0; },
+         {F::ReverseOnLoadMaxCount, R::Range, 0.0, 1.0, 100.0}},
+        {"window",
+         [](CpmSessionConfig& c) { c.reverseOnLoadWindowS = 0.5; },
+         {F::ReverseOnLoadWindow, R::Range, 0.5, 1.0, 3600.0}},
+        {"shrink",
+         [](CpmSessionConfig& c) { c.comfortShrinkDeg = 41.0; },
+         {F::ComfortShrink, R::Range, 41.0, 0.0, 40.0}},
+        {"comfort cycles",
+         [](CpmSessionConfig& c) { c.comfortCycles = 1001; },
+         {F::ComfortCycles, R::Range, 1001.0, 0.0, 1000.0}},
+        {"climb",
+         [](CpmSessionConfig& c) { c.comfortClimbDegPerCycle = 0.0; },
+         {F::ComfortClimb, R::Range, 0.0, 0.01, 40.0}},
+        {"reaction",
+         [](CpmSessionConfig& c) { c.patientStopReaction = static_cast<PatientStopReaction>(7); },
+         {F::PatientStopReaction, R::Choice, 7.0, 0.0, 1.0}},
+    };
+    std::vector<bool> covered(static_cast<std::size_t>(F::PatientStopReaction) + 1, false);
+    for (const Case& k : cases) {
+        SCOPED_TRACE(k.name);
+        CpmSessionConfig c;
+        k.change(c);
+        const std::vector<CpmSessionIssue> issues = CpmSession::check(c);
+        ASSERT_EQ(issues.size(), 1u) << CpmSession::validate(c);
+        expectIssue(issues[0], k.issue);
+        EXPECT_EQ(CpmSession::validate(c), CpmSession::message(issues[0], c));
+        covered[static_cast<std::size_t>(k.issue.field)] = true;
+    }
+    for (std::size_t f = 0; f < covered.size(); ++f) {
+        EXPECT_TRUE(covered[f]) << "no case for field " << f;
+    }
+}
+
+TEST(CpmSession, CheckReportsEveryProblemOncePerFieldInFieldOrder) {
+    using F = CpmSessionField;
+    using R = CpmSessionRule;
+    using L = CpmSessionLimit;
+    CpmSessionConfig c;
+    c.prescribedUpperDeg = 25.0;
+    c.lowerDeg = 28.0;  // above the prescription's upper angle, and so is upper_deg: no span
+    c.speedDegPerS = 40.0;
+    c.pauseUpperS = 700.0;
+    c.warmupCycles = 60;
+    c.restPressureBar = 7.0;
+    const std::vector<CpmSessionIssue> issues = CpmSession::check(c);
+    ASSERT_EQ(issues.size(), 6u);
+    expectIssue(issues[0], {F::Lower, R::Range, 28.0, -40.0, 25.0, L::Machine, L::Prescription});
+    expectIssue(issues[1], {F::Upper, R::Range, 30.0, -40.0, 25.0, L::Machine, L::Prescription});
+    expectIssue(issues[2], {F::Speed, R::Range, 40.0, 0.5, 30.0, L::Fixed, L::Prescription});
+    expectIssue(issues[3], {F::PauseUpper, R::Range, 700.0, 0.0, 600.0});
+    expectIssue(issues[4], {F::Warmup, R::Range, 60.0, 0.0, 50.0});
+    expectIssue(issues[5], {F::RestPressure, R::Range, 7.0, 0.0, 5.88, L::Fixed, L::Supply});
+    // validate() still names only the first, in the words it always had.
+    EXPECT_EQ(CpmSession::validate(c),
+              "lower_deg must be in [-40, 25] deg (machine range -40..+40 deg, prescribed "
+              "-40..25 deg), got 28");
+    EXPECT_EQ(CpmSession::message(issues[5], c),
+              "rest_pressure_bar must be in [0, 5.88] bar (at most supply_pressure_bar), got 7");
+
+    // A lower end beyond its limit still has its span checked; a NaN one does not.
+    c = CpmSessionConfig{};
+    c.prescribedUpperDeg = 30.0;
+    c.lowerDeg = 35.0;
+    c.upperDeg = 30.0;
+    std::vector<CpmSessionIssue> spans = CpmSession::check(c);
+    ASSERT_EQ(spans.size(), 2u);
+    expectIssue(spans[1],
+                {F::Upper, R::MinSpan, 30.0, -40.0, 30.0, L::Machine, L::Prescription, 35.0});
+    c.lowerDeg = kNaN;
+    spans = CpmSession::check(c);
+    ASSERT_EQ(spans.size(), 1u);
+    EXPECT_EQ(spans[0].field, F::Lower);
+}
+
+TEST(CpmSession, CheckKeepsLimitsThatStillMeanSomethingAndLeavesOutTheRest) {
+    using F = CpmSessionField;
+    using L = CpmSessionLimit;
+    // A prescription wider than this machine: the profile is still checked, against the
+    // machine's range.
+    CpmSessionConfig c;
+    c.machineLimitDeg = 35.0;
+    c.upperDeg = 38.0;
+    std::vector<CpmSessionIssue> issues = CpmSession::check(c);
+    ASSERT_EQ(issues.size(), 3u);
+    EXPECT_EQ(issues[0].field, F::PrescribedLower);
+    EXPECT_EQ(issues[1].field, F::PrescribedUpper);
+    expectIssue(issues[2],
+                {F::Upper, CpmSessionRule::Range, 38.0, -35.0, 35.0, L::Machine, L::Machine});
+    EXPECT_EQ(CpmSession::validate(c),
+              "prescribed_lower_deg must be in [-35, 35] deg (machine range -35..+35), got -40");
+
+    // No machine range at all: nothing can be checked against it.
+    for (const double machine : {kNaN, -5.0}) {
+        SCOPED_TRACE(machine);
+        c = CpmSessionConfig{};
+        c.machineLimitDeg = machine;
+        c.lowerDeg = -100.0;
+        issues = CpmSession::check(c);
+        ASSERT_EQ(issues.size(), 1u) << CpmSession::validate(c);
+        EXPECT_EQ(issues[0].field, F::MachineLimit);
+    }
+    // A NaN prescription leaves the angles unchecked (the limits derive from it).
+    c = CpmSessionConfig{};
+    c.prescribedUpperDeg = kNaN;
+    c.upperDeg = 100.0;
+    issues = CpmSession::check(c);
+    ASSERT_EQ(issues.size(), 1u) << CpmSession::validate(c);
+    EXPECT_EQ(issues[0].field, F::PrescribedUpper);
+    // The span needs no limit: still checked, the message without the range.
+    c.lowerDeg = 120.0;
+    issues = CpmSession::check(c);
+    ASSERT_EQ(issues.size(), 2u) << CpmSession::validate(c);
+    EXPECT_EQ(CpmSession::message(issues[1], c),
+              "upper_deg must exceed lower_deg by at least 2 deg, got lower_deg 120, upper_deg "
+              "100");
+}
+
+TEST(CpmSession, ValidateMessagesAreUnchanged) {
+    // The CLI and scenario readers show and match these; check() must not change a word.
+    const auto with = [](const std::function<void(CpmSessionConfig&)>& change) {
+        CpmSessionConfig c;
+        change(c);
+        return CpmSession::validate(c);
+    };
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.upperDeg = 45.0; }),
+              "upper_deg must be in [-40, 40] deg (machine range -40..+40 deg, prescribed "
+              "-40..40 deg), got 45");
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.speedDegPerS = 35.0; }),
+              "speed_deg_per_s must be in [0.5, 30] deg/s (prescribed maximum 30 deg/s), got 35");
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.cycles = 0; }),
+              "exactly one of cycles (1..100000) and duration_s (0..86400 s) must be > 0, got "
+              "cycles 0, duration_s 0");
+    EXPECT_EQ(with([](CpmSessionConfig& c) {
+                  c.lowerDeg = 10.0;
+                  c.upperDeg = 11.0;
+              }),
+              "upper_deg must exceed lower_deg by at least 2 deg (both in [-40, 40] deg), got "
+              "lower_deg 10, upper_deg 11");
+    EXPECT_EQ(with([](CpmSessionConfig& c) {
+                  c.prescribedLowerDeg = 10.0;
+                  c.prescribedUpperDeg = 11.0;
+              }),
+              "prescribed_upper_deg must exceed prescribed_lower_deg by at least 2 deg, got "
+              "prescribed_lower_deg 10, prescribed_upper_deg 11");
+    EXPECT_EQ(with([](CpmSessionConfig& c) {
+                  c.patientStopReaction = static_cast<PatientStopReaction>(7);
+              }),
+              "patient_stop_reaction must be stop (0) or reverse (1), got 7");
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.nominalPressureBar = 6.0; }),
+              "nominal_pressure_bar must be in [0.1, 5.88] bar (at most supply_pressure_bar), "
+              "got 6");
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.cycles = -1; }),
+              "cycles must be in [0, 100000] (0: run for duration_s), got -1");
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.warmupCycles = 51; }),
+              "warmup_cycles must be in [0, 50], got 51");
+    EXPECT_EQ(with([](CpmSessionConfig& c) { c.lowerDeg = kNaN; }),
+              "lower_deg must be in [-40, 40] deg (machine range -40..+40 deg, prescribed "
+              "-40..40 deg), got nan");
+}
+
 TEST(CpmSession, ChangeConfigDuringRunningAppliesAtTheNextTick) {
     CpmSessionConfig c = fastConfig();
     c.cycles = 4;
