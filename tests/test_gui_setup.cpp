@@ -259,8 +259,12 @@ private slots:
         QTest::keyClicks(speed, QStringLiteral("15"));
         QCOMPARE(speed->value(), 15.0);
         verifyBlocked(page, "speed", {QStringLiteral("15"), QStringLiteral("10")});
+        // Beyond the machine's 60 deg/s too, but the prescription's 10 is the limit that binds.
         speed->setValue(70.0);
-        verifyBlocked(page, "speed", {QStringLiteral("0.5–60 deg/s")});
+        verifyBlocked(page, "speed",
+                      {QStringLiteral("70"), QStringLiteral("10"), QStringLiteral("prescription")});
+        speed->setValue(0.2);  // the allowed range is the engine's minimum to the prescription's
+        verifyBlocked(page, "speed", {QStringLiteral("0.5–10 deg/s")});
         speed->setValue(10.0);
         verifyStartable(page);
 
@@ -274,8 +278,10 @@ private slots:
         lower->setValue(-20.0);
         verifyStartable(page);
 
-        lower->setValue(-45.0);  // beyond the machine's -40
-        verifyBlocked(page, "lowerAngle", {QStringLiteral("machine"), QStringLiteral("40")});
+        lower->setValue(-45.0);  // beyond the machine's -40, but the prescription's -30 binds
+        verifyBlocked(
+            page, "lowerAngle",
+            {QStringLiteral("-45"), QStringLiteral("prescription"), QStringLiteral("-30")});
         lower->setValue(-35.0);  // inside the machine, beyond the prescription's -30
         verifyBlocked(page, "lowerAngle", {QStringLiteral("prescription"), QStringLiteral("30")});
         lower->setValue(-30.0);
@@ -363,6 +369,16 @@ private slots:
             field<QDoubleSpinBox>(page, "upperAngle")->setValue(38.0);
             field<QDoubleSpinBox>(page, "speed")->setValue(40.0);
             verifyStartable(page);
+            // Without a prescription the machine's range and the engine's speeds are the limits.
+            field<QDoubleSpinBox>(page, "upperAngle")->setValue(45.0);
+            verifyBlocked(
+                page, "upperAngle",
+                {QStringLiteral("45"), QStringLiteral("machine"), QStringLiteral("-40° to 40°")});
+            field<QDoubleSpinBox>(page, "upperAngle")->setValue(38.0);
+            field<QDoubleSpinBox>(page, "speed")->setValue(70.0);
+            verifyBlocked(page, "speed", {QStringLiteral("0.5–60 deg/s")});
+            field<QDoubleSpinBox>(page, "speed")->setValue(40.0);
+            verifyStartable(page);
             // A patient without a prescription cannot start.
             QVERIFY(page.selectPatient(m_noPrescriptionPatientId));
             verifyBlocked(page, "patientCombo", {QStringLiteral("prescription")});
@@ -391,9 +407,122 @@ private slots:
         QCOMPARE(field<QComboBox>(page, "patientCombo")->count(), 2);
         QCOMPARE(page.selectedPatientId(), m_patientId);
         QVERIFY(page.selectPatient(m_patientId));
-        // Machine limit 35 here, prescription 30: the machine check is met first at 36.
+        // Machine limit 35 here, prescription 30: at 36 the prescription is the binding limit.
         field<QDoubleSpinBox>(page, "upperAngle")->setValue(36.0);
-        verifyBlocked(page, "upperAngle", {QStringLiteral("machine"), QStringLiteral("35")});
+        verifyBlocked(page, "upperAngle",
+                      {QStringLiteral("36"), QStringLiteral("prescription"), QStringLiteral("30")});
+
+        // A prescription wider than this machine (written for another one): no start, and the
+        // profile is still held to the machine's range.
+        RecordStore& store = *m_ctx->records();
+        Patient wide;
+        wide.recordNumber = QStringLiteral("R-1003");
+        wide.name = QStringLiteral("Carl Wide");
+        wide.dateOfBirth = QDate(1970, 1, 1);
+        wide.joint = QStringLiteral("knee");
+        wide.side = QStringLiteral("left");
+        const qint64 wideId = store.addPatient(*m_ctx->user(), wide);
+        Prescription rx;
+        rx.patientId = wideId;
+        rx.lowerDeg = -10.0;
+        rx.upperDeg = 40.0;
+        rx.maxSpeedDegPerS = 10.0;
+        rx.sessionMinutes = 20.0;
+        rx.validFrom = QDate::currentDate().addDays(-1);
+        store.addPrescription(*m_ctx->user(), rx);
+        QVERIFY(page.selectPatient(wideId));
+        setGoodFields(page);
+        field<QDoubleSpinBox>(page, "lowerAngle")->setValue(-5.0);
+        QVERIFY(!page.isValid());
+        const QString rxProblem = page.problems().value(QStringLiteral("session"));
+        QVERIFY2(rxProblem.contains(QStringLiteral("prescription's upper angle 40°")) &&
+                     rxProblem.contains(QStringLiteral("-35° to 35°")),
+                 qPrintable(rxProblem));
+        QCOMPARE(page.problems().size(), 1);
+        QVERIFY(!field<QPushButton>(page, "startButton")->isEnabled());
+        QCOMPARE(field<QPushButton>(page, "startButton")->toolTip(), rxProblem);
+        field<QDoubleSpinBox>(page, "upperAngle")->setValue(37.0);
+        verifyBlocked(page, "upperAngle",
+                      {QStringLiteral("37"), QStringLiteral("machine"), QStringLiteral("35°")});
+        QCOMPARE(page.problems().size(), 2);
+    }
+
+    void everyProblemTheEngineFindsShowsNextToItsField() {
+        makeContext();
+        SessionSetupPage page(*m_ctx);
+        page.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&page));
+        QVERIFY(page.selectPatient(m_patientId));  // -30..30 deg, at most 10 deg/s
+        setGoodFields(page);
+        verifyStartable(page);
+
+        auto* lower = field<QDoubleSpinBox>(page, "lowerAngle");
+        auto* speed = field<QDoubleSpinBox>(page, "speed");
+        auto* pauseLower = field<QDoubleSpinBox>(page, "pauseLower");
+        auto* pauseUpper = field<QDoubleSpinBox>(page, "pauseUpper");
+        auto* warmup = field<QSpinBox>(page, "warmup");
+        lower->setValue(-33.0);
+        speed->setValue(12.0);
+        pauseLower->setValue(650.0);
+        pauseUpper->setValue(700.0);
+        warmup->setValue(51);
+        // One reason per problem the engine reports, each next to its own field.
+        const std::vector<CpmSessionIssue> issues = CpmSession::check(page.request().session);
+        QCOMPARE(issues.size(), std::size_t(5));
+        QCOMPARE(page.problems().size(), 5);
+        verifyBlocked(
+            page, "lowerAngle",
+            {QStringLiteral("-33"), QStringLiteral("prescription"), QStringLiteral("-30")});
+        verifyBlocked(page, "speed",
+                      {QStringLiteral("12"), QStringLiteral("prescription"), QStringLiteral("10")});
+        verifyBlocked(page, "pauseLower", {QStringLiteral("lower end"), QStringLiteral("0–600 s")});
+        verifyBlocked(page, "pauseUpper", {QStringLiteral("upper end"), QStringLiteral("0–600 s")});
+        verifyBlocked(page, "warmup", {QStringLiteral("0–50")});
+        QCOMPARE(page.firstProblem(), page.problems().value(QStringLiteral("lowerAngle")));
+        QVERIFY(reasonShown(page, "upperAngle").isEmpty());
+
+        // Start stays off until the last one is fixed.
+        lower->setValue(-30.0);
+        speed->setValue(10.0);
+        pauseLower->setValue(600.0);
+        pauseUpper->setValue(1.0);
+        QCOMPARE(page.problems().keys(), QStringList{QStringLiteral("warmup")});
+        QVERIFY(!field<QPushButton>(page, "startButton")->isEnabled());
+        QVERIFY(reasonShown(page, "pauseLower").isEmpty());
+        warmup->setValue(50);  // allowed, but not fewer than the cycles: a warning only
+        QVERIFY(page.isValid());
+        QVERIFY(page.warnings().contains(QStringLiteral("warmup")));
+        warmup->setValue(2);
+        verifyStartable(page);
+
+        // Neither cycles nor a duration: the field of the chosen mode says so.
+        field<QSpinBox>(page, "cycles")->setValue(0);
+        verifyBlocked(page, "cycles", {QStringLiteral("1–100000")});
+        field<QSpinBox>(page, "cycles")->setValue(200000);  // the engine's own range
+        verifyBlocked(page, "cycles", {QStringLiteral("1–100000")});
+        field<QSpinBox>(page, "cycles")->setValue(5);
+        field<QRadioButton>(page, "byDuration")->setChecked(true);
+        field<QDoubleSpinBox>(page, "duration")->setValue(1500.0);  // 25 h
+        verifyBlocked(page, "duration", {QStringLiteral("1440 min")});
+        QVERIFY(page.problems().value(QStringLiteral("cycles")).isEmpty());
+        field<QDoubleSpinBox>(page, "duration")->setValue(10.0);
+        verifyStartable(page);
+
+        // A rest angle outside the prescription, checked only when set.
+        field<QDoubleSpinBox>(page, "restAngle")->setValue(35.0);
+        verifyStartable(page);
+        field<QCheckBox>(page, "restEnabled")->setChecked(true);
+        verifyBlocked(page, "restAngle",
+                      {QStringLiteral("35°"), QStringLiteral("prescription's -30° to 30°")});
+        field<QCheckBox>(page, "restEnabled")->setChecked(false);
+        verifyStartable(page);
+
+        page.resize(760, 1100);
+        lower->setValue(-33.0);
+        pauseUpper->setValue(700.0);
+        QTest::qWait(50);
+        QVERIFY(page.grab().save(
+            QDir::temp().filePath(QStringLiteral("softcpm-setup-engine-reasons.png"))));
     }
 
     void presetsRoundTrip() {

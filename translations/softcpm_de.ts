@@ -4457,24 +4457,12 @@ Trotzdem anwenden? Ihre Bestätigung wird im Audit-Protokoll festgehalten.</tran
         <translation>Geschwindigkeit %1 deg/s überschreitet das verordnete Maximum von %2 deg/s</translation>
     </message>
     <message>
-        <source>Pause at the lower end must be 0–%1 s</source>
-        <translation>Die Pause am unteren Ende muss 0–%1 s betragen</translation>
-    </message>
-    <message>
-        <source>Pause at the upper end must be 0–%1 s</source>
-        <translation>Die Pause am oberen Ende muss 0–%1 s betragen</translation>
-    </message>
-    <message>
         <source>Cycles must be 1–%1</source>
         <translation>Die Zyklen müssen 1–%1 betragen</translation>
     </message>
     <message>
         <source>Duration must be more than 0 and at most %1 min</source>
         <translation>Die Dauer muss größer als 0 und höchstens %1 min sein</translation>
-    </message>
-    <message>
-        <source>Warm-up must be 0–%1 cycles</source>
-        <translation>Das Aufwärmen muss 0–%1 Zyklen betragen</translation>
     </message>
     <message>
         <source>Every cycle is a warm-up cycle: the full range is never reached</source>
@@ -4629,6 +4617,42 @@ Trotzdem anwenden? Ihre Bestätigung wird im Audit-Protokoll festgehalten.</tran
     <message>
         <source>Changed from the proposal: Start records the change with the proposal in the audit log.</source>
         <translation>Vom Vorschlag abgewichen: Start speichert die Änderung mit dem Vorschlag im Prüfprotokoll.</translation>
+    </message>
+    <message>
+        <source>Pause at the lower end must be %1–%2 s</source>
+        <translation>Die Pause am unteren Ende muss %1–%2 s betragen</translation>
+    </message>
+    <message>
+        <source>Pause at the upper end must be %1–%2 s</source>
+        <translation>Die Pause am oberen Ende muss %1–%2 s betragen</translation>
+    </message>
+    <message>
+        <source>Warm-up must be %1–%2 cycles</source>
+        <translation>Das Aufwärmen muss %1–%2 Zyklen betragen</translation>
+    </message>
+    <message>
+        <source>This machine&apos;s range limit %1 is outside %2 to %3</source>
+        <translation>Die Bereichsgrenze dieser Maschine %1 liegt außerhalb von %2 bis %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s lower angle %1 is outside this machine&apos;s range %2 to %3</source>
+        <translation>Der verordnete untere Winkel %1 liegt außerhalb des Bereichs dieser Maschine %2 bis %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s range %1 to %2 is narrower than %3</source>
+        <translation>Der verordnete Bereich %1 bis %2 ist schmaler als %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s upper angle %1 is outside this machine&apos;s range %2 to %3</source>
+        <translation>Der verordnete obere Winkel %1 liegt außerhalb des Bereichs dieser Maschine %2 bis %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s maximum speed %1 deg/s is outside %2–%3 deg/s</source>
+        <translation>Die verordnete Höchstgeschwindigkeit %1 deg/s liegt außerhalb von %2–%3 deg/s</translation>
+    </message>
+    <message>
+        <source>The session settings are invalid: %1</source>
+        <translation>Die Sitzungseinstellungen sind ungültig: %1</translation>
     </message>
 </context>
 <context>

@@ -4453,24 +4453,12 @@ Apply them anyway? Your confirmation is recorded in the audit log.</source>
         <translation>速度 %1 deg/s 超過處方最大值 %2 deg/s</translation>
     </message>
     <message>
-        <source>Pause at the lower end must be 0–%1 s</source>
-        <translation>下端暫停須為 0–%1 s</translation>
-    </message>
-    <message>
-        <source>Pause at the upper end must be 0–%1 s</source>
-        <translation>上端暫停須為 0–%1 s</translation>
-    </message>
-    <message>
         <source>Cycles must be 1–%1</source>
         <translation>循環數須為 1–%1</translation>
     </message>
     <message>
         <source>Duration must be more than 0 and at most %1 min</source>
         <translation>時長須大於 0 且不超過 %1 min</translation>
-    </message>
-    <message>
-        <source>Warm-up must be 0–%1 cycles</source>
-        <translation>暖身須為 0–%1 個循環</translation>
     </message>
     <message>
         <source>Every cycle is a warm-up cycle: the full range is never reached</source>
@@ -4623,6 +4611,42 @@ Apply them anyway? Your confirmation is recorded in the audit log.</source>
     <message>
         <source>Changed from the proposal: Start records the change with the proposal in the audit log.</source>
         <translation>已偏離建議：開始時會將變更連同建議記入稽核紀錄。</translation>
+    </message>
+    <message>
+        <source>Pause at the lower end must be %1–%2 s</source>
+        <translation>下端暫停須為 %1–%2 s</translation>
+    </message>
+    <message>
+        <source>Pause at the upper end must be %1–%2 s</source>
+        <translation>上端暫停須為 %1–%2 s</translation>
+    </message>
+    <message>
+        <source>Warm-up must be %1–%2 cycles</source>
+        <translation>暖身須為 %1–%2 個循環</translation>
+    </message>
+    <message>
+        <source>This machine&apos;s range limit %1 is outside %2 to %3</source>
+        <translation>本機的範圍上限 %1 超出 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s lower angle %1 is outside this machine&apos;s range %2 to %3</source>
+        <translation>處方的下限角度 %1 超出本機範圍 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s range %1 to %2 is narrower than %3</source>
+        <translation>處方範圍 %1 至 %2 窄於 %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s upper angle %1 is outside this machine&apos;s range %2 to %3</source>
+        <translation>處方的上限角度 %1 超出本機範圍 %2 至 %3</translation>
+    </message>
+    <message>
+        <source>The prescription&apos;s maximum speed %1 deg/s is outside %2–%3 deg/s</source>
+        <translation>處方最大速度 %1 deg/s 超出 %2–%3 deg/s</translation>
+    </message>
+    <message>
+        <source>The session settings are invalid: %1</source>
+        <translation>療程設定無效：%1</translation>
     </message>
 </context>
 <context>

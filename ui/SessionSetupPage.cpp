@@ -21,6 +21,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/CpmSession.h"
 #include "ui/AppContext.h"
@@ -48,21 +49,6 @@ QString num(double value) {
 }
 
 QString deg(double value) { return SessionSetupPage::tr("%1°").arg(num(value)); }
-
-/// The setup field a CpmSession::validate() message is about (its first word).
-QString fieldOfEngineMessage(const std::string& message) {
-    const QString key = QString::fromStdString(message.substr(0, message.find(' ')));
-    if (key == QLatin1String("lower_deg")) return QStringLiteral("lowerAngle");
-    if (key == QLatin1String("upper_deg")) return QStringLiteral("upperAngle");
-    if (key == QLatin1String("speed_deg_per_s")) return QStringLiteral("speed");
-    if (key == QLatin1String("pause_lower_s")) return QStringLiteral("pauseLower");
-    if (key == QLatin1String("pause_upper_s")) return QStringLiteral("pauseUpper");
-    if (key == QLatin1String("cycles")) return QStringLiteral("cycles");
-    if (key == QLatin1String("duration_s")) return QStringLiteral("duration");
-    if (key == QLatin1String("warmup_cycles")) return QStringLiteral("warmup");
-    if (key == QLatin1String("rest_angle_deg")) return QStringLiteral("restAngle");
-    return QStringLiteral("session");
-}
 
 QDoubleSpinBox* makeDoubleSpin(const QString& name, double lo, double hi, int decimals, double step,
                                double value) {
@@ -421,12 +407,13 @@ void SessionSetupPage::retranslateUi() {
            "the prescription."));
     m_upper->setToolTip(tr("Where each cycle turns at the top; at least %1 above the lower angle.")
                             .arg(deg(CpmSession::kMinSpanDeg)));
-    m_speed->setToolTip(tr("Cruise speed of each stroke, %1–%2 deg/s and at most the "
-                           "prescribed maximum.")
-                            .arg(num(kMinSpeedDegPerS), num(kMaxSpeedDegPerS)));
-    m_pauseLower->setToolTip(
-        tr("Rest at the lower end at the start of every cycle, 0–%1 s.").arg(num(kMaxPauseS)));
-    m_pauseUpper->setToolTip(tr("Rest at the upper end, 0–%1 s.").arg(num(kMaxPauseS)));
+    m_speed->setToolTip(
+        tr("Cruise speed of each stroke, %1–%2 deg/s and at most the "
+           "prescribed maximum.")
+            .arg(num(CpmSession::kMinSpeedDegPerS), num(CpmSession::kMaxSpeedDegPerS)));
+    m_pauseLower->setToolTip(tr("Rest at the lower end at the start of every cycle, 0–%1 s.")
+                                 .arg(num(CpmSession::kMaxPauseS)));
+    m_pauseUpper->setToolTip(tr("Rest at the upper end, 0–%1 s.").arg(num(CpmSession::kMaxPauseS)));
     m_cycles->setToolTip(tr("Number of cycles, 1–%1.").arg(CpmSession::kMaxCycles));
     m_duration->setToolTip(tr("Run time in minutes; the cycle in progress is completed."));
     m_warmup->setToolTip(tr("Cycles over which the range widens from the centre to the full "
@@ -729,8 +716,8 @@ double SessionSetupPage::allowedUpperDeg() const {
 }
 
 double SessionSetupPage::allowedMaxSpeed() const {
-    return m_prescription ? std::min(kMaxSpeedDegPerS, m_prescription->maxSpeedDegPerS)
-                          : kMaxSpeedDegPerS;
+    return m_prescription ? std::min(CpmSession::kMaxSpeedDegPerS, m_prescription->maxSpeedDegPerS)
+                          : CpmSession::kMaxSpeedDegPerS;
 }
 
 bool SessionSetupPage::sessionActive() const {
@@ -750,7 +737,7 @@ CpmSessionConfig SessionSetupPage::config() const {
         // Training without a patient: the machine's range and speed are the only limits.
         c.prescribedLowerDeg = -m;
         c.prescribedUpperDeg = m;
-        c.prescribedMaxSpeedDegPerS = kMaxSpeedDegPerS;
+        c.prescribedMaxSpeedDegPerS = CpmSession::kMaxSpeedDegPerS;
     }
     c.lowerDeg = m_lower->value();
     c.upperDeg = m_upper->value();
@@ -777,13 +764,117 @@ void SessionSetupPage::setReason(QLabel* label, const QString& text, bool warnin
     }
 }
 
+std::pair<QString, QString> SessionSetupPage::reasonOf(const CpmSessionIssue& issue,
+                                                       const CpmSessionConfig& c) const {
+    using F = CpmSessionField;
+    using L = CpmSessionLimit;
+    const double m = c.machineLimitDeg;
+    // The bound the value breaks: the upper one when above it, else the lower (also for NaN).
+    const bool above = issue.value > issue.max;
+    const bool byPrescription = (above ? issue.maxFrom : issue.minFrom) == L::Prescription;
+    const bool span = issue.rule == CpmSessionRule::MinSpan;
+    switch (issue.field) {
+        case F::Lower:
+            if (!byPrescription) {
+                return {QStringLiteral("lowerAngle"),
+                        tr("Lower angle %1 is outside the machine's range %2 to %3")
+                            .arg(deg(issue.value), deg(-m), deg(m))};
+            }
+            return {QStringLiteral("lowerAngle"),
+                    above ? tr("Lower angle %1 exceeds the prescription's upper angle %2")
+                                .arg(deg(issue.value), deg(issue.max))
+                          : tr("Lower angle %1 is below the prescription's %2")
+                                .arg(deg(issue.value), deg(issue.min))};
+        case F::Upper:
+            if (span) {
+                return {QStringLiteral("upperAngle"),
+                        tr("Upper angle %1 must be at least %2 above the lower angle %3")
+                            .arg(deg(issue.value), deg(CpmSession::kMinSpanDeg), deg(issue.other))};
+            }
+            if (!byPrescription) {
+                return {QStringLiteral("upperAngle"),
+                        tr("Upper angle %1 is outside the machine's range %2 to %3")
+                            .arg(deg(issue.value), deg(-m), deg(m))};
+            }
+            return {QStringLiteral("upperAngle"),
+                    above ? tr("Upper angle %1 exceeds the prescription's %2")
+                                .arg(deg(issue.value), deg(issue.max))
+                          : tr("Upper angle %1 is below the prescription's lower angle %2")
+                                .arg(deg(issue.value), deg(issue.min))};
+        case F::RestAngle:
+            return {QStringLiteral("restAngle"),
+                    byPrescription ? tr("Rest angle %1 is outside the prescription's %2 to %3")
+                                         .arg(deg(issue.value), deg(c.prescribedLowerDeg),
+                                              deg(c.prescribedUpperDeg))
+                                   : tr("Rest angle %1 is outside the machine's range %2 to %3")
+                                         .arg(deg(issue.value), deg(-m), deg(m))};
+        case F::Speed:
+            return {QStringLiteral("speed"),
+                    byPrescription
+                        ? tr("Speed %1 deg/s exceeds the prescription's maximum of %2 deg/s")
+                              .arg(num(issue.value), num(issue.max))
+                        : tr("Speed must be %1–%2 deg/s").arg(num(issue.min), num(issue.max))};
+        case F::PauseLower:
+            return {
+                QStringLiteral("pauseLower"),
+                tr("Pause at the lower end must be %1–%2 s").arg(num(issue.min), num(issue.max))};
+        case F::PauseUpper:
+            return {
+                QStringLiteral("pauseUpper"),
+                tr("Pause at the upper end must be %1–%2 s").arg(num(issue.min), num(issue.max))};
+        case F::Cycles:
+            // The engine's 0 means "run for a duration", the other radio button: 1 is this
+            // field's minimum.
+            return {QStringLiteral("cycles"), tr("Cycles must be 1–%1").arg(num(issue.max))};
+        case F::Duration:
+            // Neither cycles nor a duration (the page sets only the one chosen): the chosen
+            // field is at 0.
+            if (issue.rule == CpmSessionRule::CyclesOrDuration && m_byCycles->isChecked()) {
+                return {QStringLiteral("cycles"),
+                        tr("Cycles must be 1–%1").arg(num(CpmSession::kMaxCycles))};
+            }
+            return {
+                QStringLiteral("duration"),
+                tr("Duration must be more than 0 and at most %1 min").arg(num(issue.max / 60.0))};
+        case F::Warmup:
+            return {QStringLiteral("warmup"),
+                    tr("Warm-up must be %1–%2 cycles").arg(num(issue.min), num(issue.max))};
+        case F::MachineLimit:
+            return {QStringLiteral("session"),
+                    tr("This machine's range limit %1 is outside %2 to %3")
+                        .arg(deg(issue.value), deg(issue.min), deg(issue.max))};
+        case F::PrescribedLower:
+            return {QStringLiteral("session"),
+                    tr("The prescription's lower angle %1 is outside this machine's range %2 to %3")
+                        .arg(deg(issue.value), deg(issue.min), deg(issue.max))};
+        case F::PrescribedUpper:
+            if (span) {
+                return {QStringLiteral("session"),
+                        tr("The prescription's range %1 to %2 is narrower than %3")
+                            .arg(deg(issue.other), deg(issue.value), deg(CpmSession::kMinSpanDeg))};
+            }
+            return {QStringLiteral("session"),
+                    tr("The prescription's upper angle %1 is outside this machine's range %2 to %3")
+                        .arg(deg(issue.value), deg(issue.min), deg(issue.max))};
+        case F::PrescribedMaxSpeed:
+            return {QStringLiteral("session"),
+                    tr("The prescription's maximum speed %1 deg/s is outside %2–%3 deg/s")
+                        .arg(num(issue.value), num(issue.min), num(issue.max))};
+        default:
+            // Settings the page does not show (their defaults are valid): the engine's own
+            // words, for whoever changed them.
+            return {QStringLiteral("session"),
+                    tr("The session settings are invalid: %1")
+                        .arg(QString::fromStdString(CpmSession::message(issue, c)))};
+    }
+}
+
 void SessionSetupPage::revalidate() {
     if (m_updating || m_start == nullptr) {
         return;
     }
     m_problems.clear();
     m_warnings.clear();
-    const double m = m_ctx.factory().machineLimitDeg();
     const qint64 patientId = selectedPatientId();
 
     if (!m_ctx.user()) {
@@ -798,101 +889,21 @@ void SessionSetupPage::revalidate() {
                "range and speed first.");
     }
 
-    // Angles: the machine's range first, then the prescription.
-    const auto outsideMachine = [m](double v) { return !(v >= -m && v <= m); };
-    const double lower = m_lower->value();
-    const double upper = m_upper->value();
-    if (outsideMachine(lower)) {
-        m_problems[QStringLiteral("lowerAngle")] =
-            tr("Lower angle %1 is outside the machine's range %2 to %3")
-                .arg(deg(lower), deg(-m), deg(m));
-    } else if (m_prescription && lower < m_prescription->lowerDeg) {
-        m_problems[QStringLiteral("lowerAngle")] =
-            tr("Lower angle %1 is below the prescription's %2")
-                .arg(deg(lower), deg(m_prescription->lowerDeg));
-    } else if (m_prescription && lower > m_prescription->upperDeg) {
-        m_problems[QStringLiteral("lowerAngle")] =
-            tr("Lower angle %1 exceeds the prescription's upper angle %2")
-                .arg(deg(lower), deg(m_prescription->upperDeg));
-    }
-    if (outsideMachine(upper)) {
-        m_problems[QStringLiteral("upperAngle")] =
-            tr("Upper angle %1 is outside the machine's range %2 to %3")
-                .arg(deg(upper), deg(-m), deg(m));
-    } else if (m_prescription && upper > m_prescription->upperDeg) {
-        m_problems[QStringLiteral("upperAngle")] =
-            tr("Upper angle %1 exceeds the prescription's %2")
-                .arg(deg(upper), deg(m_prescription->upperDeg));
-    } else if (m_prescription && upper < m_prescription->lowerDeg) {
-        m_problems[QStringLiteral("upperAngle")] =
-            tr("Upper angle %1 is below the prescription's lower angle %2")
-                .arg(deg(upper), deg(m_prescription->lowerDeg));
-    }
-    if (!m_problems.contains(QStringLiteral("upperAngle")) &&
-        !(upper - lower >= CpmSession::kMinSpanDeg)) {
-        m_problems[QStringLiteral("upperAngle")] =
-            tr("Upper angle %1 must be at least %2 above the lower angle %3")
-                .arg(deg(upper), deg(CpmSession::kMinSpanDeg), deg(lower));
-    }
-
-    const double speed = m_speed->value();
-    if (!(speed >= kMinSpeedDegPerS && speed <= kMaxSpeedDegPerS)) {
-        m_problems[QStringLiteral("speed")] =
-            tr("Speed must be %1–%2 deg/s").arg(num(kMinSpeedDegPerS), num(kMaxSpeedDegPerS));
-    } else if (m_prescription && speed > m_prescription->maxSpeedDegPerS) {
-        m_problems[QStringLiteral("speed")] =
-            tr("Speed %1 deg/s exceeds the prescription's maximum of %2 deg/s")
-                .arg(num(speed), num(m_prescription->maxSpeedDegPerS));
-    }
-    if (!(m_pauseLower->value() <= kMaxPauseS)) {
-        m_problems[QStringLiteral("pauseLower")] =
-            tr("Pause at the lower end must be 0–%1 s").arg(num(kMaxPauseS));
-    }
-    if (!(m_pauseUpper->value() <= kMaxPauseS)) {
-        m_problems[QStringLiteral("pauseUpper")] =
-            tr("Pause at the upper end must be 0–%1 s").arg(num(kMaxPauseS));
-    }
-    if (m_byCycles->isChecked()) {
-        if (m_cycles->value() < 1 || m_cycles->value() > CpmSession::kMaxCycles) {
-            m_problems[QStringLiteral("cycles")] =
-                tr("Cycles must be 1–%1").arg(CpmSession::kMaxCycles);
+    // The session's rules are the engine's: each of its problems next to its field, in the
+    // page's words.
+    const CpmSessionConfig c = config();
+    const std::vector<CpmSessionIssue> issues = CpmSession::check(c);
+    const bool fieldsValid = issues.empty();
+    for (const CpmSessionIssue& issue : issues) {
+        const auto [key, text] = reasonOf(issue, c);
+        if (!m_problems.contains(key)) {
+            m_problems.insert(key, text);
         }
-    } else if (!(m_duration->value() > 0.0 && m_duration->value() <= kMaxDurationMin)) {
-        m_problems[QStringLiteral("duration")] =
-            tr("Duration must be more than 0 and at most %1 min").arg(num(kMaxDurationMin));
     }
-    if (m_warmup->value() > CpmSession::kMaxWarmupCycles) {
-        m_problems[QStringLiteral("warmup")] =
-            tr("Warm-up must be 0–%1 cycles").arg(CpmSession::kMaxWarmupCycles);
-    } else if (m_byCycles->isChecked() && m_warmup->value() > 0 &&
-               m_warmup->value() >= m_cycles->value()) {
+    if (!m_problems.contains(QStringLiteral("warmup")) && m_byCycles->isChecked() &&
+        m_warmup->value() > 0 && m_warmup->value() >= m_cycles->value()) {
         m_warnings[QStringLiteral("warmup")] =
             tr("Every cycle is a warm-up cycle: the full range is never reached");
-    }
-    if (m_restEnabled->isChecked()) {
-        const double rest = m_rest->value();
-        if (outsideMachine(rest)) {
-            m_problems[QStringLiteral("restAngle")] =
-                tr("Rest angle %1 is outside the machine's range %2 to %3")
-                    .arg(deg(rest), deg(-m), deg(m));
-        } else if (m_prescription &&
-                   (rest < m_prescription->lowerDeg || rest > m_prescription->upperDeg)) {
-            m_problems[QStringLiteral("restAngle")] =
-                tr("Rest angle %1 is outside the prescription's %2 to %3")
-                    .arg(deg(rest), deg(m_prescription->lowerDeg), deg(m_prescription->upperDeg));
-        }
-    }
-
-    // The engine's own validation has the last word (and catches what the page does not
-    // know, e.g. a prescription outside this machine's range).
-    const CpmSessionConfig c = config();
-    const std::string engineError = CpmSession::validate(c);
-    const bool fieldsValid = engineError.empty();
-    if (!fieldsValid) {
-        const QString field = fieldOfEngineMessage(engineError);
-        if (!m_problems.contains(field)) {
-            m_problems[field] = QString::fromStdString(engineError);
-        }
     }
     if (fieldsValid) {
         m_preview->setConfig(c);

@@ -3,13 +3,15 @@
 /// The therapist's session setup: choose the patient, set the CPM range, speed, pauses, cycles
 /// or duration and warm-up (or load a preset of the patient), see the planned motion, and
 /// start. Every field is validated live against the machine's range and the patient's current
-/// prescription, the reason shown next to the field; CpmSession::validate() has the last word.
+/// prescription by the engine's own rules (CpmSession::check()), the reason shown next to the
+/// field in the page's words.
 
 #include <QJsonObject>
 #include <QMap>
 #include <QString>
 #include <QWidget>
 #include <optional>
+#include <utility>
 
 #include "ui/records/RecordTypes.h"
 #include "ui/session/RigFactory.h"
@@ -35,18 +37,13 @@ class SessionSetupPage final : public QWidget {
     Q_OBJECT
 
 public:
-    /// Field limits the page enforces (the engine's CpmSession limits).
-    static constexpr double kMinSpeedDegPerS = 0.5;
-    static constexpr double kMaxSpeedDegPerS = 60.0;
-    static constexpr double kMaxPauseS = 600.0;
-    static constexpr double kMaxDurationMin = 24.0 * 60.0;
-
     explicit SessionSetupPage(AppContext& context, QWidget* parent = nullptr);
 
     /// True when Start would be accepted (no problems; a session may still be running).
     bool isValid() const { return m_problems.isEmpty(); }
-    /// Problems by field objectName ("upperAngle", "speed", "patientCombo", "session" for
-    /// CpmSession::validate() and "user" for a missing login), in the order of the form.
+    /// Problems by field objectName ("upperAngle", "speed", "patientCombo", "session" for a
+    /// CpmSession::check() issue no field shows, e.g. a prescription beyond this machine's
+    /// range, and "user" for a missing login), in the order of the form.
     const QMap<QString, QString>& problems() const { return m_problems; }
     /// Warnings that do not block the start (planned time beyond the prescribed minutes).
     const QMap<QString, QString>& warnings() const { return m_warnings; }
@@ -99,6 +96,10 @@ private:
     void readPlanProposal();
     void updatePlanInfo();
     CpmSessionConfig config() const;
+    /// The field key and the translated reason for @p issue, which CpmSession::check() found
+    /// in @p config (config() of the fields as they are).
+    std::pair<QString, QString> reasonOf(const CpmSessionIssue& issue,
+                                         const CpmSessionConfig& config) const;
     double allowedLowerDeg() const;
     double allowedUpperDeg() const;
     double allowedMaxSpeed() const;
