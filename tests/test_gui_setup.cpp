@@ -327,9 +327,9 @@ private slots:
 
         const QString png = QDir::temp().filePath(QStringLiteral("softcpm-g1b-setup-valid.png"));
         page.resize(760, 1100);
-        QTest::qWait(50);  // let the layouts settle before the grab
         upper->setValue(33.0);
         speed->setValue(14.0);
+        QTest::qWait(50);  // let the layouts settle (the reasons' heights) before the grab
         QVERIFY(page.grab().save(
             QDir::temp().filePath(QStringLiteral("softcpm-g1b-setup-invalid.png"))));
         upper->setValue(30.0);
