@@ -110,6 +110,24 @@ QByteArray staticMapCsv(const StaticMap& m) {
     return csv;
 }
 
+/// The run as the engine logged it while the plan ran (plan time, phase, angle, pressures,
+/// commands), so that a fault or a refused fit can be looked at, not only a success.
+QByteArray runCsv(const IdentificationRecord& r, const IdentificationPlan& plan) {
+    QByteArray csv =
+        "plan_time_s,phase,angle_deg,pressure_a_bar,pressure_b_bar,command_a_bar,command_b_bar\n";
+    csv.reserve(static_cast<qsizetype>(r.size()) * 64);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        csv += QByteArray::number(r.planTimeS[i], 'f', 3) + ',' +
+               identificationPhaseName(plan.at(r.planTimeS[i]).phase) + ',' +
+               QByteArray::number(r.angleDeg[i], 'g', 7) + ',' +
+               QByteArray::number(r.pressureABar[i], 'g', 6) + ',' +
+               QByteArray::number(r.pressureBBar[i], 'g', 6) + ',' +
+               QByteArray::number(r.commandABar[i], 'g', 6) + ',' +
+               QByteArray::number(r.commandBBar[i], 'g', 6) + '\n';
+    }
+    return csv;
+}
+
 }  // namespace
 
 int identifyCommand(const QStringList& args) {
@@ -252,10 +270,21 @@ int identifyCommand(const QStringList& args) {
             }
         });
     device->deactivate();
+    {
+        // Whatever the outcome: the engineer's evidence of what the machine did.
+        QString runError;
+        const QString runPath = QDir(outDir).filePath(QStringLiteral("run.csv"));
+        if (!writeFileAtomically(runPath, runCsv(outcome.record, IdentificationPlan(config.plan)),
+                                 &runError)) {
+            printError(runError);
+            return 1;
+        }
+    }
     if (outcome.status != IdentificationStatus::Identified) {
-        printError(QStringLiteral("identification %1: %2")
+        printError(QStringLiteral("identification %1: %2 (the run as recorded: %3)")
                        .arg(QLatin1String(identificationStatusName(outcome.status)),
-                            QString::fromStdString(outcome.message)));
+                            QString::fromStdString(outcome.message),
+                            QDir(outDir).filePath(QStringLiteral("run.csv"))));
         return 1;
     }
 
