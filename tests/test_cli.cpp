@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <csignal>
@@ -730,6 +731,16 @@ TEST_F(Cli, IdentifyOnASimulatedPlantWritesTheModelAndStoresItInTheDeviceFile) {
     for (const char* f : {"valve_fit.csv", "acceleration_fit.csv", "static_map.csv"}) {
         EXPECT_TRUE(fs::exists(out / f)) << f;
     }
+    // The run as recorded, one row per tick of the plan, every phase named.
+    const std::string run = readFile(out / "run.csv");
+    EXPECT_EQ(run.rfind("plan_time_s,phase,angle_deg,pressure_a_bar,pressure_b_bar,command_a_bar,"
+                        "command_b_bar\n",
+                        0),
+              0U);
+    for (const char* phase : {",settle,", ",excite,", ",move,", ",sweep_down,", ",sweep_up,"}) {
+        EXPECT_NE(run.find(phase), std::string::npos) << phase;
+    }
+    EXPECT_GT(std::count(run.begin(), run.end(), '\n'), 40000);
     const std::string stored = readFile(device);
     EXPECT_NE(stored.find("\"identified_model\""), std::string::npos);
     EXPECT_NE(stored.find("\"description\": \"rig 3\""), std::string::npos);  // other keys kept
