@@ -27,6 +27,7 @@ add_library(softcpm_ui STATIC
   BodePlot.h BodePlot.cpp
   IdentificationWizard.h IdentificationWizard.cpp
   WhatIfPanel.h WhatIfPanel.cpp
+  PlotCurves.h PlotCurves.cpp
   CommissioningPage.h CommissioningPage.cpp
   TrainingPanel.h TrainingPanel.cpp
   PatientsPage.h PatientsPage.cpp

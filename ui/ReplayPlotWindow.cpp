@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <utility>
 
+#include "ui/PlotCurves.h"
 #include "ui/records/SessionExport.h"
 
 namespace softcpm {
@@ -44,14 +45,6 @@ QwtPlot* makePlot(QWidget* parent) {
     panner->setMouseButton(Qt::MiddleButton);
     new QwtPlotMagnifier(plot->canvas());
     return plot;
-}
-
-QwtPlotCurve* makeCurve(QwtPlot* plot, const QColor& color, qreal width, Qt::PenStyle style) {
-    auto* curve = new QwtPlotCurve;
-    curve->setPen(color, width, style);
-    curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-    curve->attach(plot);
-    return curve;
 }
 
 }  // namespace
@@ -93,9 +86,9 @@ ReplayPlotWindow::ReplayPlotWindow(ReplayData data, QWidget* parent)
     m_errorPlot = makePlot(this);
     layout->addWidget(m_anglePlot, 2);
     layout->addWidget(m_errorPlot, 1);
-    m_reference = makeCurve(m_anglePlot, QColor(120, 120, 120), 1.5, Qt::DashLine);
-    m_angle = makeCurve(m_anglePlot, QColor(20, 90, 200), 1.5, Qt::SolidLine);
-    m_error = makeCurve(m_errorPlot, QColor(190, 30, 30), 1.2, Qt::SolidLine);
+    m_reference = addAntialiasedCurve(m_anglePlot, QColor(120, 120, 120), 1.5, Qt::DashLine);
+    m_angle = addAntialiasedCurve(m_anglePlot, QColor(20, 90, 200), 1.5, Qt::SolidLine);
+    m_error = addAntialiasedCurve(m_errorPlot, QColor(190, 30, 30), 1.2, Qt::SolidLine);
     m_reference->setSamples(points(m_data.reference));
     m_angle->setSamples(points(m_data.angle));
     m_error->setSamples(points(m_data.error));

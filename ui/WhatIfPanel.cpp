@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "ui/AppContext.h"
+#include "ui/PlotCurves.h"
 #include "ui/records/SessionExport.h"
 
 namespace softcpm {
@@ -27,14 +28,6 @@ namespace {
 
 constexpr std::size_t kMaxPlotPoints = 4000;
 constexpr std::size_t kMinRunningSamples = 1000;
-
-QwtPlotCurve* makeCurve(QwtPlot* plot, const QColor& color, qreal width, Qt::PenStyle style) {
-    auto* curve = new QwtPlotCurve;
-    curve->setPen(color, width, style);
-    curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-    curve->attach(plot);
-    return curve;
-}
 
 /// Every n-th point, so that a long session stays at most kMaxPlotPoints per curve.
 void setDecimated(QwtPlotCurve* curve, const std::vector<double>& t, const std::vector<double>& y) {
@@ -118,9 +111,9 @@ WhatIfPanel::WhatIfPanel(AppContext& context, QWidget* parent)
     grid->attach(m_plot);
     m_plot->insertLegend(new QwtLegend, QwtPlot::BottomLegend);
     m_plot->setMinimumHeight(140);
-    m_reference = makeCurve(m_plot, QColor(120, 120, 120), 1.2, Qt::DashLine);
-    m_recorded = makeCurve(m_plot, QColor(31, 119, 180), 1.6, Qt::SolidLine);
-    m_replay = makeCurve(m_plot, QColor(214, 39, 40), 1.6, Qt::SolidLine);
+    m_reference = addAntialiasedCurve(m_plot, QColor(120, 120, 120), 1.2, Qt::DashLine);
+    m_recorded = addAntialiasedCurve(m_plot, QColor(31, 119, 180), 1.6, Qt::SolidLine);
+    m_replay = addAntialiasedCurve(m_plot, QColor(214, 39, 40), 1.6, Qt::SolidLine);
 
     m_metrics = new QTableWidget(2, 3, this);
     m_metrics->setObjectName(QStringLiteral("whatIfMetrics"));
