@@ -120,12 +120,7 @@ AstfcController::AstfcController() : TunableController(parameterTable()) {
 }
 
 void AstfcController::configure(const ControllerContext& context) {
-    if (const std::string error = parameterTable().validate(m_params); !error.empty()) {
-        throw std::invalid_argument("ASTFC: " + error);
-    }
-    if (!(context.samplePeriodS > 0.0) || !(context.outputMaxBar > context.outputMinBar)) {
-        throw std::invalid_argument("ASTFC: sample period must be > 0 and output limits ordered");
-    }
+    checkConfiguration(context, "ASTFC");
     m_context = context;
     m_basePeriod = m_params.faBasePeriodS > 0.0 ? m_params.faBasePeriodS : context.referencePeriodS;
     if (!(m_basePeriod > 0.0) || !std::isfinite(m_basePeriod)) {

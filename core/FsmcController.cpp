@@ -46,12 +46,7 @@ FsmcController::FsmcController() : TunableController(parameterTable()) {
 }
 
 void FsmcController::configure(const ControllerContext& context) {
-    if (const std::string error = parameterTable().validate(m_params); !error.empty()) {
-        throw std::invalid_argument("FSMC: " + error);
-    }
-    if (!(context.samplePeriodS > 0.0) || !(context.outputMaxBar > context.outputMinBar)) {
-        throw std::invalid_argument("FSMC: sample period must be > 0 and output limits ordered");
-    }
+    checkConfiguration(context, "FSMC");
     m_context = context;
     m_velocity.configure(m_params.velocityBandwidthHz, context.samplePeriodS);
     reset();

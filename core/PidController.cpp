@@ -41,12 +41,7 @@ PidController::PidController() : TunableController(parameterTable()) {
 }
 
 void PidController::configure(const ControllerContext& context) {
-    if (const std::string error = parameterTable().validate(m_params); !error.empty()) {
-        throw std::invalid_argument("PID: " + error);
-    }
-    if (!(context.samplePeriodS > 0.0) || !(context.outputMaxBar > context.outputMinBar)) {
-        throw std::invalid_argument("PID: sample period must be > 0 and output limits ordered");
-    }
+    checkConfiguration(context, "PID");
     m_context = context;
     m_velocity.configure(m_params.velocityBandwidthHz, context.samplePeriodS);
     reset();

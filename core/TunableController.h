@@ -3,6 +3,7 @@
 /// Shared plumbing for controllers whose parameters live in one struct described by a
 /// ParameterTable: the by-name access of the Controller interface, written once.
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,6 +36,19 @@ public:
 protected:
     explicit TunableController(const ParameterTable<Params>& table)
         : m_table(table), m_params(table.defaults()) {}
+
+    /// What every configure() checks first: the parameters against their table and the
+    /// context's sample period and output limits. Throws std::invalid_argument whose message
+    /// starts with @p kind ("PID: ..."). Off the loop.
+    void checkConfiguration(const ControllerContext& context, std::string_view kind) const {
+        if (const std::string error = m_table.validate(m_params); !error.empty()) {
+            throw std::invalid_argument(std::string(kind) + ": " + error);
+        }
+        if (!(context.samplePeriodS > 0.0) || !(context.outputMaxBar > context.outputMinBar)) {
+            throw std::invalid_argument(std::string(kind) +
+                                        ": sample period must be > 0 and output limits ordered");
+        }
+    }
 
     const ParameterTable<Params>& m_table;
     Params m_params;
