@@ -243,8 +243,13 @@ TEST_F(SqliteFileTest, CreatesOnFirstOpenOwnerOnlyAndReopens) {
         auto db = Database::open(location());
         EXPECT_EQ(db->schemaVersion(), Database::kSchemaVersion);
         EXPECT_EQ(fileMode(m_path), 0600u);
-        if (QFile::exists(m_path + "-wal")) EXPECT_EQ(fileMode(m_path + "-wal"), 0600u);
-        if (QFile::exists(m_path + "-shm")) EXPECT_EQ(fileMode(m_path + "-shm"), 0600u);
+        // EXPECT_EQ expands to an if/else: braces keep the else its own.
+        if (QFile::exists(m_path + "-wal")) {
+            EXPECT_EQ(fileMode(m_path + "-wal"), 0600u);
+        }
+        if (QFile::exists(m_path + "-shm")) {
+            EXPECT_EQ(fileMode(m_path + "-shm"), 0600u);
+        }
         QSqlQuery pragma(db->sql());
         ASSERT_TRUE(pragma.exec("PRAGMA journal_mode"));
         ASSERT_TRUE(pragma.next());

@@ -119,7 +119,7 @@ protected:
         m_user = test_support::insertScratchTherapist(*m_db, QStringLiteral("runner"));
     }
 
-    SessionRecordsTarget target() { return {&*m_store, m_location, m_user, 0}; }
+    SessionRecordsTarget target() { return {&*m_store, m_location, m_user, 0, std::nullopt}; }
 
     /// Steps the engine in lock-step, as the shells do, until the session ended or @p stop.
     template <class Stop>
