@@ -120,19 +120,26 @@ public:
         if (value >= lo && value <= hi && std::isfinite(value)) {
             return false;
         }
+        add(field, CpmSessionRule::Range, value, lo, hi, loFrom, hiFrom);
+        return true;
+    }
+
+    /// Reports one issue; @p other as CpmSessionIssue::other (NaN where the rule has none).
+    void add(CpmSessionField field, CpmSessionRule rule, double value, double lo, double hi,
+             CpmSessionLimit loFrom = CpmSessionLimit::Fixed,
+             CpmSessionLimit hiFrom = CpmSessionLimit::Fixed,
+             double other = std::numeric_limits<double>::quiet_NaN()) {
         CpmSessionIssue issue;
         issue.field = field;
-        issue.rule = CpmSessionRule::Range;
+        issue.rule = rule;
         issue.value = value;
         issue.min = lo;
         issue.max = hi;
         issue.minFrom = loFrom;
         issue.maxFrom = hiFrom;
+        issue.other = other;
         m_issues.push_back(issue);
-        return true;
     }
-
-    void add(const CpmSessionIssue& issue) { m_issues.push_back(issue); }
 
 private:
     std::vector<CpmSessionIssue>& m_issues;
@@ -158,16 +165,7 @@ std::vector<CpmSessionIssue> CpmSession::check(const CpmSessionConfig& c) {
                           L hiFrom) {
         // A lower end that is not a number has its own issue; a span from it says nothing.
         if (std::isfinite(lower) && !(upper - lower >= kMinSpanDeg)) {
-            CpmSessionIssue issue;
-            issue.field = field;
-            issue.rule = CpmSessionRule::MinSpan;
-            issue.value = upper;
-            issue.other = lower;
-            issue.min = lo;
-            issue.max = hi;
-            issue.minFrom = loFrom;
-            issue.maxFrom = hiFrom;
-            report.add(issue);
+            report.add(field, CpmSessionRule::MinSpan, upper, lo, hi, loFrom, hiFrom, lower);
         }
     };
     if (!prescribedUpperBad) {
@@ -197,14 +195,8 @@ std::vector<CpmSessionIssue> CpmSession::check(const CpmSessionConfig& c) {
     const bool cyclesBad = report.range(F::Cycles, c.cycles, 0, kMaxCycles);
     if (!report.range(F::Duration, c.durationS, 0.0, kMaxDurationS) && !cyclesBad &&
         (c.cycles > 0) == (c.durationS > 0.0)) {
-        CpmSessionIssue issue;
-        issue.field = F::Duration;
-        issue.rule = CpmSessionRule::CyclesOrDuration;
-        issue.value = c.durationS;
-        issue.other = c.cycles;
-        issue.min = 0.0;
-        issue.max = kMaxDurationS;
-        report.add(issue);
+        report.add(F::Duration, CpmSessionRule::CyclesOrDuration, c.durationS, 0.0, kMaxDurationS,
+                   L::Fixed, L::Fixed, c.cycles);
     }
     report.range(F::Warmup, c.warmupCycles, 0, kMaxWarmupCycles);
     report.range(F::RestAngle, c.restAngleDeg, lo, hi, loFrom, hiFrom);
@@ -227,13 +219,10 @@ std::vector<CpmSessionIssue> CpmSession::check(const CpmSessionConfig& c) {
     report.range(F::ComfortClimb, c.comfortClimbDegPerCycle, 0.01, 40.0);
     if (c.patientStopReaction != PatientStopReaction::Stop &&
         c.patientStopReaction != PatientStopReaction::Reverse) {
-        CpmSessionIssue issue;
-        issue.field = F::PatientStopReaction;
-        issue.rule = CpmSessionRule::Choice;
-        issue.value = static_cast<int>(c.patientStopReaction);
-        issue.min = static_cast<int>(PatientStopReaction::Stop);
-        issue.max = static_cast<int>(PatientStopReaction::Reverse);
-        report.add(issue);
+        report.add(F::PatientStopReaction, CpmSessionRule::Choice,
+                   static_cast<int>(c.patientStopReaction),
+                   static_cast<int>(PatientStopReaction::Stop),
+                   static_cast<int>(PatientStopReaction::Reverse));
     }
     return issues;
 }
