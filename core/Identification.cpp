@@ -15,6 +15,17 @@ constexpr double kMinTauS = 0.002;
 constexpr double kMaxTauS = 0.4;
 constexpr double kMaxDeadS = 0.02;
 
+// Control-gain fit: the smoothing of angle and dp (a moving average three times), tried at
+// three widths, and the speed above which the joint counts as sliding. The widest (about an
+// 18 Hz low-pass) keeps the acceleration of a 12-bit angle out of its quantisation noise; the
+// narrower ones reach less far, which leaves enough stick-free samples on a joint with four
+// times the reference friction, whose slides are short.
+constexpr double kSmoothingWidthsS[] = {0.005, 0.009, 0.015};
+constexpr int kSmoothingPasses = 3;
+constexpr double kSlidingSpeedDegPerS = 2.5;
+/// Below this share of sliding samples at an angle the control-gain fit is refused.
+constexpr double kMinSlidingPercent = 5.0;
+
 /// Output-error simulation of the valve model for one (tau, D); returns the SSE on the fit
 /// range and leaves gain/offset (least squares) in @p fit. @p unit receives the unit-gain
 /// response over [begin, end).
@@ -89,39 +100,25 @@ double goldenMinimum(F cost, double lo, double hi, int iterations) {
     return f1 < f2 ? x1 : x2;
 }
 
-/// Third-order state-variable filter F(s) = w^3/(s + w)^3, bilinear discretisation. Gives
-/// F*u, s*F*u and s^2*F*u, so derivatives of a noisy signal come without differencing.
-class StateVariableFilter {
-public:
-    StateVariableFilter(double cornerHz, double h) : m_w(2.0 * M_PI * cornerHz) {
-        Eigen::Matrix3d a;
-        const double w = m_w;
-        a << 0, 1, 0, 0, 0, 1, -w * w * w, -3 * w * w, -3 * w;
-        const Eigen::Vector3d b(0, 0, 1);
-        const Eigen::Matrix3d i = Eigen::Matrix3d::Identity();
-        const Eigen::Matrix3d inv = (i - 0.5 * h * a).inverse();
-        m_ad = inv * (i + 0.5 * h * a);
-        m_bd = inv * b * h;
-    }
-    /// Filters @p u; out[k] = (F u, sF u, s^2F u) at sample k, starting at rest at u[0].
-    std::vector<Eigen::Vector3d> run(const double* u, std::size_t n) const {
-        std::vector<Eigen::Vector3d> out(n);
-        const double w3 = m_w * m_w * m_w;
-        Eigen::Vector3d x(u[0] / w3, 0, 0);
-        double previous = u[0];
+/// Centred moving average of @p width (odd) samples, @p passes times; the window shrinks at the
+/// ends. Three passes approximate a Gaussian with no phase shift.
+std::vector<double> boxSmooth(std::vector<double> u, int width, int passes) {
+    const std::size_t n = u.size();
+    const auto half = static_cast<std::size_t>(width / 2);
+    std::vector<double> prefix(n + 1);
+    for (int pass = 0; pass < passes; ++pass) {
+        prefix[0] = 0.0;
         for (std::size_t k = 0; k < n; ++k) {
-            x = m_ad * x + m_bd * 0.5 * (previous + u[k]);
-            previous = u[k];
-            out[k] = w3 * x;
+            prefix[k + 1] = prefix[k] + u[k];
         }
-        return out;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t lo = k >= half ? k - half : 0;
+            const std::size_t hi = std::min(n, k + half + 1);
+            u[k] = (prefix[hi] - prefix[lo]) / double(hi - lo);
+        }
     }
-
-private:
-    double m_w;
-    Eigen::Matrix3d m_ad;
-    Eigen::Vector3d m_bd;
-};
+    return u;
+}
 
 /// Effective number of independent residuals: n / (1 + 2*sum of the autocorrelation), the sum
 /// stopped where the correlation first falls below 0.05.
@@ -279,99 +276,153 @@ ValveFit fitValve(const std::vector<double>& command, const std::vector<double>&
     return fit;
 }
 
-ControlGainFit fitControlGain(const std::vector<double>& angleDeg,
-                              const std::vector<double>& controlBar, std::size_t begin,
-                              std::size_t fitEnd, std::size_t end, double h, double filterHz,
-                              FitTrace* traceOut) {
+namespace {
+
+ControlGainFit fitControlGainSmoothed(const std::vector<double>& angleDeg,
+                                      const std::vector<double>& controlBar, std::size_t begin,
+                                      std::size_t fitEnd, std::size_t end, double h,
+                                      double smoothingS, FitTrace* traceOut) {
+    ControlGainFit fit;
     const std::size_t n = end - begin;
-    const double mean =
+    fit.angleDeg =
         std::accumulate(angleDeg.begin() + long(begin), angleDeg.begin() + long(end), 0.0) /
         double(n);
-    std::vector<double> x(n);
-    std::vector<double> friction(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        x[k] = angleDeg[begin + k] - mean;
+    // Angle and dp through the same zero-phase smoothing (the record is offline, so it may look
+    // ahead), then central differences: a linear relation between them survives the smoothing.
+    const int width =
+        std::max(3, 2 * static_cast<int>(std::floor(0.5 * smoothingS / h + 1e-9)) + 1);
+    std::vector<double> x(angleDeg.begin() + long(begin), angleDeg.begin() + long(end));
+    for (double& v : x) {
+        v -= fit.angleDeg;
     }
-    // Friction regressor: the direction of motion from a zero-phase smoothed angle (first-order
-    // 40 Hz low-pass run twice forwards and twice backwards; the record is offline, so the
-    // smoothing may look ahead) and a central difference.
-    std::vector<double> smooth = x;
-    const double alpha = 1.0 - std::exp(-2.0 * M_PI * 40.0 * h);
-    for (int pass = 0; pass < 4; ++pass) {
-        const bool forward = pass % 2 == 0;
-        double state = forward ? smooth.front() : smooth.back();
-        for (std::size_t i = 0; i < n; ++i) {
-            double& v = smooth[forward ? i : n - 1 - i];
-            state += alpha * (v - state);
-            v = state;
+    const std::vector<double> sx = boxSmooth(x, width, kSmoothingPasses);
+    const std::vector<double> su = boxSmooth(
+        std::vector<double>(controlBar.begin() + long(begin), controlBar.begin() + long(end)),
+        width, kSmoothingPasses);
+    std::vector<double> v(n, 0.0);
+    std::vector<double> acc(n, 0.0);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+        v[k] = (sx[k + 1] - sx[k - 1]) / (2.0 * h);
+        acc[k] = (sx[k + 1] - 2.0 * sx[k] + sx[k - 1]) / (h * h);
+    }
+    // Only where the joint slides, with no stick within the smoothing's reach: while friction
+    // holds the joint still it balances whatever dp does, and such samples would pull b down.
+    const std::size_t reach = std::size_t(kSmoothingPasses * (width / 2) + 1);
+    std::vector<char> usable(n, 0);
+    std::size_t lastSlow = 0;
+    bool anySlow = false;
+    for (std::size_t k = 0; k < n; ++k) {  // forwards: the last slow sample at or before k
+        if (k == 0 || k + 1 == n || !(std::abs(v[k]) > kSlidingSpeedDegPerS)) {
+            lastSlow = k;
+            anySlow = true;
+        }
+        usable[k] = static_cast<char>(!anySlow || k - lastSlow > reach);
+    }
+    std::size_t nextSlow = n - 1;
+    for (std::size_t k = n; k-- > 0;) {  // backwards: the next slow sample at or after k
+        if (k == 0 || k + 1 == n || !(std::abs(v[k]) > kSlidingSpeedDegPerS)) {
+            nextSlow = k;
+        }
+        if (nextSlow - k <= reach) {
+            usable[k] = 0;
         }
     }
+    std::vector<std::size_t> fitRows;
+    std::vector<std::size_t> checkRows;
     for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t lo = k >= 1 ? k - 1 : 0;
-        const std::size_t hi = std::min(n - 1, k + 1);
-        const double v = (smooth[hi] - smooth[lo]) / (double(hi - lo) * h);
-        friction[k] = std::tanh(v / 1.0);
+        if (usable[k] != 0) {
+            (begin + k < fitEnd ? fitRows : checkRows).push_back(k);
+        }
     }
-    const StateVariableFilter filter(filterHz, h);
-    const auto fx = filter.run(x.data(), n);
-    const auto fu = filter.run(controlBar.data() + begin, n);
-    const auto ff = filter.run(friction.data(), n);
-    // Skip the filter's start-up (five time constants of the triple pole).
-    const auto skip = std::min<std::size_t>(
-        n / 4, static_cast<std::size_t>(5.0 / (2.0 * M_PI * filterHz) / h * 3.0));
-    const std::size_t fitN = fitEnd - begin - skip;
+    fit.slidingPercent = 100.0 * double(fitRows.size() + checkRows.size()) / double(n);
     constexpr int kRegressors = 5;
-    auto row = [&](std::size_t k, Eigen::Index r, Eigen::MatrixXd& a) {
-        a(r, 0) = fu[k](0);
-        a(r, 1) = fx[k](1);
-        a(r, 2) = fx[k](0);
-        a(r, 3) = 1.0;
-        a(r, 4) = ff[k](0);
-    };
-    Eigen::MatrixXd a(static_cast<Eigen::Index>(fitN), kRegressors);
-    Eigen::VectorXd y(static_cast<Eigen::Index>(fitN));
-    for (std::size_t i = 0; i < fitN; ++i) {
-        row(skip + i, Eigen::Index(i), a);
-        y(Eigen::Index(i)) = fx[skip + i](2);
+    if (fitRows.size() < 20 * kRegressors || checkRows.size() < 2 * kRegressors) {
+        return fit;  // too little sliding to fit: gain stays NaN, VAF 0
     }
+    auto row = [&](std::size_t k, Eigen::Index r, Eigen::MatrixXd& a) {
+        a(r, 0) = su[k];
+        a(r, 1) = v[k];
+        a(r, 2) = sx[k];
+        a(r, 3) = 1.0;
+        a(r, 4) = std::tanh(v[k] / 1.0);
+    };
+    auto design = [&](const std::vector<std::size_t>& rows, Eigen::MatrixXd& a,
+                      Eigen::VectorXd& y) {
+        a.resize(Eigen::Index(rows.size()), kRegressors);
+        y.resize(Eigen::Index(rows.size()));
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            row(rows[i], Eigen::Index(i), a);
+            y(Eigen::Index(i)) = acc[rows[i]];
+        }
+    };
+    Eigen::MatrixXd a;
+    Eigen::VectorXd y;
+    design(fitRows, a, y);
     const Eigen::VectorXd theta = a.colPivHouseholderQr().solve(y);
     const Eigen::VectorXd residual = y - a * theta;
     std::vector<double> r(residual.data(), residual.data() + residual.size());
-    const double sigma2 = residual.squaredNorm() / double(fitN - kRegressors);
+    const double fitN = double(fitRows.size());
+    const double sigma2 = residual.squaredNorm() / (fitN - kRegressors);
     const Eigen::MatrixXd cov = (a.transpose() * a).inverse() * sigma2;
-    const double inflation = double(fitN) / std::max(1.0, effectiveSamples(r));
-
-    ControlGainFit fit;
-    fit.angleDeg = mean;
+    const double inflation = fitN / std::max(1.0, effectiveSamples(r));
     fit.gain.value = theta(0);
     fit.gain.uncertainty = std::sqrt(cov(0, 0) * inflation);
     fit.dampingPerS = theta(1);
     fit.springPerS2 = theta(2);
     fit.frictionDegPerS2 = theta(4);
-    // Held-out part: predict the filtered acceleration from the filtered regressors.
-    const std::size_t checkN = end - fitEnd;
-    Eigen::MatrixXd ac(static_cast<Eigen::Index>(checkN), kRegressors);
-    std::vector<double> measured(checkN);
-    for (std::size_t i = 0; i < checkN; ++i) {
-        row(fitEnd - begin + i, Eigen::Index(i), ac);
-        measured[i] = fx[fitEnd - begin + i](2);
-    }
+    Eigen::MatrixXd ac;
+    Eigen::VectorXd measured;
+    design(checkRows, ac, measured);
     const Eigen::VectorXd predicted = ac * theta;
-    fit.vafPercent = varianceAccountedForPercent(measured.data(), predicted.data(), checkN);
+    fit.vafPercent = varianceAccountedForPercent(measured.data(), predicted.data(),
+                                                 std::size_t(measured.size()));
     if (traceOut != nullptr) {
-        traceOut->timeS.clear();
-        traceOut->measured.clear();
-        traceOut->model.clear();
+        *traceOut = FitTrace{};
         Eigen::MatrixXd one(1, kRegressors);
-        for (std::size_t k = skip; k < n; ++k) {
-            row(k, 0, one);
-            traceOut->timeS.push_back(double(begin + k) * h);
-            traceOut->measured.push_back(fx[k](2));
-            traceOut->model.push_back((one * theta)(0));
+        for (const auto* rows : {&fitRows, &checkRows}) {
+            for (std::size_t k : *rows) {
+                row(k, 0, one);
+                traceOut->timeS.push_back(double(begin + k) * h);
+                traceOut->measured.push_back(acc[k]);
+                traceOut->model.push_back((one * theta)(0));
+            }
         }
-        traceOut->heldOutFrom = fitEnd - begin - skip;
+        traceOut->heldOutFrom = fitRows.size();
     }
     return fit;
+}
+
+}  // namespace
+
+ControlGainFit fitControlGain(const std::vector<double>& angleDeg,
+                              const std::vector<double>& controlBar, std::size_t begin,
+                              std::size_t fitEnd, std::size_t end, double h, FitTrace* traceOut) {
+    // Of the widths whose fit has enough sliding samples, the one whose model predicts the
+    // held-out part best; when none has, the one that found the most sliding (for the reason).
+    ControlGainFit best;
+    FitTrace bestTrace;
+    bool haveBest = false;
+    auto acceptable = [](const ControlGainFit& f) {
+        return std::isfinite(f.gain.value) && f.slidingPercent >= kMinSlidingPercent;
+    };
+    for (double width : kSmoothingWidthsS) {
+        FitTrace trace;
+        const ControlGainFit fit = fitControlGainSmoothed(angleDeg, controlBar, begin, fitEnd, end,
+                                                          h, width, traceOut ? &trace : nullptr);
+        const bool better =
+            !haveBest ||
+            (acceptable(fit) && (!acceptable(best) || fit.vafPercent > best.vafPercent)) ||
+            (!acceptable(fit) && !acceptable(best) && fit.slidingPercent > best.slidingPercent);
+        if (better) {
+            best = fit;
+            bestTrace = std::move(trace);
+            haveBest = true;
+        }
+    }
+    if (traceOut != nullptr) {
+        *traceOut = std::move(bestTrace);
+    }
+    return best;
 }
 
 namespace {
@@ -525,10 +576,20 @@ IdentificationResult identify(const IdentificationPlan& plan, const Identificati
             }
         }
         FitTrace accel;
-        ControlGainFit g = fitControlGain(r.angleDeg, dp, first, split, last, h, 10.0,
+        ControlGainFit g = fitControlGain(r.angleDeg, dp, first, split, last, h,
                                           s.angleIndex == middle ? &accel : nullptr);
         if (s.angleIndex == middle) {
             result.accelerationTrace = std::move(accel);
+        }
+        if (g.slidingPercent < kMinSlidingPercent || !std::isfinite(g.gain.value)) {
+            model.controlGainFits.push_back(g);
+            return refuse("the joint slid on only " + percent(g.slidingPercent) +
+                          " % of the excitation at " + percent(angles[std::size_t(s.angleIndex)]) +
+                          " deg (at least " + percent(kMinSlidingPercent) +
+                          " % is needed to fit the control gain): friction holds it still under "
+                          "up to +/-" +
+                          percent(plan.config().prbsAmplitudeBar) +
+                          " bar of excitation; nothing stored");
         }
         if (g.vafPercent < worstGain) {
             worstGain = g.vafPercent;

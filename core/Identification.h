@@ -49,7 +49,7 @@ struct ValveFit {
     double vafPercent = 0.0;  ///< on the held-out last part of the segment
 };
 
-/// Second-order fit of dp -> angle at one holding angle:
+/// Second-order fit of dp -> angle at one holding angle, on the samples where the joint slides:
 /// x'' = b*dp + damping*x' + spring*(x - x_mean) + offset + friction*tanh(x'/(1 deg/s)).
 struct ControlGainFit {
     double angleDeg = 0.0;     ///< mean measured angle of the segment
@@ -58,6 +58,7 @@ struct ControlGainFit {
     double springPerS2 = 0.0;  ///< coefficient of x (negative: restoring)
     double frictionDegPerS2 = 0.0;
     double vafPercent = 0.0;
+    double slidingPercent = 0.0;  ///< share of the segment's samples the fit could use
 };
 
 /// Static holding map from the quasi-static sweep, dp in bar against angle in deg.
@@ -110,8 +111,9 @@ struct IdentificationResult {
     IdentifiedModel model;
     bool accepted = false;
     std::string refusal;
-    FitTrace valveTrace;         ///< muscle a pressure at the middle angle, bar
-    FitTrace accelerationTrace;  ///< filtered acceleration at the middle angle, deg/s^2
+    FitTrace valveTrace;  ///< muscle a pressure at the middle angle, bar
+    FitTrace
+        accelerationTrace;  ///< smoothed acceleration while sliding at the middle angle, deg/s^2
 };
 
 /// Fits a first-order-plus-dead-time model y' = (g*u(t - D) - y)/tau + c with zero-order-hold
@@ -123,14 +125,19 @@ ValveFit fitValve(const std::vector<double>& command, const std::vector<double>&
                   std::size_t begin, std::size_t fitEnd, std::size_t end, double samplePeriodS,
                   std::vector<double>* modelOut = nullptr);
 
-/// The second-order fit at one holding angle by a state-variable filter (third order, corner
-/// @p filterHz) applied to angle and dp alike, least squares on [begin, fitEnd), VAF on
-/// [fitEnd, end). The uncertainty of b is the least-squares standard error with the residuals'
-/// correlation counted (effective sample size). Any thread.
+/// The second-order fit at one holding angle. Angle and dp are smoothed alike (zero phase, a
+/// moving average three times, 5, 9 or 15 ms wide: whichever width's model predicts the held-out
+/// part better) and differentiated centrally; only samples where the joint
+/// slides (faster than 2.5 deg/s, with no slower sample within the smoothing's reach) enter,
+/// because while friction holds the joint still it balances whatever dp does. Least squares on
+/// the sliding samples of [begin, fitEnd), VAF on those of [fitEnd, end). The uncertainty of b
+/// is the least-squares standard error with the residuals' correlation counted (effective
+/// sample size). With too few sliding samples the gain is NaN and the VAF 0. @p traceOut
+/// receives the sliding samples only (their times are not contiguous). Any thread.
 ControlGainFit fitControlGain(const std::vector<double>& angleDeg,
                               const std::vector<double>& controlBar, std::size_t begin,
                               std::size_t fitEnd, std::size_t end, double samplePeriodS,
-                              double filterHz = 10.0, FitTrace* traceOut = nullptr);
+                              FitTrace* traceOut = nullptr);
 
 /// Runs every estimator on the record of @p plan and checks the criteria. Any thread.
 IdentificationResult identify(const IdentificationPlan& plan, const IdentificationRecord& record,

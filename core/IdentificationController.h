@@ -3,7 +3,9 @@
 /// The identification run as a Controller, so that it goes through the ControlEngine under the
 /// SafetySupervisor like every other motion (range, velocity, pressures, device timeouts). It
 /// holds the joint on the IdentificationPlan's set-point with a gentle PID and adds the plan's
-/// dp excitation, faded out above 25 deg/s (gone at 50 deg/s) so the joint stays slow. Before the
+/// dp excitation at a level it adjusts towards the plan's target RMS speed (a light limb needs
+/// a fraction of what a rough, heavy one needs), faded out above 25 deg/s (gone at 50 deg/s) so
+/// the joint stays slow. Before the
 /// plan starts (checks, approach) and after it ends (finishing) it follows the session's reference,
 /// reaching it at no more than the plan's move speed.
 
@@ -24,7 +26,8 @@ public:
     explicit IdentificationController(const IdentificationPlanConfig& plan);
 
     /// Holding gains low enough to leave the excitation visible and to stay stable on every
-    /// plant of the family (valve lags up to 50 ms), with the integral that holds gravity.
+    /// plant of the family (valve lags up to 50 ms, control gains down to 700 deg/s^2/bar),
+    /// with the integral that holds gravity.
     static PidParams holdingPidDefaults() noexcept;
 
     std::string_view kind() const noexcept override { return "IDENT"; }
@@ -50,14 +53,31 @@ public:
     const ControllerDiagnostics& diagnostics() const noexcept override { return m_diag; }
 
     const IdentificationPlan& plan() const noexcept { return m_plan; }
+    /// The excitation level at the latest excitation tick, bar (0 before the first). Control
+    /// thread.
+    double excitationLevelBar() const noexcept { return m_level; }
 
 private:
+    /// Adjusts and returns the excitation level for the holding angle @p angleIndex from the
+    /// joint's speed @p speed (deg/s). Control thread; real-time safe.
+    double updateLevel(int angleIndex, double speed, double dt) noexcept;
+    /// The joint's speed from the angle, low-passed (deg/s). Control thread; real-time safe.
+    double smoothedSpeed(double angleDeg, double dt) noexcept;
+
     IdentificationPlan m_plan;
     PidController m_hold;
     ControllerContext m_context;
     ControllerDiagnostics m_diag;
     double m_setpointDeg = 0.0;
     bool m_setpointKnown = false;
+    // Excitation level control (per holding angle).
+    double m_level = 0.0;            ///< current amplitude, bar
+    double m_lastAngleLevel = 0.0;   ///< where the previous angle's level ended, 0 before
+    double m_meanSquareSpeed = 0.0;  ///< (deg/s)^2, averaged over kSpeedAveragingS
+    int m_levelAngle = -1;           ///< the holding angle m_level belongs to
+    double m_angleLowPass1 = 0.0;    ///< the angle through one and two low-passes, deg
+    double m_angleLowPass2 = 0.0;
+    bool m_speedFilterPrimed = false;
 };
 
 }  // namespace softcpm

@@ -11,8 +11,8 @@ namespace {
 
 std::string outOfRange(const char* field, double value, double lo, double hi, const char* unit) {
     std::ostringstream s;
-    s << "'" << field << "' must be between " << lo << " and " << hi << " " << unit << " (got "
-      << value << ")";
+    s << "'" << field << "' must be between " << lo << " and " << hi << (*unit != 0 ? " " : "")
+      << unit << " (got " << value << ")";
     return s.str();
 }
 
@@ -57,6 +57,12 @@ std::string IdentificationPlanConfig::validate() const {
     }
     if (!within(prbsAmplitudeBar, 0.02, 0.5)) {
         return outOfRange("prbs_amplitude_bar", prbsAmplitudeBar, 0.02, 0.5, "bar");
+    }
+    if (!within(prbsStartFraction, 0.01, 1.0)) {
+        return outOfRange("prbs_start_fraction", prbsStartFraction, 0.01, 1, "");
+    }
+    if (!within(targetSpeedDegPerS, 1.0, 30.0)) {
+        return outOfRange("target_speed_deg_per_s", targetSpeedDegPerS, 1, 30, "deg/s");
     }
     if (!within(prbsClockS, 0.004, 0.2)) {
         return outOfRange("prbs_clock_s", prbsClockS, 0.004, 0.2, "s");

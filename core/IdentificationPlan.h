@@ -18,9 +18,15 @@ struct IdentificationPlanConfig {
     std::vector<double> anglesDeg{-15.0, 0.0, 15.0};  ///< holding angles, ascending, >= 3
     double settleS = 1.0;      ///< hold before each excitation (the holding loop settles)
     double excitationS = 4.0;  ///< PRBS length at each angle
-    /// dp excitation is +/- this. 0.18 bar keeps a 0.36 bar swing below the valves' 40 bar/s
-    /// flow limit for time constants down to 10 ms, so the valve fit sees a pure lag.
-    double prbsAmplitudeBar = 0.18;
+    /// The most dp excitation, +/- this. The IdentificationController scales the plan's PRBS
+    /// between prbsStartFraction of it and all of it so that the joint moves at about
+    /// targetSpeedDegPerS: a light limb needs far less than a stiff, rough one.
+    double prbsAmplitudeBar = 0.45;
+    double prbsStartFraction = 0.1;  ///< the level at the first angle, of prbsAmplitudeBar
+    /// RMS joint speed the excitation level aims at. 10 deg/s: enough sliding to fit b on a
+    /// joint with four times the reference friction, and slow enough that the valves' flow
+    /// limit does not show in the valve fit of a 10 ms valve.
+    double targetSpeedDegPerS = 10.0;
     double prbsClockS = 0.06;        ///< one PRBS bit: a doublet of two half-clocks
     double moveSpeedDegPerS = 10.0;  ///< peak speed between holding angles
     double sweepSpeedDegPerS = 4.0;  ///< quasi-static sweep speed

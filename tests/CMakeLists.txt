@@ -42,6 +42,10 @@ if(SOFTCPM_WITH_QT)
   target_compile_definitions(test_evaluation PRIVATE SOFTCPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SOFTCPM_CLI_PATH="$<TARGET_FILE:softcpm-cli>")
   add_dependencies(test_evaluation softcpm-cli)
+  softcpm_add_test(test_family_identification SOURCES test_family_identification.cpp
+    LIBS softcpm_app)
+  target_compile_definitions(test_family_identification PRIVATE
+    SOFTCPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # --- softcpm-cli end to end ------------------------------------------------------------
   softcpm_add_test(test_cli SERIAL SOURCES test_cli.cpp LIBS)

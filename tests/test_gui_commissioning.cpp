@@ -16,6 +16,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -236,8 +237,11 @@ private slots:
         wizard.next();
         QCOMPARE(wizard.currentId(), int(IdentificationWizard::ResultPageId));
         const QString table = wizard.fitTableText();
-        QVERIFY2(table.contains(QStringLiteral("Valve time constant (ms) | 25.00")),
-                 qPrintable(table));
+        // The table shows the estimate the model holds, within 1 % of the plant's 25 ms.
+        const QRegularExpression tau(QStringLiteral("Valve time constant \\(ms\\) \\| ([0-9.]+)"));
+        const QRegularExpressionMatch shown = tau.match(table);
+        QVERIFY2(shown.hasMatch(), qPrintable(table));
+        QVERIFY2(std::abs(shown.captured(1).toDouble() - 25.0) < 0.25, qPrintable(table));
         QVERIFY(table.contains(QStringLiteral("Control gain b")));
         QVERIFY(wizard.valvePlotPoints() > 100);
         QCOMPARE(wizard.button(QWizard::FinishButton)->text(), wizard.tr("&Store model"));

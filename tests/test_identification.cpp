@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <random>
 
 #include "core/Identification.h"
@@ -46,7 +47,7 @@ TEST(IdentificationPlan, LaysOutEveryAngleThenASweepAndEndsWhereItBegan) {
             EXPECT_EQ(p.excitationBar, 0.0);
         }
     }
-    EXPECT_DOUBLE_EQ(maxExcitation, 0.18);
+    EXPECT_DOUBLE_EQ(maxExcitation, 0.45);  // the most; the controller scales it down
     EXPECT_DOUBLE_EQ(plan.at(plan.durationS() + 5.0).setpointDeg, 0.0);
     EXPECT_DOUBLE_EQ(plan.at(0.0).setpointDeg, 0.0);
 }
@@ -61,6 +62,12 @@ TEST(IdentificationPlan, RefusesBadConfigurationsNamingTheField) {
     c.prbsAmplitudeBar = 2.0;
     EXPECT_NE(c.validate().find("prbs_amplitude_bar"), std::string::npos);
     EXPECT_THROW(IdentificationPlan{c}, std::invalid_argument);
+    c = {};
+    c.prbsStartFraction = 0.0;
+    EXPECT_EQ(c.validate(), "'prbs_start_fraction' must be between 0.01 and 1 (got 0)");
+    c = {};
+    c.targetSpeedDegPerS = 45.0;
+    EXPECT_EQ(c.validate(), "'target_speed_deg_per_s' must be between 1 and 30 deg/s (got 45)");
 }
 
 /// First-order lag with a fractional dead time, simulated finely (100 substeps a sample) so the
@@ -140,11 +147,75 @@ TEST(ControlGainFit, RecoversBOfAKnownSecondOrderSystem) {
     EXPECT_GT(fit.vafPercent, 90.0);
 }
 
+TEST(ControlGainFit, IgnoresTheSamplesWhereStictionHoldsTheJoint) {
+    // x'' = b*dp - 3*x' - 150*x - F*sign(x') while sliding; stuck while |b*dp - 150*x| stays
+    // below the static friction F. A slow PRBS lets the joint stick for part of its bits, as
+    // a rough joint does: a fit over every sample would read the stuck parts as b = 0.
+    const double h = 0.001;
+    const double b = 2500.0;
+    const double friction = 160.0;
+    const int n = 8000;
+    std::vector<double> x(n, 0.0), dp(n, 0.0);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> normal;
+    double pos = 0.0, vel = 0.0, level = 0.1;
+    int stuck = 0;
+    for (int k = 0; k < n; ++k) {
+        if (k % 150 == 0) {
+            level = (rng() & 1U) != 0U ? 0.1 : -0.1;
+        }
+        dp[k] = level + 0.002 * normal(rng);  // measured pressures are noisy too
+        x[k] = pos + 0.003 * normal(rng);
+        for (int j = 0; j < 10; ++j) {
+            const double drive = b * level - 150.0 * pos;
+            if (vel == 0.0 && std::abs(drive) <= friction) {
+                continue;  // stiction
+            }
+            const double direction = vel != 0.0 ? (vel > 0 ? 1.0 : -1.0) : (drive > 0 ? 1.0 : -1.0);
+            const double next = vel + (drive - 3.0 * vel - friction * direction) * h / 10;
+            vel = (next > 0) != (vel > 0) && vel != 0.0 ? 0.0 : next;  // friction stops it
+            pos += vel * h / 10;
+        }
+        stuck += vel == 0.0 ? 1 : 0;
+    }
+    ASSERT_GT(stuck, n / 10) << "the synthetic joint must stick for part of the record";
+    FitTrace trace;
+    const ControlGainFit fit = fitControlGain(x, dp, 0, 5600, 8000, h, &trace);
+    EXPECT_NEAR(fit.gain.value, b, 0.05 * b);
+    EXPECT_NEAR(fit.dampingPerS, -3.0, 1.5);
+    EXPECT_GT(fit.vafPercent, 90.0);
+    EXPECT_LT(fit.slidingPercent, 90.0);
+    EXPECT_GT(fit.slidingPercent, 20.0);
+    // The trace holds the sliding samples only, the fitted ones first.
+    EXPECT_EQ(trace.timeS.size(), trace.model.size());
+    EXPECT_LT(trace.timeS.size(), std::size_t(n));
+    EXPECT_GT(trace.heldOutFrom, 0U);
+    EXPECT_LT(trace.heldOutFrom, trace.timeS.size());
+}
+
+TEST(ControlGainFit, AJointThatNeverSlidesGivesNoGain) {
+    const double h = 0.001;
+    std::vector<double> x(4000, 1.0), dp(4000, 0.0);
+    for (std::size_t k = 0; k < dp.size(); ++k) {
+        dp[k] = k % 60 < 30 ? 0.05 : -0.05;
+    }
+    const ControlGainFit fit = fitControlGain(x, dp, 0, 2800, 4000, h);
+    EXPECT_FALSE(std::isfinite(fit.gain.value));
+    EXPECT_EQ(fit.slidingPercent, 0.0);
+    EXPECT_EQ(fit.vafPercent, 0.0);
+}
+
+TEST(IdentificationController, HoldingLoopIsStableOnTheFamilysLowestControlGain) {
+    // Without the valve, b*(kd s^2 + kp s + ki)/s^3 closes stably only for b > ki/(kp*kd)
+    // (Routh). The family's lowest b is about 2000 deg/s^2/bar; keep a factor of two.
+    const PidParams p = IdentificationController::holdingPidDefaults();
+    EXPECT_LT(p.kiBarPerDegS / (p.kpBarPerDeg * p.kdBarSPerDeg), 1000.0);
+}
+
 /// A plant of the test family: the reference with some parameters changed.
 struct FamilyPlant {
     const char* name;
     std::vector<std::pair<const char*, double>> changes;
-    double excitationBar = 0.18;  ///< high friction needs more than the default
 };
 
 PlantParameters makePlant(const FamilyPlant& f) {
@@ -173,18 +244,90 @@ IdentificationRunConfig runConfigFor(const PlantParameters& plant) {
     return rc;
 }
 
-IdentificationRunOutcome identifyOn(const PlantParameters& plant, double excitationBar = 0.18) {
+void PrintTo(const FamilyPlant& p, std::ostream* os) { *os << p.name; }
+
+IdentificationRunOutcome identifyOn(const PlantParameters& plant) {
     const auto sim = activeSimulation(plant);
-    IdentificationRunConfig rc = runConfigFor(plant);
-    rc.plan.prbsAmplitudeBar = excitationBar;
-    return runIdentification(*sim, rc);
+    return runIdentification(*sim, runConfigFor(plant));
+}
+
+/// RMS joint speed over the last half of each excitation segment, deg/s (central differences
+/// of the recorded angle).
+std::vector<double> excitationSpeeds(const IdentificationRunOutcome& o) {
+    const IdentificationPlan plan(IdentificationPlanConfig{});
+    const IdentificationRecord& r = o.record;
+    std::vector<double> speeds;
+    for (const IdentificationSegment& s : plan.segments()) {
+        if (s.phase != IdentificationPhase::Excite) {
+            continue;
+        }
+        double sum = 0.0;
+        int n = 0;
+        for (std::size_t k = 1; k + 1 < r.size(); ++k) {
+            if (r.planTimeS[k] >= 0.5 * (s.startS + s.endS) && r.planTimeS[k] < s.endS) {
+                const double v = (r.angleDeg[k + 1] - r.angleDeg[k - 1]) / (2.0 * r.samplePeriodS);
+                sum += v * v;
+                ++n;
+            }
+        }
+        speeds.push_back(n > 0 ? std::sqrt(sum / n) : 0.0);
+    }
+    return speeds;
+}
+
+/// The dp command's swing (max - min) over the last half of each excitation segment, bar,
+/// averaged over the segments: what the excitation needed to move the joint.
+double excitationSwing(const IdentificationRunOutcome& o) {
+    const IdentificationPlan plan(IdentificationPlanConfig{});
+    const IdentificationRecord& r = o.record;
+    double total = 0.0;
+    int segments = 0;
+    for (const IdentificationSegment& s : plan.segments()) {
+        if (s.phase != IdentificationPhase::Excite) {
+            continue;
+        }
+        double lo = 1e9, hi = -1e9;
+        for (std::size_t k = 0; k < r.size(); ++k) {
+            if (r.planTimeS[k] >= 0.5 * (s.startS + s.endS) && r.planTimeS[k] < s.endS) {
+                const double dpCommand = 0.5 * (r.commandABar[k] - r.commandBBar[k]);
+                lo = std::min(lo, dpCommand);
+                hi = std::max(hi, dpCommand);
+            }
+        }
+        total += hi - lo;
+        ++segments;
+    }
+    return total / segments;
+}
+
+TEST(IdentificationRun, TheExcitationLevelFollowsTheJoint) {
+    // A light, smooth limb and a heavy, rough one: the same plan moves both at about the
+    // target speed, with a far larger dp swing on the rough one.
+    PlantParameters light = referencePlantParameters();
+    light.linkMassKg = 0.5;
+    PlantParameters rough = referencePlantParameters();
+    rough.coulombFrictionNm *= 4.0;
+    rough.viscousFrictionNmsPerRad *= 4.0;
+    const IdentificationRunOutcome a = identifyOn(light);
+    const IdentificationRunOutcome b = identifyOn(rough);
+    ASSERT_EQ(a.status, IdentificationStatus::Identified) << a.message;
+    ASSERT_EQ(b.status, IdentificationStatus::Identified) << b.message;
+    for (const auto* o : {&a, &b}) {
+        for (double v : excitationSpeeds(*o)) {
+            EXPECT_GT(v, 5.0);
+            EXPECT_LT(v, 20.0);
+        }
+    }
+    std::printf("dp swing: light limb %.3f bar, four times the friction %.3f bar\n",
+                excitationSwing(a), excitationSwing(b));
+    EXPECT_GT(excitationSwing(b), 1.5 * excitationSwing(a));
 }
 
 class IdentifiesFamilyPlant : public ::testing::TestWithParam<FamilyPlant> {};
 
 TEST_P(IdentifiesFamilyPlant, ValveAndGainWithin15PercentOfTheTruth) {
     const PlantParameters plant = makePlant(GetParam());
-    const IdentificationRunOutcome o = identifyOn(plant, GetParam().excitationBar);
+    const IdentificationRunOutcome o = identifyOn(plant);
     const IdentifiedModel& m = o.result.model;
     for (const ControlGainFit& g : m.controlGainFits) {
         std::printf(
@@ -222,8 +365,7 @@ INSTANTIATE_TEST_SUITE_P(
         FamilyPlant{"light_limb", {{"link_mass_kg", 0.5}, {"valve_dead_time_s", 0.003}}},
         FamilyPlant{"heavy_limb", {{"link_mass_kg", 4.0}}},
         FamilyPlant{"friction_x2",
-                    {{"coulomb_friction_nm", 0.6}, {"viscous_friction_nm_s_per_rad", 0.4}},
-                    0.3},
+                    {{"coulomb_friction_nm", 0.6}, {"viscous_friction_nm_s_per_rad", 0.4}}},
         FamilyPlant{"low_supply_12_bit_angle",
                     {{"supply_pressure_bar", 4.0},
                      {"angle_adc_bits", 12.0},

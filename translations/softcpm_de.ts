@@ -1587,8 +1587,8 @@
         <translation>zurückgehalten</translation>
     </message>
     <message>
-        <source>Joint: filtered acceleration</source>
-        <translation>Gelenk: gefilterte Beschleunigung</translation>
+        <source>Joint: acceleration while sliding</source>
+        <translation>Gelenk: Beschleunigung beim Gleiten</translation>
     </message>
     <message>
         <source>deg/s^2</source>

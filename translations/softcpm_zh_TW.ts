@@ -1586,8 +1586,8 @@
         <translation>保留段</translation>
     </message>
     <message>
-        <source>Joint: filtered acceleration</source>
-        <translation>關節：濾波後加速度</translation>
+        <source>Joint: acceleration while sliding</source>
+        <translation>關節：滑動時的加速度</translation>
     </message>
     <message>
         <source>deg/s^2</source>

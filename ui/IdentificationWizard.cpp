@@ -155,6 +155,12 @@ IdentificationWizard::IdentificationWizard(AppContext& context, QWidget* parent)
     m_accelerationPlot = makePlot(m_resultPage, &m_accelerationMeasured, &m_accelerationModel,
                                   &m_accelerationHeldOut);
     m_accelerationPlot->setObjectName(QStringLiteral("accelerationFitPlot"));
+    // The fit uses only the samples where the joint slides: dots, because the times between
+    // them (where friction held the joint) have nothing to join.
+    for (QwtPlotCurve* curve : {m_accelerationMeasured, m_accelerationModel}) {
+        curve->setStyle(QwtPlotCurve::Dots);
+        curve->setPen(curve->pen().color(), 2.0);
+    }
     auto* plots = new QHBoxLayout;
     plots->addWidget(m_valvePlot, 1);
     plots->addWidget(m_accelerationPlot, 1);
@@ -572,7 +578,7 @@ void IdentificationWizard::retranslateUi() {
     m_valveMeasured->setTitle(tr("measured"));
     m_valveModel->setTitle(tr("model"));
     m_valveHeldOut->setLabel(QwtText(tr("held out")));
-    m_accelerationPlot->setTitle(tr("Joint: filtered acceleration"));
+    m_accelerationPlot->setTitle(tr("Joint: acceleration while sliding"));
     m_accelerationPlot->setAxisTitle(QwtAxis::YLeft, tr("deg/s^2"));
     m_accelerationPlot->setAxisTitle(QwtAxis::XBottom, tr("Time (s)"));
     m_accelerationMeasured->setTitle(tr("measured"));
