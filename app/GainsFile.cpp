@@ -31,6 +31,7 @@ QJsonObject gainsToJson(const QString& name, const std::vector<TunedGains>& gain
                      {QStringLiteral("kp_bar_per_deg"), g.linear.kpBarPerDeg},
                      {QStringLiteral("ki_bar_per_deg_s"), g.linear.kiBarPerDegS},
                      {QStringLiteral("kd_bar_s_per_deg"), g.linear.kdBarSPerDeg},
+                     {QStringLiteral("kii_bar_per_deg_s2"), g.linear.kiiBarPerDegS2},
                      {QStringLiteral("observer_bandwidth_hz"), g.linear.observerBandwidthHz}}}});
     }
     return QJsonObject{

@@ -20,7 +20,8 @@ std::complex<double> controllerGain(const LinearController& c, double w) {
     const std::complex<double> s(0.0, w);
     const double wv = kTwoPi * c.observerBandwidthHz;
     const std::complex<double> observer = wv * wv / ((s + wv) * (s + wv));
-    return c.kpBarPerDeg + c.kiBarPerDegS / s + c.kdBarSPerDeg * s * observer;
+    return c.kpBarPerDeg + c.kiBarPerDegS / s + c.kiiBarPerDegS2 / (s * s) +
+           c.kdBarSPerDeg * s * observer;
 }
 
 std::complex<double> mechanics(const LoopPlant& p, double w) {
@@ -29,6 +30,27 @@ std::complex<double> mechanics(const LoopPlant& p, double w) {
 }
 
 double delayS(const LoopPlant& p) { return 0.5 * p.samplePeriodS + p.valveDeadTimeS; }
+
+/// Phase unwrapping along a frequency scan: each new phase is moved by whole turns to lie
+/// within half a turn of the previous one. loopPhaseDeg() is continuous for the usual
+/// controllers; one whose locus circles the origin (a double integral with a weak
+/// proportional part) needs this.
+class Unwrap {
+public:
+    explicit Unwrap(double first) : m_previous(first) {}
+    /// The unwrapped value of @p phase, which becomes the new previous one.
+    double operator()(double phase) {
+        m_previous = near(phase);
+        return m_previous;
+    }
+    /// @p phase moved by whole turns to within half a turn of the previous one.
+    double near(double phase) const {
+        return phase - 360.0 * std::round((phase - m_previous) / 360.0);
+    }
+
+private:
+    double m_previous;
+};
 
 }  // namespace
 
@@ -42,8 +64,15 @@ double loopPhaseDeg(const LoopPlant& p, const LinearController& c, double w) {
     const std::complex<double> cg = controllerGain(c, w);
     // + 0.0 turns a -0.0 (no damping) into +0.0, which atan2 reads as the upper half-plane.
     const double mech = -std::atan2(-p.dampingPerS * w + 0.0, -p.springPerS2 - w * w);
-    return kDegPerRad * (std::atan2(cg.imag(), cg.real()) - std::atan(w * p.valveTimeConstantS) -
-                         w * delayS(p) + mech) +
+    // The controller's phase lies in [-180, 90] deg: from the double integral's -180 at low
+    // frequencies through the derivative's +90 to the observer's -90. atan2 reports the part
+    // beyond -180 (negative real, positive imaginary) as above +90; that part continues below
+    // -180.
+    double controller = std::atan2(cg.imag(), cg.real());
+    if (controller > 0.5 * M_PI + 1e-9) {
+        controller -= 2.0 * M_PI;
+    }
+    return kDegPerRad * (controller - std::atan(w * p.valveTimeConstantS) - w * delayS(p) + mech) +
            (p.gainDegPerS2PerBar < 0.0 ? -180.0 : 0.0);
 }
 
@@ -55,16 +84,17 @@ LoopMargins loopMargins(const LoopPlant& p, const LinearController& c) {
     double prevF = f0;
     double prevMag = std::abs(loopGain(p, c, kTwoPi * f0));
     double prevPhase = loopPhaseDeg(p, c, kTwoPi * f0);
+    Unwrap unwrap(prevPhase);
     std::vector<std::pair<double, double>> phaseCrossings;  // (f, |L|)
     for (int i = 1; i <= n; ++i) {
         const double f = f0 * std::pow(f1 / f0, double(i) / n);
         const double mag = std::abs(loopGain(p, c, kTwoPi * f));
-        const double phase = loopPhaseDeg(p, c, kTwoPi * f);
+        const double phase = unwrap(loopPhaseDeg(p, c, kTwoPi * f));
         if (prevMag >= 1.0 && mag < 1.0) {
             // log-linear interpolation of the crossing; the highest one counts
             const double x = std::log(prevMag) / (std::log(prevMag) - std::log(mag));
             m.crossoverHz = prevF * std::pow(f / prevF, x);
-            m.phaseMarginDeg = 180.0 + loopPhaseDeg(p, c, kTwoPi * m.crossoverHz);
+            m.phaseMarginDeg = 180.0 + unwrap.near(loopPhaseDeg(p, c, kTwoPi * m.crossoverHz));
         }
         // Phase crossings of -180 - k*360 downwards.
         for (int k = 0; k < 4; ++k) {
@@ -101,8 +131,9 @@ std::vector<BodePoint> bode(const LoopPlant& p, const LinearController& c, doubl
     out.reserve(std::size_t(points));
     for (int i = 0; i < points; ++i) {
         const double f = fromHz * std::pow(toHz / fromHz, double(i) / std::max(1, points - 1));
-        out.push_back({f, 20.0 * std::log10(std::abs(loopGain(p, c, kTwoPi * f))),
-                       loopPhaseDeg(p, c, kTwoPi * f)});
+        const double raw = loopPhaseDeg(p, c, kTwoPi * f);
+        const double phase = out.empty() ? raw : Unwrap(out.back().phaseDeg)(raw);
+        out.push_back({f, 20.0 * std::log10(std::abs(loopGain(p, c, kTwoPi * f))), phase});
     }
     return out;
 }
@@ -130,18 +161,22 @@ LinearController linearisePid(double kp, double ki, double kd, double observerHz
     return {kp, ki, kd, observerHz};
 }
 
-LinearController lineariseAstfc(double slope, double robustGain, double boundaryLayer,
-                                double nominalGain, double faGain, double fuzzyGain,
-                                double observerHz) {
-    // u = -(sigma*e' + (eta/phi)*s + f_hat + C^T xi)/b_m inside the boundary layer, with the
-    // adaptive terms at their worst for the margins: the constant Fourier weight and the
-    // fuzzy consequents act as integrators of s with gains q and gamma (sum of xi = 1).
+LinearController lineariseAstfc(double slope, double integralGain, double robustGain,
+                                double boundaryLayer, double nominalGain, double faGain,
+                                double fuzzyGain, double observerHz) {
+    // u = -(sigma*e' + sigma_i*e + (eta/phi)*s + f_hat + C^T xi)/b_m inside the boundary
+    // layer, s = e' + sigma*e + sigma_i*int(e), with the adaptive terms at their worst for the
+    // margins: the constant Fourier weight and the fuzzy consequents act as integrators of s
+    // with gains q and gamma (sum of xi = 1). With k = eta/phi and g = q + gamma:
+    //   b_m*u = -((sigma + k) e' + (sigma_i + k sigma + g) e + (k sigma_i + g sigma) int e
+    //             + g sigma_i int int e)
     const double k = robustGain / boundaryLayer;
-    const double integral = faGain + fuzzyGain;
+    const double g = faGain + fuzzyGain;
     LinearController c;
     c.kdBarSPerDeg = (slope + k) / nominalGain;
-    c.kpBarPerDeg = (slope * k + integral) / nominalGain;
-    c.kiBarPerDegS = integral * slope / nominalGain;
+    c.kpBarPerDeg = (integralGain + slope * k + g) / nominalGain;
+    c.kiBarPerDegS = (k * integralGain + g * slope) / nominalGain;
+    c.kiiBarPerDegS2 = g * integralGain / nominalGain;
     c.observerBandwidthHz = observerHz;
     return c;
 }
@@ -169,8 +204,11 @@ struct Candidate {
 
 Candidate pidCandidate(const LoopPlant& p, double w) {
     const PidParams d = PidController::parameterTable().defaults();
-    // PD zero a third of the crossover below it, integral a tenth.
-    LinearController unit = linearisePid(w / 3.0, w * w / 30.0, 1.0, d.velocityBandwidthHz);
+    // PD zero and integral zero both at a third of the crossover. The muscles' stiffness makes
+    // the joint a spring below a few hertz, where a double integrator's rule (integral at a
+    // tenth) leaves too little gain at CPM frequencies: 2 deg RMS on a 10 deg, 0.2 Hz sine
+    // on the reference plant, 0.74 with this.
+    LinearController unit = linearisePid(w / 3.0, w * w / 9.0, 1.0, d.velocityBandwidthHz);
     const double g = unitGainScale(p, unit, w);
     const LinearController c =
         linearisePid(g * unit.kpBarPerDeg, g * unit.kiBarPerDegS, g, d.velocityBandwidthHz);
@@ -192,9 +230,14 @@ Candidate astfcCandidate(const LoopPlant& p, double w, double referencePeriodS) 
     const double fuzzy = 0.03 * w * w;
     const double harmonicsBelow = w / 5.0 / (kTwoPi / referencePeriodS);
     const double harmonics = std::clamp(std::floor(harmonicsBelow), 0.0, d.faHarmonics);
-    const LinearController c =
-        lineariseAstfc(slope, robust, d.boundaryLayerDegPerS, b, fa, fuzzy, d.velocityBandwidthHz);
+    // The error integral in s, with the surface s^2 + sigma s + sigma^2 (damping ratio 0.5):
+    // the integral that holds a limb against gravity, friction and the muscles' stiffness, on
+    // the slope's time scale. Counted in the margins (Kii).
+    const double integral = d.mode >= 0.5 ? slope * slope : 0.0;
+    const LinearController c = lineariseAstfc(slope, integral, robust, d.boundaryLayerDegPerS, b,
+                                              fa, fuzzy, d.velocityBandwidthHz);
     return {{{"slope_per_s", slope},
+             {"integral_gain_per_s2", integral},
              {"robust_gain_deg_per_s2", robust},
              {"nominal_gain_deg_per_s2_per_bar", b},
              {"fa_gain_per_s", fa},

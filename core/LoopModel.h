@@ -5,7 +5,10 @@
 /// and hold, the alpha-beta velocity observer and a controller reduced to its linear action.
 ///
 ///   L(s) = C(s) * e^{-s h/2} * e^{-s D} / (tau s + 1) * b / (s^2 - d s - k)
-///   C(s) = Kp + Ki/s + Kd * s * w_v^2/(s + w_v)^2          (bar per deg of error)
+///   C(s) = Kp + Ki/s + Kii/s^2 + Kd * s * w_v^2/(s + w_v)^2   (bar per deg of error)
+///
+/// Kii is the ASTFC's: its adaptive terms integrate a sliding variable that itself holds the
+/// error's integral.
 ///
 /// d and k are the identified damping and spring coefficients (both negative for a damped,
 /// restoring joint). Pure math; any thread.
@@ -34,12 +37,14 @@ struct LoopPlant {
 /// holding angles, the valve's lag and dead time. Any thread.
 LoopPlant loopPlantFrom(const IdentifiedModel& model);
 
-/// A controller's linear action on the error e = x - x_d (dp = -(Kp e + Ki int e + Kd e')).
+/// A controller's linear action on the error e = x - x_d
+/// (dp = -(Kp e + Ki int e + Kii int int e + Kd e')).
 struct LinearController {
     double kpBarPerDeg = 0.0;
     double kiBarPerDegS = 0.0;
     double kdBarSPerDeg = 0.0;
     double observerBandwidthHz = 150.0;  ///< e' comes from the alpha-beta observer
+    double kiiBarPerDegS2 = 0.0;         ///< double integral (the ASTFC's, mode 1)
 };
 
 /// Stability margins of a loop.
@@ -53,7 +58,9 @@ struct LoopMargins {
 /// L(j*omega). Any thread.
 std::complex<double> loopGain(const LoopPlant& plant, const LinearController& controller,
                               double omegaRadPerS);
-/// The phase of L in degrees, continuous in omega (a sum of the pieces' phases, no wrapping).
+/// The phase of L in degrees, a sum of the pieces' phases: continuous in omega for controllers
+/// whose locus passes below the origin (PID, PD, the tuned ASTFC). loopMargins() and bode()
+/// unwrap along their scans, which covers the rest.
 double loopPhaseDeg(const LoopPlant& plant, const LinearController& controller,
                     double omegaRadPerS);
 
@@ -88,9 +95,10 @@ struct TunedGains {
 /// The linear action of each controller law with the given parameters (names as in the
 /// controllers' parameter tables; absent names take their defaults). Any thread.
 LinearController linearisePid(double kp, double ki, double kd, double observerHz);
-LinearController lineariseAstfc(double slopePerS, double robustGain, double boundaryLayer,
-                                double nominalGain, double faGainPerS, double fuzzyGainPerS2,
-                                double observerHz);
+/// @p integralGainPerS2 is sigma_i (0 for the paper's law, mode 0).
+LinearController lineariseAstfc(double slopePerS, double integralGainPerS2, double robustGain,
+                                double boundaryLayer, double nominalGain, double faGainPerS,
+                                double fuzzyGainPerS2, double observerHz);
 LinearController lineariseFsmc(double slopePerS, double inputScale, double outputScale,
                                double observerHz);
 

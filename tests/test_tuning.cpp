@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/AstfcController.h"
 #include "core/LoopModel.h"
 #include "core/PidController.h"
 #include "core/SineTrajectory.h"
@@ -82,8 +83,16 @@ TEST(Tuning, RefusesAPlantWithoutGain) {
     EXPECT_THROW(tuneControllers(p, TuningTargets{}), std::invalid_argument);
 }
 
-/// RMS tracking error of a PID on the simulated plant, after the first 3 s.
-double pidRmsError(const PlantParameters& plant, const LinearController& c, double scale) {
+/// What a run on the simulated plant shows after its first 3 s: the RMS tracking error and
+/// the command ripple (RMS of dp less its own 50 ms moving average). A loop beyond its margin
+/// may ring in a small limit cycle that the valves' limits and friction keep out of the RMS
+/// error; the ripple shows it.
+struct LoopRun {
+    double rmsErrorDeg = 0.0;
+    double rippleBar = 0.0;
+};
+
+LoopRun runOnPlant(const PlantParameters& plant, Controller& controller) {
     SimulatedJointConfig joint;
     joint.plant = plant;
     SineTrajectoryConfig wave;
@@ -95,49 +104,156 @@ double pidRmsError(const PlantParameters& plant, const LinearController& c, doub
     SimulatedJointDevice device(joint);
     std::string error;
     EXPECT_TRUE(device.configure(&error) && device.activate(&error)) << error;
+    ClosedLoopOptions options;
+    options.bumplessStart = true;
+    const ClosedLoopRun run = runClosedLoop(controller, trajectory, device, 15.0, options);
+    const std::size_t window = 50;
+    double sum = 0.0;
+    double ripple = 0.0;
+    int n = 0;
+    for (std::size_t k = window; k < run.samples.size(); ++k) {
+        const ClosedLoopSample& s = run.samples[k];
+        if (s.timeS < 3.0) {
+            continue;
+        }
+        double mean = 0.0;
+        for (std::size_t j = k - window; j < k; ++j) {
+            mean += run.samples[j].controlBar;
+        }
+        mean /= double(window);
+        sum += s.errorDeg * s.errorDeg;
+        ripple += (s.controlBar - mean) * (s.controlBar - mean);
+        ++n;
+    }
+    return {std::sqrt(sum / n), std::sqrt(ripple / n)};
+}
+
+LoopRun pidRun(const PlantParameters& plant, const LinearController& c, double scale) {
     PidController pid;
     EXPECT_EQ(pid.setParameter("kp_bar_per_deg", scale * c.kpBarPerDeg), "");
     EXPECT_EQ(pid.setParameter("ki_bar_per_deg_s", scale * c.kiBarPerDegS), "");
     EXPECT_EQ(pid.setParameter("kd_bar_s_per_deg", scale * c.kdBarSPerDeg), "");
-    const ClosedLoopRun run = runClosedLoop(pid, trajectory, device, 15.0, ClosedLoopOptions{});
-    double sum = 0.0;
-    int n = 0;
-    for (const ClosedLoopSample& s : run.samples) {
-        if (s.timeS >= 3.0) {
-            sum += s.errorDeg * s.errorDeg;
-            ++n;
-        }
+    return runOnPlant(plant, pid);
+}
+
+/// The ASTFC with the tuned parameters, its whole linear action scaled by @p scale (through
+/// the nominal gain b_m, which divides every term of the law).
+LoopRun astfcRun(const PlantParameters& plant, const TunedGains& g, double scale) {
+    AstfcController astfc;
+    for (const auto& [name, value] : g.parameters) {
+        const double v = name == "nominal_gain_deg_per_s2_per_bar" ? value / scale : value;
+        EXPECT_EQ(astfc.setParameter(name, v), "") << name;
     }
-    return std::sqrt(sum / n);
+    return runOnPlant(plant, astfc);
+}
+
+/// The reference plant identified through the engine, and the gains tuned on that model.
+struct TunedReference {
+    PlantParameters plant = referencePlantParameters();
+    std::vector<TunedGains> gains;
+};
+
+const TunedReference& tunedReference() {
+    static const TunedReference tuned = [] {
+        TunedReference t;
+        SimulatedJointConfig sc;
+        sc.plant = t.plant;
+        SimulatedJointDevice sim(sc);
+        std::string error;
+        EXPECT_TRUE(sim.configure(&error) && sim.activate(&error)) << error;
+        const IdentificationRunOutcome o = runIdentification(sim, IdentificationRunConfig{});
+        EXPECT_EQ(o.status, IdentificationStatus::Identified) << o.message;
+        t.gains = tuneControllers(loopPlantFrom(o.result.model), TuningTargets{});
+        return t;
+    }();
+    return tuned;
 }
 
 TEST(Tuning, PredictedGainMarginHoldsOnTheSimulator) {
     // Identify the reference plant, tune on the identified model, then check on the plant.
-    const PlantParameters plant = referencePlantParameters();
-    SimulatedJointConfig sc;
-    sc.plant = plant;
-    SimulatedJointDevice sim(sc);
-    std::string error;
-    ASSERT_TRUE(sim.configure(&error) && sim.activate(&error)) << error;
-    const IdentificationRunOutcome o = runIdentification(sim, IdentificationRunConfig{});
-    ASSERT_EQ(o.status, IdentificationStatus::Identified) << o.message;
-    const auto gains = tuneControllers(loopPlantFrom(o.result.model), TuningTargets{});
-    const TunedGains& pid = gains[1];
+    const TunedReference& t = tunedReference();
+    ASSERT_EQ(t.gains.size(), 3U);
+    const TunedGains& pid = t.gains[1];
     ASSERT_EQ(pid.kind, "PID");
     const double edge = std::pow(10.0, pid.margins.gainMarginDb / 20.0);
-    const double nominal = pidRmsError(plant, pid.linear, 1.0);
-    const double inside = pidRmsError(plant, pid.linear, 0.7 * edge);
-    const double beyond = pidRmsError(plant, pid.linear, 1.4 * edge);
+    const LoopRun nominal = pidRun(t.plant, pid.linear, 1.0);
+    const LoopRun inside = pidRun(t.plant, pid.linear, 0.7 * edge);
+    const LoopRun beyond = pidRun(t.plant, pid.linear, 1.4 * edge);
     std::printf(
-        "PID GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f deg nominal, "
-        "%.3f at 0.7x the edge, %.3f at 1.4x\n",
+        "PID GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f / %.3f / %.3f deg, "
+        "ripple %.4f / %.4f / %.4f bar (nominal / 0.7x the edge / 1.4x)\n",
         pid.margins.gainMarginDb, edge, pid.margins.phaseMarginDeg, pid.margins.crossoverHz,
-        nominal, inside, beyond);
-    // Bounded at the tuned gains and well inside the predicted edge; beyond it, the loop rings
-    // (the valves' limits turn the instability into a large oscillation).
-    EXPECT_LT(nominal, 2.0);
-    EXPECT_LT(inside, 1.0);
-    EXPECT_GT(beyond, 5.0 * inside);
+        nominal.rmsErrorDeg, inside.rmsErrorDeg, beyond.rmsErrorDeg, nominal.rippleBar,
+        inside.rippleBar, beyond.rippleBar);
+    // Bounded and quiet at the tuned gains; inside the predicted edge still bounded with at
+    // most half the ripple of the loop beyond it, which rings.
+    EXPECT_LT(nominal.rmsErrorDeg, 1.0);
+    EXPECT_LT(inside.rmsErrorDeg, 1.0);
+    EXPECT_GT(beyond.rippleBar, 5.0 * nominal.rippleBar);
+    EXPECT_LT(inside.rippleBar, 0.5 * beyond.rippleBar);
+}
+
+TEST(Tuning, TheAstfcsPredictedGainMarginHoldsOnTheSimulator) {
+    // The ASTFC's linearisation counts the error integral in its sliding variable and its
+    // adaptive terms' integral action; the margins it predicts must hold on the plant.
+    const TunedReference& t = tunedReference();
+    ASSERT_EQ(t.gains.size(), 3U);
+    const TunedGains& astfc = t.gains[0];
+    ASSERT_EQ(astfc.kind, "ASTFC");
+    const double edge = std::pow(10.0, astfc.margins.gainMarginDb / 20.0);
+    const LoopRun nominal = astfcRun(t.plant, astfc, 1.0);
+    const LoopRun beyond = astfcRun(t.plant, astfc, 1.4 * edge);
+    std::printf(
+        "ASTFC GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f / %.3f deg, "
+        "ripple %.4f / %.4f bar (nominal / 1.4x the edge)\n",
+        astfc.margins.gainMarginDb, edge, astfc.margins.phaseMarginDeg, astfc.margins.crossoverHz,
+        nominal.rmsErrorDeg, beyond.rmsErrorDeg, nominal.rippleBar, beyond.rippleBar);
+    EXPECT_LT(nominal.rmsErrorDeg, 0.5);
+    EXPECT_GT(beyond.rippleBar, 5.0 * nominal.rippleBar);
+}
+
+TEST(LoopModel, TheDoubleIntegralsPhaseContinuesBelowMinus180) {
+    // C = Kii/s^2 + Ki/s + Kp + Kd*s starts at -180 deg. With a strong Ki the locus passes
+    // below the origin and the phase rises to +90; with Ki = 0 and a weak Kp it passes above,
+    // and the phase falls below -180 (-270 where Kd*s dominates). Neither may jump.
+    LoopPlant p = referenceLoop();
+    p.springPerS2 = -1.0e4;  // stiff, and no valve: the plant adds little phase below 10 Hz
+    p.valveTimeConstantS = 1e-5;
+    p.valveDeadTimeS = 0.0;
+    p.samplePeriodS = 1e-6;
+    LinearController below;
+    below.kiiBarPerDegS2 = 10.0;
+    below.kiBarPerDegS = 20.0;
+    below.kpBarPerDeg = 1.0;
+    below.kdBarSPerDeg = 0.01;
+    below.observerBandwidthHz = 1.0e4;
+    LinearController above = below;
+    above.kiBarPerDegS = 0.0;
+    above.kpBarPerDeg = 0.01;
+    for (const LinearController* c : {&below, &above}) {
+        const std::vector<BodePoint> points = bode(p, *c, 0.001, 10.0, 2000);
+        EXPECT_NEAR(points.front().phaseDeg, -180.0, 3.0);
+        for (std::size_t i = 1; i < points.size(); ++i) {
+            ASSERT_LT(std::abs(points[i].phaseDeg - points[i - 1].phaseDeg), 5.0)
+                << "at " << points[i].frequencyHz << " Hz";
+        }
+        std::printf("phase at 10 Hz: %.1f deg\n", points.back().phaseDeg);
+    }
+    EXPECT_GT(bode(p, below, 0.001, 10.0, 2000).back().phaseDeg, 0.0);
+    EXPECT_LT(bode(p, above, 0.001, 10.0, 2000).back().phaseDeg, -200.0);
+}
+
+TEST(Tuning, TheTunedAstfcsIntegralSurfaceHasADampingRatioOfOneHalf) {
+    const auto gains = tuneControllers(referenceLoop(), TuningTargets{});
+    const TunedGains& astfc = gains[0];
+    double slope = 0.0;
+    double integral = -1.0;
+    for (const auto& [name, value] : astfc.parameters) {
+        slope = name == "slope_per_s" ? value : slope;
+        integral = name == "integral_gain_per_s2" ? value : integral;
+    }
+    EXPECT_DOUBLE_EQ(integral, slope * slope);
+    EXPECT_GT(astfc.linear.kiiBarPerDegS2, 0.0);
 }
 
 }  // namespace

@@ -22,7 +22,9 @@ std::optional<LinearController> linearActionOf(const QString& kind,
                             value("kd_bar_s_per_deg"), value("velocity_bandwidth_hz"));
     }
     if (kind == QLatin1String("ASTFC")) {
-        return lineariseAstfc(value("slope_per_s"), value("robust_gain_deg_per_s2"),
+        // sigma_i counts only in the extended law (mode 1), as in AstfcController::update().
+        const double integral = value("mode") >= 0.5 ? value("integral_gain_per_s2") : 0.0;
+        return lineariseAstfc(value("slope_per_s"), integral, value("robust_gain_deg_per_s2"),
                               value("boundary_layer_deg_per_s"),
                               value("nominal_gain_deg_per_s2_per_bar"), value("fa_gain_per_s"),
                               value("fuzzy_gain_per_s2"), value("velocity_bandwidth_hz"));
