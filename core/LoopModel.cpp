@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -202,13 +203,27 @@ struct Candidate {
     LinearController linear;
 };
 
-Candidate pidCandidate(const LoopPlant& p, double w) {
+/// Shapes of each family, searched beside the crossover: the tuner keeps, of the members that
+/// meet the margins, the one with the most loop gain at the motion's frequency. Chosen on the
+/// tuning family (docs/commissioning.md): for the ASTFC the learning gains q and gamma at 1 or
+/// 2.5 times 0.04 w^2 and 0.03 w^2 (a slope of w/2 and sigma_i = 4 sigma^2 were tried and
+/// left out: more loop gain at the motion's frequency, worse tracking); for the PID the
+/// integral zero Ki/Kp at w/10, w/3 or 2w/3.
+struct AstfcShape {
+    double slopeRatio;     ///< sigma / w
+    double integralRatio;  ///< sigma_i / sigma^2
+    double learningRatio;  ///< q and gamma against 0.04 w^2 and 0.03 w^2
+};
+constexpr AstfcShape kAstfcShapes[] = {{0.25, 1.0, 1.0}, {0.25, 1.0, 2.5}};
+constexpr double kPidIntegralRatios[] = {0.1, 1.0 / 3.0, 2.0 / 3.0};  ///< Ki/Kp against w
+
+Candidate pidCandidate(const LoopPlant& p, double w, int shape) {
     const PidParams d = PidController::parameterTable().defaults();
-    // PD zero and integral zero both at a third of the crossover. The muscles' stiffness makes
-    // the joint a spring below a few hertz, where a double integrator's rule (integral at a
-    // tenth) leaves too little gain at CPM frequencies: 2 deg RMS on a 10 deg, 0.2 Hz sine
-    // on the reference plant, 0.74 with this.
-    LinearController unit = linearisePid(w / 3.0, w * w / 9.0, 1.0, d.velocityBandwidthHz);
+    // PD zero at a third of the crossover, the integral zero by the shape. The muscles'
+    // stiffness makes the joint a spring below a few hertz, where a double integrator's rule
+    // (integral zero at a tenth) alone leaves too little gain at CPM frequencies.
+    LinearController unit =
+        linearisePid(w / 3.0, w / 3.0 * w * kPidIntegralRatios[shape], 1.0, d.velocityBandwidthHz);
     const double g = unitGainScale(p, unit, w);
     const LinearController c =
         linearisePid(g * unit.kpBarPerDeg, g * unit.kiBarPerDegS, g, d.velocityBandwidthHz);
@@ -218,22 +233,23 @@ Candidate pidCandidate(const LoopPlant& p, double w) {
             c};
 }
 
-Candidate astfcCandidate(const LoopPlant& p, double w, double referencePeriodS) {
+Candidate astfcCandidate(const LoopPlant& p, double w, double referencePeriodS, int shape) {
     const AstfcParams d = AstfcController::parameterTable().defaults();
+    const AstfcShape& form = kAstfcShapes[shape];
     const double b = p.gainDegPerS2PerBar;
-    const double slope = w / 4.0;
+    const double slope = w * form.slopeRatio;
     const double k = 0.75 * w;
     const double robust = k * d.boundaryLayerDegPerS;
     // Learning well below the crossover: the integral zero of the adaptive terms at about a
     // tenth of it, and the Fourier harmonics below a fifth of it.
-    const double fa = 0.04 * w * w;
-    const double fuzzy = 0.03 * w * w;
+    const double fa = 0.04 * form.learningRatio * w * w;
+    const double fuzzy = 0.03 * form.learningRatio * w * w;
     const double harmonicsBelow = w / 5.0 / (kTwoPi / referencePeriodS);
     const double harmonics = std::clamp(std::floor(harmonicsBelow), 0.0, d.faHarmonics);
     // The error integral in s, with the surface s^2 + sigma s + sigma^2 (damping ratio 0.5):
     // the integral that holds a limb against gravity, friction and the muscles' stiffness, on
     // the slope's time scale. Counted in the margins (Kii).
-    const double integral = d.mode >= 0.5 ? slope * slope : 0.0;
+    const double integral = d.mode >= 0.5 ? form.integralRatio * slope * slope : 0.0;
     const LinearController c = lineariseAstfc(slope, integral, robust, d.boundaryLayerDegPerS, b,
                                               fa, fuzzy, d.velocityBandwidthHz);
     return {{{"slope_per_s", slope},
@@ -277,25 +293,41 @@ std::vector<TunedGains> tuneControllers(const LoopPlant& plant, const TuningTarg
         TunedGains best;
         best.kind = kinds[ki];
         bool found = false;
+        double bestScore = 0.0;
         LoopMargins closest;
-        for (int i = 0; i <= steps; ++i) {
-            if (progress && !progress((ki * (steps + 1) + i) / (3.0 * (steps + 1)))) {
-                return {};
-            }
-            const double w = w0 * std::pow(w1 / w0, double(i) / steps);
-            const Candidate c = ki == 0   ? astfcCandidate(plant, w, targets.referencePeriodS)
-                                : ki == 1 ? pidCandidate(plant, w)
-                                          : fsmcCandidate(plant, w);
-            const LoopMargins m = loopMargins(plant, c.linear);
-            if (i == 0 || m.phaseMarginDeg > closest.phaseMarginDeg) {
-                closest = m;
-            }
-            if (m.phaseMarginDeg >= targets.minPhaseMarginDeg &&
-                m.gainMarginDb >= targets.minGainMarginDb && m.crossoverHz > 0.0) {
-                best.parameters = c.parameters;
-                best.linear = c.linear;
-                best.margins = m;
-                found = true;  // keep going: the fastest member that still meets the targets
+        const int shapes = ki == 0   ? int(std::size(kAstfcShapes))
+                           : ki == 1 ? int(std::size(kPidIntegralRatios))
+                                     : 1;
+        const double motion = kTwoPi / targets.referencePeriodS;
+        for (int shape = 0; shape < shapes; ++shape) {
+            for (int i = 0; i <= steps; ++i) {
+                const double done =
+                    (ki + (shape * (steps + 1.0) + i) / (shapes * (steps + 1.0))) / 3.0;
+                if (progress && !progress(done)) {
+                    return {};
+                }
+                const double w = w0 * std::pow(w1 / w0, double(i) / steps);
+                const Candidate c = ki == 0
+                                        ? astfcCandidate(plant, w, targets.referencePeriodS, shape)
+                                    : ki == 1 ? pidCandidate(plant, w, shape)
+                                              : fsmcCandidate(plant, w);
+                const LoopMargins m = loopMargins(plant, c.linear);
+                if ((shape == 0 && i == 0) || m.phaseMarginDeg > closest.phaseMarginDeg) {
+                    closest = m;
+                }
+                if (m.phaseMarginDeg >= targets.minPhaseMarginDeg &&
+                    m.gainMarginDb >= targets.minGainMarginDb && m.crossoverHz > 0.0) {
+                    // Of the members that meet the targets, the most loop gain at the motion's
+                    // frequency: what keeps the tracking error small.
+                    const double score = std::abs(loopGain(plant, c.linear, motion));
+                    if (!found || score >= bestScore) {
+                        best.parameters = c.parameters;
+                        best.linear = c.linear;
+                        best.margins = m;
+                        bestScore = score;
+                        found = true;
+                    }
+                }
             }
         }
         if (!found) {

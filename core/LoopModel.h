@@ -102,8 +102,10 @@ LinearController lineariseAstfc(double slopePerS, double integralGainPerS2, doub
 LinearController lineariseFsmc(double slopePerS, double inputScale, double outputScale,
                                double observerHz);
 
-/// Tunes the ASTFC, the PID and the FSMC for @p plant: for each, a one-parameter family of
-/// gains (a target crossover) is searched for the fastest member that meets the targets.
+/// Tunes the ASTFC, the PID and the FSMC for @p plant: for each, families of gains (a target
+/// crossover, and for the ASTFC and the PID a few shapes) are searched, and of the members that
+/// meet the targets the one with the most loop gain |L| at the reference's frequency
+/// (1/referencePeriodS) is taken.
 /// @p progress gets 0..1 and returns false to cancel (then the result is empty). Throws
 /// std::invalid_argument when no member of a family meets the targets (the message says
 /// which controller and the best margins found). Any thread (the GUI's worker).
