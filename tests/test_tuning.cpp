@@ -69,6 +69,35 @@ TEST(Tuning, EveryControllerMeetsTheTargetsAndSlowerValvesGetALowerCrossover) {
     EXPECT_LT(calm[1].margins.crossoverHz, normal[1].margins.crossoverHz);
 }
 
+TEST(Tuning, TheTunedPidHasMoreLoopGainAtTheMotionThanTheFastestOfTheTenthRule) {
+    // The former rule: PD zero at w/3, integral zero at w/10, the fastest w that meets the
+    // targets. The tuner now searches shapes and keeps the most loop gain at 1/T_ref.
+    const LoopPlant p = referenceLoop();
+    const TuningTargets targets;
+    const double motion = 2.0 * M_PI / targets.referencePeriodS;
+    double former = 0.0;
+    for (int i = 0; i <= 160; ++i) {
+        const double w = 2.0 * M_PI * 0.2 * std::pow(200.0, i / 160.0);
+        const LinearController unit = linearisePid(w / 3.0, w * w / 30.0, 1.0, 150.0);
+        // |C(jw)|, read through a plant 1/s^2 with no lag; the scale puts |C| b / w^2 at 1.
+        const LoopPlant doubleIntegrator{1.0, 0.0, 0.0, 1e-9, 0.0, 1e-9};
+        const double magnitude = std::abs(loopGain(doubleIntegrator, unit, w)) * w * w;
+        const double g = w * w / (magnitude * p.gainDegPerS2PerBar);
+        const LinearController c =
+            linearisePid(g * unit.kpBarPerDeg, g * unit.kiBarPerDegS, g, 150.0);
+        const LoopMargins m = loopMargins(p, c);
+        if (m.phaseMarginDeg >= targets.minPhaseMarginDeg &&
+            m.gainMarginDb >= targets.minGainMarginDb && m.crossoverHz > 0.0) {
+            former = std::abs(loopGain(p, c, motion));
+        }
+    }
+    ASSERT_GT(former, 0.0);
+    const TunedGains pid = tuneControllers(p, targets)[1];
+    ASSERT_EQ(pid.kind, "PID");
+    EXPECT_GE(pid.margins.phaseMarginDeg, targets.minPhaseMarginDeg);
+    EXPECT_GT(std::abs(loopGain(p, pid.linear, motion)), 1.5 * former);
+}
+
 TEST(Tuning, CancelReturnsNothing) {
     int calls = 0;
     const auto gains =
