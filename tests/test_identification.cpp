@@ -205,6 +205,45 @@ TEST(ControlGainFit, AJointThatNeverSlidesGivesNoGain) {
     EXPECT_EQ(fit.vafPercent, 0.0);
 }
 
+TEST(IdentificationController, TheExcitationLevelRisesOnAStuckJointAndFallsOnAFastOne) {
+    // Driven open loop: the angle is whatever the test says, the plan's first excitation
+    // (at 0 deg) starts after its 1 s settle. Stuck joint: the level climbs from 10 % of the
+    // 0.45 bar to all of it, by at most e^2 per second. Then the joint swings fast (RMS
+    // 140 deg/s): the level falls, by at most e per second.
+    IdentificationController c(IdentificationPlanConfig{});
+    ControllerContext context;
+    c.configure(context);
+    const IdentificationPlan& plan = c.plan();
+    const IdentificationSegment* excite = nullptr;
+    for (const IdentificationSegment& s : plan.segments()) {
+        if (s.phase == IdentificationPhase::Excite) {
+            excite = &s;
+            break;
+        }
+    }
+    ASSERT_NE(excite, nullptr);
+    ControlInput in;
+    auto runUntil = [&](double endS, auto angleAt) {
+        for (; in.timeS < endS; in.timeS += in.dtS) {
+            in.angleDeg = angleAt(in.timeS);
+            c.update(in);
+        }
+    };
+    const double start = excite->startS;
+    runUntil(start + 0.001, [](double) { return 0.0; });
+    EXPECT_NEAR(c.excitationLevelBar(), 0.045, 0.002);
+    // The speed average starts at the target and needs about 0.2 s to leave the dead band.
+    runUntil(start + 1.0, [](double) { return 0.0; });
+    EXPECT_GT(c.excitationLevelBar(), 0.045 * std::exp(1.0));
+    EXPECT_LT(c.excitationLevelBar(), 0.045 * std::exp(2.0 * 1.0));  // at most e^2 per second
+    runUntil(start + 2.9, [](double) { return 0.0; });
+    EXPECT_DOUBLE_EQ(c.excitationLevelBar(), 0.45);
+    const double top = c.excitationLevelBar();
+    runUntil(start + 3.9, [](double t) { return 2.0 * std::sin(2.0 * M_PI * 16.0 * t); });
+    EXPECT_LT(c.excitationLevelBar(), 0.7 * top);                    // falling
+    EXPECT_GT(c.excitationLevelBar(), top * std::exp(-1.0) * 0.99);  // at most e per second
+}
+
 TEST(IdentificationController, HoldingLoopIsStableOnTheFamilysLowestControlGain) {
     // Without the valve, b*(kd s^2 + kp s + ki)/s^3 closes stably only for b > ki/(kp*kd)
     // (Routh). The family's lowest b is about 2000 deg/s^2/bar; keep a factor of two.
