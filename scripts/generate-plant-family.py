@@ -108,8 +108,13 @@ def write(path, description, plants):
 def main():
     tuning = family("T", 16, 20261217)
     evaluation = family("E", 24, 917)
+    # Drawn after the identification's settings were fixed on the other two (docs/
+    # commissioning.md): its out-of-sample check. Not used by the controller evaluation.
+    holdout = family("H", 24, 20261218)
     seen = {json.dumps(p["parameters"], sort_keys=True) for p in tuning}
     assert not any(json.dumps(p["parameters"], sort_keys=True) in seen for p in evaluation)
+    seen |= {json.dumps(p["parameters"], sort_keys=True) for p in evaluation}
+    assert not any(json.dumps(p["parameters"], sort_keys=True) in seen for p in holdout)
     write(os.path.join(OUT, "plants-tuning.json"),
           "TUNING family: 16 plants, Latin hypercube over valve lag, dead time, flow limit, limb "
           "mass and lever, friction, angle resolution, supply and muscle; gains may be tuned on "
@@ -117,6 +122,11 @@ def main():
     write(os.path.join(OUT, "plants-evaluation.json"),
           "EVALUATION family (out-of-sample): 24 plants drawn like the tuning family with another "
           "seed; never tune on these. Written by scripts/generate-plant-family.py.", evaluation)
+    write(os.path.join(OUT, "plants-identification-holdout.json"),
+          "IDENTIFICATION HOLD-OUT family: 24 plants drawn like the others with a third seed, after "
+          "the identification's settings were chosen on the tuning and evaluation families; "
+          "the out-of-sample check of the identification (docs/commissioning.md). Written by "
+          "scripts/generate-plant-family.py.", holdout)
 
 
 if __name__ == "__main__":
