@@ -120,7 +120,7 @@ void readSessionSection(JsonObjectReader& top, CpmSessionConfig& c) {
     c.prescribedMaxSpeedDegPerS =
         p.number(QStringLiteral("max_speed_deg_per_s"), 0.5, 60, std::nullopt, "deg/s");
     p.finish();
-    const std::string error = CpmSession::validate(c);
+    const std::string error = CpmSession::describe(c);
     if (!error.empty()) {
         r.fail(QString(), toFileKeys(error));
     }
@@ -386,7 +386,7 @@ void applyPrescription(const Prescription& p, const QString& recordNumber, Sessi
                                 .arg(p.upperDeg)
                                 .arg(p.maxSpeedDegPerS)
                                 .arg(p.sessionMinutes);
-    const std::string error = CpmSession::validate(c);
+    const std::string error = CpmSession::describe(c);
     if (!error.empty()) {
         throw InputError((context + ": session." + toFileKeys(error)).toStdString());
     }

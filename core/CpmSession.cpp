@@ -305,6 +305,14 @@ std::string CpmSession::validate(const CpmSessionConfig& c) {
     return issues.empty() ? std::string() : message(issues.front(), c);
 }
 
+std::string CpmSession::describe(const CpmSessionConfig& c) {
+    std::string all;
+    for (const CpmSessionIssue& issue : check(c)) {
+        all += (all.empty() ? "" : "; ") + message(issue, c);
+    }
+    return all;
+}
+
 // --- construction and configuration (off the loop) ------------------------------------------
 
 CpmSession::CpmSession(const CpmSessionConfig& config) : m_config(config), m_accepted(config) {
@@ -318,7 +326,7 @@ CpmSession::CpmSession(const CpmSessionConfig& config) : m_config(config), m_acc
 }
 
 std::string CpmSession::acceptConfigChange(const CpmSessionConfig& config) {
-    if (std::string error = validate(config); !error.empty()) {
+    if (std::string error = describe(config); !error.empty()) {
         return error;
     }
     const std::lock_guard<std::mutex> lock(m_changeMutex);

@@ -296,6 +296,11 @@ public:
     /// loop (allocates); any thread.
     static std::string validate(const CpmSessionConfig& config);
 
+    /// "" when the configuration is valid, else message() of every issue check() found, in
+    /// its order, joined by "; ": what a user who fixes one field should not have to ask for
+    /// again. Off the loop (allocates); any thread.
+    static std::string describe(const CpmSessionConfig& config);
+
     /// Starts in Idle. Throws std::invalid_argument with validate()'s message. Off the loop.
     explicit CpmSession(const CpmSessionConfig& config);
 

@@ -1665,6 +1665,15 @@ TEST(CpmSession, CheckReportsEveryProblemOncePerFieldInFieldOrder) {
               "-40..25 deg), got 28");
     EXPECT_EQ(CpmSession::message(issues[5], c),
               "rest_pressure_bar must be in [0, 5.88] bar (at most supply_pressure_bar), got 7");
+    // describe() names every one, in check()'s order; a live change is refused with all six,
+    // so the engineer who fixes one field learns of the other five at once.
+    std::string all;
+    for (const CpmSessionIssue& issue : issues) {
+        all += (all.empty() ? "" : "; ") + CpmSession::message(issue, c);
+    }
+    EXPECT_EQ(CpmSession::describe(c), all);
+    EXPECT_EQ(CpmSession(CpmSessionConfig{}).acceptConfigChange(c), all);
+    EXPECT_EQ(CpmSession::describe(CpmSessionConfig{}), "");
 
     // A lower end beyond its limit still has its span checked; a NaN one does not.
     c = CpmSessionConfig{};

@@ -57,7 +57,7 @@ bool SessionRunner::failPrepare(const QString& reason) {
 bool SessionRunner::prepare(const SessionRequest& request) {
     m_request = request;
     try {
-        const std::string invalid = CpmSession::validate(request.session);
+        const std::string invalid = CpmSession::describe(request.session);
         if (!invalid.empty()) {
             throw std::invalid_argument(invalid);
         }
