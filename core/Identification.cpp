@@ -309,14 +309,13 @@ ControlGainFit fitControlGainSmoothed(const std::vector<double>& angleDeg,
     // holds the joint still it balances whatever dp does, and such samples would pull b down.
     const std::size_t reach = std::size_t(kSmoothingPasses * (width / 2) + 1);
     std::vector<char> usable(n, 0);
+    // The ends count as slow: their differences are not defined.
     std::size_t lastSlow = 0;
-    bool anySlow = false;
     for (std::size_t k = 0; k < n; ++k) {  // forwards: the last slow sample at or before k
         if (k == 0 || k + 1 == n || !(std::abs(v[k]) > kSlidingSpeedDegPerS)) {
             lastSlow = k;
-            anySlow = true;
         }
-        usable[k] = static_cast<char>(!anySlow || k - lastSlow > reach);
+        usable[k] = static_cast<char>(k - lastSlow > reach);
     }
     std::size_t nextSlow = n - 1;
     for (std::size_t k = n; k-- > 0;) {  // backwards: the next slow sample at or after k

@@ -27,6 +27,7 @@ constexpr double kSpeedFilterHz = 30.0;
 /// between the two.
 constexpr double kLevelGainPerS = 2.0;
 constexpr double kLevelDeadBand = 1.5;
+const double kLogLevelDeadBand = std::log(kLevelDeadBand);
 }  // namespace
 
 IdentificationController::IdentificationController(const IdentificationPlanConfig& plan)
@@ -50,6 +51,8 @@ PidParams IdentificationController::holdingPidDefaults() noexcept {
 void IdentificationController::configure(const ControllerContext& context) {
     m_hold.configure(context);
     m_context = context;
+    // The low-pass coefficient at the nominal period, once, not an exp per tick.
+    m_speedFilterAlpha = 1.0 - std::exp(-2.0 * M_PI * kSpeedFilterHz * context.samplePeriodS);
     reset();
 }
 
@@ -58,7 +61,6 @@ void IdentificationController::reset() noexcept {
     m_diag = ControllerDiagnostics{};
     m_setpointKnown = false;
     m_level = 0.0;
-    m_lastAngleLevel = 0.0;
     m_meanSquareSpeed = 0.0;
     m_levelAngle = -1;
     m_speedFilterPrimed = false;
@@ -72,7 +74,7 @@ double IdentificationController::smoothedSpeed(double angleDeg, double dt) noexc
         m_angleLowPass1 = m_angleLowPass2 = angleDeg;
         m_speedFilterPrimed = true;
     }
-    const double alpha = 1.0 - std::exp(-2.0 * M_PI * kSpeedFilterHz * dt);
+    const double alpha = m_speedFilterAlpha;
     const double previous = m_angleLowPass2;
     m_angleLowPass1 += alpha * (angleDeg - m_angleLowPass1);
     m_angleLowPass2 += alpha * (m_angleLowPass1 - m_angleLowPass2);
@@ -82,14 +84,12 @@ double IdentificationController::smoothedSpeed(double angleDeg, double dt) noexc
 double IdentificationController::updateLevel(int angleIndex, double speed, double dt) noexcept {
     const IdentificationPlanConfig& c = m_plan.config();
     if (angleIndex != m_levelAngle) {
-        if (m_levelAngle >= 0) {
-            m_lastAngleLevel = m_level;
+        // A later angle keeps the level the previous one ended at: the same joint, so about
+        // the same level, and no jump when gravity holds the limb harder on friction there.
+        if (m_levelAngle < 0) {
+            m_level = c.prbsStartFraction * c.prbsAmplitudeBar;
         }
         m_levelAngle = angleIndex;
-        // A later angle starts where the previous one ended: the same joint, so about the same
-        // level, and no jump when gravity holds the limb harder on friction there.
-        m_level =
-            m_lastAngleLevel > 0.0 ? m_lastAngleLevel : c.prbsStartFraction * c.prbsAmplitudeBar;
         // Start from the target, so the first ticks do not read a still joint as too slow.
         m_meanSquareSpeed = c.targetSpeedDegPerS * c.targetSpeedDegPerS;
     }
@@ -99,7 +99,7 @@ double IdentificationController::updateLevel(int angleIndex, double speed, doubl
     }
     const double rms = std::max(std::sqrt(m_meanSquareSpeed), 0.05 * c.targetSpeedDegPerS);
     const double mismatch = std::log(c.targetSpeedDegPerS / rms);
-    const double band = std::log(kLevelDeadBand);
+    const double band = kLogLevelDeadBand;
     const double outside =
         mismatch > band ? mismatch - band : (mismatch < -band ? mismatch + band : 0.0);
     const double rate = std::clamp(kLevelGainPerS * outside, -kMaxLevelFallPerS, kMaxLevelRisePerS);

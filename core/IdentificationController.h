@@ -72,12 +72,12 @@ private:
     bool m_setpointKnown = false;
     // Excitation level control (per holding angle).
     double m_level = 0.0;            ///< current amplitude, bar
-    double m_lastAngleLevel = 0.0;   ///< where the previous angle's level ended, 0 before
     double m_meanSquareSpeed = 0.0;  ///< (deg/s)^2, averaged over kSpeedAveragingS
     int m_levelAngle = -1;           ///< the holding angle m_level belongs to
     double m_angleLowPass1 = 0.0;    ///< the angle through one and two low-passes, deg
     double m_angleLowPass2 = 0.0;
     bool m_speedFilterPrimed = false;
+    double m_speedFilterAlpha = 0.0;  ///< the low-passes' coefficient at the nominal period
 };
 
 }  // namespace softcpm
