@@ -105,6 +105,8 @@ ParameterTable<AstfcParams> makeTable() {
           "crossover learn out of phase; 0 = the paper's basis",
           false, false},
          &P::faMaxFrequencyHz},
+        {valveLeadTimeSpec(), &P::valveLeadTimeS},  // mode 1 only
+        {valveLeadRatioSpec(), &P::valveLeadRatio},
     });
 }
 
@@ -148,6 +150,8 @@ void AstfcController::configure(const ControllerContext& context) {
     m_stepCos = std::cos(m_omega * context.samplePeriodS);
     m_stepSin = std::sin(m_omega * context.samplePeriodS);
     m_velocity.configure(m_params.velocityBandwidthHz, context.samplePeriodS);
+    m_valveLead.configure(m_params.mode >= 0.5 ? m_params.valveLeadTimeS : 0.0,
+                          m_params.valveLeadRatio, context.samplePeriodS);
     reset();
 }
 
@@ -158,12 +162,14 @@ void AstfcController::reset() noexcept {
     m_velocityInitialised = false;
     m_ticksSinceSync = -1;
     m_errorIntegralDegS = 0.0;
+    m_valveLead.clear();
     m_diag = ControllerDiagnostics{};
 }
 
 void AstfcController::presetOutput(double controlBar) noexcept {
     if (std::isfinite(controlBar) && m_weights.size() > 0) {
         m_weights[0] = -controlBar * m_params.nominalGainDegPerS2PerBar;
+        m_valveLead.reset(controlBar);
     }
 }
 
@@ -229,9 +235,12 @@ double AstfcController::update(const ControlInput& in) noexcept {
     }
 
     const double robust = p.robustGainDegPerS2 * std::clamp(s / p.boundaryLayerDegPerS, -1.0, 1.0);
-    const double unsaturated = (in.reference.accelerationDegPerS2 - p.slopePerS * eDot -
-                                integralGain * e - fHat - robust - fuzzy) /
-                               p.nominalGainDegPerS2PerBar;
+    // The valve lead (off unless tuned) acts on the whole law's output, before the limits.
+    m_valveLead.follow(extended ? p.valveLeadTimeS : 0.0, p.valveLeadRatio);
+    const double unsaturated =
+        m_valveLead.update((in.reference.accelerationDegPerS2 - p.slopePerS * eDot -
+                            integralGain * e - fHat - robust - fuzzy) /
+                           p.nominalGainDegPerS2PerBar);
     const double command = std::clamp(unsaturated, m_context.outputMinBar, m_context.outputMaxBar);
     const bool saturated = command != unsaturated;
 

@@ -22,6 +22,7 @@
 
 #include "core/FuzzySurface13.h"
 #include "core/TunableController.h"
+#include "core/ValveLead.h"
 #include "core/VelocityEstimator.h"
 
 namespace softcpm {
@@ -48,6 +49,8 @@ struct AstfcParams {
     double integralLimitDegPerS;          ///< bound on |sigma_i * I|
     double faPhaseLeadS;                  ///< L: Z(t - L) in the Fourier adaptation
     double faMaxFrequencyHz;              ///< harmonics above this are left out (mode 1; 0 = all)
+    double valveLeadTimeS;  ///< tau of the valve lead on the command (mode 1; 0 = off)
+    double valveLeadRatio;  ///< N of the valve lead: its high-frequency gain
 };
 
 class AstfcController final : public TunableController<AstfcParams> {
@@ -80,6 +83,7 @@ private:
     ControllerContext m_context;
     VelocityEstimator m_velocity;
     bool m_velocityInitialised = false;
+    ValveLead m_valveLead;
     int m_terms = 1;  ///< 2n+1 for the harmonics in use (fa_harmonics, capped in frequency)
     double m_omega = 0.0;
     double m_basePeriod = 1.0;

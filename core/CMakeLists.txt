@@ -12,6 +12,7 @@ add_library(softcpm_core STATIC
   TunableController.h
   FuzzySurface13.h FuzzySurface13.cpp
   VelocityEstimator.h VelocityEstimator.cpp
+  ValveLead.h ValveLead.cpp
   PressureMapping.h
   AstfcController.h AstfcController.cpp
   FsmcController.h FsmcController.cpp

@@ -32,6 +32,8 @@ ParameterTable<FsmcParams> makeTable() {
           "set by the same grid search as the other controllers for the incremental baseline "
           "(docs/controller.md)"},
          &P::incrementalGainPerS},
+        {valveLeadTimeSpec(), &P::valveLeadTimeS},
+        {valveLeadRatioSpec(), &P::valveLeadRatio},
     });
 }
 }  // namespace
@@ -49,18 +51,21 @@ void FsmcController::configure(const ControllerContext& context) {
     checkConfiguration(context, "FSMC");
     m_context = context;
     m_velocity.configure(m_params.velocityBandwidthHz, context.samplePeriodS);
+    m_valveLead.configure(m_params.valveLeadTimeS, m_params.valveLeadRatio, context.samplePeriodS);
     reset();
 }
 
 void FsmcController::presetOutput(double controlBar) noexcept {
     if (std::isfinite(controlBar) && m_params.incrementalGainPerS > 0.0) {
         m_integralBar = std::clamp(controlBar, m_context.outputMinBar, m_context.outputMaxBar);
+        m_valveLead.reset(m_integralBar);
     }
 }
 
 void FsmcController::reset() noexcept {
     m_velocityInitialised = false;
     m_integralBar = 0.0;
+    m_valveLead.clear();
     m_diag = ControllerDiagnostics{};
     m_diag.consequents = kRules;
 }
@@ -80,7 +85,8 @@ double FsmcController::update(const ControlInput& in) noexcept {
     FuzzySurface13::activations(scaled, m_diag.activations);
     const double fuzzy = FuzzySurface13::infer(scaled, kRules);
     const double positional = m_params.outputScaleBar * fuzzy;
-    const double unsaturated = positional + m_integralBar;
+    m_valveLead.follow(m_params.valveLeadTimeS, m_params.valveLeadRatio);  // a live change
+    const double unsaturated = m_valveLead.update(positional + m_integralBar);
     const double command = std::clamp(unsaturated, m_context.outputMinBar, m_context.outputMaxBar);
     if (m_params.incrementalGainPerS > 0.0 && std::isfinite(positional)) {
         // Conditional integration: never wind further into a limit the command is cut at.

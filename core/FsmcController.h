@@ -13,6 +13,7 @@
 
 #include "core/FuzzySurface13.h"
 #include "core/TunableController.h"
+#include "core/ValveLead.h"
 #include "core/VelocityEstimator.h"
 
 namespace softcpm {
@@ -24,6 +25,8 @@ struct FsmcParams {
     double outputScaleBar;       ///< Gu: control pressure per unit of fuzzy output
     double velocityBandwidthHz;  ///< alpha-beta observer bandwidth
     double incrementalGainPerS;  ///< K_I: integral of the fuzzy output (0 = positional Eq. 16)
+    double valveLeadTimeS;       ///< tau of the valve lead on the command (0 = off)
+    double valveLeadRatio;       ///< N of the valve lead
 };
 
 class FsmcController final : public TunableController<FsmcParams> {
@@ -45,6 +48,7 @@ private:
     static constexpr FuzzySurface13::Vector kRules = FuzzySurface13::opposingRuleTable();
     ControllerContext m_context;
     VelocityEstimator m_velocity;
+    ValveLead m_valveLead;
     bool m_velocityInitialised = false;
     double m_integralBar = 0.0;  ///< u_I of the incremental form
     ControllerDiagnostics m_diag;

@@ -37,7 +37,7 @@ IdentificationController::IdentificationController(const IdentificationPlanConfi
 }
 
 PidParams IdentificationController::holdingPidDefaults() noexcept {
-    PidParams p{};
+    PidParams p = PidController::parameterTable().defaults();  // no valve lead
     // Without the valve the holding loop b*(kd s^2 + kp s + ki)/s^3 is stable only for
     // b > ki / (kp * kd): 667 deg/s^2/bar with these, below the family's lowest b (about 2000).
     p.kpBarPerDeg = 0.05;

@@ -27,6 +27,8 @@ ParameterTable<PidParams> makeTable() {
           "bandwidth of the alpha-beta observer that estimates velocity from the angle",
           "same observer as the ASTFC", false, false},
          &P::velocityBandwidthHz},
+        {valveLeadTimeSpec(), &P::valveLeadTimeS},
+        {valveLeadRatioSpec(), &P::valveLeadRatio},
     });
 }
 }  // namespace
@@ -44,18 +46,21 @@ void PidController::configure(const ControllerContext& context) {
     checkConfiguration(context, "PID");
     m_context = context;
     m_velocity.configure(m_params.velocityBandwidthHz, context.samplePeriodS);
+    m_valveLead.configure(m_params.valveLeadTimeS, m_params.valveLeadRatio, context.samplePeriodS);
     reset();
 }
 
 void PidController::presetOutput(double controlBar) noexcept {
     if (std::isfinite(controlBar) && m_params.kiBarPerDegS > 0.0) {
         m_integral = -controlBar / m_params.kiBarPerDegS;
+        m_valveLead.reset(controlBar);
     }
 }
 
 void PidController::reset() noexcept {
     m_velocityInitialised = false;
     m_integral = 0.0;
+    m_valveLead.clear();
     m_diag = ControllerDiagnostics{};
 }
 
@@ -70,8 +75,9 @@ double PidController::update(const ControlInput& in) noexcept {
     const double e = in.angleDeg - in.reference.positionDeg;
     const double eDot = velocity - in.reference.velocityDegPerS;
 
-    const double unsaturated =
-        -(p.kpBarPerDeg * e + p.kiBarPerDegS * m_integral + p.kdBarSPerDeg * eDot);
+    m_valveLead.follow(p.valveLeadTimeS, p.valveLeadRatio);  // a live change, if any
+    const double unsaturated = m_valveLead.update(
+        -(p.kpBarPerDeg * e + p.kiBarPerDegS * m_integral + p.kdBarSPerDeg * eDot));
     const double command = std::clamp(unsaturated, m_context.outputMinBar, m_context.outputMaxBar);
     if (std::isfinite(e)) {
         // u = -Ki*I, so the back-calculation term enters I with the opposite sign.

@@ -5,6 +5,7 @@
 /// so the integrator stops growing while the valves are saturated.
 
 #include "core/TunableController.h"
+#include "core/ValveLead.h"
 #include "core/VelocityEstimator.h"
 
 namespace softcpm {
@@ -16,6 +17,8 @@ struct PidParams {
     double kdBarSPerDeg;         ///< derivative gain (on e' from the observer)
     double antiWindupTimeS;      ///< Tt of the back-calculation; smaller unwinds faster
     double velocityBandwidthHz;  ///< alpha-beta observer bandwidth
+    double valveLeadTimeS;       ///< tau of the valve lead on the command (0 = off)
+    double valveLeadRatio;       ///< N of the valve lead
 };
 
 class PidController final : public TunableController<PidParams> {
@@ -39,6 +42,7 @@ public:
 private:
     ControllerContext m_context;
     VelocityEstimator m_velocity;
+    ValveLead m_valveLead;
     bool m_velocityInitialised = false;
     double m_integral = 0.0;
     ControllerDiagnostics m_diag;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include "AllocationCounter.h"
@@ -10,6 +11,7 @@
 #include "core/FsmcController.h"
 #include "core/PidController.h"
 #include "core/PressureMapping.h"
+#include "core/ValveLead.h"
 #include "core/VelocityEstimator.h"
 
 using namespace softcpm;
@@ -63,6 +65,8 @@ TEST(RealTimeSafety, UpdateNeverAllocates) {
     for (const auto kind : controllerKinds()) {
         auto controller = makeController(kind);
         EXPECT_EQ(allocationsDuringUpdates(*controller, 20000), 0u) << kind;
+        ASSERT_EQ(controller->setParameter("valve_lead_time_s", 0.02), "") << kind;
+        EXPECT_EQ(allocationsDuringUpdates(*controller, 20000), 0u) << kind << " with the lead";
     }
 }
 
@@ -216,6 +220,7 @@ TEST(Astfc, PaperModeIgnoresTheExtensions) {
     paper.setParameter("mode", 0.0);
     paper.setParameter("integral_gain_per_s2", 900.0);
     paper.setParameter("fa_phase_lead_s", 0.03);
+    paper.setParameter("valve_lead_time_s", 0.025);
     paper.configure(context());
     AstfcController plain;
     plain.setParameter("mode", 0.0);
@@ -463,4 +468,106 @@ TEST(Parameters, StructuralParametersWaitForTheNextSession) {
     }
     EXPECT_DOUBLE_EQ(astfc.parameter("robust_gain_deg_per_s2"), 1600.0);
     EXPECT_LT(astfc.update(input(0.0, 1.0, 0.0)), before);  // stronger push back
+}
+
+TEST(ValveLead, OffPassesTheCommandThroughUnchanged) {
+    ValveLead off;
+    off.configure(0.0, 3.0, 0.001);
+    EXPECT_FALSE(off.active());
+    ValveLead unity;
+    unity.configure(0.025, 1.0, 0.001);
+    EXPECT_FALSE(unity.active());
+    for (int k = 0; k < 100; ++k) {
+        const double u = std::sin(0.37 * k) + 0.1 * k;
+        ASSERT_EQ(off.update(u), u);
+        ASSERT_EQ(unity.update(u), u);
+    }
+}
+
+TEST(ValveLead, AStepJumpsByTheRatioAndSettlesWithTauOverN) {
+    const double tau = 0.03;
+    const double n = 3.0;
+    ValveLead lead;
+    lead.configure(tau, n, 0.001);
+    lead.reset(0.2);
+    EXPECT_DOUBLE_EQ(lead.update(0.2), 0.2);  // at rest: the command itself
+    // A step of 1 bar: the output jumps by N, then decays to the step with tau/N.
+    EXPECT_NEAR(lead.update(1.2), 0.2 + n, 1e-12);
+    double y = 0.0;
+    const int ticks = int(tau / n / 0.001);  // one time constant of the decay
+    for (int k = 1; k < ticks; ++k) {
+        y = lead.update(1.2);
+    }
+    y = lead.update(1.2);
+    EXPECT_NEAR(y - 1.2, (n - 1.0) * std::exp(-1.0), 0.01);
+    for (int k = 0; k < 200; ++k) {
+        y = lead.update(1.2);
+    }
+    EXPECT_NEAR(y, 1.2, 1e-6);
+}
+
+TEST(ValveLead, ASinesGainAndPhaseAreTheContinuousLeads) {
+    // (tau s + 1)/(tau/N s + 1) at 5 Hz, tau = 25 ms, N = 3: what the loop model counts.
+    const double tau = 0.025;
+    const double n = 3.0;
+    const double f = 5.0;
+    const double dt = 0.001;
+    ValveLead lead;
+    lead.configure(tau, n, dt);
+    double inPhase = 0.0;
+    double quadrature = 0.0;
+    int count = 0;
+    const double w = 2.0 * M_PI * f;
+    for (int k = 0; k < 4000; ++k) {
+        const double t = k * dt;
+        const double y = lead.update(std::sin(w * t));
+        if (k >= 2000) {  // whole cycles after the start has died out
+            inPhase += y * std::sin(w * t);
+            quadrature += y * std::cos(w * t);
+            ++count;
+        }
+    }
+    const std::complex<double> measured(2.0 * inPhase / count, 2.0 * quadrature / count);
+    const std::complex<double> jw(0.0, w);
+    const std::complex<double> expected = (tau * jw + 1.0) / (tau / n * jw + 1.0);
+    EXPECT_NEAR(std::abs(measured), std::abs(expected), 0.02 * std::abs(expected));
+    // The discrete low-pass is read a sample before it updates, which leads by at most one
+    // sample more than the continuous filter.
+    EXPECT_NEAR(std::arg(measured), std::arg(expected), w * dt);
+    EXPECT_GT(std::arg(measured) * 180.0 / M_PI, 20.0);
+}
+
+TEST(ValveLead, EveryControllerStartsBumplessWithTheLeadOn) {
+    // With the lead on, the preset hold still is the first command at zero error, and a
+    // constant error gives no jump beyond what the law itself asks for.
+    for (const auto kind : controllerKinds()) {
+        auto led = makeController(kind);
+        ASSERT_EQ(led->setParameter("valve_lead_time_s", 0.025), "") << kind;
+        if (kind == "FSMC") {
+            ASSERT_EQ(led->setParameter("incremental_gain_per_s", 10.0), "");
+        }
+        led->configure(context());
+        led->presetOutput(0.6);
+        EXPECT_NEAR(led->update(input(0.0, 10.0, 10.0)), 0.6, 1e-9) << kind;
+        EXPECT_NEAR(led->update(input(0.001, 10.0, 10.0)), 0.6, 1e-6) << kind;
+    }
+}
+
+TEST(ValveLead, ALiveChangeTakesEffectAtTheNextTick) {
+    // A tuned gain set applied during a session brings its lead with its gains.
+    PidController pid;
+    ASSERT_EQ(pid.setParameter("kp_bar_per_deg", 1.0), "");
+    ASSERT_EQ(pid.setParameter("ki_bar_per_deg_s", 0.0), "");
+    ASSERT_EQ(pid.setParameter("kd_bar_s_per_deg", 0.0), "");
+    pid.configure(context());
+    EXPECT_DOUBLE_EQ(pid.update(input(0.0, 10.0, 10.0)), 0.0);
+    const auto& specs = pid.parameterSpecs();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        if (specs[i].name == "valve_lead_time_s") {
+            ASSERT_TRUE(specs[i].liveTunable);
+            pid.applyLiveParameter(i, 0.025);
+        }
+    }
+    // Half a degree behind: Kp asks for 0.5 bar, the lead (N = 3) for 1.5 at the step.
+    EXPECT_NEAR(pid.update(input(0.001, 9.5, 10.0)), 1.5, 1e-12);
 }
