@@ -32,6 +32,8 @@ QJsonObject gainsToJson(const QString& name, const std::vector<TunedGains>& gain
                      {QStringLiteral("ki_bar_per_deg_s"), g.linear.kiBarPerDegS},
                      {QStringLiteral("kd_bar_s_per_deg"), g.linear.kdBarSPerDeg},
                      {QStringLiteral("kii_bar_per_deg_s2"), g.linear.kiiBarPerDegS2},
+                     {QStringLiteral("valve_lead_time_s"), g.linear.valveLeadTimeS},
+                     {QStringLiteral("valve_lead_ratio"), g.linear.valveLeadRatio},
                      {QStringLiteral("observer_bandwidth_hz"), g.linear.observerBandwidthHz}}}});
     }
     return QJsonObject{

@@ -30,6 +30,14 @@ std::complex<double> mechanics(const LoopPlant& p, double w) {
     return p.gainDegPerS2PerBar / (s * s - p.dampingPerS * s - p.springPerS2);
 }
 
+std::complex<double> valveLead(const LinearController& c, double w) {
+    if (!(c.valveLeadTimeS > 0.0) || !(c.valveLeadRatio > 1.0)) {
+        return 1.0;
+    }
+    const std::complex<double> s(0.0, w);
+    return (c.valveLeadTimeS * s + 1.0) / (c.valveLeadTimeS / c.valveLeadRatio * s + 1.0);
+}
+
 double delayS(const LoopPlant& p) { return 0.5 * p.samplePeriodS + p.valveDeadTimeS; }
 
 /// Phase unwrapping along a frequency scan: each new phase is moved by whole turns to lie
@@ -57,8 +65,8 @@ private:
 
 std::complex<double> loopGain(const LoopPlant& p, const LinearController& c, double w) {
     const std::complex<double> s(0.0, w);
-    return controllerGain(c, w) * std::exp(-s * delayS(p)) / (p.valveTimeConstantS * s + 1.0) *
-           mechanics(p, w);
+    return controllerGain(c, w) * valveLead(c, w) * std::exp(-s * delayS(p)) /
+           (p.valveTimeConstantS * s + 1.0) * mechanics(p, w);
 }
 
 double loopPhaseDeg(const LoopPlant& p, const LinearController& c, double w) {
@@ -73,7 +81,9 @@ double loopPhaseDeg(const LoopPlant& p, const LinearController& c, double w) {
     if (controller > 0.5 * M_PI + 1e-9) {
         controller -= 2.0 * M_PI;
     }
-    return kDegPerRad * (controller - std::atan(w * p.valveTimeConstantS) - w * delayS(p) + mech) +
+    const double lead = std::arg(valveLead(c, w));  // within [0, 90) deg
+    return kDegPerRad *
+               (controller + lead - std::atan(w * p.valveTimeConstantS) - w * delayS(p) + mech) +
            (p.gainDegPerS2PerBar < 0.0 ? -180.0 : 0.0);
 }
 
@@ -198,6 +208,22 @@ double unitGainScale(const LoopPlant& p, const LinearController& unit, double w)
     return w * w / (std::abs(controllerGain(unit, w)) * std::abs(p.gainDegPerS2PerBar));
 }
 
+/// The valve lead's ratio N in tuned gains, chosen on the tuning family (docs/controller.md,
+/// "Valve lead"): N = 1 (no lead), 2, 2.5, 3, 4 and 5 were tried; 3 left the fewest cases
+/// beyond 3 deg, with about 0.3 bar of command ripple (5: 0.77 bar).
+constexpr double kTunedValveLeadRatio = 3.0;
+
+/// How far the tuned ASTFC's fuzzy term may push on its own, gamma/(kappa*b_m), in bar.
+/// Chosen on the tuning family (docs/commissioning.md): 0.075, 0.15, 0.3 and 0.6 bar tried
+/// against the fixed kappa = 0.05; 0.3 left the fewest cases diverged and then limit-cycling.
+constexpr double kTunedFuzzyAmplitudeBar = 0.3;
+
+/// Adds the valve lead with the plant's valve time constant to @p c.
+void withValveLead(const LoopPlant& p, LinearController& c) {
+    c.valveLeadTimeS = p.valveTimeConstantS;
+    c.valveLeadRatio = kTunedValveLeadRatio;
+}
+
 struct Candidate {
     std::vector<std::pair<std::string, double>> parameters;
     LinearController linear;
@@ -225,11 +251,14 @@ Candidate pidCandidate(const LoopPlant& p, double w, int shape) {
     LinearController unit =
         linearisePid(w / 3.0, w / 3.0 * w * kPidIntegralRatios[shape], 1.0, d.velocityBandwidthHz);
     const double g = unitGainScale(p, unit, w);
-    const LinearController c =
+    LinearController c =
         linearisePid(g * unit.kpBarPerDeg, g * unit.kiBarPerDegS, g, d.velocityBandwidthHz);
+    withValveLead(p, c);
     return {{{"kp_bar_per_deg", c.kpBarPerDeg},
              {"ki_bar_per_deg_s", c.kiBarPerDegS},
-             {"kd_bar_s_per_deg", c.kdBarSPerDeg}},
+             {"kd_bar_s_per_deg", c.kdBarSPerDeg},
+             {"valve_lead_time_s", c.valveLeadTimeS},
+             {"valve_lead_ratio", c.valveLeadRatio}},
             c};
 }
 
@@ -244,21 +273,39 @@ Candidate astfcCandidate(const LoopPlant& p, double w, double referencePeriodS, 
     // tenth of it, and the Fourier harmonics below a fifth of it.
     const double fa = 0.04 * form.learningRatio * w * w;
     const double fuzzy = 0.03 * form.learningRatio * w * w;
+    // The consequents settle where gamma*s*xi_j = kappa*|s|*C_j, at |C_j| up to gamma/kappa:
+    // that is how far the fuzzy term can push on its own, and with gamma growing as w^2 and
+    // kappa fixed it grew into a relay of a bar and more that held the loop in a limit cycle.
+    // The leakage keeps gamma/kappa at kTunedFuzzyAmplitudeBar of control pressure.
+    const double leakage = std::min(
+        findParameterSpec(AstfcController::parameterTable().specs(), "fuzzy_leakage_per_deg")
+            ->maxValue,
+        fuzzy / (kTunedFuzzyAmplitudeBar * b));
     const double harmonicsBelow = w / 5.0 / (kTwoPi / referencePeriodS);
     const double harmonics = std::clamp(std::floor(harmonicsBelow), 0.0, d.faHarmonics);
     // The error integral in s, with the surface s^2 + sigma s + sigma^2 (damping ratio 0.5):
     // the integral that holds a limb against gravity, friction and the muscles' stiffness, on
     // the slope's time scale. Counted in the margins (Kii).
     const double integral = d.mode >= 0.5 ? form.integralRatio * slope * slope : 0.0;
-    const LinearController c = lineariseAstfc(slope, integral, robust, d.boundaryLayerDegPerS, b,
-                                              fa, fuzzy, d.velocityBandwidthHz);
-    return {{{"slope_per_s", slope},
+    LinearController c = lineariseAstfc(slope, integral, robust, d.boundaryLayerDegPerS, b, fa,
+                                        fuzzy, d.velocityBandwidthHz);
+    // The valve lead only in the extended law (mode 1), as in AstfcController.
+    if (d.mode >= 0.5) {
+        withValveLead(p, c);
+    }
+    // The law the margins were computed for: a scenario that asks for the paper's law (mode 0)
+    // would otherwise run these gains without the integral surface and the lead.
+    return {{{"mode", d.mode},
+             {"slope_per_s", slope},
              {"integral_gain_per_s2", integral},
              {"robust_gain_deg_per_s2", robust},
              {"nominal_gain_deg_per_s2_per_bar", b},
              {"fa_gain_per_s", fa},
              {"fa_harmonics", harmonics},
-             {"fuzzy_gain_per_s2", fuzzy}},
+             {"fuzzy_gain_per_s2", fuzzy},
+             {"fuzzy_leakage_per_deg", leakage},
+             {"valve_lead_time_s", c.valveLeadTimeS},
+             {"valve_lead_ratio", c.valveLeadRatio}},
             c};
 }
 
@@ -270,8 +317,13 @@ Candidate fsmcCandidate(const LoopPlant& p, double w) {
     const LinearController unit =
         lineariseFsmc(slope, 1.0, d.outputScaleBar, d.velocityBandwidthHz);
     const double gs = unitGainScale(p, unit, w);
-    return {{{"slope_per_s", slope}, {"input_scale_s_per_deg", gs}},
-            lineariseFsmc(slope, gs, d.outputScaleBar, d.velocityBandwidthHz)};
+    LinearController c = lineariseFsmc(slope, gs, d.outputScaleBar, d.velocityBandwidthHz);
+    withValveLead(p, c);
+    return {{{"slope_per_s", slope},
+             {"input_scale_s_per_deg", gs},
+             {"valve_lead_time_s", c.valveLeadTimeS},
+             {"valve_lead_ratio", c.valveLeadRatio}},
+            c};
 }
 
 }  // namespace

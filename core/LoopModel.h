@@ -5,7 +5,8 @@
 /// and hold, the alpha-beta velocity observer and a controller reduced to its linear action.
 ///
 ///   L(s) = C(s) * e^{-s h/2} * e^{-s D} / (tau s + 1) * b / (s^2 - d s - k)
-///   C(s) = Kp + Ki/s + Kii/s^2 + Kd * s * w_v^2/(s + w_v)^2   (bar per deg of error)
+///   C(s) = (Kp + Ki/s + Kii/s^2 + Kd * s * w_v^2/(s + w_v)^2) * (T s + 1)/(T/N s + 1)
+///          (bar per deg of error; the last factor is the valve lead, core/ValveLead.h)
 ///
 /// Kii is the ASTFC's: its adaptive terms integrate a sliding variable that itself holds the
 /// error's integral.
@@ -45,6 +46,8 @@ struct LinearController {
     double kdBarSPerDeg = 0.0;
     double observerBandwidthHz = 150.0;  ///< e' comes from the alpha-beta observer
     double kiiBarPerDegS2 = 0.0;         ///< double integral (the ASTFC's, mode 1)
+    double valveLeadTimeS = 0.0;         ///< tau of the lead (tau s + 1)/(tau/N s + 1); 0 = none
+    double valveLeadRatio = 1.0;         ///< N of the lead
 };
 
 /// Stability margins of a loop.

@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "app/AppRigFactory.h"
+#include "core/ControllerFactory.h"
 #include "core/PidController.h"
 #include "devices/IdentificationRun.h"
 #include "devices/SimulatedJointDevice.h"
@@ -403,6 +404,33 @@ private slots:
         QVERIFY(page.tunedGains().empty());
     }
 
+    void thePanelsMarginsAreTheTunersWithTheValveLead() {
+        // What the tuning panel predicts for a tuned gain set is what the tuner computed,
+        // lead included; the paper's law (ASTFC mode 0) has no lead to count.
+        const std::vector<TunedGains> tuned = tuneControllers(loopPlantFrom(m_model), {});
+        QCOMPARE(tuned.size(), std::size_t(3));
+        for (const TunedGains& g : tuned) {
+            const QString kind = QString::fromStdString(g.kind);
+            const std::vector<ParameterSpec> specs = makeController(g.kind)->parameterSpecs();
+            std::map<QString, double> values;
+            for (const auto& [name, value] : g.parameters) {
+                values[QString::fromStdString(name)] = value;
+            }
+            const std::optional<LinearController> linear = linearActionOf(kind, specs, values);
+            QVERIFY(linear);
+            QVERIFY(linear->valveLeadTimeS > 0.0);
+            const std::optional<LoopMargins> margins =
+                predictedMargins(m_model, kind, specs, values);
+            QVERIFY(margins);
+            QVERIFY2(std::abs(margins->phaseMarginDeg - g.margins.phaseMarginDeg) < 0.01,
+                     qPrintable(kind));
+            if (kind == QLatin1String("ASTFC")) {
+                values[QStringLiteral("mode")] = 0.0;
+                QCOMPARE(linearActionOf(kind, specs, values)->valveLeadTimeS, 0.0);
+            }
+        }
+    }
+
     void manualChangeBelow20DegIsFlaggedBeforeItIsApplied() {
         ctx().setIdentifiedModel(m_model, QStringLiteral("test model"));
         TuningPanel panel(ctx());
@@ -416,7 +444,9 @@ private slots:
         std::optional<LoopMargins> margins;
         for (double scale = 1.0; scale < 20.0; scale *= 1.1) {
             for (const auto& [name, value] : pid.parameters) {
-                values[QString::fromStdString(name)] = value * scale;
+                // The gains, not the valve lead, which stays the identified valve's.
+                const bool gain = name.rfind("k", 0) == 0;
+                values[QString::fromStdString(name)] = gain ? value * scale : value;
             }
             margins = predictedMargins(m_model, QStringLiteral("PID"), specs, values);
             if (margins && margins->phaseMarginDeg < kMinManualPhaseMarginDeg) {

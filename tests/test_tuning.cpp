@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <cstdio>
 
 #include "core/AstfcController.h"
 #include "core/LoopModel.h"
@@ -162,6 +164,8 @@ LoopRun pidRun(const PlantParameters& plant, const LinearController& c, double s
     EXPECT_EQ(pid.setParameter("kp_bar_per_deg", scale * c.kpBarPerDeg), "");
     EXPECT_EQ(pid.setParameter("ki_bar_per_deg_s", scale * c.kiBarPerDegS), "");
     EXPECT_EQ(pid.setParameter("kd_bar_s_per_deg", scale * c.kdBarSPerDeg), "");
+    EXPECT_EQ(pid.setParameter("valve_lead_time_s", c.valveLeadTimeS), "");
+    EXPECT_EQ(pid.setParameter("valve_lead_ratio", c.valveLeadRatio), "");
     return runOnPlant(plant, pid);
 }
 
@@ -198,6 +202,16 @@ const TunedReference& tunedReference() {
     return tuned;
 }
 
+/// The plant without angle noise and with a 24-bit angle: the command ripple then shows an
+/// oscillation of the loop, not the sensor noise the gains amplify (which grows in proportion
+/// to them, through the valve lead's gain N at high frequencies too, and hides where the loop
+/// starts to ring).
+PlantParameters quietSensor(PlantParameters p) {
+    p.angleNoiseSigmaDeg = 0.0;
+    p.angleAdcBits = 24.0;
+    return p;
+}
+
 TEST(Tuning, PredictedGainMarginHoldsOnTheSimulator) {
     // Identify the reference plant, tune on the identified model, then check on the plant.
     const TunedReference& t = tunedReference();
@@ -205,21 +219,25 @@ TEST(Tuning, PredictedGainMarginHoldsOnTheSimulator) {
     const TunedGains& pid = t.gains[1];
     ASSERT_EQ(pid.kind, "PID");
     const double edge = std::pow(10.0, pid.margins.gainMarginDb / 20.0);
-    const LoopRun nominal = pidRun(t.plant, pid.linear, 1.0);
-    const LoopRun inside = pidRun(t.plant, pid.linear, 0.7 * edge);
-    const LoopRun beyond = pidRun(t.plant, pid.linear, 1.4 * edge);
+    const PlantParameters quiet = quietSensor(t.plant);
+    const LoopRun noisy = pidRun(t.plant, pid.linear, 1.0);
+    const LoopRun nominal = pidRun(quiet, pid.linear, 1.0);
+    const LoopRun inside = pidRun(quiet, pid.linear, 0.7 * edge);
+    const LoopRun beyond = pidRun(quiet, pid.linear, 1.4 * edge);
     std::printf(
-        "PID GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f / %.3f / %.3f deg, "
-        "ripple %.4f / %.4f / %.4f bar (nominal / 0.7x the edge / 1.4x)\n",
+        "PID GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f (noisy sensor) / %.3f / "
+        "%.3f / %.3f deg, ripple %.4f / %.4f / %.4f / %.4f bar (nominal / 0.7x the edge / "
+        "1.4x)\n",
         pid.margins.gainMarginDb, edge, pid.margins.phaseMarginDeg, pid.margins.crossoverHz,
-        nominal.rmsErrorDeg, inside.rmsErrorDeg, beyond.rmsErrorDeg, nominal.rippleBar,
-        inside.rippleBar, beyond.rippleBar);
-    // Bounded and quiet at the tuned gains; inside the predicted edge still bounded with at
-    // most half the ripple of the loop beyond it, which rings.
+        noisy.rmsErrorDeg, nominal.rmsErrorDeg, inside.rmsErrorDeg, beyond.rmsErrorDeg,
+        noisy.rippleBar, nominal.rippleBar, inside.rippleBar, beyond.rippleBar);
+    // Bounded at the tuned gains on the real sensor; with a quiet sensor, quiet at the tuned
+    // gains and inside the predicted edge, ringing beyond it.
+    EXPECT_LT(noisy.rmsErrorDeg, 1.0);
     EXPECT_LT(nominal.rmsErrorDeg, 1.0);
     EXPECT_LT(inside.rmsErrorDeg, 1.0);
-    EXPECT_GT(beyond.rippleBar, 5.0 * nominal.rippleBar);
-    EXPECT_LT(inside.rippleBar, 0.5 * beyond.rippleBar);
+    EXPECT_GT(beyond.rippleBar, 10.0 * nominal.rippleBar);
+    EXPECT_LT(inside.rippleBar, 0.1 * beyond.rippleBar);
 }
 
 TEST(Tuning, TheAstfcsPredictedGainMarginHoldsOnTheSimulator) {
@@ -230,15 +248,26 @@ TEST(Tuning, TheAstfcsPredictedGainMarginHoldsOnTheSimulator) {
     const TunedGains& astfc = t.gains[0];
     ASSERT_EQ(astfc.kind, "ASTFC");
     const double edge = std::pow(10.0, astfc.margins.gainMarginDb / 20.0);
-    const LoopRun nominal = astfcRun(t.plant, astfc, 1.0);
-    const LoopRun beyond = astfcRun(t.plant, astfc, 1.4 * edge);
+    const PlantParameters quiet = quietSensor(t.plant);
+    const LoopRun noisy = astfcRun(t.plant, astfc, 1.0);
+    const LoopRun nominal = astfcRun(quiet, astfc, 1.0);
+    // The ASTFC starts to ring at about 0.6 of its predicted edge (measured: quiet at 0.54,
+    // ringing at 0.64; docs/commissioning.md): the model sees its adaptive terms as linear
+    // integrators, and they are not quite. Inside is therefore checked at 0.4 of the edge.
+    const LoopRun inside = astfcRun(quiet, astfc, 0.4 * edge);
+    const LoopRun beyond = astfcRun(quiet, astfc, 1.4 * edge);
     std::printf(
-        "ASTFC GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f / %.3f deg, "
-        "ripple %.4f / %.4f bar (nominal / 1.4x the edge)\n",
+        "ASTFC GM %.1f dB (x%.2f), PM %.1f deg at %.2f Hz: RMS error %.3f (noisy sensor) / "
+        "%.3f / %.3f / %.3f deg, ripple %.4f / %.4f / %.4f / %.4f bar (nominal / 0.4x the edge "
+        "/ 1.4x)\n",
         astfc.margins.gainMarginDb, edge, astfc.margins.phaseMarginDeg, astfc.margins.crossoverHz,
-        nominal.rmsErrorDeg, beyond.rmsErrorDeg, nominal.rippleBar, beyond.rippleBar);
+        noisy.rmsErrorDeg, nominal.rmsErrorDeg, inside.rmsErrorDeg, beyond.rmsErrorDeg,
+        noisy.rippleBar, nominal.rippleBar, inside.rippleBar, beyond.rippleBar);
+    EXPECT_LT(noisy.rmsErrorDeg, 0.5);
     EXPECT_LT(nominal.rmsErrorDeg, 0.5);
-    EXPECT_GT(beyond.rippleBar, 5.0 * nominal.rippleBar);
+    EXPECT_LT(inside.rmsErrorDeg, 0.5);
+    EXPECT_GT(beyond.rippleBar, 10.0 * nominal.rippleBar);
+    EXPECT_LT(inside.rippleBar, 0.1 * beyond.rippleBar);
 }
 
 TEST(LoopModel, TheDoubleIntegralsPhaseContinuesBelowMinus180) {
@@ -286,3 +315,102 @@ TEST(Tuning, TheTunedAstfcsIntegralSurfaceHasADampingRatioOfOneHalf) {
 }
 
 }  // namespace
+
+namespace {
+
+double parameterOf(const TunedGains& g, const std::string& name) {
+    for (const auto& [key, value] : g.parameters) {
+        if (key == name) {
+            return value;
+        }
+    }
+    ADD_FAILURE() << g.kind << " has no " << name;
+    return 0.0;
+}
+
+}  // namespace
+
+TEST(LoopModel, TheValveLeadAddsItsGainAndPhase) {
+    const LoopPlant p = referenceLoop();
+    LinearController plain;
+    plain.kpBarPerDeg = 0.1;
+    plain.kiBarPerDegS = 0.5;
+    plain.kdBarSPerDeg = 0.005;
+    LinearController led = plain;
+    led.valveLeadTimeS = 0.025;
+    led.valveLeadRatio = 3.0;
+    for (const double f : {0.5, 5.0, 20.0}) {
+        const double w = 2.0 * M_PI * f;
+        const std::complex<double> jw(0.0, w);
+        const std::complex<double> lead = (0.025 * jw + 1.0) / (0.025 / 3.0 * jw + 1.0);
+        EXPECT_NEAR(std::abs(loopGain(p, led, w)), std::abs(loopGain(p, plain, w) * lead), 1e-9);
+        EXPECT_NEAR(loopPhaseDeg(p, led, w) - loopPhaseDeg(p, plain, w),
+                    std::arg(lead) * 180.0 / M_PI, 1e-9)
+            << f;
+    }
+    EXPECT_GT(loopMargins(p, led).phaseMarginDeg, loopMargins(p, plain).phaseMarginDeg + 10.0);
+}
+
+TEST(Tuning, EveryTunedControllerLeadsItsValveByTheIdentifiedTimeConstant) {
+    const LoopPlant p = referenceLoop(0.030, 0.004);
+    for (const TunedGains& g : tuneControllers(p, TuningTargets{})) {
+        EXPECT_DOUBLE_EQ(g.linear.valveLeadTimeS, 0.030) << g.kind;
+        EXPECT_DOUBLE_EQ(g.linear.valveLeadRatio, 3.0) << g.kind;
+        EXPECT_DOUBLE_EQ(parameterOf(g, "valve_lead_time_s"), 0.030) << g.kind;
+        EXPECT_DOUBLE_EQ(parameterOf(g, "valve_lead_ratio"), 3.0) << g.kind;
+        // The margins count the lead: without it the same gains fall well short of them.
+        LinearController without = g.linear;
+        without.valveLeadTimeS = 0.0;
+        EXPECT_LT(loopMargins(p, without).phaseMarginDeg, g.margins.phaseMarginDeg - 10.0)
+            << g.kind;
+    }
+}
+
+TEST(Tuning, TheTunedFuzzyTermPushesAtMostAThirdOfABarOnItsOwn) {
+    // gamma/kappa bounds the consequents; the tuner keeps it at 0.3 bar of control pressure.
+    for (const double tau : {0.010, 0.025, 0.050}) {
+        const LoopPlant p = referenceLoop(tau, 0.002);
+        const TunedGains astfc = tuneControllers(p, TuningTargets{})[0];
+        ASSERT_EQ(astfc.kind, "ASTFC");
+        const double gamma = parameterOf(astfc, "fuzzy_gain_per_s2");
+        const double kappa = parameterOf(astfc, "fuzzy_leakage_per_deg");
+        EXPECT_NEAR(gamma / (kappa * p.gainDegPerS2PerBar), 0.3, 1e-9) << tau;
+    }
+}
+
+TEST(Tuning, AFastValvesTunedAstfcDoesNotRingInAFuzzyRelay) {
+    // A fast valve (11 ms, 1.4 ms dead time) tunes to a high crossover and so to a large
+    // fuzzy gain gamma ~ w^2; with the fixed leakage its consequents grew into a relay of
+    // about a bar and the loop rang (evaluation plant E03). Identified and tuned here through
+    // the engine, it must track quietly.
+    PlantParameters plant = referencePlantParameters();
+    plant.valveTimeConstantS = 0.0109;
+    plant.valveDeadTimeS = 0.0014;
+    plant.valveRateLimitBarPerS = 45.4;
+    plant.linkMassKg = 3.856;
+    plant.linkComDistanceM = 0.163;
+    SimulatedJointConfig sc;
+    sc.plant = plant;
+    SimulatedJointDevice sim(sc);
+    std::string error;
+    ASSERT_TRUE(sim.configure(&error) && sim.activate(&error)) << error;
+    const IdentificationRunOutcome o = runIdentification(sim, IdentificationRunConfig{});
+    ASSERT_EQ(o.status, IdentificationStatus::Identified) << o.message;
+    const TunedGains astfc = tuneControllers(loopPlantFrom(o.result.model), TuningTargets{})[0];
+    const LoopRun tuned = astfcRun(plant, astfc, 1.0);
+    TunedGains fixedLeakage = astfc;
+    for (auto& [name, value] : fixedLeakage.parameters) {
+        if (name == "fuzzy_leakage_per_deg") {
+            value = 0.05;  // the former, fixed leakage
+        }
+    }
+    const LoopRun former = astfcRun(plant, fixedLeakage, 1.0);
+    std::printf(
+        "fast valve: crossover %.2f Hz, gamma %.0f: RMS %.3f / %.3f deg, ripple %.3f / "
+        "%.3f bar (tuned leakage / fixed 0.05)\n",
+        astfc.margins.crossoverHz, parameterOf(astfc, "fuzzy_gain_per_s2"), tuned.rmsErrorDeg,
+        former.rmsErrorDeg, tuned.rippleBar, former.rippleBar);
+    EXPECT_LT(tuned.rmsErrorDeg, 0.2);
+    EXPECT_LT(tuned.rippleBar, 0.5 * former.rippleBar);
+    EXPECT_GT(former.rmsErrorDeg, 5.0);  // what the fixed leakage did
+}
