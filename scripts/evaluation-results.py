@@ -39,6 +39,9 @@ CONTROLLERS = [
 # gains tuned for its plant.
 COMMISSIONED = [
     ("ASTFC", "ASTFC, tuned"),
+    ("ASTFC:fa_gain_per_s=0", "ASTFC, tuned, Fourier term off"),
+    ("ASTFC:fuzzy_gain_per_s2=0", "ASTFC, tuned, fuzzy term off"),
+    ("ASTFC:valve_lead_time_s=0", "ASTFC, tuned, valve lead off"),
     ("PID", "PID, tuned"),
     ("FSMC", "FSMC positional, tuned"),
     ("FSMC:incremental_gain_per_s=INCREMENTAL", "FSMC incremental, tuned"),
