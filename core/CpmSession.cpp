@@ -22,6 +22,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTimeSlackS = 1e-9;
 /// Longest tick the session integrates; a longer gap (a stall) must not jump the reference.
 constexpr double kMaxDtS = 0.1;
+/// Time constant of the average of the commands sent that holds and ramps take over: about the
+/// valves' own lag (25 ms on the reference plant), so it is close to what they pass on.
+constexpr double kSentAverageTimeS = 0.025;
 
 std::string formatNumber(double value) {
     char buffer[32];
@@ -591,6 +594,25 @@ SessionOutput CpmSession::update(const SessionInput& in) noexcept {
     dt = std::min(dt, kMaxDtS);
     const CpmSessionConfig& c = m_config;
 
+    if (std::isfinite(in.lastCommandABar) && std::isfinite(in.lastCommandBBar)) {
+        const ValveCommand sent{in.lastCommandABar, in.lastCommandBBar};
+        if (!m_sentAverageValid) {
+            m_sentAverage = sent;
+            m_sentAverageValid = true;
+        } else {
+            const double a = dt / (kSentAverageTimeS + dt);
+            m_sentAverage.pressureABar += a * (sent.pressureABar - m_sentAverage.pressureABar);
+            m_sentAverage.pressureBBar += a * (sent.pressureBBar - m_sentAverage.pressureBBar);
+        }
+    }
+    // What the finishing ramp and Done take over: the commands sent, averaged (m_sentAverage).
+    // The safe state keeps the exact last commands (class comment).
+    SessionInput held = in;
+    if (m_sentAverageValid) {
+        held.lastCommandABar = m_sentAverage.pressureABar;
+        held.lastCommandBBar = m_sentAverage.pressureBBar;
+    }
+
     const bool patientStopEdge = in.patientStop && !m_lastPatientStop;
     m_lastPatientStop = in.patientStop;
     const SessionState s0 = state();
@@ -639,7 +661,7 @@ SessionOutput CpmSession::update(const SessionInput& in) noexcept {
             m_motion.step(dt);  // braking to a stop, then holding
             break;
         case SessionState::Finishing:
-            updateFinishing(in, dt);
+            updateFinishing(held, dt);
             break;
         case SessionState::SafeStop:
             break;

@@ -45,8 +45,10 @@
 /// angle; then the controller holds the rest angle while the mean pressure (the joint's
 /// stiffness) ramps linearly from p0 to restPressureBar over rampDownS. Done, and Idle after
 /// an acknowledgement, hold the valve commands as they are (any other constant command would
-/// move the limb). A Stop during Checks skips the motion phase: nothing has been verified yet,
-/// so the joint is held where it is while the mean pressure ramps down.
+/// move the limb); Done and the ramp take them over averaged over about a valve lag, since
+/// the controller's last single command carries its share of sensor noise. A Stop during Checks
+/// skips the motion phase: nothing has been verified yet, so the joint is held where it is while
+/// the mean pressure ramps down.
 ///
 /// The safe state (SafeStop) holds the last valve commands, i.e. the commands sent on the tick
 /// before the fault (SessionInput::lastCommandABar/BBar of the update() that follows the
@@ -446,6 +448,12 @@ private:
     double m_finishStartMeanBar = 0;  ///< mean pressure the Finishing ramp-down starts from
     ValveCommand m_valves;            ///< this tick's commands when the controller is off
     ValveCommand m_hold;
+    /// The valve commands sent, averaged over about a valve lag (kSentAverageTimeS): what the
+    /// finishing ramp and Done take over. The last command alone carries the controller's
+    /// share of sensor noise (a few tenths of a bar from tick to tick with a valve lead), and
+    /// holding one noisy tick dropped the limb at the end of a session.
+    ValveCommand m_sentAverage;
+    bool m_sentAverageValid = false;
     bool m_holdCapturePending = false;
     bool m_holdEqualise = false;
 

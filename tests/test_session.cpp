@@ -1005,6 +1005,24 @@ TEST(CpmSession, SafeStopHoldsTheLastCommands) {
     EXPECT_DOUBLE_EQ(rig.out.valves.pressureBBar, 2.94 - 0.8);
 }
 
+TEST(CpmSession, DoneTakesOverTheCommandsSentAveragedNotTheLastNoisyTick) {
+    // A controller with a valve lead passes its share of sensor noise on to the commands (a few
+    // tenths of a bar from tick to tick); Done holding one noisy tick dropped the limb. It takes
+    // over the commands averaged over about a valve lag instead.
+    Rig rig(fastConfig(), -10.0);
+    ASSERT_TRUE(rig.command(SessionCommand::Start));
+    ASSERT_TRUE(rig.runUntilState(SessionState::Running));
+    ASSERT_TRUE(rig.command(SessionCommand::Stop));
+    int k = 0;
+    while (rig.out.state != SessionState::Done && k < 200000) {
+        rig.controllerDp = k++ % 2 == 0 ? 0.2 : 1.0;  // 0.6 bar on average, +/- 0.4 each tick
+        rig.tick();
+    }
+    ASSERT_EQ(rig.out.state, SessionState::Done);
+    const double dp = 0.5 * (rig.out.valves.pressureABar - rig.out.valves.pressureBBar);
+    EXPECT_NEAR(dp, 0.6, 0.03);
+}
+
 TEST(CpmSession, IdleAndDoneHoldTheLastCommands) {
     Rig rig;
     rig.last = {2.2, 1.3};
