@@ -252,8 +252,8 @@ TEST(Tuning, TheAstfcsPredictedGainMarginHoldsOnTheSimulator) {
     const LoopRun noisy = astfcRun(t.plant, astfc, 1.0);
     const LoopRun nominal = astfcRun(quiet, astfc, 1.0);
     // The ASTFC starts to ring at about 0.6 of its predicted edge (measured: quiet at 0.54,
-    // ringing at 0.64; docs/commissioning.md): the model sees its adaptive terms as linear
-    // integrators, and they are not quite. Inside is therefore checked at 0.4 of the edge.
+    // ringing at 0.64; without the fuzzy term, or without the Fourier harmonics, between 0.64
+    // and 0.75; docs/commissioning.md). Inside is therefore checked at 0.4 of the edge.
     const LoopRun inside = astfcRun(quiet, astfc, 0.4 * edge);
     const LoopRun beyond = astfcRun(quiet, astfc, 1.4 * edge);
     std::printf(
