@@ -605,8 +605,9 @@ SessionOutput CpmSession::update(const SessionInput& in) noexcept {
             m_sentAverage.pressureBBar += a * (sent.pressureBBar - m_sentAverage.pressureBBar);
         }
     }
-    // What the finishing ramp and Done take over: the commands sent, averaged (m_sentAverage).
-    // The safe state keeps the exact last commands (class comment).
+    // What the checks compare with and the finishing ramp and Done take over: the commands
+    // sent, averaged (m_sentAverage). The safe state keeps the exact last commands (class
+    // comment).
     SessionInput held = in;
     if (m_sentAverageValid) {
         held.lastCommandABar = m_sentAverage.pressureABar;
@@ -645,7 +646,7 @@ SessionOutput CpmSession::update(const SessionInput& in) noexcept {
             }
             break;
         case SessionState::Checks:
-            updateChecks(in, dt);
+            updateChecks(held, dt);
             break;
         case SessionState::Approach:
             m_motion.step(dt);

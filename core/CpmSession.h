@@ -39,7 +39,8 @@
 /// angle measured when Checks began, while the mean of the two pressures ramps to p0 over the
 /// first half of checksDurationS (equal pressures would let gravity drop the limb several
 /// degrees). At the end both measured pressures must be within checksPressureToleranceBar of
-/// their commands (leak, stuck valve, dead transducer) and the angle finite.
+/// their commands, averaged over about a valve lag as the valves pass them on (leak, stuck
+/// valve, dead transducer), and the angle finite.
 ///
 /// Finishing is two phases, both with the controller active: the reference goes to the rest
 /// angle; then the controller holds the rest angle while the mean pressure (the joint's
@@ -449,9 +450,10 @@ private:
     ValveCommand m_valves;            ///< this tick's commands when the controller is off
     ValveCommand m_hold;
     /// The valve commands sent, averaged over about a valve lag (kSentAverageTimeS): what the
-    /// finishing ramp and Done take over. The last command alone carries the controller's
-    /// share of sensor noise (a few tenths of a bar from tick to tick with a valve lead), and
-    /// holding one noisy tick dropped the limb at the end of a session.
+    /// checks compare the pressures with and what the finishing ramp and Done take over. The last
+    /// command alone carries the controller's share of sensor noise (a few tenths of a bar from
+    /// tick to tick with a valve lead), and holding one noisy tick dropped the limb at the end of a
+    /// session.
     ValveCommand m_sentAverage;
     bool m_sentAverageValid = false;
     bool m_holdCapturePending = false;

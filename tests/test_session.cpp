@@ -586,7 +586,8 @@ TEST(CpmSession, ChecksFailWhenThePressuresDoNotFollowTheirCommands) {
         ASSERT_TRUE(rig.command(SessionCommand::Start));
         ASSERT_TRUE(rig.runUntilState(SessionState::SafeStop, 1000));
         EXPECT_NEAR(rig.t, c.checksDurationS, 2.5 * kDt);
-        // Compared with the commands sent on the tick before the end of the checks.
+        // Compared with the commands sent, averaged over about a valve lag: they trail the
+        // checks' ramp of the mean pressure by about 0.01 bar.
         EXPECT_DOUBLE_EQ(rig.fed.pressureABar, c.nominalPressureBar + k.dp);
         EXPECT_DOUBLE_EQ(rig.fed.pressureBBar, c.nominalPressureBar - k.dp);
         const auto f = rig.first(EventKind::Fault);
@@ -594,7 +595,7 @@ TEST(CpmSession, ChecksFailWhenThePressuresDoNotFollowTheirCommands) {
         EXPECT_EQ(f->fault, FaultKind::ChecksFailed);
         EXPECT_EQ(f->channel, 1);
         EXPECT_EQ(f->value, k.stuckBar);
-        EXPECT_DOUBLE_EQ(f->limit, k.expectedLimit);
+        EXPECT_NEAR(f->limit, k.expectedLimit, 0.02);
         EXPECT_EQ(rig.count(EventKind::StateChanged), 2);  // Idle->Checks->SafeStop, no Approach
         EXPECT_FALSE(rig.out.controllerActive);
         // The safe state holds those last commands.
@@ -615,8 +616,26 @@ TEST(CpmSession, ChecksFailOnOneChannelOutsideTheTolerance) {
     EXPECT_EQ(f->fault, FaultKind::ChecksFailed);
     EXPECT_EQ(f->channel, 2);
     EXPECT_DOUBLE_EQ(f->value, rig.fed.pressureBBar + 0.5);
-    EXPECT_DOUBLE_EQ(f->limit, rig.fed.pressureBBar + 0.4);
+    EXPECT_NEAR(f->limit, rig.fed.pressureBBar + 0.4, 0.02);  // the averaged command's
     EXPECT_DOUBLE_EQ(rig.fed.pressureBBar, 2.94 - rig.controllerDp);
+}
+
+TEST(CpmSession, ChecksCompareThePressuresWithTheCommandsAveragedNotOneNoisyTick) {
+    // A controller with a valve lead sends commands that jump by tenths of a bar from tick to
+    // tick; the valves pass on their average. Checks must not call that a stuck valve.
+    const CpmSessionConfig c = fastConfig();
+    Rig rig(c);
+    rig.pressuresFollow = false;
+    rig.stuckPressureBar = c.nominalPressureBar;  // both muscles at p0: the commands' average
+    ASSERT_TRUE(rig.command(SessionCommand::Start));
+    for (int k = 0; k < 5000 && rig.out.state != SessionState::Approach &&
+                    rig.out.state != SessionState::SafeStop;
+         ++k) {
+        rig.controllerDp = k % 2 == 0 ? 0.5 : -0.5;  // beyond the 0.4 bar tolerance each tick
+        rig.tick();
+    }
+    EXPECT_EQ(rig.out.state, SessionState::Approach);
+    EXPECT_FALSE(rig.first(EventKind::Fault));
 }
 
 // --- approach -------------------------------------------------------------------------------
