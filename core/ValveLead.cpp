@@ -1,20 +1,19 @@
 #include "core/ValveLead.h"
 
 #include <cmath>
-#include <utility>
 
 namespace softcpm {
 
-ParameterSpec valveLeadTimeSpec(double defaultS, std::string source) {
+ParameterSpec valveLeadTimeSpec() {
     return {.name = "valve_lead_time_s",
             .unit = "s",
-            .defaultValue = defaultS,
+            .defaultValue = 0.0,
             .minValue = 0.0,
             .maxValue = 0.2,
             .description =
                 "tau of the valve lead (tau s + 1)/(tau/N s + 1) on the command, which "
                 "gives back the phase the valve's lag takes at the crossover; 0 = off",
-            .source = std::move(source)};
+            .source = "the identified valve time constant (tuning sets it); off by default"};
 }
 
 ParameterSpec valveLeadRatioSpec() {

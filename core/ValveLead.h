@@ -6,18 +6,13 @@
 /// it, and its high-frequency gain N bounds how much the command's noise grows
 /// (docs/controller.md, "Valve lead").
 
-#include <string>
-
 #include "core/ParameterSpec.h"
 
 namespace softcpm {
 
 /// The parameter `valve_lead_time_s` (tau; 0 = off) that every controller offers with the same
-/// meaning, with the controller's own default and where it comes from. Any thread.
-ParameterSpec valveLeadTimeSpec(double defaultS = 0.0,
-                                std::string source =
-                                    "the identified valve time constant (tuning "
-                                    "sets it); off by default");
+/// meaning. Any thread.
+ParameterSpec valveLeadTimeSpec();
 /// The parameter `valve_lead_ratio` (N). Any thread.
 ParameterSpec valveLeadRatioSpec();
 
